@@ -1,0 +1,22 @@
+cmake_minimum_required(VERSION 3.16)
+project(rescue_msgs)
+
+find_package(ament_cmake REQUIRED)
+find_package(rosidl_default_generators REQUIRED)
+find_package(std_msgs REQUIRED)
+find_package(geometry_msgs REQUIRED)
+
+rosidl_generate_interfaces(${PROJECT_NAME}
+  "msg/ContactEvent.msg"
+  "msg/SlingState.msg"
+  "msg/WaveComponent.msg"
+  "msg/SeaState.msg"
+  "msg/WinchCommand.msg"
+  "msg/SimStatus.msg"
+  "srv/SetSeaState.srv"
+  "action/LowerBoat.action"
+  DEPENDENCIES std_msgs geometry_msgs action_msgs
+)
+
+ament_export_dependencies(rosidl_default_runtime)
+ament_package()

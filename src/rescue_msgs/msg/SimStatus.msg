@@ -1,0 +1,9 @@
+# Status of the physics simulation. header.stamp is simulation time.
+std_msgs/Header header
+float64 sim_time                 # [s] simulated time since start
+float64 real_time_factor         # [-] simulated seconds per wall second over the last interval
+string phase                     # "hanging", "lowering", "waterborne", "released" or "fault"
+uint64 steps                     # integrator steps since start
+uint32 contacts                  # contacts with the ship's side so far
+float64 min_clearance            # [m] smallest gap between boat and ship's side so far
+string message                   # fault reason or other human-readable note

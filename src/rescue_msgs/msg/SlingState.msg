@@ -1,0 +1,9 @@
+# State of the wire sling from the boom tip to the boat's hook. Frame of header: "world".
+std_msgs/Header header
+float64 unstretched_length       # [m] wire paid out by the winch (unstretched)
+float64 length                   # [m] current tip-to-hook distance
+float64 tension                  # [N] wire tension (0 when slack or released)
+float64 payout_speed             # [m/s] winch payout speed, + lowering
+bool slack                       # true when length <= unstretched_length
+bool hooked                      # false once the hook is released
+string hook_state                # "locked", "armed" or "released"

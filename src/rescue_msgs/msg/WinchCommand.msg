@@ -1,0 +1,8 @@
+# A command to the davit winch and release hook.
+std_msgs/Header header
+uint8 HOLD=0
+uint8 LOWER=1
+uint8 HOIST=2
+uint8 RELEASE=3
+uint8 mode
+float64 speed                    # [m/s] wire speed magnitude (>= 0); ignored for HOLD and RELEASE

@@ -1,0 +1,242 @@
+"""Boat against the ship's side: Hertz compression, permanent-indentation restitution, friction.
+
+The boat's hull is a set of spheres (``contact.points``, radius ``contact.radius``) in the boat
+frame; the ship's side is its plating plane y_ship = +-B/2 (port/starboard), moving and rolling
+with the ship, bounded by the keel, the deck and the waterline length. Penetration
+delta = R - (signed distance of the sphere centre from the plane); its rate uses the relative
+velocity of the two material points at the contact, the ship's own velocity included.
+
+Normal force (Lankarani & Nikravesh 1994; Machado et al. 2012, eqs. 10 and 22):
+
+.. math::
+    F = K\\delta^{3/2} \\ \\text{(compression, } \\dot\\delta > 0),\\qquad
+    F = F_m \\left(\\frac{\\delta - \\delta_p}{\\delta_m - \\delta_p}\\right)^{3/2}
+        \\ \\text{(restitution)},\\qquad \\delta_p = \\delta_m (1 - e^2)
+
+with K = 4/3 E* sqrt(R*) (Hertz; Johnson, Contact Mechanics, eq. 4.22), 1/E* =
+(1 - nu1^2)/E1 + (1 - nu2^2)/E2, R* = R against the flat plate. The unloading work over the
+loading work is (delta_m - delta_p)/delta_m = e^2, so the rebound speed is e times the impact
+speed. Friction is Coulomb, regularized over V_STICK so grazing contact neither sticks nor
+chatters.
+
+Contact lasts a few milliseconds: t_c = 2.87 (m^2 / (R E*^2 v))^(1/5) (Johnson eq. 11.24);
+:func:`contact_substep` picks the step used while a sphere is near or in contact.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .rotations import cross
+
+#: Velocity scale of the friction regularization [m/s].
+V_STICK = 0.01
+#: Contact phases (as in rescue_msgs/ContactEvent).
+COMPRESSION, RESTITUTION, SEPARATED = 1, 2, 3
+
+
+def effective_modulus(e1: float, nu1: float, e2: float, nu2: float) -> float:
+    """E* [Pa]: 1/E* = (1 - nu1^2)/E1 + (1 - nu2^2)/E2."""
+    return 1.0 / ((1 - nu1 ** 2) / e1 + (1 - nu2 ** 2) / e2)
+
+
+def hertz_stiffness(e_star: float, radius: float) -> float:
+    """K [N/m^1.5] = 4/3 E* sqrt(R) of a sphere of radius R on a flat plate."""
+    return 4.0 / 3.0 * e_star * math.sqrt(radius)
+
+
+def hertz_max_penetration(mass: float, speed: float, e_star: float, radius: float) -> float:
+    """Peak indentation [m] of a sphere hitting a rigid plate: (15 m v^2 / (16 E* sqrt R))^(2/5)."""
+    return (15 * mass * speed ** 2 / (16 * e_star * math.sqrt(radius))) ** 0.4
+
+
+def hertz_contact_time(mass: float, speed: float, e_star: float, radius: float) -> float:
+    """Duration [s] of an elastic Hertz impact: 2.87 (m^2 / (R E*^2 v))^(1/5)."""
+    return 2.87 * (mass ** 2 / (radius * e_star ** 2 * max(speed, 1e-6))) ** 0.2
+
+
+def contact_substep(mass: float, e_star: float, radius: float, *, speed: float = 3.5,
+                    per_contact: int = 60) -> float:
+    """Step [s] that resolves an impact at ``speed`` with ``per_contact`` steps."""
+    return hertz_contact_time(mass, speed, e_star, radius) / per_contact
+
+
+def normal_force(delta: np.ndarray, rate: np.ndarray, delta_max: np.ndarray, k: float,
+                 e: float) -> np.ndarray:
+    """Normal force [N] of each sphere: Hertz loading, permanent-indentation unloading.
+
+    delta: penetration [m]; rate: d delta / dt [m/s] (+ approaching); delta_max: the
+    largest penetration of the current contact so far [m].
+    """
+    delta = np.asarray(delta, dtype=float)
+    f = np.zeros_like(delta)
+    pen = delta > 0
+    if not np.any(pen):
+        return f
+    dm = np.maximum(delta_max, delta)
+    loading = pen & ((rate >= 0) | (delta >= dm))
+    f[loading] = k * delta[loading] ** 1.5
+    unload = pen & ~loading
+    if np.any(unload):
+        dmu = dm[unload]
+        dp = dmu * (1 - e ** 2)
+        ratio = np.clip((delta[unload] - dp) / np.maximum(dmu - dp, 1e-300), 0.0, 1.0)
+        f[unload] = k * dmu ** 1.5 * ratio ** 1.5
+    return f
+
+
+@dataclass
+class ContactGeometry:
+    """Per sphere: penetration, its rate, contact point, unit normal (ship -> boat), v_rel."""
+
+    delta: np.ndarray
+    rate: np.ndarray
+    point: np.ndarray
+    normal: np.ndarray
+    v_rel: np.ndarray
+    arm_body: np.ndarray
+
+
+class ShipSide:
+    """The ship's side plating as a bounded plane in the ship frame."""
+
+    def __init__(self, ship, outboard: float):
+        self.half_beam = ship.beam / 2
+        self.outboard = outboard
+        self.z_min = -ship.draft
+        self.z_max = ship.depth - ship.draft
+        self.x_half = ship.length_waterline / 2
+        self.normal_ship = np.array([0.0, outboard, 0.0])
+
+    def clearance(self, points_world: np.ndarray, ship_state) -> np.ndarray:
+        """Signed distance [m] of world points from the side plane (+ outboard)."""
+        local = (points_world - ship_state.position) @ ship_state.rotation
+        return self.outboard * local[:, 1] - self.half_beam
+
+    def geometry(self, centres: np.ndarray, radius: float, v_centres: np.ndarray,
+                 omega_boat_world: np.ndarray, r_g: np.ndarray, ship_state) -> ContactGeometry:
+        """Contact geometry of spheres with centres (P, 3) and velocities (P, 3), world."""
+        rot = ship_state.rotation
+        local = (centres - ship_state.position) @ rot
+        dist = self.outboard * local[:, 1] - self.half_beam
+        inside = ((local[:, 2] > self.z_min) & (local[:, 2] < self.z_max)
+                  & (np.abs(local[:, 0]) < self.x_half))
+        delta = np.where(inside, radius - dist, -np.inf)
+        n = rot @ self.normal_ship
+        point = centres - radius * n
+        _, v_ship, _ = ship_state.points((point - ship_state.position) @ rot)
+        v_boat = v_centres + cross(omega_boat_world, point - centres)
+        v_rel = v_boat - v_ship
+        rate = -(v_rel @ n)
+        return ContactGeometry(delta, rate, point, np.broadcast_to(n, point.shape).copy(), v_rel,
+                               point - r_g)
+
+
+def contact_forces(geo: ContactGeometry, delta_max: np.ndarray, k: float, e: float,
+                   mu: float) -> tuple[np.ndarray, np.ndarray]:
+    """World forces (P, 3) on the boat at the contact points, and normal forces (P,)."""
+    fn = normal_force(geo.delta, geo.rate, delta_max, k, e)
+    vt = geo.v_rel - np.einsum('ij,ij->i', geo.v_rel, geo.normal)[:, None] * geo.normal
+    speed_t = np.sqrt(np.einsum('ij,ij->i', vt, vt) + V_STICK ** 2)
+    ft = -(mu * fn / speed_t)[:, None] * vt
+    return fn[:, None] * geo.normal + ft, fn
+
+
+@dataclass
+class ContactEvent:
+    """One phase change of one contact (mirrors rescue_msgs/ContactEvent)."""
+
+    time: float
+    contact_id: int
+    phase: int
+    normal_force: float
+    penetration: float
+    normal_velocity: float
+    impact_velocity: float
+    peak_force: float
+    max_penetration: float
+    permanent_indentation: float
+    point: np.ndarray
+    normal: np.ndarray
+    boat_point: str
+
+
+@dataclass
+class ContactTracker:
+    """Memory of each sphere's contact (history the force law needs) and the event stream."""
+
+    n_points: int
+    restitution: float
+    names: list[str]
+    delta_max: np.ndarray = field(init=False)
+    active: np.ndarray = field(init=False)
+    ids: np.ndarray = field(init=False)
+    impact: np.ndarray = field(init=False)
+    peak: np.ndarray = field(init=False)
+    peaked: np.ndarray = field(init=False)
+    last_rate: np.ndarray = field(init=False)
+    next_id: int = 1
+    count: int = 0
+    max_force: float = 0.0
+
+    def __post_init__(self):
+        p = self.n_points
+        self.delta_max = np.zeros(p)
+        self.active = np.zeros(p, dtype=bool)
+        self.ids = np.zeros(p, dtype=np.int64)
+        self.impact = np.zeros(p)
+        self.peak = np.zeros(p)
+        self.peaked = np.zeros(p, dtype=bool)
+        self.last_rate = np.zeros(p)
+
+    def any_active(self) -> bool:
+        """True while any sphere is in contact."""
+        return bool(self.active.any())
+
+    def update(self, t: float, geo: ContactGeometry, fn: np.ndarray) -> list[ContactEvent]:
+        """Advance the memory after an accepted step; return the events it produced."""
+        events: list[ContactEvent] = []
+        for i in range(self.n_points):
+            d = float(geo.delta[i])
+            touching = d > 0
+            if touching and not self.active[i]:
+                self.active[i] = True
+                self.ids[i] = self.next_id
+                self.next_id += 1
+                self.count += 1
+                self.delta_max[i] = d
+                self.impact[i] = float(geo.rate[i])
+                self.peak[i] = float(fn[i])
+                self.peaked[i] = False
+                events.append(self._event(t, i, COMPRESSION, geo, fn))
+            elif touching:
+                self.delta_max[i] = max(self.delta_max[i], d)
+                self.peak[i] = max(self.peak[i], float(fn[i]))
+                if not self.peaked[i] and geo.rate[i] < 0 <= self.last_rate[i]:
+                    self.peaked[i] = True
+                    events.append(self._event(t, i, RESTITUTION, geo, fn))
+            elif self.active[i]:
+                if not self.peaked[i]:
+                    events.append(self._event(t, i, RESTITUTION, geo, fn))
+                events.append(self._event(t, i, SEPARATED, geo, fn))
+                self.active[i] = False
+                self.delta_max[i] = 0.0
+            self.last_rate[i] = float(geo.rate[i])
+            self.max_force = max(self.max_force, float(fn[i]))
+        return events
+
+    def _event(self, t: float, i: int, phase: int, geo: ContactGeometry,
+               fn: np.ndarray) -> ContactEvent:
+        d = max(float(geo.delta[i]), 0.0)
+        dm = float(self.delta_max[i])
+        return ContactEvent(t, int(self.ids[i]), phase, float(fn[i]), d, float(geo.rate[i]),
+                            float(self.impact[i]), float(self.peak[i]), dm,
+                            dm * (1 - self.restitution ** 2), geo.point[i].copy(),
+                            geo.normal[i].copy(), self.names[i])
+
+
+__all__ = ['effective_modulus', 'hertz_stiffness', 'hertz_max_penetration', 'hertz_contact_time',
+           'contact_substep', 'normal_force', 'ShipSide', 'ContactGeometry', 'contact_forces',
+           'ContactTracker', 'ContactEvent', 'COMPRESSION', 'RESTITUTION', 'SEPARATED']

@@ -1,0 +1,284 @@
+"""Kane's method for the coupled boat, flexible boom, sling and prescribed ship motion.
+
+Generalized coordinates and speeds (x' = f(x, t, r, p), x = [q, u]; layout written here once):
+
+    q = [ r_G (3) | quaternion (4) | r_1 ... r_N (3N) ]     boat CG (world), boat attitude,
+    u = [ v_G (3) | w_B (3)        | v_1 ... v_N (3N) ]     free boom nodes (world)
+
+w_B are the boat's angular-velocity components in the boat frame; q' = W(q) u with
+W = blockdiag(I, quaternion rate, I). The ship (and so the boom root, the root tangent and
+the ship's side) moves as prescribed: those are the rheonomic terms, entering through the
+imposed kinematics of node 0, never through u. The exogenous inputs r are the winch payout
+l0(t), its rate, the hook state and the contact memory.
+
+Partial velocities (Kane & Levinson 1985, ch. 2): a boat point at b (boat frame) has
+V = [I, -R [b]x, 0]; the boat's angular velocity has Omega = [0, R, 0]; node i has V = I in its
+own block. The generalized active forces F_r (:func:`generalized_active_forces`) and the
+generalized inertia forces F*_r = -M u' - g(u) (:meth:`LaunchSystem.mass_matrix`,
+:func:`gyroscopic`) give F_r + F*_r = 0, i.e. M(q) u' = f(q, u, t) with
+f = F_r - g. M is block diagonal (boat 6x6 with added mass, one scalar per node), symmetric
+positive definite, which :meth:`LaunchSystem.mass_matrix` asserts.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .boat import Hull, HydroLoads, hydro_loads
+from .boom import Boom
+from .constants import G
+from .contact import (ContactGeometry, ShipSide, contact_forces, effective_modulus,
+                      hertz_stiffness)
+from .rotations import cross, quat_rate, quat_step, quat_to_matrix
+from .ship_motion import ShipMotion, ShipState
+from .sling import Sling, SlingForce
+from .waves import WaveField
+
+
+@dataclass
+class Inputs:
+    """Exogenous inputs r over a step: payout l0(t) = payout + payout_rate (t - t_ref) [m],
+    hook, contact memory."""
+
+    payout: float
+    payout_rate: float
+    hooked: bool
+    delta_max: np.ndarray
+    t_ref: float = 0.0
+
+    def payout_at(self, t: float) -> float:
+        """Unstretched wire length at time t [m]."""
+        return self.payout + self.payout_rate * (t - self.t_ref)
+
+
+@dataclass
+class Evaluation:
+    """Everything one right-hand-side evaluation found (for outputs and events)."""
+
+    udot: np.ndarray
+    ship: ShipState
+    sling: SlingForce
+    hydro: HydroLoads
+    contact: ContactGeometry | None
+    contact_normal_force: np.ndarray
+    boom_x: np.ndarray
+    boom_v: np.ndarray
+
+
+def gyroscopic(omega_b: np.ndarray, inertia: np.ndarray) -> np.ndarray:
+    """Velocity-dependent inertia terms of the boat's rotation: w x (I w) (boat frame)."""
+    return cross(omega_b, inertia * omega_b)
+
+
+def generalized_active_forces(rot: np.ndarray, boat_forces: np.ndarray, boat_arms: np.ndarray,
+                              boat_torque_b: np.ndarray, node_forces: np.ndarray) -> np.ndarray:
+    """F_r = sum V_ir . R_i + Omega_r . T over forces and torques.
+
+    boat_forces (K, 3) world forces at boat points with arms (K, 3) from the CG in the boat
+    frame; boat_torque_b (3,) pure torque in the boat frame; node_forces (N, 3) world.
+    Translational block: sum R_i; rotational block: sum b_i x (R^T R_i) + T_b.
+    """
+    fr_t = boat_forces.sum(axis=0)
+    fr_r = cross(boat_arms, boat_forces @ rot).sum(axis=0) + boat_torque_b
+    return np.concatenate([fr_t, fr_r, node_forces.ravel()])
+
+
+class LaunchSystem:
+    """The coupled mechanical system of one launch scenario.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The launch scenario.
+    waves : WaveField
+        The sea, shared with the ship motion.
+    ship : ShipMotion
+        Prescribed ship motion.
+
+    """
+
+    def __init__(self, scenario, waves: WaveField, ship: ShipMotion, *, g: float = G):
+        self.sc = scenario
+        self.g = g
+        self.waves = waves
+        self.ship = ship
+        b = scenario.boat
+        self.boat_cfg = b
+        self.mass = b.mass
+        self.inertia = np.asarray(b.inertia, dtype=float)
+        self.hull = Hull.from_config(b, scenario.boat_kg())
+        self.hook_b = np.array([0.0, 0.0, b.hook_offset])
+        self.sling = Sling(scenario.sling, b.mass)
+        self.root_ship = np.asarray(scenario.boom_root(), dtype=float)
+        side = scenario.outboard()
+        el = scenario.boom.elevation
+        self.tangent_ship = np.array([0.0, side * np.cos(el), np.sin(el)])
+        self.boom_length = scenario.boom_length()
+        self.tip_ship = self.root_ship + self.boom_length * self.tangent_ship
+        wire_mass = self.sling.linear_density * scenario.sling_length()
+        if scenario.boom.model == 'flexible':
+            self.boom: Boom | None = Boom(scenario.boom, self.boom_length, wire_mass / 2)
+            self.n_nodes = self.boom.n
+        else:
+            self.boom = None
+            self.n_nodes = 0
+        c = scenario.contact
+        self.contact_enabled = c.enabled
+        self.side = ShipSide(scenario.ship, side)
+        self.contact_points = np.asarray(c.points, dtype=float).reshape(-1, 3)
+        self.e_star = effective_modulus(c.youngs_modulus_boat, c.poisson_boat,
+                                        c.youngs_modulus_ship, c.poisson_ship)
+        self.k_hertz = hertz_stiffness(self.e_star, c.radius)
+        self.nq = 7 + 3 * self.n_nodes
+        self.nu = 6 + 3 * self.n_nodes
+        self.damping = True      # structural and wire damping (tests switch it off)
+
+    # -- layout ------------------------------------------------------------------------
+    def split(self, q: np.ndarray, u: np.ndarray):
+        """Views of the packed state: r_G, quaternion, nodes (N, 3); v_G, w_B, node speeds."""
+        n = self.n_nodes
+        return (q[0:3], q[3:7], q[7:].reshape(n, 3), u[0:3], u[3:6], u[6:].reshape(n, 3))
+
+    def root_kinematics(self, ship: ShipState):
+        """Imposed root position, velocity, acceleration and root tangent and its rate."""
+        p, v, a = ship.points(self.root_ship[None, :])
+        t0 = ship.rotation @ self.tangent_ship
+        return p[0], v[0], a[0], t0, cross(ship.omega, t0)
+
+    def tip(self, q: np.ndarray, u: np.ndarray, ship: ShipState) -> tuple[np.ndarray, np.ndarray]:
+        """Boom tip position and velocity (world)."""
+        if self.n_nodes:
+            return q[-3:], u[-3:]
+        p, v, _ = ship.points(self.tip_ship[None, :])
+        return p[0], v[0]
+
+    # -- Kane's equations ----------------------------------------------------------------
+    def mass_matrix(self, q: np.ndarray, added: np.ndarray, *, check: bool = False) -> np.ndarray:
+        """Dense M(q) (nu x nu): boat [m I + R A_t R^T, I + A_r], nodes m_i I. For tests."""
+        rot = quat_to_matrix(q[3:7])
+        m = np.zeros((self.nu, self.nu))
+        m[:3, :3] = self.mass * np.eye(3) + rot @ np.diag(added[:3]) @ rot.T
+        m[3:6, 3:6] = np.diag(self.inertia + added[3:])
+        if self.n_nodes:
+            m[6:, 6:] = np.diag(np.repeat(self.boom.mass, 3))
+        if check:
+            assert np.allclose(m, m.T), 'mass matrix not symmetric'
+            np.linalg.cholesky(m)   # raises unless positive definite
+        return m
+
+    def evaluate(self, t: float, q: np.ndarray, u: np.ndarray, r: Inputs) -> Evaluation:
+        """Form F_r and F*_r at (t, q, u) and solve M u' = f for u'."""
+        r_g, quat, nodes, v_g, w_b, v_nodes = self.split(q, u)
+        rot = quat_to_matrix(quat)
+        ship = self.ship.state(t)
+        g_vec = np.array([0.0, 0.0, -self.g])
+
+        # Boom: imposed root, free nodes.
+        p0, v0, _, t0, t0_rate = self.root_kinematics(ship)
+        if self.n_nodes:
+            bx = np.vstack([p0, nodes])
+            bv = np.vstack([v0, v_nodes])
+            v_carried = ship.velocity + cross(ship.omega, bx - ship.position)
+            node_f = self.boom.internal_forces(bx, bv, t0, t0_rate, damping=self.damping,
+                                               v_carried=v_carried)[1:]
+            node_f[:, 2] -= self.boom.mass * self.g
+            tip_x, tip_v = nodes[-1], v_nodes[-1]
+        else:
+            bx = np.vstack([p0, self.tip_ship @ ship.rotation.T + ship.position])
+            bv = np.zeros_like(bx)
+            node_f = np.zeros((0, 3))
+            tip_x, tip_v = self.tip(q, u, ship)
+
+        # Sling between tip and hook.
+        hook_arm = rot @ self.hook_b
+        hook = r_g + hook_arm
+        v_hook = v_g + rot @ cross(w_b, self.hook_b)
+        if r.hooked:
+            sl = self.sling.force(tip_x, hook, tip_v, v_hook, r.payout_at(t), r.payout_rate,
+                                  damping=self.damping)
+        else:
+            sl = SlingForce(0.0, float(np.linalg.norm(hook - tip_x)), 0.0,
+                            np.array([0.0, 0.0, -1.0]), True)
+        f_wire = sl.tension * sl.direction          # on the tip; -f_wire on the hook
+        if self.n_nodes:
+            node_f[-1] += f_wire
+
+        # Air and water.
+        hydro = hydro_loads(self.hull, self.boat_cfg, r_g, rot, v_g, w_b, self.waves, t,
+                            g=self.g)
+
+        # Contact with the ship's side.
+        forces = [self.mass * g_vec, hydro.force, -f_wire]
+        arms = [np.zeros(3), np.zeros(3), self.hook_b]
+        geo = None
+        fn = np.zeros(len(self.contact_points))
+        if len(self.contact_points):
+            # Geometry always (it gives the clearance); forces only with contact enabled.
+            centres_arm = self.contact_points @ rot.T
+            centres = r_g + centres_arm
+            w_world = rot @ w_b
+            v_c = v_g + cross(w_world, centres_arm)
+            geo = self.side.geometry(centres, self.sc.contact.radius, v_c, w_world, r_g, ship)
+            if self.contact_enabled and np.any(geo.delta > 0):
+                fc, fn = contact_forces(geo, r.delta_max, self.k_hertz,
+                                        self.sc.contact.restitution, self.sc.contact.friction)
+                forces.extend(fc)
+                arms.extend(geo.arm_body @ rot)
+
+        # Generalized active forces F_r.
+        fr = generalized_active_forces(rot, np.vstack(forces), np.vstack(arms), hydro.torque,
+                                       node_f)
+        # Generalized inertia forces F*_r = -M u' - gyro; solve M u' = F_r - gyro.
+        added = hydro.added_mass
+        udot = np.empty(self.nu)
+        m_t = self.mass * np.eye(3) + (rot * added[:3]) @ rot.T
+        udot[0:3] = np.linalg.solve(m_t, fr[0:3])
+        i_tot = self.inertia + added[3:]
+        udot[3:6] = (fr[3:6] - gyroscopic(w_b, i_tot)) / i_tot
+        if self.n_nodes:
+            udot[6:] = (fr[6:].reshape(-1, 3) / self.boom.mass[:, None]).ravel()
+        return Evaluation(udot, ship, sl, hydro, geo, fn, bx, bv)
+
+    # -- kinematics --------------------------------------------------------------------
+    def qdot(self, q: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """Kinematic differential equations q' = W(q) u."""
+        out = np.empty(self.nq)
+        out[0:3] = u[0:3]
+        out[3:7] = quat_rate(q[3:7], u[3:6])
+        out[7:] = u[6:]
+        return out
+
+    def drift(self, q: np.ndarray, u: np.ndarray, dt: float) -> np.ndarray:
+        """Advance q over dt at constant u (exact rotation of the attitude)."""
+        out = q.copy()
+        out[0:3] += dt * u[0:3]
+        out[3:7] = quat_step(q[3:7], u[3:6], dt)
+        out[7:] += dt * u[6:]
+        return out
+
+    def normalize(self, q: np.ndarray) -> np.ndarray:
+        """Renormalize the quaternion part of q in place and return q."""
+        q[3:7] /= np.linalg.norm(q[3:7])
+        return q
+
+    # -- energy (tests) ------------------------------------------------------------------
+    def energy(self, q: np.ndarray, u: np.ndarray, payout: float, hooked: bool = True) -> float:
+        """Kinetic + gravity + boom strain + wire energy [J] (for a still ship)."""
+        r_g, quat, nodes, v_g, w_b, v_nodes = self.split(q, u)
+        ke = 0.5 * self.mass * v_g @ v_g + 0.5 * w_b @ (self.inertia * w_b)
+        pe = self.mass * self.g * r_g[2]
+        ship = self.ship.state(0.0)
+        p0, _, _, t0, _ = self.root_kinematics(ship)
+        if self.n_nodes:
+            ke += 0.5 * np.sum(self.boom.mass[:, None] * v_nodes ** 2)
+            pe += self.g * np.sum(self.boom.mass * nodes[:, 2])
+            pe += self.boom.strain_energy(np.vstack([p0, nodes]), t0)
+        tip_x, _ = self.tip(q, u, ship)
+        if hooked:
+            hook = r_g + quat_to_matrix(quat) @ self.hook_b
+            pe += self.sling.energy(float(np.linalg.norm(hook - tip_x)), payout)
+        return float(ke + pe)
+
+
+__all__ = ['LaunchSystem', 'Inputs', 'Evaluation', 'generalized_active_forces', 'gyroscopic']

@@ -1,0 +1,525 @@
+"""Scenario files: typed dataclasses whose defaults are the paper's Tables 1 and 2, and a strict YAML loader.
+
+Every value is SI, angles in radians. Frames: ``world`` is inertial with its origin at the
+ship's midship on the still waterline, x toward the bow, y to port, z up (REP-103); ``ship``
+is the ship-fixed frame with the same axes at rest. ``boat`` is the boat's body frame at
+its centre of gravity, x forward, y to port, z up (FLU).
+
+A field set to ``null`` (or the string ``auto``) where the default is ``None`` is derived
+from the others; the rule is in the field's ``doc``. Unknown keys, wrong types and values
+out of range raise :class:`ScenarioError` naming the key path; nothing half-loads.
+
+Decisions where the paper is silent or inconsistent (also in the README):
+
+- Ship displacement: Table 2 gives 14,680 t but Cb Lpp B T rho = 0.68*126*20.8*4.4*1025 =
+  8,040 t. The hull dimensions are four consistent numbers and 14,680 t would need a draft of
+  8.0 m, so we trust the geometry; ``ship.displacement: null`` derives it.
+- Ship GM: not given. We take 1.5 m (GM/B = 0.072, typical of a loaded general-cargo or
+  training ship of this size, well above the IS Code minimum 0.15 m). The IS Code roll
+  period formula gives 14.5 s, clear of the 12.5 s of the 245 m wave (GM = 2 m would put
+  the ship exactly in resonance with the paper's experiment 1, which the paper does not hint at).
+- Boat ``cg_offset`` (0.2 m, reference point undefined): read as the CG lying 0.2 m below the
+  hull's geometric centre, so KG = H/2 - 0.2 = 0.35 m. With the box hull that gives an
+  emergent GM = KB + BM - KG = 1.72 m, matching Table 1's 1.7 m; Table 1's ``gm`` is kept
+  as the value the hydrostatics is checked against.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+import types
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Optional, Union, get_args, get_origin, get_type_hints
+
+import yaml
+
+from ._checks import ScenarioError
+from .constants import G, RHO_WATER
+
+
+def _p(default: Any, doc: str, *, lo: float | None = None, hi: float | None = None,
+       lo_open: bool = False, choices: tuple | None = None, length: int | None = None) -> Any:
+    """Declare a scenario field with its documentation (unit included) and its valid range."""
+    meta = {'doc': doc, 'lo': lo, 'hi': hi, 'lo_open': lo_open, 'choices': choices,
+            'length': length}
+    if isinstance(default, list):
+        return field(default_factory=lambda d=default: list(d), metadata=meta)
+    return field(default=default, metadata=meta)
+
+
+# ---------------------------------------------------------------------------------------
+# WMO sea-state code table: (Hs [m], most probable Tp [s]); Bales 1983 (North Atlantic).
+SEA_STATE_TABLE: dict[int, tuple[float, float]] = {
+    0: (0.0, 0.0), 1: (0.05, 3.0), 2: (0.3, 7.5), 3: (0.88, 7.5), 4: (1.88, 8.8),
+    5: (3.25, 9.7), 6: (5.0, 12.4), 7: (7.5, 15.0), 8: (11.5, 16.4), 9: (14.0, 20.0),
+}
+# WMO code bounds on Hs [m] for each code, used to warn about inconsistent input.
+SEA_STATE_HS_RANGE: dict[int, tuple[float, float]] = {
+    0: (0.0, 0.0), 1: (0.0, 0.1), 2: (0.1, 0.5), 3: (0.5, 1.25), 4: (1.25, 2.5),
+    5: (2.5, 4.0), 6: (4.0, 6.0), 7: (6.0, 9.0), 8: (9.0, 14.0), 9: (14.0, 30.0),
+}
+
+
+@dataclass
+class SeaConfig:
+    """The sea: regular Airy waves or an irregular sea from a spectrum."""
+
+    spectrum: str = _p('jonswap', 'calm | regular | jonswap | pierson_moskowitz',
+                       choices=('calm', 'regular', 'jonswap', 'pierson_moskowitz'))
+    sea_state: Optional[int] = _p(4, 'WMO sea state code 0-9; fills height and period from '
+                                  'the table where they are null', lo=0, hi=9)
+    height: Optional[float] = _p(None, 'wave height H (regular) or Hs (irregular) [m]; '
+                                 'null = from sea_state', lo=0.0, hi=30.0)
+    period: Optional[float] = _p(None, 'period T (regular) or peak period Tp [s]; null = from '
+                                 'wavelength (regular) or sea_state', lo=0.5, hi=40.0,
+                                 lo_open=True)
+    wavelength: Optional[float] = _p(None, 'wavelength of the regular wave [m]; null = from '
+                                     'period', lo=0.5, hi=2000.0)
+    direction: float = _p(-math.pi / 2, 'direction the waves travel to [rad], world frame; '
+                          '-pi/2 = beam seas from port (the boat side)',
+                          lo=-2 * math.pi, hi=2 * math.pi)
+    depth: float = _p(0.0, 'water depth [m], 0 = deep water', lo=0.0, hi=1.0e4)
+    components: int = _p(120, 'number of wave components of an irregular sea', lo=1, hi=5000)
+    gamma: float = _p(3.3, 'JONSWAP peak enhancement factor [-]', lo=1.0, hi=10.0)
+    ramp_time: float = _p(0.0, 'time over which the sea is ramped in from calm [s]',
+                          lo=0.0, hi=600.0)
+
+
+@dataclass
+class ShipConfig:
+    """The ship (Table 2) and its motion model."""
+
+    motion: str = _p('waves', 'waves (RAO response) | fixed (still ship)',
+                     choices=('waves', 'fixed'))
+    length_overall: float = _p(139.8, 'length overall [m]', lo=1.0, hi=500.0)
+    length_waterline: float = _p(130.55, 'waterline length [m]', lo=1.0, hi=500.0)
+    length_pp: float = _p(126.0, 'length between perpendiculars [m]', lo=1.0, hi=500.0)
+    beam: float = _p(20.8, 'moulded beam [m]', lo=1.0, hi=100.0)
+    draft: float = _p(4.4, 'draft [m]', lo=0.1, hi=40.0)
+    depth: float = _p(11.4, 'moulded depth, keel to deck [m]', lo=0.2, hi=60.0)
+    lcg: float = _p(2.3, 'longitudinal CG from midship [m]', lo=-100.0, hi=100.0)
+    block_coefficient: float = _p(0.68, 'block coefficient Cb [-]', lo=0.2, hi=1.0)
+    waterplane_coefficient: float = _p(0.83, 'waterplane coefficient Cw [-]', lo=0.2, hi=1.0)
+    displacement: Optional[float] = _p(None, 'displacement [kg]; null = Cb Lpp B T rho '
+                                       '(8.04e6 kg; Table 2 says 1.468e7, see module doc)',
+                                       lo=1.0, hi=1.0e9, lo_open=True)
+    gm: float = _p(1.5, 'transverse metacentric height [m] (not in the paper, see module doc)',
+                   lo=0.01, hi=20.0)
+    roll_period: Optional[float] = _p(None, 'natural roll period [s]; null = IMO IS Code '
+                                      '2 C B / sqrt(GM)', lo=1.0, hi=60.0)
+    roll_damping: float = _p(0.08, 'roll damping ratio [-] (radiation plus viscous)',
+                             lo=0.0, hi=2.0)
+    heave_damping: float = _p(0.25, 'heave damping ratio [-]', lo=0.0, hi=2.0)
+    pitch_damping: float = _p(0.25, 'pitch damping ratio [-]', lo=0.0, hi=2.0)
+    roll_slope_factor: float = _p(0.8, 'effective wave-slope factor gamma of roll '
+                                  'excitation [-]', lo=0.0, hi=1.5)
+
+
+@dataclass
+class BoatConfig:
+    """The rescue boat (Table 1)."""
+
+    length: float = _p(4.6, 'hull length [m]', lo=0.5, hi=30.0)
+    beam: float = _p(2.2, 'hull beam [m]', lo=0.3, hi=10.0)
+    height: float = _p(1.1, 'hull height, keel to gunwale [m]', lo=0.2, hi=10.0)
+    cross_section_areas: list[float] = _p([2.3, 4.8, 9.3], 'projected areas [m^2] normal to '
+                                          'boat x (frontal), y (side), z (plan)', lo=0.0,
+                                          lo_open=True, length=3)
+    inertia: list[float] = _p([2023.0, 4785.0, 4975.0], 'principal moments of inertia about '
+                              'the CG, boat x, y, z [kg m^2]', lo=0.0, lo_open=True, length=3)
+    mass: float = _p(2120.0, 'mass [kg]', lo=0.0, hi=1.0e6, lo_open=True)
+    gm: float = _p(1.7, 'design transverse GM [m]; the simulated GM emerges from the hull and '
+                   'is checked against it', lo=0.0, hi=20.0)
+    cg_offset: float = _p(0.2, 'CG below the hull\'s geometric centre [m]', lo=-5.0, hi=5.0)
+    drag_coefficient_air: float = _p(0.5, 'drag coefficient in air [-]', lo=0.0, hi=10.0)
+    drag_coefficient_water: float = _p(1.2, 'drag coefficient in water [-]', lo=0.0, hi=10.0)
+    lift_coefficient: float = _p(0.4, 'lift coefficient [-]', lo=0.0, hi=10.0)
+    hook_offset: float = _p(1.0, 'hook point above the CG [m], boat z', lo=0.0, hi=10.0)
+    added_mass: Optional[list[float]] = _p(None, 'fully wetted added mass, surge sway heave '
+                                           '[kg] roll pitch yaw [kg m^2]; null = strip-theory '
+                                           'estimates (boat.py)', lo=0.0, length=6)
+    hull_columns: list[int] = _p([6, 4], 'Gauss columns along x and y for buoyancy and drag',
+                                 lo=1, hi=64, length=2)
+
+
+@dataclass
+class InitialConfig:
+    """Where the launch starts."""
+
+    distance_boat_widths: Optional[float] = _p(2.0, 'gap between boat side and ship side at '
+                                               'the start [boat widths]; null = from an '
+                                               'explicit boom.length', lo=0.0, hi=20.0)
+    height_above_water: float = _p(5.0, 'keel above still water at the start [m]',
+                                   lo=0.0, hi=50.0)
+    swing_angle: float = _p(0.0, 'initial sling angle in the ship\'s transverse plane [rad], '
+                            '+ outboard', lo=-1.2, hi=1.2)
+
+
+@dataclass
+class BoomConfig:
+    """The flexible davit boom, lumped masses from a root clamped to the ship."""
+
+    model: str = _p('flexible', 'flexible (lumped masses) | rigid (tip moves with the ship)',
+                    choices=('flexible', 'rigid'))
+    nodes: int = _p(10, 'number of boom segments N (nodes 1..N are free)', lo=1, hi=200)
+    length: Optional[float] = _p(None, 'boom length [m]; null = reach to the tip that gives '
+                                 'initial.distance_boat_widths', lo=0.1, hi=100.0)
+    elevation: float = _p(math.radians(15.0), 'angle of the boom above horizontal at the '
+                          'root [rad]', lo=-1.2, hi=1.5)
+    root: Optional[list[float]] = _p(None, 'root position, ship frame [m]; null = 20 m aft of '
+                                     'midship, 1 m inboard of the side, on deck', length=3)
+    side: str = _p('port', 'port | starboard', choices=('port', 'starboard'))
+    youngs_modulus: float = _p(2.1e11, 'Young\'s modulus [Pa]', lo=1.0e6, hi=1.0e13)
+    second_moment: float = _p(2.0e-4, 'second moment of area [m^4]', lo=1.0e-10, hi=10.0)
+    area: float = _p(1.3e-2, 'cross-section area [m^2]', lo=1.0e-7, hi=10.0)
+    density: float = _p(7850.0, 'material density [kg/m^3]', lo=1.0, hi=3.0e4)
+    damping_ratio: float = _p(0.02, 'structural damping ratio of the first bending mode and '
+                              'of each axial segment [-]', lo=0.0, hi=1.0)
+
+
+@dataclass
+class SlingConfig:
+    """The wire sling from the boom tip to the boat's hook."""
+
+    length: Optional[float] = _p(None, 'initial unstretched length [m]; null = from '
+                                 'initial.height_above_water', lo=0.05, hi=200.0)
+    diameter: float = _p(0.018, 'wire diameter [m]', lo=0.001, hi=0.2)
+    youngs_modulus: float = _p(1.0e11, 'Young\'s modulus on the metallic area [Pa]',
+                               lo=1.0e6, hi=1.0e13)
+    fill_factor: float = _p(0.58, 'metallic area / (pi d^2 / 4) [-] (6x36 IWRC: 0.56-0.60)',
+                            lo=0.1, hi=1.0)
+    damping_ratio: float = _p(0.05, 'damping ratio of the boat bouncing on the wire [-]',
+                              lo=0.0, hi=2.0)
+    density: float = _p(7850.0, 'density of the metallic area [kg/m^3]', lo=1.0, hi=3.0e4)
+
+
+@dataclass
+class WinchConfig:
+    """Winch and release hook."""
+
+    mode: str = _p('autopilot', 'autopilot (lower and release) | hold | manual (commands)',
+                   choices=('autopilot', 'hold', 'manual'))
+    speed: Optional[float] = _p(None, 'lowering speed [m/s]; null = LSA Code minimum '
+                                '0.4 + 0.02 H (H = davit head above water)', lo=0.0,
+                                hi=5.0, lo_open=True)
+    max_speed: float = _p(1.3, 'speed limit of the winch [m/s] (the Administration\'s '
+                          'choice; fast rescue boats: 1.0)', lo=0.01, hi=5.0)
+    hoist_speed: float = _p(0.8, 'default hoisting speed [m/s]', lo=0.01, hi=5.0)
+    acceleration: float = _p(0.5, 'wire acceleration limit [m/s^2]', lo=0.01, hi=20.0)
+    start_delay: float = _p(2.0, 'autopilot: hanging time before lowering starts [s]',
+                            lo=0.0, hi=600.0)
+    release: str = _p('when_waterborne', 'when_waterborne | manual | never',
+                      choices=('when_waterborne', 'manual', 'never'))
+    on_load_release: bool = _p(False, 'allow release while not waterborne')
+    waterborne_fraction: float = _p(0.8, 'buoyancy / weight at which the boat counts as '
+                                    'waterborne [-]', lo=0.05, hi=1.5)
+
+
+@dataclass
+class ContactConfig:
+    """Boat against the ship's side: Hertz compression, permanent-indentation restitution."""
+
+    enabled: bool = _p(True, 'compute contact with the ship\'s side')
+    radius: float = _p(1.1, 'contact sphere radius [m] (half the boat\'s beam)', lo=0.01,
+                       hi=20.0)
+    points: list[list[float]] = _p([[1.7, 0.0, 0.2], [0.0, 0.0, 0.2], [-1.7, 0.0, 0.2]],
+                                   'contact sphere centres, boat frame [m]')
+    youngs_modulus_boat: float = _p(55.0e9, 'boat Young\'s modulus [Pa]', lo=1.0e5, hi=1.0e13)
+    poisson_boat: float = _p(0.45, 'boat Poisson ratio [-]', lo=0.0, hi=0.5)
+    youngs_modulus_ship: float = _p(200.0e9, 'ship Young\'s modulus [Pa]', lo=1.0e5,
+                                    hi=1.0e13)
+    poisson_ship: float = _p(0.3, 'ship Poisson ratio [-]', lo=0.0, hi=0.5)
+    restitution: float = _p(0.8, 'coefficient of restitution e [-]', lo=0.05, hi=1.0)
+    friction: float = _p(0.3, 'Coulomb friction coefficient [-]', lo=0.0, hi=2.0)
+    substep: Optional[float] = _p(None, 'integration step while in contact [s]; null = '
+                                  'Hertz contact time / 60 at 3.5 m/s', lo=1.0e-8, hi=1.0e-2)
+
+
+@dataclass
+class Scenario:
+    """A whole launch scenario."""
+
+    duration: float = _p(40.0, 'simulated time [s]', lo=0.0, hi=1.0e5, lo_open=True)
+    seed: int = _p(1, 'seed of the random wave phases', lo=0, hi=2**32 - 1)
+    step: Optional[float] = _p(None, 'integration step hint [s]; null = from the stability '
+                               'bound of the boom and sling', lo=1.0e-7, hi=0.1)
+    output_rate: float = _p(50.0, 'output (publish and record) rate [Hz]', lo=0.1, hi=5000.0)
+    integrator: str = _p('verlet', 'verlet (symplectic, fast) | rk4 (reference)',
+                         choices=('verlet', 'rk4'))
+    sea: SeaConfig = field(default_factory=SeaConfig)
+    ship: ShipConfig = field(default_factory=ShipConfig)
+    boat: BoatConfig = field(default_factory=BoatConfig)
+    initial: InitialConfig = field(default_factory=InitialConfig)
+    boom: BoomConfig = field(default_factory=BoomConfig)
+    sling: SlingConfig = field(default_factory=SlingConfig)
+    winch: WinchConfig = field(default_factory=WinchConfig)
+    contact: ContactConfig = field(default_factory=ContactConfig)
+
+    # -- derived quantities, one place each ------------------------------------------
+    def ship_displacement(self) -> float:
+        """Return the displacement [kg]: the given value or Cb Lpp B T rho."""
+        s = self.ship
+        if s.displacement is not None:
+            return s.displacement
+        return s.block_coefficient * s.length_pp * s.beam * s.draft * RHO_WATER
+
+    def boom_root(self) -> list[float]:
+        """Return the boom root position in the ship frame [m]."""
+        if self.boom.root is not None:
+            return list(self.boom.root)
+        sign = 1.0 if self.boom.side == 'port' else -1.0
+        return [-20.0, sign * (self.ship.beam / 2 - 1.0), self.ship.depth - self.ship.draft]
+
+    def outboard(self) -> float:
+        """Return +1 for a port-side davit (outboard = +y), -1 for starboard."""
+        return 1.0 if self.boom.side == 'port' else -1.0
+
+    def boom_length(self) -> float:
+        """Return the boom length [m]: given, or the reach to the initial boat position."""
+        if self.boom.length is not None:
+            return self.boom.length
+        reach = abs(self.boat_centre_y() - self.boom_root()[1])
+        return reach / math.cos(self.boom.elevation)
+
+    def boat_centre_y(self) -> float:
+        """Return the world y of the boat's centre line at the start [m] (sling vertical)."""
+        side = self.outboard()
+        if self.initial.distance_boat_widths is None:
+            root = self.boom_root()
+            return root[1] + side * self.boom.length * math.cos(self.boom.elevation)
+        gap = self.initial.distance_boat_widths * self.boat.beam
+        return side * (self.ship.beam / 2 + gap + self.boat.beam / 2)
+
+    def initial_gap(self) -> float:
+        """Return the gap between the boat's side and the ship's side at the start [m]."""
+        return abs(self.boat_centre_y()) - self.ship.beam / 2 - self.boat.beam / 2
+
+    def davit_head_height(self) -> float:
+        """Return the height of the boom tip above still water, undeflected [m]."""
+        return self.boom_root()[2] + self.boom_length() * math.sin(self.boom.elevation)
+
+    def boat_kg(self) -> float:
+        """Return the CG height above the keel [m] (see the module doc on cg_offset)."""
+        return self.boat.height / 2 - self.boat.cg_offset
+
+    def sling_length(self) -> float:
+        """Return the initial unstretched sling length [m] (static stretch not included)."""
+        if self.sling.length is not None:
+            return self.sling.length
+        hook_z = self.initial.height_above_water + self.boat_kg() + self.boat.hook_offset
+        return self.davit_head_height() - hook_z
+
+    def lowering_speed(self) -> float:
+        """Return the lowering speed [m/s]: given, or the LSA Code 6.1.2 minimum."""
+        if self.winch.speed is not None:
+            return self.winch.speed
+        return 0.4 + 0.02 * self.davit_head_height()
+
+    def sea_height_period(self) -> tuple[float, float]:
+        """Return (H or Hs [m], T or Tp [s]) with the table and dispersion filled in."""
+        from .waves import dispersion_omega  # local: waves imports nothing from here
+        sea = self.sea
+        if sea.spectrum == 'calm':
+            return 0.0, 0.0
+        table = SEA_STATE_TABLE.get(sea.sea_state) if sea.sea_state is not None else None
+        height = sea.height if sea.height is not None else (table[0] if table else None)
+        period = sea.period
+        if period is None and sea.spectrum == 'regular' and sea.wavelength is not None:
+            period = 2 * math.pi / dispersion_omega(2 * math.pi / sea.wavelength, sea.depth)
+        if period is None and table:
+            period = table[1]
+        return float(height), float(period)
+
+    def validate(self) -> None:
+        """Check rules across fields; raise ScenarioError naming the key path."""
+        sea = self.sea
+        if sea.spectrum != 'calm':
+            if sea.height is None and sea.sea_state is None:
+                raise ScenarioError('sea.height', None, f'needed for spectrum {sea.spectrum!r} '
+                                    'when sea.sea_state is null')
+            if sea.spectrum == 'regular':
+                if sea.period is None and sea.wavelength is None and sea.sea_state is None:
+                    raise ScenarioError('sea.period', None, 'a regular wave needs period or '
+                                        'wavelength')
+                if sea.period is not None and sea.wavelength is not None:
+                    h, t = self.sea_height_period()
+                    from .waves import dispersion_omega
+                    t_l = 2 * math.pi / dispersion_omega(2 * math.pi / sea.wavelength,
+                                                         sea.depth)
+                    if abs(t_l - sea.period) > 0.01 * sea.period:
+                        raise ScenarioError('sea.wavelength', sea.wavelength,
+                                            f'disagrees with sea.period {sea.period} s (the '
+                                            f'dispersion relation gives {t_l:.3f} s); give one')
+            elif sea.period is None and sea.sea_state is None:
+                raise ScenarioError('sea.period', None, 'an irregular sea needs the peak '
+                                    'period or a sea_state')
+            h, t = self.sea_height_period()
+            if h > 0 and t <= 0:
+                raise ScenarioError('sea.period', sea.period, 'must be > 0 for a sea with '
+                                    'waves')
+            if h > 0 and t > 0:
+                from .waves import dispersion_k
+                k = dispersion_k(2 * math.pi / t, sea.depth)
+                if h * k / (2 * math.pi) > 1 / 7:
+                    raise ScenarioError('sea.height', h, f'steepness H/L = '
+                                        f'{h * k / (2 * math.pi):.3f} exceeds the breaking '
+                                        'limit 1/7')
+        if self.boom.length is not None and self.initial.distance_boat_widths is not None:
+            raise ScenarioError('boom.length', self.boom.length, 'give either boom.length or '
+                                'initial.distance_boat_widths (set the other to null); '
+                                'the boom tip sets where the boat hangs')
+        if self.boom.length is None and self.initial.distance_boat_widths is None:
+            raise ScenarioError('initial.distance_boat_widths', None, 'needed when '
+                                'boom.length is null')
+        root = self.boom_root()
+        if root[1] * self.outboard() <= 0:
+            raise ScenarioError('boom.root', root, f'must lie on the {self.boom.side} side '
+                                '(y > 0 port, y < 0 starboard)')
+        if self.boom_length() > 100.0:
+            raise ScenarioError('boom.length', self.boom_length(), 'derived boom length over '
+                                '100 m; check initial.distance_boat_widths and boom.elevation')
+        if self.initial_gap() < 0:
+            raise ScenarioError('initial.distance_boat_widths',
+                                self.initial.distance_boat_widths,
+                                'the boat would start inside the ship')
+        if self.sling_length() <= 0.05:
+            raise ScenarioError('initial.height_above_water', self.initial.height_above_water,
+                                f'the boat would hang above the boom tip '
+                                f'({self.davit_head_height():.2f} m above water)')
+        if self.boat_kg() <= 0 or self.boat_kg() >= self.boat.height:
+            raise ScenarioError('boat.cg_offset', self.boat.cg_offset, 'puts the CG outside '
+                                'the hull height')
+        if self.ship.depth <= self.ship.draft:
+            raise ScenarioError('ship.depth', self.ship.depth, 'must exceed ship.draft')
+        for i, pt in enumerate(self.contact.points):
+            if len(pt) != 3:
+                raise ScenarioError(f'contact.points[{i}]', pt, 'needs 3 coordinates')
+        if self.step is not None and self.step > 1.0 / self.output_rate:
+            raise ScenarioError('step', self.step, 'must not exceed 1/output_rate')
+
+
+# ---------------------------------------------------------------------------------------
+# Loader
+
+def _unwrap_optional(tp: Any) -> tuple[Any, bool]:
+    if get_origin(tp) in (Union, types.UnionType):
+        args = [a for a in get_args(tp) if a is not type(None)]
+        return args[0], len(args) < len(get_args(tp))
+    return tp, False
+
+
+def _convert(path: str, value: Any, tp: Any, meta: dict) -> Any:
+    tp, optional = _unwrap_optional(tp)
+    if value is None or (optional and value == 'auto'):
+        if optional:
+            return None
+        raise ScenarioError(path, value, 'may not be null')
+    if dataclasses.is_dataclass(tp):
+        return _build(tp, value, path)
+    if get_origin(tp) is list:
+        if not isinstance(value, (list, tuple)):
+            raise ScenarioError(path, value, 'must be a list')
+        if meta.get('length') is not None and len(value) != meta['length']:
+            raise ScenarioError(path, value, f'must have {meta["length"]} entries')
+        (inner,) = get_args(tp)
+        return [_convert(f'{path}[{i}]', v, inner, meta) for i, v in enumerate(value)]
+    if tp is bool:
+        if not isinstance(value, bool):
+            raise ScenarioError(path, value, 'must be true or false')
+        return value
+    if tp is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ScenarioError(path, value, 'must be an integer')
+        _check_range(path, value, meta)
+        return value
+    if tp is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ScenarioError(path, value, 'must be a number')
+        value = float(value)
+        if not math.isfinite(value):
+            raise ScenarioError(path, value, 'must be finite')
+        _check_range(path, value, meta)
+        return value
+    if tp is str:
+        if not isinstance(value, str):
+            raise ScenarioError(path, value, 'must be a string')
+        if meta.get('choices') and value not in meta['choices']:
+            raise ScenarioError(path, value, f'must be one of {", ".join(meta["choices"])}')
+        return value
+    raise TypeError(f'{path}: unsupported field type {tp}')  # a bug in this module
+
+
+def _check_range(path: str, value: float, meta: dict) -> None:
+    lo, hi = meta.get('lo'), meta.get('hi')
+    if lo is not None and (value < lo or (meta.get('lo_open') and value == lo)):
+        raise ScenarioError(path, value, f'must be {">" if meta.get("lo_open") else ">="} {lo}')
+    if hi is not None and value > hi:
+        raise ScenarioError(path, value, f'must be <= {hi}')
+
+
+def _build(cls: type, data: Any, prefix: str = '') -> Any:
+    if not isinstance(data, dict):
+        raise ScenarioError(prefix or '<root>', data, 'must be a mapping')
+    hints = get_type_hints(cls)
+    names = {f.name: f for f in dataclasses.fields(cls)}
+    for key in data:
+        if key not in names:
+            near = _closest(str(key), names)
+            hint = f'; did you mean {near!r}?' if near else ''
+            raise ScenarioError(f'{prefix}{key}' if not prefix else f'{prefix}.{key}', data[key],
+                                f'unknown key{hint}')
+    kwargs = {}
+    for name, f in names.items():
+        if name in data:
+            path = f'{prefix}.{name}' if prefix else name
+            kwargs[name] = _convert(path, data[name], hints[name], dict(f.metadata))
+    return cls(**kwargs)
+
+
+def _closest(key: str, names: typing.Iterable[str]) -> str | None:
+    import difflib
+    m = difflib.get_close_matches(key, list(names), n=1, cutoff=0.6)
+    return m[0] if m else None
+
+
+def scenario_from_dict(data: dict | None) -> Scenario:
+    """Build and validate a Scenario from a mapping (as read from YAML); None = defaults."""
+    sc = _build(Scenario, data or {})
+    sc.validate()
+    return sc
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Load a scenario YAML file; raise ScenarioError naming the key on bad content."""
+    text = Path(path).read_text()
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        raise ScenarioError('<file>', str(path), f'not valid YAML: {exc}') from None
+    return scenario_from_dict(data)
+
+
+def scenario_to_dict(sc: Scenario) -> dict:
+    """Return the scenario as plain data (the inverse of scenario_from_dict)."""
+    return dataclasses.asdict(sc)
+
+
+def with_overrides(sc: Scenario, overrides: dict) -> Scenario:
+    """Return a new validated scenario with nested ``overrides`` merged in."""
+    base = scenario_to_dict(sc)
+
+    def merge(a: dict, b: dict) -> dict:
+        for k, v in b.items():
+            if isinstance(v, dict) and isinstance(a.get(k), dict):
+                merge(a[k], v)
+            else:
+                a[k] = v
+        return a
+    return scenario_from_dict(merge(base, overrides))
+
+
+__all__ = ['Scenario', 'SeaConfig', 'ShipConfig', 'BoatConfig', 'InitialConfig', 'BoomConfig',
+           'SlingConfig', 'WinchConfig', 'ContactConfig', 'ScenarioError', 'load_scenario',
+           'scenario_from_dict', 'scenario_to_dict', 'with_overrides', 'SEA_STATE_TABLE', 'G']

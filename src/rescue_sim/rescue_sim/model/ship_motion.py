@@ -1,0 +1,187 @@
+"""Ship motion in waves from closed-form response amplitude operators (RAOs), any heading.
+
+Why RAOs and not a time-domain ship model: the ship is 3,800 times heavier than the boat,
+so the boat's loads do not move it; its motion is prescribed (Kane's rheonomic terms). A
+linear RAO per component is exact for a linear sea, cheap (one complex sum per degree of
+freedom), deterministic, and lets any node rebuild the same motion from the component list.
+
+Degrees of freedom about the origin of the ``world`` frame (midship on the waterline):
+
+- surge, sway: the water particle's horizontal excursion at half draft,
+  :math:`X = i a e^{-kT/2}` along the wave direction (the ship follows long waves);
+- heave: box-hull strip estimate, Froude-Krylov on the bottom over a 1-DOF oscillator,
+  :math:`H_3 = C_{33} e^{-kT} s(k_x L/2) s(k_y B/2) / (C_{33} - \\omega^2 M_{33} + i\\omega B_{33})`
+  with s(x) = sin x / x, so H_3 -> 1 as omega -> 0 (Jensen, Mansour & Olsen 2004, simplified);
+- roll: effective-slope model :math:`\\ddot\\phi + 2\\zeta\\omega_4\\dot\\phi + \\omega_4^2\\phi
+  = \\omega_4^2 \\gamma\\, \\partial\\eta/\\partial y` (positive roll lifts the port side);
+- pitch: the same with the longitudinal slope, weighted over the length
+  (3 (sin s - s cos s) / s^3, s = k_x L / 2), natural frequency that of heave;
+- yaw: not modelled (zero): there is no closed form of the same standing, and it is small
+  in beam seas, the paper's case.
+
+The roll natural period is the IMO IS Code's :math:`T_\\phi = 2 C B / \\sqrt{GM}`,
+:math:`C = 0.373 + 0.023 B/d - 0.043 L_{wl}/100`, unless the scenario gives it.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .constants import G, RHO_WATER
+from .rotations import cross
+from .waves import WaveField
+
+
+def imo_roll_period(beam: float, draft: float, length_waterline: float, gm: float) -> float:
+    """IMO IS Code 2008 roll period [s]: T = 2 C B / sqrt(GM)."""
+    c = 0.373 + 0.023 * beam / draft - 0.043 * length_waterline / 100.0
+    return 2 * c * beam / math.sqrt(gm)
+
+
+def _sinc(x: np.ndarray) -> np.ndarray:
+    return np.sinc(np.asarray(x) / math.pi)
+
+
+def _pitch_weight(s: np.ndarray) -> np.ndarray:
+    s = np.asarray(s, dtype=float)
+    out = np.ones_like(s)
+    big = np.abs(s) > 1e-3
+    sb = s[big]
+    out[big] = 3 * (np.sin(sb) - sb * np.cos(sb)) / sb ** 3
+    out[~big] = 1 - s[~big] ** 2 / 10
+    return out
+
+
+def rotation_zyx(roll: float, pitch: float, yaw: float) -> np.ndarray:
+    """Rotation matrix R = Rz(yaw) Ry(pitch) Rx(roll), ship frame -> world."""
+    cr, sr = math.cos(roll), math.sin(roll)
+    cp, sp = math.cos(pitch), math.sin(pitch)
+    cy, sy = math.cos(yaw), math.sin(yaw)
+    return np.array([
+        [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+        [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+        [-sp, cp * sr, cp * cr],
+    ])
+
+
+@dataclass
+class ShipState:
+    """Ship pose and motion at one instant, all in the world frame.
+
+    position, velocity, acceleration: of the ship origin [m, m/s, m/s^2];
+    rotation: (3, 3) ship -> world; omega, alpha: angular velocity and acceleration
+    [rad/s, rad/s^2]; euler: (roll, pitch, yaw) [rad].
+    """
+
+    position: np.ndarray
+    rotation: np.ndarray
+    velocity: np.ndarray
+    omega: np.ndarray
+    acceleration: np.ndarray
+    alpha: np.ndarray
+    euler: np.ndarray
+
+    def points(self, r_ship: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Position, velocity, acceleration (world) of ship-fixed points r_ship (N, 3).
+
+        v = v_O + w x r, a = a_O + alpha x r + w x (w x r) with r = R r_ship.
+        """
+        r = np.atleast_2d(r_ship) @ self.rotation.T
+        w = self.omega
+        v = self.velocity + cross(w, r)
+        a = self.acceleration + cross(self.alpha, r) + cross(w, cross(w, r))
+        return self.position + r, v, a
+
+
+class ShipMotion:
+    """Prescribed ship motion: RAOs applied to a wave field's components.
+
+    Parameters
+    ----------
+    ship : ShipConfig
+        Table 2 of the paper plus GM and damping (scenario ``ship`` block).
+    displacement : float
+        Mass [kg].
+    waves : WaveField
+        The sea; its ramp applies to the ship too.
+
+    """
+
+    def __init__(self, ship, displacement: float, waves: WaveField, *,
+                 rho: float = RHO_WATER, g: float = G):
+        self.cfg = ship
+        self.waves = waves
+        self.fixed = ship.motion == 'fixed'
+        self.roll_period = (ship.roll_period if ship.roll_period is not None else
+                            imo_roll_period(ship.beam, ship.draft, ship.length_waterline,
+                                            ship.gm))
+        self.omega_roll = 2 * math.pi / self.roll_period
+        awp = ship.waterplane_coefficient * ship.length_waterline * ship.beam
+        self.c33 = rho * g * awp
+        self.m33 = 2.0 * displacement        # displacement plus heave added mass of about 1x
+        self.omega_heave = math.sqrt(self.c33 / self.m33)
+        self._amplitudes = self._response_amplitudes()
+
+    def raos(self, omega: np.ndarray, k: np.ndarray, direction: np.ndarray) -> np.ndarray:
+        """Complex RAOs (6, M) per unit wave amplitude at the origin (rotations per metre).
+
+        Rows: surge, sway, heave [m/m], roll, pitch, yaw [rad/m].
+        """
+        s = self.cfg
+        omega = np.asarray(omega, dtype=float)
+        k = np.asarray(k, dtype=float)
+        cb, sb = np.cos(direction), np.sin(direction)
+        kx, ky = k * cb, k * sb
+        out = np.zeros((6,) + omega.shape, dtype=complex)
+        horiz = 1j * np.exp(-k * s.draft / 2)
+        out[0] = horiz * cb * _sinc(kx * s.length_waterline / 2)
+        out[1] = horiz * sb * _sinc(kx * s.length_waterline / 2)
+        b33 = 2 * s.heave_damping * math.sqrt(self.c33 * self.m33)
+        exc = (self.c33 * np.exp(-k * s.draft) * _sinc(kx * s.length_waterline / 2)
+               * _sinc(ky * s.beam / 2))
+        out[2] = exc / (self.c33 - omega ** 2 * self.m33 + 1j * omega * b33)
+        w4 = self.omega_roll
+        dyn4 = w4 ** 2 / (w4 ** 2 - omega ** 2 + 2j * s.roll_damping * w4 * omega)
+        out[3] = s.roll_slope_factor * 1j * ky * _sinc(ky * s.beam / 2) * dyn4
+        w5 = self.omega_heave
+        dyn5 = w5 ** 2 / (w5 ** 2 - omega ** 2 + 2j * s.pitch_damping * w5 * omega)
+        out[4] = -1j * kx * _pitch_weight(kx * s.length_waterline / 2) * dyn5
+        return out
+
+    def _response_amplitudes(self) -> np.ndarray:
+        c = self.waves.components
+        if self.fixed or len(c) == 0:
+            return np.zeros((6, 0), dtype=complex)
+        return self.raos(c.omega, c.k, c.direction) * (c.amplitude * np.exp(1j * c.phase))
+
+    def state(self, t: float) -> ShipState:
+        """Return the ship's pose and motion at time t [s]."""
+        amp = self._amplitudes
+        if amp.shape[1] == 0:
+            z3 = np.zeros(3)
+            return ShipState(z3, np.eye(3), z3.copy(), z3.copy(), z3.copy(), z3.copy(),
+                             z3.copy())
+        w = self.waves.components.omega
+        e = np.exp(-1j * w * t) * self.waves.ramp(t)
+        x = (amp @ e).real
+        xd = (amp @ (-1j * w * e)).real
+        xdd = (amp @ (-(w ** 2) * e)).real
+        roll, pitch, yaw = x[3:]
+        rd, pd, yd = xd[3:]
+        rdd, pdd, ydd = xdd[3:]
+        rz = rotation_zyx(0.0, 0.0, yaw)
+        rzy = rotation_zyx(0.0, pitch, yaw)
+        ez = np.array([0.0, 0.0, 1.0])
+        ey_z = rz[:, 1]
+        ex_zy = rzy[:, 0]
+        w_zy = yd * ez + pd * ey_z
+        omega = w_zy + rd * ex_zy
+        alpha = (ydd * ez + pdd * ey_z + pd * cross(yd * ez, ey_z)
+                 + rdd * ex_zy + rd * cross(w_zy, ex_zy))
+        return ShipState(x[:3].copy(), rotation_zyx(roll, pitch, yaw), xd[:3].copy(), omega,
+                         xdd[:3].copy(), alpha, np.array([roll, pitch, yaw]))
+
+
+__all__ = ['ShipMotion', 'ShipState', 'imo_roll_period', 'rotation_zyx']

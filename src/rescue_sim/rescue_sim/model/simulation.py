@@ -1,0 +1,379 @@
+"""The stepping API: a launch built from a scenario, advanced by output intervals.
+
+``Simulation(scenario).advance()`` moves the coupled model one output interval
+(1 / ``output_rate``) forward with as many internal steps as it needs: the scheme's stable step
+in free flight, the contact sub-step from just before a touch until separation. Everything is
+deterministic: the same scenario (and seed) gives the same numbers bit for bit.
+
+Launch phases: ``hanging`` (winch holding), ``lowering``, ``waterborne`` (buoyancy carries
+``winch.waterborne_fraction`` of the weight, the hook's hydrostatic interlock is satisfied),
+``released`` and ``fault`` (the state diverged; stepping stops until :meth:`reset`).
+"""
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ._checks import SimulationFault, check_finite_state
+from .contact import ContactEvent, ContactTracker, contact_substep
+from .integrators import create_scheme
+from .kane_assembly import Evaluation, Inputs, LaunchSystem
+from .rotations import quat_from_euler, quat_from_matrix, quat_to_matrix
+from .sea import Sea
+from .winch import HOIST, HOLD, LOWER, RELEASE, CommandError, Hook, Winch
+
+LOG = logging.getLogger(__name__)
+
+#: Fraction of the stability bound used as the free-flight step.
+STEP_SAFETY = 0.8
+#: Largest free-flight step [s] (the boat's own dynamics, the wire bounce).
+MAX_STEP = 2.0e-3
+#: Speeds [m/s] and depths [m] beyond which the state counts as diverged.
+DIVERGED_SPEED = 200.0
+DIVERGED_DEPTH = 100.0
+
+
+@dataclass
+class Output:
+    """The state at one output instant (world frame unless noted)."""
+
+    time: float
+    steps: int
+    phase: str
+    ship_position: np.ndarray
+    ship_quaternion: np.ndarray
+    ship_velocity: np.ndarray
+    ship_omega: np.ndarray
+    ship_euler: np.ndarray
+    boat_position: np.ndarray
+    boat_quaternion: np.ndarray
+    boat_velocity: np.ndarray
+    boat_omega: np.ndarray            # world axes
+    boat_accel: np.ndarray
+    boat_alpha: np.ndarray            # world axes
+    boom_nodes: np.ndarray            # (N+1, 3) root to tip
+    payout: float
+    payout_speed: float
+    sling_length: float
+    tension: float
+    slack: bool
+    hooked: bool
+    hook_state: str
+    buoyancy: float
+    keel_clearance: float
+    clearance: float                  # boat's side to ship's side [m]
+    contacts: int
+    max_contact_force: float
+    min_clearance: float
+    message: str = ''
+
+
+@dataclass
+class AccelSample:
+    """A fine-time sample of the boat's acceleration taken while in contact."""
+
+    time: float
+    accel: np.ndarray
+
+
+@dataclass
+class _State:
+    t: float = 0.0
+    q: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    u: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    steps: int = 0
+    phase: str = 'hanging'
+    lowering_started: bool = False
+    min_clearance: float = math.inf
+    fault: str = ''
+
+
+class Simulation:
+    """One rescue-boat launch, ROS-free.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        A validated scenario.
+    sea : Sea, optional
+        The sea to use instead of the one the scenario's ``sea`` block and seed make.
+
+    """
+
+    def __init__(self, scenario, sea: Sea | None = None):
+        self.sc = scenario
+        self.sea = sea if sea is not None else Sea.from_scenario(scenario)
+        self.system = LaunchSystem(scenario, self.sea.waves, self.sea.ship)
+        self.scheme = create_scheme(scenario.integrator, self.system)
+        self.dt = scenario.step if scenario.step is not None else self.stable_step()
+        c = scenario.contact
+        self.dt_contact = c.substep if c.substep is not None else contact_substep(
+            scenario.boat.mass, self.system.e_star, c.radius)
+        self.output_interval = 1.0 / scenario.output_rate
+        names = [f'p{i}' for i in range(len(self.system.contact_points))]
+        self._names = names
+        self.reset()
+
+    # -- set-up --------------------------------------------------------------------------
+    def stable_step(self) -> float:
+        """Free-flight step [s]: a safe fraction of the stiffest mode's bound."""
+        bounds = [MAX_STEP, self.output_interval_bound()]
+        sysm = self.system
+        if sysm.boom is not None:
+            bounds.append(STEP_SAFETY * sysm.boom.stable_step())
+            k_wire = sysm.sling.stiffness(0.3)
+            bounds.append(STEP_SAFETY * 2.0 / math.sqrt(k_wire / sysm.boom.mass[-1]))
+        k_wire = sysm.sling.stiffness(max(0.3, min(self.sc.sling_length(), 1.0)))
+        bounds.append(0.05 * 2 * math.pi / math.sqrt(k_wire / sysm.mass))
+        return min(bounds)
+
+    def output_interval_bound(self) -> float:
+        """The output interval [s] (no step is longer)."""
+        return 1.0 / self.sc.output_rate
+
+    def reset(self) -> None:
+        """Put the launch back at its initial state (t = 0, boat hanging in equilibrium)."""
+        sc = self.sc
+        self.winch = Winch(sc.winch, 0.0, sc.lowering_speed())
+        self.hook = Hook(sc.winch)
+        self.tracker = ContactTracker(len(self.system.contact_points), sc.contact.restitution,
+                                      self._names)
+        self.events: list[ContactEvent] = []
+        self.accel_samples: list[AccelSample] = []
+        self.scheme.reset()
+        self.s = _State()
+        self.s.q, self.s.u, self.winch.payout = self._initial_state()
+        self.last: Evaluation = self.system.evaluate(0.0, self.s.q, self.s.u, self._inputs(0.0))
+        self.s.min_clearance = self._clearance(self.last)
+
+    def _initial_state(self) -> tuple[np.ndarray, np.ndarray, float]:
+        """Boom in static equilibrium under the hanging boat; boat at rest with the ship."""
+        sc, sysm = self.sc, self.system
+        ship = sysm.ship.state(0.0)
+        p0, _, _, t0, _ = sysm.root_kinematics(ship)
+        weight = sysm.mass * sysm.g
+        if sysm.boom is not None:
+            nodes = sysm.boom.static_shape(p0, t0, np.array([0.0, 0.0, -weight]), g=sysm.g)
+            tip = nodes[-1]
+        else:
+            nodes = np.zeros((1, 3))
+            tip, _ = sysm.tip(np.zeros(sysm.nq), np.zeros(sysm.nu), ship)
+        side = sc.outboard()
+        a = sc.initial.swing_angle
+        down = np.array([0.0, side * math.sin(a), -math.cos(a)])
+        kg = sc.boat_kg()
+        if sc.sling.length is not None:
+            payout = sc.sling.length
+            stretched = payout + sysm.sling.static_stretch(payout, weight)
+        else:
+            # Unstretched length that puts the keel at initial.height_above_water.
+            hook_z = sc.initial.height_above_water + kg + sc.boat.hook_offset
+            stretched = (tip[2] - hook_z) / math.cos(a)
+            payout = stretched / (1 + weight / sysm.sling.ea)
+        hook = tip + stretched * down
+        quat = quat_from_euler(side * a, 0.0, 0.0)
+        rot = quat_to_matrix(quat)
+        r_g = hook - rot @ sysm.hook_b
+        q = np.concatenate([r_g, quat, nodes[1:].ravel() if sysm.boom is not None else []])
+        # Velocities: carried rigidly by the ship.
+        _, v_g, _ = ship.points(((r_g - ship.position) @ ship.rotation)[None, :])
+        u_nodes = []
+        if sysm.boom is not None:
+            _, v_n, _ = ship.points((nodes[1:] - ship.position) @ ship.rotation)
+            u_nodes = v_n.ravel()
+        u = np.concatenate([v_g[0], rot.T @ ship.omega, u_nodes])
+        return q, u, payout
+
+    def set_boat_state(self, position, quaternion=(1.0, 0.0, 0.0, 0.0), velocity=(0, 0, 0),
+                       omega_body=(0, 0, 0), *, hooked: bool | None = None) -> None:
+        """Place the boat (world CG position, attitude, velocity, body rates); for studies."""
+        q, u = self.s.q.copy(), self.s.u.copy()
+        q[0:3] = position
+        q[3:7] = np.asarray(quaternion, dtype=float) / np.linalg.norm(quaternion)
+        u[0:3] = velocity
+        u[3:6] = omega_body
+        if hooked is False:
+            self.hook.released = True
+        self.s.q, self.s.u = q, u
+        self.scheme.reset()
+        self.last = self.system.evaluate(self.s.t, q, u, self._inputs(self.s.t))
+
+    # -- stepping ------------------------------------------------------------------------
+    @property
+    def time(self) -> float:
+        """Simulated time [s]."""
+        return self.s.t
+
+    @property
+    def phase(self) -> str:
+        """Current launch phase."""
+        return self.s.phase
+
+    def _inputs(self, t: float) -> Inputs:
+        return Inputs(self.winch.payout, self.winch.speed, not self.hook.released,
+                      self.tracker.delta_max.copy(), t_ref=t)
+
+    def _near_contact(self) -> bool:
+        if not self.system.contact_enabled:
+            return False
+        if self.tracker.any_active():
+            return True
+        geo = self.last.contact
+        gap = -geo.delta
+        closing = np.maximum(geo.rate, 0.0)
+        return bool(np.any(gap < closing * self.dt * 4 + 2e-3))
+
+    def advance(self, duration: float | None = None) -> Output:
+        """Advance one output interval (or ``duration`` [s]); return the state at its end.
+
+        Raises SimulationFault (and enters phase ``fault``) when the state diverges.
+        """
+        if self.s.fault:
+            raise SimulationFault(self.s.fault)
+        s = self.s
+        t_end = s.t + (self.output_interval if duration is None else duration)
+        while t_end - s.t > 1e-12:
+            fine = self._near_contact()
+            base = self.dt_contact if fine else self.dt
+            remaining = t_end - s.t
+            n = max(1, math.ceil(remaining / base - 1e-9))
+            dt = remaining / n
+            self._autopilot()
+            p_start = self.winch.payout
+            speed = self.winch.advance(dt)
+            r = Inputs(p_start, speed, not self.hook.released, self.tracker.delta_max.copy(),
+                       t_ref=s.t)
+            try:
+                q, u, ev = self.scheme.step(s.t, s.q, s.u, dt, r)
+                self._check(q, u)
+            except (SimulationFault, FloatingPointError, np.linalg.LinAlgError) as exc:
+                s.fault = f'{exc} at t = {s.t:.4f} s'
+                s.phase = 'fault'
+                LOG.error('simulation fault: %s', s.fault)
+                raise SimulationFault(s.fault) from None
+            s.t += dt
+            s.steps += 1
+            s.q, s.u, self.last = q, u, ev
+            if ev.contact is not None and self.system.contact_enabled:
+                new = self.tracker.update(s.t, ev.contact, ev.contact_normal_force)
+                self.events.extend(new)
+                if fine or self.tracker.any_active():
+                    self.accel_samples.append(AccelSample(s.t, ev.udot[0:3].copy()))
+            s.min_clearance = min(s.min_clearance, self._clearance(ev))
+            self._update_phase(ev)
+        return self.output()
+
+    def run(self, duration: float) -> list[Output]:
+        """Advance output interval by output interval for ``duration`` [s]."""
+        n = int(round(duration / self.output_interval))
+        return [self.advance() for _ in range(n)]
+
+    def _check(self, q: np.ndarray, u: np.ndarray) -> None:
+        check_finite_state('boat/boom coordinates q', q)
+        check_finite_state('boat/boom speeds u', u)
+        if np.max(np.abs(u)) > DIVERGED_SPEED:
+            i = int(np.argmax(np.abs(u)))
+            part = 'boat' if i < 6 else f'boom node {(i - 6) // 3 + 1}'
+            raise SimulationFault(f'diverged: speed {np.max(np.abs(u)):.3g} m/s in {part}')
+        if q[2] < -DIVERGED_DEPTH:
+            raise SimulationFault(f'diverged: boat {-q[2]:.3g} m below the surface')
+
+    def _clearance(self, ev: Evaluation) -> float:
+        if ev.contact is None:
+            return math.inf
+        d = ev.contact.delta
+        d = d[np.isfinite(d)]
+        return float(-np.max(d)) if d.size else math.inf
+
+    # -- control -------------------------------------------------------------------------
+    def _autopilot(self) -> None:
+        s, w = self.s, self.sc.winch
+        if w.mode != 'autopilot' or self.hook.released:
+            return
+        if not s.lowering_started and s.t >= w.start_delay:
+            self.winch.command(LOWER, self.sc.lowering_speed())
+            s.lowering_started = True
+        if self.hook.waterborne and w.release == 'when_waterborne':
+            done, _ = self.hook.release()
+            if done:
+                self.winch.command(HOLD)
+                self.scheme.reset()
+
+    def _update_phase(self, ev: Evaluation) -> None:
+        s = self.s
+        weight = self.system.mass * self.system.g
+        self.hook.waterborne = ev.hydro.buoyancy >= self.sc.winch.waterborne_fraction * weight
+        if self.hook.released:
+            s.phase = 'released'
+        elif self.hook.waterborne:
+            s.phase = 'waterborne'
+        elif self.winch.speed > 1e-9 or self.winch.mode == LOWER:
+            s.phase = 'lowering'
+        else:
+            s.phase = 'hanging'
+
+    def command(self, mode: int, speed: float | None = None) -> tuple[bool, str]:
+        """Apply a WinchCommand (HOLD, LOWER, HOIST, RELEASE); return (accepted, reason)."""
+        if self.s.fault:
+            return False, f'refused: simulation in fault ({self.s.fault})'
+        if mode == RELEASE:
+            done, why = self.hook.release()
+            if done:
+                self.scheme.reset()
+            return done, why
+        if self.hook.released and mode == LOWER:
+            return False, 'refused: hook released'
+        try:
+            self.winch.command(mode, speed)
+        except CommandError as exc:
+            return False, str(exc)
+        self.s.lowering_started = True
+        return True, f'winch {("hold", "lower", "hoist")[mode]} at {abs(self.winch.target):.3f} m/s'
+
+    def set_sea(self, sea: Sea, ramp_time: float = 0.0) -> None:
+        """Blend a new sea in over ``ramp_time`` [s] from now (linear superposition)."""
+        blended = self.sea.blend_to(sea, self.s.t, ramp_time)
+        self.sea = blended
+        self.system.waves = blended.waves
+        self.system.ship = blended.ship
+        self.scheme.reset()
+
+    # -- outputs -------------------------------------------------------------------------
+    def output(self) -> Output:
+        """The state now, as plain arrays."""
+        s, ev, sysm = self.s, self.last, self.system
+        r_g, quat, _, v_g, w_b, _ = sysm.split(s.q, s.u)
+        rot = quat_to_matrix(quat)
+        ship = ev.ship
+        return Output(
+            time=s.t, steps=s.steps, phase=s.phase,
+            ship_position=ship.position.copy(), ship_quaternion=quat_from_matrix(ship.rotation),
+            ship_velocity=ship.velocity.copy(), ship_omega=ship.omega.copy(),
+            ship_euler=ship.euler.copy(),
+            boat_position=r_g.copy(), boat_quaternion=quat.copy(), boat_velocity=v_g.copy(),
+            boat_omega=rot @ w_b, boat_accel=ev.udot[0:3].copy(),
+            boat_alpha=rot @ ev.udot[3:6], boom_nodes=ev.boom_x.copy(),
+            payout=self.winch.payout, payout_speed=self.winch.speed,
+            sling_length=ev.sling.length, tension=ev.sling.tension, slack=ev.sling.slack,
+            hooked=not self.hook.released, hook_state=self.hook.state,
+            buoyancy=ev.hydro.buoyancy, keel_clearance=ev.hydro.keel_clearance,
+            clearance=self._clearance(ev), contacts=self.tracker.count,
+            max_contact_force=self.tracker.max_force, min_clearance=s.min_clearance,
+            message=s.fault)
+
+    def take_events(self) -> list[ContactEvent]:
+        """Return and clear the contact events since the last call."""
+        ev, self.events = self.events, []
+        return ev
+
+    def take_accel_samples(self) -> list[AccelSample]:
+        """Return and clear the fine acceleration samples taken in contact."""
+        out, self.accel_samples = self.accel_samples, []
+        return out
+
+
+__all__ = ['Simulation', 'Output', 'AccelSample', 'SimulationFault', 'HOLD', 'LOWER', 'HOIST',
+           'RELEASE']

@@ -1,0 +1,269 @@
+"""Linear (Airy) waves: dispersion, spectra, seeded random-phase synthesis and vectorized kinematics.
+
+Sign convention (world frame, z up, still water at z = 0): each component is
+
+.. math:: \\eta = a \\cos\\theta, \\quad \\theta = k (x\\cos\\beta + y\\sin\\beta) - \\omega t + \\varphi
+
+so it travels toward the direction ``beta``.
+
+References
+----------
+DNV-RP-C205 (2021), sections 3.2 (Airy theory), 3.5 (spectra); Wheeler (1970) stretching.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .constants import G, RHO_WATER
+
+#: Range of synthesized frequencies around the peak, as multiples of omega_p.
+SPECTRUM_RANGE = (0.5, 4.0)
+
+
+def dispersion_k(omega: float | np.ndarray, depth: float, *, g: float = G) -> np.ndarray:
+    """Wavenumber k [1/m] from omega^2 = g k tanh(k h) (deep water when depth = 0).
+
+    Newton iteration from the Eckart guess; converges to machine precision in a few steps.
+    """
+    omega = np.asarray(omega, dtype=float)
+    k_deep = omega ** 2 / g
+    if depth <= 0:
+        return k_deep
+    k = np.where(k_deep * depth > 20.0, k_deep,
+                 k_deep / np.sqrt(np.tanh(np.maximum(k_deep * depth, 1e-300))))
+    for _ in range(50):
+        th = np.tanh(k * depth)
+        f = g * k * th - omega ** 2
+        df = g * th + g * k * depth * (1.0 - th ** 2)
+        step = f / df
+        k = k - step
+        if np.all(np.abs(step) <= 1e-15 * np.maximum(k, 1e-300)):
+            break
+    return k
+
+
+def dispersion_omega(k: float | np.ndarray, depth: float, *, g: float = G) -> np.ndarray:
+    """Angular frequency [rad/s] of wavenumber k: omega = sqrt(g k tanh(k h))."""
+    k = np.asarray(k, dtype=float)
+    if depth <= 0:
+        return np.sqrt(g * k)
+    return np.sqrt(g * k * np.tanh(k * depth))
+
+
+def group_velocity(omega: float, depth: float, *, g: float = G) -> float:
+    """Group velocity [m/s]: c_g = (c/2)(1 + 2kh/sinh 2kh)."""
+    k = float(dispersion_k(omega, depth, g=g))
+    c = omega / k
+    if depth <= 0 or k * depth > 20:
+        return c / 2
+    return c / 2 * (1 + 2 * k * depth / math.sinh(2 * k * depth))
+
+
+def pierson_moskowitz(omega: np.ndarray, hs: float, tp: float) -> np.ndarray:
+    """Pierson-Moskowitz spectrum [m^2 s]: S = (5/16) Hs^2 wp^4 w^-5 exp(-1.25 (wp/w)^4)."""
+    omega = np.asarray(omega, dtype=float)
+    wp = 2 * math.pi / tp
+    with np.errstate(divide='ignore', over='ignore', invalid='ignore'):
+        s = 5.0 / 16.0 * hs ** 2 * wp ** 4 * omega ** -5 * np.exp(-1.25 * (wp / omega) ** 4)
+    return np.where(omega > 0, s, 0.0)
+
+
+def jonswap(omega: np.ndarray, hs: float, tp: float, gamma: float = 3.3) -> np.ndarray:
+    """JONSWAP spectrum [m^2 s]: A_gamma S_PM gamma^exp(-(w-wp)^2 / (2 s^2 wp^2)) (DNV-RP-C205 3.5.5)."""
+    omega = np.asarray(omega, dtype=float)
+    wp = 2 * math.pi / tp
+    sigma = np.where(omega <= wp, 0.07, 0.09)
+    a_gamma = 1.0 - 0.287 * math.log(gamma)
+    peak = gamma ** np.exp(-((omega - wp) ** 2) / (2 * sigma ** 2 * wp ** 2))
+    return a_gamma * pierson_moskowitz(omega, hs, tp) * peak
+
+
+@dataclass
+class WaveComponents:
+    """Arrays of shape (M,): amplitude [m], omega [rad/s], k [1/m], phase [rad], direction [rad]."""
+
+    amplitude: np.ndarray
+    omega: np.ndarray
+    k: np.ndarray
+    phase: np.ndarray
+    direction: np.ndarray
+
+    def __len__(self) -> int:
+        return int(self.amplitude.size)
+
+    def m0(self) -> float:
+        """Zeroth spectral moment [m^2] = sum a^2 / 2."""
+        return float(np.sum(self.amplitude ** 2) / 2)
+
+
+def calm() -> WaveComponents:
+    """No waves."""
+    e = np.zeros(0)
+    return WaveComponents(e, e.copy(), e.copy(), e.copy(), e.copy())
+
+
+def regular(height: float, period: float, direction: float, depth: float,
+            phase: float = 0.0) -> WaveComponents:
+    """One Airy component of height H [m] and period T [s]."""
+    omega = 2 * math.pi / period
+    k = float(dispersion_k(omega, depth))
+    return WaveComponents(np.array([height / 2]), np.array([omega]), np.array([k]),
+                          np.array([phase]), np.array([direction]))
+
+
+def irregular(spectrum: str, hs: float, tp: float, *, direction: float, depth: float,
+              n: int, seed: int, gamma: float = 3.3) -> WaveComponents:
+    """Random-phase components of a PM or JONSWAP sea: a_i = sqrt(2 S(w_i) dw).
+
+    Frequencies are equal bins over SPECTRUM_RANGE * omega_p, each jittered uniformly
+    inside its bin so the record does not repeat after 2 pi / dw; phases are uniform.
+    The same seed gives the same components bit for bit (numpy PCG64).
+    """
+    rng = np.random.Generator(np.random.PCG64(seed))
+    wp = 2 * math.pi / tp
+    lo, hi = SPECTRUM_RANGE[0] * wp, SPECTRUM_RANGE[1] * wp
+    dw = (hi - lo) / n
+    omega = lo + (np.arange(n) + rng.uniform(0.0, 1.0, n)) * dw
+    phase = rng.uniform(0.0, 2 * math.pi, n)
+    if spectrum == 'jonswap':
+        s = jonswap(omega, hs, tp, gamma)
+    elif spectrum == 'pierson_moskowitz':
+        s = pierson_moskowitz(omega, hs, tp)
+    else:
+        raise ValueError(f'sea.spectrum: not an irregular spectrum: {spectrum!r}')
+    amp = np.sqrt(2 * s * dw)
+    return WaveComponents(amp, omega, dispersion_k(omega, depth), phase,
+                          np.full(n, float(direction)))
+
+
+def components_from_sea(sea, height: float, period: float, seed: int) -> WaveComponents:
+    """Build the component list of a scenario's ``sea`` block (H/Hs and T/Tp resolved)."""
+    if sea.spectrum == 'calm' or height <= 0:
+        return calm()
+    if sea.spectrum == 'regular':
+        return regular(height, period, sea.direction, sea.depth)
+    return irregular(sea.spectrum, height, period, direction=sea.direction, depth=sea.depth,
+                     n=sea.components, seed=seed, gamma=sea.gamma)
+
+
+@dataclass
+class WaveKinematics:
+    """Water kinematics at N points: eta (N,), velocity (N,3), acceleration (N,3), p_dyn (N,)."""
+
+    eta: np.ndarray
+    velocity: np.ndarray
+    acceleration: np.ndarray
+    pressure: np.ndarray
+    eta_rate: np.ndarray
+
+
+class WaveField:
+    """A linear sea: a component list, a depth and an optional start-up ramp.
+
+    Parameters
+    ----------
+    components : WaveComponents
+        The component list (what rescue_msgs/SeaState carries).
+    depth : float
+        Water depth [m], 0 = deep water.
+    ramp_time : float
+        Amplitudes ramp in as (1 - cos(pi t / T_r)) / 2 over ``ramp_time`` [s].
+
+    """
+
+    def __init__(self, components: WaveComponents, depth: float = 0.0, ramp_time: float = 0.0,
+                 *, rho: float = RHO_WATER, g: float = G):
+        self.components = components
+        self.depth = float(depth)
+        self.ramp_time = float(ramp_time)
+        self.rho = rho
+        self.g = g
+        c = components
+        self._kx = c.k * np.cos(c.direction)
+        self._ky = c.k * np.sin(c.direction)
+        self._max_eta = float(np.sum(np.abs(c.amplitude)))
+
+    def max_elevation(self) -> float:
+        """Upper bound of the surface elevation [m]: the sum of the amplitudes."""
+        return self._max_eta
+
+    def ramp(self, t: float) -> float:
+        """Return the ramp factor in [0, 1] at time t [s]."""
+        if self.ramp_time <= 0 or t >= self.ramp_time:
+            return 1.0
+        if t <= 0:
+            return 0.0
+        return 0.5 * (1 - math.cos(math.pi * t / self.ramp_time))
+
+    def _theta(self, x: np.ndarray, y: np.ndarray, t: float) -> np.ndarray:
+        c = self.components
+        return (np.multiply.outer(x, self._kx) + np.multiply.outer(y, self._ky)
+                - c.omega * t + c.phase)
+
+    def elevation(self, x: np.ndarray, y: np.ndarray, t: float) -> np.ndarray:
+        """Surface elevation eta [m] at world (x, y) arrays, shape of x."""
+        x = np.asarray(x, dtype=float)
+        if len(self.components) == 0:
+            return np.zeros_like(x)
+        th = self._theta(x, np.asarray(y, dtype=float), t)
+        return self.ramp(t) * (np.cos(th) @ self.components.amplitude)
+
+    def _depth_factors(self, zs: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Return cosh k(z+h)/sinh kh, sinh k(z+h)/sinh kh, cosh k(z+h)/cosh kh, shape (N, M).
+
+        Written with exponentials so they neither overflow nor lose precision at large kh.
+        """
+        k = self.components.k
+        ekz = np.exp(np.multiply.outer(zs, k))
+        if self.depth <= 0:
+            return ekz, ekz, ekz
+        h = self.depth
+        ebot = np.exp(-np.multiply.outer(zs + 2 * h, k))
+        e2 = np.exp(-2 * k * h)
+        return (ekz + ebot) / (1 - e2), (ekz - ebot) / (1 - e2), (ekz + ebot) / (1 + e2)
+
+    def kinematics(self, points: np.ndarray, t: float) -> WaveKinematics:
+        """Water velocity, acceleration and dynamic pressure at world points (N, 3).
+
+        Points above the local surface get the surface values (Wheeler stretching maps the
+        instantaneous surface to z = 0: z' = (z - eta) h / (h + eta), deep: z' = z - eta).
+        """
+        pts = np.atleast_2d(np.asarray(points, dtype=float))
+        n = pts.shape[0]
+        c = self.components
+        if len(c) == 0:
+            z = np.zeros(n)
+            return WaveKinematics(z, np.zeros((n, 3)), np.zeros((n, 3)), z.copy(), z.copy())
+        r = self.ramp(t)
+        a = c.amplitude * r
+        th = self._theta(pts[:, 0], pts[:, 1], t)
+        cos_t, sin_t = np.cos(th), np.sin(th)
+        eta = cos_t @ a
+        eta_rate = sin_t @ (a * c.omega)
+        if self.depth > 0:
+            zs = (pts[:, 2] - eta) * self.depth / np.maximum(self.depth + eta, 1e-6)
+        else:
+            zs = pts[:, 2] - eta
+        zs = np.minimum(zs, 0.0)
+        fc, fs, fp = self._depth_factors(zs)
+        aw = a * c.omega
+        aw2 = aw * c.omega
+        vel = np.empty((n, 3))
+        acc = np.empty((n, 3))
+        cb, sb = np.cos(c.direction), np.sin(c.direction)
+        vel[:, 0] = (fc * cos_t) @ (aw * cb)
+        vel[:, 1] = (fc * cos_t) @ (aw * sb)
+        vel[:, 2] = (fs * sin_t) @ aw
+        acc[:, 0] = (fc * sin_t) @ (aw2 * cb)
+        acc[:, 1] = (fc * sin_t) @ (aw2 * sb)
+        acc[:, 2] = -(fs * cos_t) @ aw2
+        pressure = self.rho * self.g * ((fp * cos_t) @ a)
+        return WaveKinematics(eta, vel, acc, pressure, eta_rate)
+
+
+__all__ = ['dispersion_k', 'dispersion_omega', 'group_velocity', 'pierson_moskowitz', 'jonswap',
+           'WaveComponents', 'WaveField', 'WaveKinematics', 'calm', 'regular', 'irregular',
+           'components_from_sea']

@@ -1,0 +1,32 @@
+from glob import glob
+
+from setuptools import find_packages, setup
+
+package_name = 'rescue_sim'
+
+setup(
+    name=package_name,
+    version='0.1.0',
+    packages=find_packages(exclude=['test']),
+    data_files=[
+        ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
+        ('share/' + package_name, ['package.xml']),
+        ('share/' + package_name + '/config', glob('config/*.yaml')),
+    ],
+    install_requires=['setuptools'],
+    zip_safe=True,
+    maintainer='rescue_sim developers',
+    maintainer_email='rescue-sim@example.com',
+    description='Rescue-boat launching training simulator (ROS 2 nodes over a ROS-free core).',
+    license='Apache-2.0',
+    extras_require={'test': ['pytest']},
+    entry_points={
+        'console_scripts': [
+            'physics = rescue_sim.nodes.physics_node:main',
+            'wave = rescue_sim.nodes.wave_node:main',
+            'winch = rescue_sim.nodes.winch_node:main',
+            'bringup = rescue_sim.nodes.bringup:main',
+            'rescue-sim = rescue_sim.cli.main:main',
+        ],
+    },
+)
