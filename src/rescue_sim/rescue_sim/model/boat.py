@@ -131,14 +131,18 @@ def hydro_loads(hull: Hull, boat, r_g: np.ndarray, rot: np.ndarray, v_g: np.ndar
     bottom_w = r_g + bottom_b @ rot.T
     # Surface over each column; kinematics at the wet centroids are taken below. Above the
     # highest possible crest the water is skipped altogether (exact, and cheap in the air).
-    if np.min(bottom_w[:, 2]) > waves.max_elevation() + 1e-3:
+    low = int(np.argmin(bottom_w[:, 2]))
+    if bottom_w[low, 2] > waves.max_elevation() + 1e-3:
         eta = np.full(ncol, -np.inf)
+        keel_eta = float(waves.elevation(bottom_w[low:low + 1, 0], bottom_w[low:low + 1, 1],
+                                         t)[0])
+        keel_clearance = float(bottom_w[low, 2]) - keel_eta
     else:
         eta = waves.elevation(bottom_w[:, 0], bottom_w[:, 1], t)
+        keel_clearance = float(np.min(bottom_w[:, 2] - eta))
     s = np.clip((eta - bottom_w[:, 2]) / cosz, 0.0, hull.height)
     vol = hull.area * s
     volume = float(vol.sum())
-    keel_clearance = float(np.min(bottom_w[:, 2] - np.maximum(eta, -1e9)))
 
     force = np.zeros(3)
     torque_w = np.zeros(3)     # about the CG, world axes

@@ -9,6 +9,9 @@ The physics never knows which scheme runs: a scheme sees a system with ``evaluat
   forces are evaluated with the predicted end-of-step velocity. This is the default.
 - ``rk4``: classical Runge-Kutta, fourth order, four evaluations per step; the reference
   for accuracy checks.
+- ``multirate``: :class:`MultiRate`, the default with a flexible boom: slow water loads at
+  the outer step, compiled boom substeps inside (the fast path; ``verlet`` is the pure-numpy
+  path it is checked against).
 """
 from __future__ import annotations
 
@@ -74,6 +77,41 @@ class RungeKutta4:
         u1 = u + dt / 6 * (k1u + 2 * k2u + 2 * k3u + k4u)
         self.last = sys.evaluate(t + dt, q1, u1, r)
         return q1, u1, self.last
+
+
+class MultiRate:
+    """Impulse multiple time stepping (r-RESPA; Tuckerman, Berne & Martyna 1992).
+
+    Slow forces (gravity, air and water on the boat) kick the boat over half an outer step
+    at each end; in between, compiled velocity-Verlet substeps integrate everything under the
+    fast forces (boom strain and damping, the wire, the boat's gyroscopic term). Symplectic
+    like Verlet; the costly water loads are evaluated once per outer step instead of once per
+    boom step. Needs a flexible boom; contact is stepped by the single-rate Verlet scheme.
+    """
+
+    name = 'multirate'
+    evaluations_per_step = 1
+
+    def __init__(self, system, substep: float):
+        self.system = system
+        self.substep = substep
+        self.last = None          # SlowEvaluation at the current state
+
+    def reset(self) -> None:
+        """Forget the cached slow evaluation."""
+        self.last = None
+
+    def step(self, t: float, q: np.ndarray, u: np.ndarray, dt: float, r):
+        """Advance (q, u) over the outer step dt; return (q, u, slow evaluation at t + dt)."""
+        sys = self.system
+        if self.last is None:
+            self.last = sys.slow_accelerations(t, q, u)
+        u = u + 0.5 * dt * self.last.a
+        n_sub = max(1, int(np.ceil(dt / self.substep - 1e-9)))
+        q, u = sys.fast_substeps(t, q, u, dt, n_sub, r, self.last)
+        self.last = sys.slow_accelerations(t + dt, q, u)
+        u = u + 0.5 * dt * self.last.a
+        return q, u, self.last
 
 
 SCHEMES = {'verlet': Leapfrog, 'rk4': RungeKutta4}

@@ -66,6 +66,16 @@ class Evaluation:
     boom_v: np.ndarray
 
 
+@dataclass
+class SlowEvaluation:
+    """Slow part of the boat's accelerations (nu,), with the mass data held over a step."""
+
+    a: np.ndarray
+    m_t_inv: np.ndarray
+    i_tot: np.ndarray
+    hydro: HydroLoads
+
+
 def gyroscopic(omega_b: np.ndarray, inertia: np.ndarray) -> np.ndarray:
     """Velocity-dependent inertia terms of the boat's rotation: w x (I w) (boat frame)."""
     return cross(omega_b, inertia * omega_b)
@@ -239,6 +249,56 @@ class LaunchSystem:
         if self.n_nodes:
             udot[6:] = (fr[6:].reshape(-1, 3) / self.boom.mass[:, None]).ravel()
         return Evaluation(udot, ship, sl, hydro, geo, fn, bx, bv)
+
+    # -- multi-rate split (integrators.MultiRate) ---------------------------------------
+    def slow_accelerations(self, t: float, q: np.ndarray, u: np.ndarray) -> SlowEvaluation:
+        """Boat accelerations from the slow loads (gravity, air and water) at (t, q, u).
+
+        The mass data (translational mass with added mass, rotational inertia) are returned
+        too: the fast substeps hold them over the outer step.
+        """
+        r_g, quat, _, v_g, w_b, _ = self.split(q, u)
+        rot = quat_to_matrix(quat)
+        hydro = hydro_loads(self.hull, self.boat_cfg, r_g, rot, v_g, w_b, self.waves, t,
+                            g=self.g)
+        added = hydro.added_mass
+        m_t = self.mass * np.eye(3) + (rot * added[:3]) @ rot.T
+        m_t_inv = np.linalg.inv(m_t)
+        i_tot = self.inertia + added[3:]
+        force = hydro.force.copy()
+        force[2] -= self.mass * self.g
+        a = np.zeros(self.nu)
+        a[0:3] = m_t_inv @ force
+        a[3:6] = hydro.torque / i_tot
+        return SlowEvaluation(a, m_t_inv, i_tot, hydro)
+
+    def fast_substeps(self, t: float, q: np.ndarray, u: np.ndarray, dt: float, n_sub: int,
+                      r: Inputs, slow: SlowEvaluation) -> tuple[np.ndarray, np.ndarray]:
+        """Advance (q, u) over dt under the fast forces with n_sub compiled Verlet substeps."""
+        from .kernels import fast_substeps, pack_params
+        ship = self.ship.state(t)
+        p0, v0, a0, t0, _ = self.root_kinematics(ship)
+        root = np.array([p0, v0, a0, t0, ship.omega, ship.position, ship.velocity,
+                         ship.acceleration])
+        params = pack_params(self, r.payout_at(t), r.payout_rate, r.hooked, slow.i_tot)
+        q1, u1 = q.copy(), u.copy()
+        n = self.n_nodes
+        rg, quat, x = q1[0:3], q1[3:7], q1[7:].reshape(n, 3)
+        vg, wb, v = u1[0:3], u1[3:6], u1[6:].reshape(n, 3)
+        fast_substeps(n_sub, dt / n_sub, rg, quat, x, vg, wb, v, params, root, slow.m_t_inv,
+                      slow.a[0:6])
+        return q1, u1
+
+    def clearance(self, t: float, q: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Gap [m] of each contact sphere to the ship's side and its closing rate [m/s]."""
+        rot = quat_to_matrix(q[3:7])
+        ship = self.ship.state(t)
+        arm = self.contact_points @ rot.T
+        w_world = rot @ u[3:6]
+        v_c = u[0:3] + cross(w_world, arm)
+        geo = self.side.geometry(q[0:3] + arm, self.sc.contact.radius, v_c, w_world, q[0:3],
+                                 ship)
+        return -geo.delta, geo.rate
 
     # -- kinematics --------------------------------------------------------------------
     def qdot(self, q: np.ndarray, u: np.ndarray) -> np.ndarray:

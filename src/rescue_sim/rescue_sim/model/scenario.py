@@ -246,8 +246,9 @@ class Scenario:
     step: Optional[float] = _p(None, 'integration step hint [s]; null = from the stability '
                                'bound of the boom and sling', lo=1.0e-7, hi=0.1)
     output_rate: float = _p(50.0, 'output (publish and record) rate [Hz]', lo=0.1, hi=5000.0)
-    integrator: str = _p('verlet', 'verlet (symplectic, fast) | rk4 (reference)',
-                         choices=('verlet', 'rk4'))
+    integrator: str = _p('multirate', 'multirate (compiled boom substeps, default) | verlet '
+                         '(single-rate, pure numpy) | rk4 (reference)',
+                         choices=('multirate', 'verlet', 'rk4'))
     sea: SeaConfig = field(default_factory=SeaConfig)
     ship: ShipConfig = field(default_factory=ShipConfig)
     boat: BoatConfig = field(default_factory=BoatConfig)

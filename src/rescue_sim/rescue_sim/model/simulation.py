@@ -19,7 +19,7 @@ import numpy as np
 
 from ._checks import SimulationFault, check_finite_state
 from .contact import ContactEvent, ContactTracker, contact_substep
-from .integrators import create_scheme
+from .integrators import MultiRate, create_scheme
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
 from .rotations import quat_from_euler, quat_from_matrix, quat_to_matrix
 from .sea import Sea
@@ -31,6 +31,8 @@ LOG = logging.getLogger(__name__)
 STEP_SAFETY = 0.8
 #: Largest free-flight step [s] (the boat's own dynamics, the wire bounce).
 MAX_STEP = 2.0e-3
+#: Outer step of the multi-rate scheme [s] (water loads; the boom substeps inside).
+OUTER_STEP = 2.5e-3
 #: Speeds [m/s] and depths [m] beyond which the state counts as diverged.
 DIVERGED_SPEED = 200.0
 DIVERGED_DEPTH = 100.0
@@ -107,8 +109,14 @@ class Simulation:
         self.sc = scenario
         self.sea = sea if sea is not None else Sea.from_scenario(scenario)
         self.system = LaunchSystem(scenario, self.sea.waves, self.sea.ship)
-        self.scheme = create_scheme(scenario.integrator, self.system)
+        single = 'verlet' if scenario.integrator == 'multirate' else scenario.integrator
+        self.scheme = create_scheme(single, self.system)
         self.dt = scenario.step if scenario.step is not None else self.stable_step()
+        self.fast: MultiRate | None = None
+        self.dt_outer = self.dt
+        if scenario.integrator == 'multirate' and self.system.boom is not None:
+            self.fast = MultiRate(self.system, self.dt)
+            self.dt_outer = min(OUTER_STEP, self.output_interval_bound(), self._wire_bound())
         c = scenario.contact
         self.dt_contact = c.substep if c.substep is not None else contact_substep(
             scenario.boat.mass, self.system.e_star, c.radius)
@@ -126,9 +134,14 @@ class Simulation:
             bounds.append(STEP_SAFETY * sysm.boom.stable_step())
             k_wire = sysm.sling.stiffness(0.3)
             bounds.append(STEP_SAFETY * 2.0 / math.sqrt(k_wire / sysm.boom.mass[-1]))
-        k_wire = sysm.sling.stiffness(max(0.3, min(self.sc.sling_length(), 1.0)))
-        bounds.append(0.05 * 2 * math.pi / math.sqrt(k_wire / sysm.mass))
+        bounds.append(self._wire_bound())
         return min(bounds)
+
+    def _wire_bound(self) -> float:
+        """A twentieth of the boat's bounce period on the wire at 1 m payout or less."""
+        sysm = self.system
+        k_wire = sysm.sling.stiffness(max(0.3, min(self.sc.sling_length(), 1.0)))
+        return 0.05 * 2 * math.pi / math.sqrt(k_wire / sysm.mass)
 
     def output_interval_bound(self) -> float:
         """The output interval [s] (no step is longer)."""
@@ -144,10 +157,14 @@ class Simulation:
         self.events: list[ContactEvent] = []
         self.accel_samples: list[AccelSample] = []
         self.scheme.reset()
+        if self.fast is not None:
+            self.fast.reset()
+        self._active = None
         self.s = _State()
         self.s.q, self.s.u, self.winch.payout = self._initial_state()
         self.last: Evaluation = self.system.evaluate(0.0, self.s.q, self.s.u, self._inputs(0.0))
-        self.s.min_clearance = self._clearance(self.last)
+        self._gap, self._rate = self._contact_gaps(self.last)
+        self.s.min_clearance = self._clearance_of(self._gap)
 
     def _initial_state(self) -> tuple[np.ndarray, np.ndarray, float]:
         """Boom in static equilibrium under the hanging boat; boat at rest with the ship."""
@@ -198,8 +215,9 @@ class Simulation:
         if hooked is False:
             self.hook.released = True
         self.s.q, self.s.u = q, u
-        self.scheme.reset()
+        self._reset_schemes()
         self.last = self.system.evaluate(self.s.t, q, u, self._inputs(self.s.t))
+        self._gap, self._rate = self._contact_gaps(self.last)
 
     # -- stepping ------------------------------------------------------------------------
     @property
@@ -216,15 +234,23 @@ class Simulation:
         return Inputs(self.winch.payout, self.winch.speed, not self.hook.released,
                       self.tracker.delta_max.copy(), t_ref=t)
 
-    def _near_contact(self) -> bool:
-        if not self.system.contact_enabled:
+    def _near_contact(self, dt: float) -> bool:
+        if not self.system.contact_enabled or self._gap.size == 0:
             return False
         if self.tracker.any_active():
             return True
-        geo = self.last.contact
-        gap = -geo.delta
-        closing = np.maximum(geo.rate, 0.0)
-        return bool(np.any(gap < closing * self.dt * 4 + 2e-3))
+        closing = np.maximum(self._rate, 0.0)
+        return bool(np.any(self._gap < closing * dt * 4 + 2e-3))
+
+    def _contact_gaps(self, ev: Evaluation) -> tuple[np.ndarray, np.ndarray]:
+        if ev.contact is None:
+            return np.zeros(0), np.zeros(0)
+        return -ev.contact.delta, ev.contact.rate
+
+    @staticmethod
+    def _clearance_of(gaps: np.ndarray) -> float:
+        g = gaps[np.isfinite(gaps)]
+        return float(np.min(g)) if g.size else math.inf
 
     def advance(self, duration: float | None = None) -> Output:
         """Advance one output interval (or ``duration`` [s]); return the state at its end.
@@ -235,9 +261,15 @@ class Simulation:
             raise SimulationFault(self.s.fault)
         s = self.s
         t_end = s.t + (self.output_interval if duration is None else duration)
+        full = True
         while t_end - s.t > 1e-12:
-            fine = self._near_contact()
-            base = self.dt_contact if fine else self.dt
+            fine = self._near_contact(self.dt_outer if self.fast else self.dt)
+            use_fast = self.fast is not None and not fine
+            scheme = self.fast if use_fast else self.scheme
+            if scheme is not self._active:
+                scheme.reset()
+                self._active = scheme
+            base = self.dt_outer if use_fast else (self.dt_contact if fine else self.dt)
             remaining = t_end - s.t
             n = max(1, math.ceil(remaining / base - 1e-9))
             dt = remaining / n
@@ -247,7 +279,7 @@ class Simulation:
             r = Inputs(p_start, speed, not self.hook.released, self.tracker.delta_max.copy(),
                        t_ref=s.t)
             try:
-                q, u, ev = self.scheme.step(s.t, s.q, s.u, dt, r)
+                q, u, ev = scheme.step(s.t, s.q, s.u, dt, r)
                 self._check(q, u)
             except (SimulationFault, FloatingPointError, np.linalg.LinAlgError) as exc:
                 s.fault = f'{exc} at t = {s.t:.4f} s'
@@ -256,14 +288,23 @@ class Simulation:
                 raise SimulationFault(s.fault) from None
             s.t += dt
             s.steps += 1
-            s.q, s.u, self.last = q, u, ev
-            if ev.contact is not None and self.system.contact_enabled:
-                new = self.tracker.update(s.t, ev.contact, ev.contact_normal_force)
-                self.events.extend(new)
-                if fine or self.tracker.any_active():
-                    self.accel_samples.append(AccelSample(s.t, ev.udot[0:3].copy()))
-            s.min_clearance = min(s.min_clearance, self._clearance(ev))
-            self._update_phase(ev)
+            s.q, s.u = q, u
+            if use_fast:
+                full = False
+                self._gap, self._rate = self.system.clearance(s.t, q, u)
+            else:
+                full = True
+                self.last = ev
+                self._gap, self._rate = self._contact_gaps(ev)
+                if ev.contact is not None and self.system.contact_enabled:
+                    new = self.tracker.update(s.t, ev.contact, ev.contact_normal_force)
+                    self.events.extend(new)
+                    if fine or self.tracker.any_active():
+                        self.accel_samples.append(AccelSample(s.t, ev.udot[0:3].copy()))
+            s.min_clearance = min(s.min_clearance, self._clearance_of(self._gap))
+            self._update_phase(ev.hydro.buoyancy)
+        if not full:
+            self.last = self.system.evaluate(s.t, s.q, s.u, self._inputs(s.t))
         return self.output()
 
     def run(self, duration: float) -> list[Output]:
@@ -281,12 +322,10 @@ class Simulation:
         if q[2] < -DIVERGED_DEPTH:
             raise SimulationFault(f'diverged: boat {-q[2]:.3g} m below the surface')
 
-    def _clearance(self, ev: Evaluation) -> float:
-        if ev.contact is None:
-            return math.inf
-        d = ev.contact.delta
-        d = d[np.isfinite(d)]
-        return float(-np.max(d)) if d.size else math.inf
+    def _reset_schemes(self) -> None:
+        self.scheme.reset()
+        if self.fast is not None:
+            self.fast.reset()
 
     # -- control -------------------------------------------------------------------------
     def _autopilot(self) -> None:
@@ -300,12 +339,12 @@ class Simulation:
             done, _ = self.hook.release()
             if done:
                 self.winch.command(HOLD)
-                self.scheme.reset()
+                self._reset_schemes()
 
-    def _update_phase(self, ev: Evaluation) -> None:
+    def _update_phase(self, buoyancy: float) -> None:
         s = self.s
         weight = self.system.mass * self.system.g
-        self.hook.waterborne = ev.hydro.buoyancy >= self.sc.winch.waterborne_fraction * weight
+        self.hook.waterborne = buoyancy >= self.sc.winch.waterborne_fraction * weight
         if self.hook.released:
             s.phase = 'released'
         elif self.hook.waterborne:
@@ -322,7 +361,7 @@ class Simulation:
         if mode == RELEASE:
             done, why = self.hook.release()
             if done:
-                self.scheme.reset()
+                self._reset_schemes()
             return done, why
         if self.hook.released and mode == LOWER:
             return False, 'refused: hook released'
@@ -339,7 +378,7 @@ class Simulation:
         self.sea = blended
         self.system.waves = blended.waves
         self.system.ship = blended.ship
-        self.scheme.reset()
+        self._reset_schemes()
 
     # -- outputs -------------------------------------------------------------------------
     def output(self) -> Output:
@@ -360,7 +399,7 @@ class Simulation:
             sling_length=ev.sling.length, tension=ev.sling.tension, slack=ev.sling.slack,
             hooked=not self.hook.released, hook_state=self.hook.state,
             buoyancy=ev.hydro.buoyancy, keel_clearance=ev.hydro.keel_clearance,
-            clearance=self._clearance(ev), contacts=self.tracker.count,
+            clearance=self._clearance_of(self._contact_gaps(ev)[0]), contacts=self.tracker.count,
             max_contact_force=self.tracker.max_force, min_clearance=s.min_clearance,
             message=s.fault)
 

@@ -49,14 +49,20 @@ class Winch:
         self.target = {HOLD: 0.0, LOWER: float(speed), HOIST: -float(speed)}[mode]
 
     def advance(self, dt: float) -> float:
-        """Move the wire over dt [s] under the acceleration limit; return the speed used."""
+        """Move the wire over dt [s] under the acceleration limit; return the mean speed.
+
+        The speed changes linearly over the step, so the payout grows by the trapezoid
+        (v_start + v_end) dt / 2 exactly.
+        """
         acc = self.cfg.acceleration
-        dv = max(-acc * dt, min(acc * dt, self.target - self.speed))
-        self.speed += dv
-        if self.payout <= MIN_PAYOUT and self.speed < 0:
-            self.speed = 0.0
-        self.payout = max(MIN_PAYOUT, self.payout + self.speed * dt)
-        return self.speed
+        v0 = self.speed
+        v1 = v0 + max(-acc * dt, min(acc * dt, self.target - v0))
+        if self.payout <= MIN_PAYOUT and v1 < 0:
+            v1 = 0.0
+        mean = 0.5 * (v0 + v1)
+        self.speed = v1
+        self.payout = max(MIN_PAYOUT, self.payout + mean * dt)
+        return mean
 
 
 class Hook:

@@ -1,0 +1,115 @@
+"""rosbag2 bags written and read with the ``rosbags`` library (no rclpy needed).
+
+Custom types come from rescue_msgs' .msg files: the installed share directory when the
+workspace is built (ament index), else the source tree next to this package.
+"""
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, QosReliability
+from rosbags.interfaces import QosTime
+from rosbags.rosbag2 import Reader, StoragePlugin, Writer
+from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+
+from .topics import TOPICS, to_rosbags
+
+RESCUE_MSGS = ['WaveComponent', 'SeaState', 'ContactEvent', 'SlingState', 'WinchCommand',
+               'SimStatus']
+
+
+def msg_dir() -> Path:
+    """Directory holding rescue_msgs/msg/*.msg."""
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        d = Path(get_package_share_directory('rescue_msgs')) / 'msg'
+        if d.is_dir():
+            return d
+    except Exception:  # noqa: BLE001 - not built or no ament index: use the source tree
+        pass
+    return Path(__file__).resolve().parents[2] / 'rescue_msgs' / 'msg'
+
+
+def typestore():
+    """Kilted typestore with rescue_msgs registered."""
+    ts = get_typestore(Stores.ROS2_KILTED)
+    d = msg_dir()
+    types = {}
+    for name in RESCUE_MSGS:
+        types.update(get_types_from_msg((d / f'{name}.msg').read_text(),
+                                        f'rescue_msgs/msg/{name}'))
+    ts.register(types)
+    return ts
+
+
+def qos_for(kind: str) -> list:
+    """Offered QoS profile recorded for a topic of this QoS kind."""
+    zero = QosTime(0, 0)
+    if kind == 'latched':
+        return [Qos(QosHistory.KEEP_LAST, 1, QosReliability.RELIABLE,
+                    QosDurability.TRANSIENT_LOCAL, zero, zero, QosLiveliness.AUTOMATIC, zero,
+                    False)]
+    if kind == 'sensor' or kind == 'clock':
+        return [Qos(QosHistory.KEEP_LAST, 10 if kind == 'sensor' else 1,
+                    QosReliability.BEST_EFFORT, QosDurability.VOLATILE, zero, zero,
+                    QosLiveliness.AUTOMATIC, zero, False)]
+    return [Qos(QosHistory.KEEP_LAST, 50, QosReliability.RELIABLE, QosDurability.VOLATILE,
+                zero, zero, QosLiveliness.AUTOMATIC, zero, False)]
+
+
+class BagWriter:
+    """Write core messages (nested dicts) into a rosbag2 bag, MCAP by default."""
+
+    def __init__(self, path: str | os.PathLike, *, storage: str = 'mcap',
+                 metadata: dict | None = None, topics: list[str] | None = None):
+        self.ts = typestore()
+        plugin = StoragePlugin.MCAP if storage == 'mcap' else StoragePlugin.SQLITE3
+        self.writer = Writer(Path(path), version=9, storage_plugin=plugin)
+        self.writer.open()
+        self.conns = {}
+        for name in topics or list(TOPICS):
+            t = TOPICS[name]
+            self.conns[name] = self.writer.add_connection(
+                name, t.msgtype, typestore=self.ts, offered_qos_profiles=qos_for(t.qos))
+        for key, value in (metadata or {}).items():
+            self.writer.set_custom_data(key, value if isinstance(value, str)
+                                        else json.dumps(value))
+        self.counts = {name: 0 for name in self.conns}
+
+    def write(self, topic: str, t_ns: int, data: dict) -> None:
+        """Serialize and write one message given as a nested dict."""
+        conn = self.conns[topic]
+        msg = to_rosbags(self.ts, conn.msgtype, data)
+        self.writer.write(conn, t_ns, self.ts.serialize_cdr(msg, conn.msgtype))
+        self.counts[topic] += 1
+
+    def close(self) -> None:
+        """Finish the bag (writes metadata.yaml)."""
+        self.writer.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+def read_messages(path: str | os.PathLike, topics: list[str] | None = None):
+    """Yield (topic, t_ns, message) of a bag, decoded with the rescue_msgs typestore."""
+    ts = typestore()
+    with Reader(Path(path)) as reader:
+        conns = [c for c in reader.connections if topics is None or c.topic in topics]
+        for conn, t, raw in reader.messages(connections=conns):
+            yield conn.topic, t, ts.deserialize_cdr(raw, conn.msgtype)
+
+
+def custom_data(path: str | os.PathLike) -> dict:
+    """The bag's custom metadata (scenario, seed, ...), from its metadata.yaml."""
+    import yaml
+    meta = yaml.safe_load((Path(path) / 'metadata.yaml').read_text())
+    return dict(meta['rosbag2_bagfile_information'].get('custom_data') or {})
+
+
+__all__ = ['BagWriter', 'read_messages', 'custom_data', 'typestore', 'msg_dir', 'qos_for']

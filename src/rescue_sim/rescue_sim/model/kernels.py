@@ -1,0 +1,303 @@
+"""Compiled inner loop of the multi-rate scheme: boom, wire and boat under the fast forces.
+
+The physics is the same as :mod:`.boom`, :mod:`.sling` and :meth:`LaunchSystem.evaluate`
+(the pure-numpy path the tests compare against); this module only re-states the fast part in
+loops numba can compile. Fast forces: boom strain and dissipation, node gravity, the wire on
+the tip and on the hook, the boat's gyroscopic term. The ship's imposed motion over one outer
+step is the Taylor expansion p(s) = p + v s + a s^2 / 2 of its origin with the angular
+velocity held (error O(jerk dt^3), below 1e-9 m for dt = 5 ms).
+
+State layout (as in kane_assembly): rg (3), quat (4), x (N, 3); vg (3), wb (3), v (N, 3).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+try:
+    from numba import njit
+    HAVE_NUMBA = True
+except ImportError:  # pragma: no cover - numba is in requirements.txt
+    HAVE_NUMBA = False
+
+    def njit(*args, **kwargs):
+        if args and callable(args[0]):
+            return args[0]
+        return lambda f: f
+
+
+@njit(cache=True)
+def _cross(a, b, out):
+    out[0] = a[1] * b[2] - a[2] * b[1]
+    out[1] = a[2] * b[0] - a[0] * b[2]
+    out[2] = a[0] * b[1] - a[1] * b[0]
+
+
+@njit(cache=True)
+def _quat_matrix(q, r):
+    w, x, y, z = q[0], q[1], q[2], q[3]
+    r[0, 0] = 1 - 2 * (y * y + z * z)
+    r[0, 1] = 2 * (x * y - w * z)
+    r[0, 2] = 2 * (x * z + w * y)
+    r[1, 0] = 2 * (x * y + w * z)
+    r[1, 1] = 1 - 2 * (x * x + z * z)
+    r[1, 2] = 2 * (y * z - w * x)
+    r[2, 0] = 2 * (x * z - w * y)
+    r[2, 1] = 2 * (y * z + w * x)
+    r[2, 2] = 1 - 2 * (x * x + y * y)
+
+
+@njit(cache=True)
+def _quat_step(q, w, dt):
+    ang = math.sqrt(w[0] ** 2 + w[1] ** 2 + w[2] ** 2) * dt
+    if ang < 1e-12:
+        dw, dx, dy, dz = 1.0, 0.5 * dt * w[0], 0.5 * dt * w[1], 0.5 * dt * w[2]
+    else:
+        s = math.sin(ang / 2) / (ang / dt)
+        dw, dx, dy, dz = math.cos(ang / 2), s * w[0], s * w[1], s * w[2]
+    a0, a1, a2, a3 = q[0], q[1], q[2], q[3]
+    q[0] = a0 * dw - a1 * dx - a2 * dy - a3 * dz
+    q[1] = a0 * dx + a1 * dw + a2 * dz - a3 * dy
+    q[2] = a0 * dy - a1 * dz + a2 * dw + a3 * dx
+    q[3] = a0 * dz + a1 * dy - a2 * dx + a3 * dw
+    n = math.sqrt(q[0] ** 2 + q[1] ** 2 + q[2] ** 2 + q[3] ** 2)
+    for i in range(4):
+        q[i] /= n
+
+
+@njit(cache=True)
+def _rotate(v, w, s, out):
+    """Rotate vector v by the rotation vector w s (Rodrigues)."""
+    th = math.sqrt(w[0] ** 2 + w[1] ** 2 + w[2] ** 2) * s
+    if th < 1e-14:
+        out[:] = v
+        return
+    k0, k1, k2 = w[0] * s / th, w[1] * s / th, w[2] * s / th
+    c, sn = math.cos(th), math.sin(th)
+    kv = k0 * v[0] + k1 * v[1] + k2 * v[2]
+    out[0] = v[0] * c + (k1 * v[2] - k2 * v[1]) * sn + k0 * kv * (1 - c)
+    out[1] = v[1] * c + (k2 * v[0] - k0 * v[2]) * sn + k1 * kv * (1 - c)
+    out[2] = v[2] * c + (k0 * v[1] - k1 * v[0]) * sn + k2 * kv * (1 - c)
+
+
+@njit(cache=True)
+def fast_forces(s, rg, quat, x, vg, wb, v, p, root, f_nodes, out_boat):
+    """Fast forces at local time s in the outer step.
+
+    p: float parameters (see :func:`pack_params`); root: (8, 3) rows root position, velocity,
+    acceleration, tangent, ship angular velocity, ship origin position, velocity and
+    acceleration, all at s = 0.
+    f_nodes (N, 3) receives node forces; out_boat (8,) receives force (3, world),
+    torque (3, boat frame), tension, wire length.
+    """
+    n = x.shape[0]
+    k_axial, c_axial, alpha, g = p[0], p[1], p[2], p[3]
+    ea, zc, payout, payout_rate = p[4], p[5], p[6], p[7]
+    hooked, damping = p[8] > 0.5, p[9] > 0.5
+    hx, hy, hz = p[10], p[11], p[12]
+    i_tot0, i_tot1, i_tot2 = p[13], p[14], p[15]
+    l0 = p[16]
+    # Root kinematics at s (Taylor), tangent rotated with the ship.
+    p0 = np.empty(3)
+    v0 = np.empty(3)
+    for k in range(3):
+        p0[k] = root[0, k] + root[1, k] * s + 0.5 * root[2, k] * s * s
+        v0[k] = root[1, k] + root[2, k] * s
+    w_ship = root[4]
+    t0 = np.empty(3)
+    _rotate(root[3], w_ship, s, t0)
+    t0r = np.empty(3)
+    _cross(w_ship, t0, t0r)
+    o_pos = np.empty(3)
+    o_vel = np.empty(3)
+    for k in range(3):
+        o_pos[k] = root[5, k] + root[6, k] * s + 0.5 * root[7, k] * s * s
+        o_vel[k] = root[6, k] + root[7, k] * s
+    for i in range(n):
+        for k in range(3):
+            f_nodes[i, k] = 0.0
+    # Segment vectors: segment j from node j-1 to j (node -1 = root).
+    e = np.empty((n, 3))
+    ln = np.empty(n)
+    edot = np.empty((n, 3))
+    for j in range(n):
+        d0 = x[j, 0] - (p0[0] if j == 0 else x[j - 1, 0])
+        d1 = x[j, 1] - (p0[1] if j == 0 else x[j - 1, 1])
+        d2 = x[j, 2] - (p0[2] if j == 0 else x[j - 1, 2])
+        lj = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+        ln[j] = lj
+        e[j, 0], e[j, 1], e[j, 2] = d0 / lj, d1 / lj, d2 / lj
+        dv0 = v[j, 0] - (v0[0] if j == 0 else v[j - 1, 0])
+        dv1 = v[j, 1] - (v0[1] if j == 0 else v[j - 1, 1])
+        dv2 = v[j, 2] - (v0[2] if j == 0 else v[j - 1, 2])
+        rate = e[j, 0] * dv0 + e[j, 1] * dv1 + e[j, 2] * dv2
+        ten = k_axial * (lj - l0)
+        if damping:
+            ten += c_axial * rate
+        for k in range(3):
+            fk = ten * e[j, k]
+            f_nodes[j, k] -= fk
+            if j > 0:
+                f_nodes[j - 1, k] += fk
+        edot[j, 0] = (dv0 - rate * e[j, 0]) / lj
+        edot[j, 1] = (dv1 - rate * e[j, 1]) / lj
+        edot[j, 2] = (dv2 - rate * e[j, 2]) / lj
+    # Bending joints j = 0..n-1 between e_{j-1} (t0 for j = 0) and e_j.
+    k_bend = p[20:20 + n]
+    c_bend = p[20 + n:20 + 2 * n]
+    mass = p[20 + 2 * n:20 + 3 * n]
+    ea_ = np.empty(3)
+    ead = np.empty(3)
+    for j in range(n):
+        if j == 0:
+            ea_[:] = t0
+            ead[:] = t0r
+            la = 1.0
+        else:
+            ea_[:] = e[j - 1]
+            ead[:] = edot[j - 1]
+            la = ln[j - 1]
+        lb = ln[j]
+        c = ea_[0] * e[j, 0] + ea_[1] * e[j, 1] + ea_[2] * e[j, 2]
+        kb = k_bend[j]
+        for k in range(3):
+            gb = kb * (ea_[k] - c * e[j, k]) / lb
+            f_nodes[j, k] += gb
+            if j > 0:
+                f_nodes[j - 1, k] -= gb
+                ga = kb * (e[j, k] - c * ea_[k]) / la
+                f_nodes[j - 1, k] += ga
+                if j > 1:
+                    f_nodes[j - 2, k] -= ga
+        if damping and c_bend[j] > 0:
+            w0 = c_bend[j] * (edot[j, 0] - ead[0])
+            w1 = c_bend[j] * (edot[j, 1] - ead[1])
+            w2 = c_bend[j] * (edot[j, 2] - ead[2])
+            eb_w = e[j, 0] * w0 + e[j, 1] * w1 + e[j, 2] * w2
+            ea_w = ea_[0] * w0 + ea_[1] * w1 + ea_[2] * w2
+            wv = (w0, w1, w2)
+            for k in range(3):
+                pb = (wv[k] - eb_w * e[j, k]) / lb
+                f_nodes[j, k] -= pb
+                if j > 0:
+                    f_nodes[j - 1, k] += pb
+                    pa = (wv[k] - ea_w * ea_[k]) / la
+                    f_nodes[j - 1, k] += pa
+                    if j > 1:
+                        f_nodes[j - 2, k] -= pa
+    # Gravity and damping relative to the ship-carried velocity.
+    wr = np.empty(3)
+    rel = np.empty(3)
+    for i in range(n):
+        f_nodes[i, 2] -= mass[i] * g
+        if damping and alpha > 0:
+            for k in range(3):
+                rel[k] = x[i, k] - o_pos[k]
+            _cross(w_ship, rel, wr)
+            for k in range(3):
+                f_nodes[i, k] -= alpha * mass[i] * (v[i, k] - o_vel[k] - wr[k])
+    # Wire between the tip and the hook.
+    rot = np.empty((3, 3))
+    _quat_matrix(quat, rot)
+    hb = np.array([hx, hy, hz])
+    harm = rot @ hb
+    wxh = np.empty(3)
+    _cross(wb, hb, wxh)
+    vh = vg + rot @ wxh
+    d = rg + harm - x[n - 1]
+    length = math.sqrt(d[0] ** 2 + d[1] ** 2 + d[2] ** 2)
+    ev = d / length
+    tension = 0.0
+    lp = payout + payout_rate * s
+    if hooked and length > lp:
+        kw = ea / lp
+        tension = kw * (length - lp)
+        if damping and zc > 0:
+            lrate = ev[0] * (vh[0] - v[n - 1, 0]) + ev[1] * (vh[1] - v[n - 1, 1]) \
+                + ev[2] * (vh[2] - v[n - 1, 2])
+            tension += zc * math.sqrt(kw) * (lrate - payout_rate)
+        if tension < 0:
+            tension = 0.0
+    for k in range(3):
+        f_nodes[n - 1, k] += tension * ev[k]
+        out_boat[k] = -tension * ev[k]
+    fb = rot.T @ (-tension * ev)
+    tq = np.empty(3)
+    _cross(hb, fb, tq)
+    # Gyroscopic term of the boat (I_tot held over the outer step).
+    iw0, iw1, iw2 = i_tot0 * wb[0], i_tot1 * wb[1], i_tot2 * wb[2]
+    out_boat[3] = tq[0] - (wb[1] * iw2 - wb[2] * iw1)
+    out_boat[4] = tq[1] - (wb[2] * iw0 - wb[0] * iw2)
+    out_boat[5] = tq[2] - (wb[0] * iw1 - wb[1] * iw0)
+    out_boat[6] = tension
+    out_boat[7] = length
+
+
+@njit(cache=True)
+def fast_substeps(n_sub, h, rg, quat, x, vg, wb, v, p, root, m_t_inv, a_slow):
+    """Velocity-Verlet substeps under the fast forces (in place); returns the last tension.
+
+    m_t_inv (3, 3): inverse translational mass matrix of the boat (added mass held);
+    a_slow (6,) is unused inside (slow kicks happen outside) and kept for symmetry.
+    """
+    n = x.shape[0]
+    mass = p[20 + 2 * n:20 + 3 * n]
+    i_tot = p[13:16]
+    f = np.empty((n, 3))
+    fb = np.empty(8)
+    fast_forces(0.0, rg, quat, x, vg, wb, v, p, root, f, fb)
+    ab = m_t_inv @ fb[0:3]
+    aw = fb[3:6] / i_tot
+    vh = np.empty(3)
+    wh = np.empty(3)
+    vn = np.empty((n, 3))
+    for step in range(n_sub):
+        s1 = (step + 1) * h
+        for k in range(3):
+            vg[k] += 0.5 * h * ab[k]
+            wb[k] += 0.5 * h * aw[k]
+            rg[k] += h * vg[k]
+        _quat_step(quat, wb, h)
+        for i in range(n):
+            for k in range(3):
+                v[i, k] += 0.5 * h * f[i, k] / mass[i]
+                x[i, k] += h * v[i, k]
+        # Predicted end velocities for the velocity-dependent forces.
+        for k in range(3):
+            vh[k] = vg[k] + 0.5 * h * ab[k]
+            wh[k] = wb[k] + 0.5 * h * aw[k]
+        for i in range(n):
+            for k in range(3):
+                vn[i, k] = v[i, k] + 0.5 * h * f[i, k] / mass[i]
+        fast_forces(s1, rg, quat, x, vh, wh, vn, p, root, f, fb)
+        ab = m_t_inv @ fb[0:3]
+        aw = fb[3:6] / i_tot
+        for k in range(3):
+            vg[k] += 0.5 * h * ab[k]
+            wb[k] += 0.5 * h * aw[k]
+        for i in range(n):
+            for k in range(3):
+                v[i, k] += 0.5 * h * f[i, k] / mass[i]
+    return fb[6]
+
+
+def pack_params(system, payout: float, payout_rate: float, hooked: bool,
+                i_tot: np.ndarray) -> np.ndarray:
+    """Float parameter vector of :func:`fast_forces` for a LaunchSystem with a flexible boom."""
+    b, s = system.boom, system.sling
+    n = b.n
+    p = np.zeros(20 + 3 * n)
+    zc = 2 * s.zeta * np.sqrt(s.boat_mass)
+    p[0:10] = [b.k_axial, b.c_axial, b.alpha, system.g, s.ea, zc, payout, payout_rate,
+               1.0 if hooked else 0.0, 1.0 if system.damping else 0.0]
+    p[10:13] = system.hook_b
+    p[13:16] = i_tot
+    p[16] = b.l0
+    p[20:20 + n] = b.k_bend
+    p[20 + n:20 + 2 * n] = b.c_bend
+    p[20 + 2 * n:20 + 3 * n] = b.mass
+    return p
+
+
+__all__ = ['fast_forces', 'fast_substeps', 'pack_params', 'HAVE_NUMBA']

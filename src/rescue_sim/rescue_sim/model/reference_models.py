@@ -1,0 +1,83 @@
+"""Small reference cases and their closed-form answers, shared by the tests and validation/.
+
+Each builder returns a scenario that isolates one piece of physics (calm water, still ship,
+no drag...), and each oracle the textbook value it must reproduce.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy import special
+
+from .constants import G
+from .scenario import Scenario, scenario_from_dict, with_overrides
+
+
+def isolated(overrides: dict | None = None) -> Scenario:
+    """Calm sea, still ship, rigid boom, winch holding, no drag: a clean mechanical test bed."""
+    base = {
+        'sea': {'spectrum': 'calm'},
+        'ship': {'motion': 'fixed'},
+        'boom': {'model': 'rigid'},
+        'winch': {'mode': 'hold'},
+        'boat': {'drag_coefficient_air': 0.0, 'drag_coefficient_water': 0.0,
+                 'lift_coefficient': 0.0},
+        'contact': {'enabled': False},
+        'output_rate': 100.0,
+    }
+    sc = scenario_from_dict(base)
+    return with_overrides(sc, overrides or {})
+
+
+def compound_pendulum(length: float, hook_offset: float, mass: float, inertia: float, *,
+                      g: float = G) -> tuple[np.ndarray, np.ndarray]:
+    """Linearized plane swing of a rigid body on a string: frequencies [rad/s] and modes.
+
+    String of length l to a hook at distance h above the CG; coordinates (string angle,
+    body angle). M = [[m l^2, m l h], [m l h, m h^2 + I]], K = diag(m g l, m g h).
+    """
+    m_mat = np.array([[mass * length ** 2, mass * length * hook_offset],
+                      [mass * length * hook_offset, mass * hook_offset ** 2 + inertia]])
+    k_mat = np.diag([mass * g * length, mass * g * hook_offset])
+    w2, modes = np.linalg.eig(np.linalg.solve(m_mat, k_mat))
+    order = np.argsort(w2.real)
+    return np.sqrt(w2.real[order]), modes[:, order].real
+
+
+def bisshopp_drucker(w: float) -> tuple[float, float, float]:
+    """Large-deflection tip-loaded cantilever (Bisshopp & Drucker 1945), W = P L^2 / EI.
+
+    Returns (tip slope theta0 [rad], delta / L, x / L): alpha = sqrt(W) = K(p) - F(phi1, p),
+    p^2 = (1 + sin theta0) / 2, sin phi1 = 1 / (p sqrt 2),
+    delta / L = 1 - (2 / alpha) (E(p) - E(phi1, p)), x / L = sqrt(2 sin theta0) / alpha.
+    """
+    from scipy.optimize import brentq
+    alpha = math.sqrt(w)
+
+    def parts(theta0: float):
+        m = (1 + math.sin(theta0)) / 2
+        p = math.sqrt(m)
+        phi1 = math.asin(min(1.0, 1 / (p * math.sqrt(2))))
+        return m, phi1
+
+    def residual(theta0: float) -> float:
+        m, phi1 = parts(theta0)
+        return special.ellipk(m) - special.ellipkinc(phi1, m) - alpha
+
+    theta0 = brentq(residual, 1e-9, math.pi / 2 - 1e-12, xtol=1e-15)
+    m, phi1 = parts(theta0)
+    delta = 1 - 2 / alpha * (special.ellipe(m) - special.ellipeinc(phi1, m))
+    x = math.sqrt(2 * math.sin(theta0)) / alpha
+    return theta0, delta, x
+
+
+def zero_crossing_periods(t: np.ndarray, signal: np.ndarray) -> np.ndarray:
+    """Periods [s] between upward zero crossings of ``signal`` minus its mean (interpolated)."""
+    s = np.asarray(signal) - np.mean(signal)
+    i = np.flatnonzero((s[:-1] < 0) & (s[1:] >= 0))
+    tc = t[i] - s[i] * (t[i + 1] - t[i]) / (s[i + 1] - s[i])
+    return np.diff(tc)
+
+
+__all__ = ['isolated', 'compound_pendulum', 'bisshopp_drucker', 'zero_crossing_periods']

@@ -1,0 +1,128 @@
+"""Headless runs: step the core as fast as it goes and record a rosbag2 bag (no ROS needed)."""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from .model import Simulation, SimulationFault, scenario_to_dict
+from .topics import accel_message, contact_message, sea_state_message, state_messages
+
+
+@dataclass
+class RunSummary:
+    """What a launch did: phase times, contacts, extremes, speed."""
+
+    scenario: str
+    sim_time: float
+    wall_time: float
+    steps: int
+    final_phase: str
+    phase_times: dict = field(default_factory=dict)
+    contacts: int = 0
+    max_contact_force: float = 0.0
+    max_boat_accel: float = 0.0
+    max_tension: float = 0.0
+    min_clearance: float = math.inf
+    fault: str = ''
+    messages: dict = field(default_factory=dict)
+
+    @property
+    def real_time_factor(self) -> float:
+        """Simulated seconds per wall second."""
+        return self.sim_time / self.wall_time if self.wall_time > 0 else math.inf
+
+    def text(self) -> str:
+        """A short human-readable summary."""
+        phases = ', '.join(f'{p} at {t:.2f} s' for p, t in self.phase_times.items())
+        lines = [
+            f'scenario      {self.scenario}',
+            f'simulated     {self.sim_time:.2f} s in {self.wall_time:.2f} s wall '
+            f'(real-time factor {self.real_time_factor:.1f}, {self.steps} steps)',
+            f'phases        {phases}',
+            f'final phase   {self.final_phase}' + (f' ({self.fault})' if self.fault else ''),
+            f'contacts      {self.contacts} (max force {self.max_contact_force / 1e3:.1f} kN)',
+            f'min clearance {self.min_clearance:.2f} m to the ship\'s side',
+            f'max tension   {self.max_tension / 1e3:.1f} kN, max boat acceleration '
+            f'{self.max_boat_accel:.2f} m/s^2',
+        ]
+        return '\n'.join(lines)
+
+
+def run_headless(scenario, *, bag: str | Path | None = None, duration: float | None = None,
+                 storage: str = 'mcap', name: str = 'scenario', progress=None) -> RunSummary:
+    """Run ``scenario`` for ``duration`` [s] (default: its own); record to ``bag`` if given."""
+    from .bag import BagWriter   # rosbags only when recording
+    sim = Simulation(scenario)
+    duration = scenario.duration if duration is None else duration
+    n_out = int(round(duration * scenario.output_rate))
+    writer = None
+    if bag is not None:
+        meta = {'scenario': yaml.safe_dump(scenario_to_dict(scenario), sort_keys=False),
+                'seed': str(scenario.seed), 'generator': 'rescue_sim headless runner'}
+        writer = BagWriter(bag, storage=storage, metadata=meta)
+    summary = RunSummary(name, 0.0, 0.0, 0, sim.phase)
+    t_wall = time.perf_counter()
+    try:
+        out = sim.output()
+        if writer:
+            h, tp = scenario.sea_height_period()
+            writer.write('/sea_state', 0, sea_state_message(0.0, scenario.sea, h, tp,
+                                                            sim.sea.waves.components,
+                                                            scenario.seed))
+            _write_state(writer, out)
+        summary.phase_times[out.phase] = 0.0
+        for _ in range(n_out):
+            try:
+                out = sim.advance()
+            except SimulationFault as exc:
+                summary.fault = str(exc)
+                out = sim.output()
+                out.phase = 'fault'
+                if writer:
+                    _write_state(writer, out)
+                break
+            for ev in sim.take_events():
+                summary.max_contact_force = max(summary.max_contact_force, ev.peak_force)
+                if writer:
+                    writer.write('/contact', int(round(ev.time * 1e9)), contact_message(ev))
+            for smp in sim.take_accel_samples():
+                summary.max_boat_accel = max(summary.max_boat_accel,
+                                             float(np.linalg.norm(smp.accel)))
+                if writer and abs(smp.time - out.time) > 1e-9:
+                    writer.write('/boat/accel', int(round(smp.time * 1e9)),
+                                 accel_message(smp.time, smp.accel, np.zeros(3)))
+            if out.phase not in summary.phase_times:
+                summary.phase_times[out.phase] = out.time
+            summary.max_tension = max(summary.max_tension, out.tension)
+            summary.max_boat_accel = max(summary.max_boat_accel,
+                                         float(np.linalg.norm(out.boat_accel)))
+            if writer:
+                _write_state(writer, out)
+            if progress:
+                progress(out)
+    finally:
+        if writer:
+            summary.messages = dict(writer.counts)
+            writer.close()
+    summary.wall_time = time.perf_counter() - t_wall
+    summary.sim_time = out.time
+    summary.steps = out.steps
+    summary.final_phase = out.phase
+    summary.contacts = out.contacts
+    summary.max_contact_force = max(summary.max_contact_force, out.max_contact_force)
+    summary.min_clearance = out.min_clearance
+    return summary
+
+
+def _write_state(writer, out) -> None:
+    t_ns = int(round(out.time * 1e9))
+    for topic, data in state_messages(out).items():
+        writer.write(topic, t_ns, data)
+
+
+__all__ = ['run_headless', 'RunSummary']

@@ -1,0 +1,196 @@
+"""The topics rescue_sim publishes and records, and the one translation from the core to them.
+
+The same builders feed the live physics node (rclpy messages) and the headless runner
+(rosbags messages), so a bag and a live run of the same scenario carry the same numbers.
+Messages are first built as plain nested dicts (field name -> value), then turned into either
+library's classes by :func:`to_rclpy` or :func:`to_rosbags`.
+
+Frames (REP-103): ``world`` is inertial, origin at the ship's midship on the still waterline,
+x toward the bow, y to port, z up. Every topic below is in ``world``; /tf also carries the
+child frames ``ship``, ``boom_tip`` and ``boat`` (bodies FLU at their reference points).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+WORLD = 'world'
+
+
+@dataclass(frozen=True)
+class Topic:
+    """A topic: name, ROS type, QoS kind (sensor | reliable | latched | clock), description."""
+
+    name: str
+    msgtype: str
+    qos: str
+    doc: str
+
+
+TOPICS: dict[str, Topic] = {t.name: t for t in [
+    Topic('/ship/pose', 'geometry_msgs/msg/PoseStamped', 'sensor',
+          'ship origin (midship, waterline) pose, world'),
+    Topic('/boat/pose', 'geometry_msgs/msg/PoseStamped', 'sensor', 'boat CG pose, world'),
+    Topic('/boat/twist', 'geometry_msgs/msg/TwistStamped', 'sensor',
+          'boat CG velocity and angular velocity, world axes'),
+    Topic('/boat/accel', 'geometry_msgs/msg/AccelStamped', 'sensor',
+          'boat CG acceleration and angular acceleration, world axes (fine samples in '
+          'contact)'),
+    Topic('/boom/nodes', 'geometry_msgs/msg/PoseArray', 'sensor',
+          'boom node positions root to tip, world'),
+    Topic('/sling/state', 'rescue_msgs/msg/SlingState', 'sensor', 'wire and hook state'),
+    Topic('/contact', 'rescue_msgs/msg/ContactEvent', 'reliable',
+          'boat-ship contact phases, world'),
+    Topic('/sim/status', 'rescue_msgs/msg/SimStatus', 'reliable', 'phase, time, steps'),
+    Topic('/sea_state', 'rescue_msgs/msg/SeaState', 'latched', 'the sea with components'),
+    Topic('/clock', 'rosgraph_msgs/msg/Clock', 'clock', 'simulation time'),
+]}
+
+#: Topics written by the headless runner (the live node adds /tf and /markers).
+BAG_TOPICS = list(TOPICS)
+
+
+def stamp(t: float) -> dict:
+    """builtin_interfaces/Time of t [s] (nanosecond resolution, rounded)."""
+    ns = int(round(t * 1e9))
+    return {'sec': ns // 1_000_000_000, 'nanosec': ns % 1_000_000_000}
+
+
+def header(t: float, frame: str = WORLD) -> dict:
+    """std_msgs/Header."""
+    return {'stamp': stamp(t), 'frame_id': frame}
+
+
+def _finite(x: float) -> float:
+    """Guard: NaN or inf never reaches a message (the core raises before; this is a last net)."""
+    x = float(x)
+    if not math.isfinite(x):
+        raise ValueError('non-finite value in an outgoing message')
+    return x
+
+
+def _vec(v) -> dict:
+    return {'x': _finite(v[0]), 'y': _finite(v[1]), 'z': _finite(v[2])}
+
+
+def _quat(q) -> dict:
+    # Core quaternions are [w, x, y, z].
+    return {'x': _finite(q[1]), 'y': _finite(q[2]), 'z': _finite(q[3]), 'w': _finite(q[0])}
+
+
+def pose_stamped(t: float, position, quaternion) -> dict:
+    """geometry_msgs/PoseStamped in world."""
+    return {'header': header(t), 'pose': {'position': _vec(position),
+                                          'orientation': _quat(quaternion)}}
+
+
+def state_messages(out) -> dict[str, dict]:
+    """Messages of one core Output, keyed by topic (all but /contact and /sea_state)."""
+    t = out.time
+    nodes = [{'position': _vec(p), 'orientation': {'x': 0.0, 'y': 0.0, 'z': 0.0, 'w': 1.0}}
+             for p in out.boom_nodes]
+    return {
+        '/ship/pose': pose_stamped(t, out.ship_position, out.ship_quaternion),
+        '/boat/pose': pose_stamped(t, out.boat_position, out.boat_quaternion),
+        '/boat/twist': {'header': header(t), 'twist': {'linear': _vec(out.boat_velocity),
+                                                       'angular': _vec(out.boat_omega)}},
+        '/boat/accel': accel_message(t, out.boat_accel, out.boat_alpha),
+        '/boom/nodes': {'header': header(t), 'poses': nodes},
+        '/sling/state': {'header': header(t), 'unstretched_length': _finite(out.payout),
+                         'length': _finite(out.sling_length), 'tension': _finite(out.tension),
+                         'payout_speed': _finite(out.payout_speed), 'slack': bool(out.slack),
+                         'hooked': bool(out.hooked), 'hook_state': out.hook_state},
+        '/sim/status': status_message(out),
+        '/clock': {'clock': stamp(t)},
+    }
+
+
+def accel_message(t: float, accel, alpha) -> dict:
+    """geometry_msgs/AccelStamped in world."""
+    return {'header': header(t), 'accel': {'linear': _vec(accel), 'angular': _vec(alpha)}}
+
+
+def status_message(out, real_time_factor: float = 0.0) -> dict:
+    """rescue_msgs/SimStatus."""
+    clearance = out.min_clearance if math.isfinite(out.min_clearance) else -1.0
+    return {'header': header(out.time), 'sim_time': _finite(out.time),
+            'real_time_factor': float(real_time_factor), 'phase': out.phase,
+            'steps': int(out.steps), 'contacts': int(out.contacts),
+            'min_clearance': float(clearance), 'message': out.message}
+
+
+def contact_message(ev) -> dict:
+    """rescue_msgs/ContactEvent of a core ContactEvent."""
+    return {'header': header(ev.time), 'contact_id': int(ev.contact_id), 'phase': int(ev.phase),
+            'normal_force': _finite(ev.normal_force), 'penetration': _finite(ev.penetration),
+            'normal_velocity': _finite(ev.normal_velocity),
+            'impact_velocity': _finite(ev.impact_velocity), 'peak_force': _finite(ev.peak_force),
+            'max_penetration': _finite(ev.max_penetration),
+            'permanent_indentation': _finite(ev.permanent_indentation),
+            'point': _vec(ev.point), 'normal': _vec(ev.normal), 'boat_point': ev.boat_point}
+
+
+def sea_state_message(t: float, sea_cfg, height: float, period: float, components,
+                      seed: int) -> dict:
+    """rescue_msgs/SeaState with its component list."""
+    wavelength = (2 * math.pi / float(np.interp(2 * math.pi / period, components.omega,
+                                                 components.k))
+                  if period > 0 and len(components) else 0.0)
+    if sea_cfg.spectrum == 'regular' and len(components):
+        wavelength = 2 * math.pi / float(components.k[0])
+    comps = [{'amplitude': float(a), 'omega': float(w), 'wavenumber': float(k),
+              'phase': float(p), 'direction': float(d)}
+             for a, w, k, p, d in zip(components.amplitude, components.omega, components.k,
+                                      components.phase, components.direction)]
+    code = sea_cfg.sea_state if sea_cfg.sea_state is not None else 255
+    return {'header': header(t), 'spectrum': sea_cfg.spectrum, 'height': float(height),
+            'period': float(period), 'wavelength': float(wavelength),
+            'direction': float(sea_cfg.direction), 'depth': float(sea_cfg.depth),
+            'gamma': float(sea_cfg.gamma), 'seed': int(seed), 'sea_state_code': int(code),
+            'ramp_time': float(sea_cfg.ramp_time), 'components': comps}
+
+
+# -- conversion to library classes -------------------------------------------------------
+
+def to_rclpy(msg_class, data: dict):
+    """Fill an rclpy message class from a nested dict."""
+    msg = msg_class()
+    for key, value in data.items():
+        current = getattr(msg, key)
+        if isinstance(value, dict):
+            setattr(msg, key, to_rclpy(type(current), value))
+        elif isinstance(value, list) and value and isinstance(value[0], dict):
+            elem = _rclpy_elem_class(msg_class, key)
+            setattr(msg, key, [to_rclpy(elem, v) for v in value])
+        else:
+            setattr(msg, key, value)
+    return msg
+
+
+def _rclpy_elem_class(msg_class, field: str):
+    """Element class of a sequence field of an rclpy message."""
+    import importlib
+    slot_types = msg_class.get_fields_and_field_types()
+    spec = slot_types[field]                           # e.g. 'sequence<geometry_msgs/Pose>'
+    inner = spec[spec.index('<') + 1:spec.rindex('>')].split(',')[0]
+    pkg, name = inner.split('/')
+    return getattr(importlib.import_module(f'{pkg}.msg'), name)
+
+
+def to_rosbags(typestore, msgtype: str, data: dict):
+    """Build a rosbags message of ``msgtype`` from a nested dict."""
+    cls = typestore.types[msgtype]
+    fields = typestore.fielddefs[msgtype][1]
+    kwargs = {}
+    for fname, fdesc in fields:
+        value = data[fname]
+        kind = fdesc[0]
+        if kind == 2:                      # NAME: nested message
+            kwargs[fname] = to_rosbags(typestore, fdesc[1], value)
+        elif kind == 4 and fdesc[1][0][0] == 2:   # SEQUENCE of messages
+            kwargs[fname] = [to_rosbags(typestore, fdesc[1][0][1], v) for v in value]
+        else:
+            kwargs[fname] = value
+    return cls(**kwargs)

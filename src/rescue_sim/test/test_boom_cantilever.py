@@ -1,0 +1,107 @@
+"""Lumped-mass boom against the Euler-Bernoulli and large-deflection (elastica) cantilever."""
+import math
+
+import numpy as np
+import pytest
+from scipy import linalg
+
+from rescue_sim.model.boom import Boom, CANTILEVER_BETA_L
+from rescue_sim.model.reference_models import bisshopp_drucker
+from rescue_sim.model.scenario import BoomConfig
+
+
+def _beam(n, e=2.0e11, i=1.0e-6, a=1.0e-2, rho=7850.0, zeta=0.0):
+    cfg = BoomConfig(nodes=n, youngs_modulus=e, second_moment=i, area=a, density=rho,
+                     damping_ratio=zeta)
+    return Boom(cfg, 1.0)
+
+
+def test_bisshopp_drucker_oracle_matches_reference_table():
+    # Spot values of the reference table (shared/reference/physics.md section 2).
+    for w, delta, x in [(1.0, 0.30172, 0.94357), (10.0, 0.81061, 0.44500)]:
+        _, d, xx = bisshopp_drucker(w)
+        assert d == pytest.approx(delta, abs=2e-5) and xx == pytest.approx(x, abs=2e-5)
+
+
+@pytest.mark.parametrize('w', [0.1, 0.5, 1.0, 2.0, 3.0, 5.0, 10.0])
+def test_tip_deflection_large_deflection(w):
+    boom = _beam(16, a=1.0)       # axially stiff, as the elastica assumes
+    p = w * boom.ei / boom.length ** 2
+    x = boom.static_shape(np.zeros(3), np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, -p]),
+                          gravity=False)
+    _, delta, xl = bisshopp_drucker(w)
+    assert -x[-1, 2] == pytest.approx(delta, rel=0.01)
+    assert x[-1, 0] == pytest.approx(xl, rel=0.01)
+
+
+def test_tip_deflection_small_limit():
+    boom = _beam(16, a=1.0)
+    p = 1e-3 * boom.ei
+    x = boom.static_shape(np.zeros(3), np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, -p]),
+                          gravity=False)
+    assert -x[-1, 2] == pytest.approx(p / (3 * boom.ei), rel=0.005)
+
+
+def _stiffness(boom, x0):
+    """Finite-difference stiffness matrix of the free nodes around x0."""
+    zero = np.zeros_like(x0)
+    t0 = np.array([1.0, 0.0, 0.0])
+    n = 3 * boom.n
+    k = np.zeros((n, n))
+    h = 1e-7
+    for j in range(n):
+        xp, xm = x0.copy(), x0.copy()
+        xp[1 + j // 3, j % 3] += h
+        xm[1 + j // 3, j % 3] -= h
+        fp = boom.internal_forces(xp, zero, t0, np.zeros(3), damping=False)[1:].ravel()
+        fm = boom.internal_forces(xm, zero, t0, np.zeros(3), damping=False)[1:].ravel()
+        k[:, j] = -(fp - fm) / (2 * h)
+    return k
+
+
+@pytest.mark.parametrize('n, tol', [(10, 0.01), (20, 0.005)])
+def test_first_bending_frequency(n, tol):
+    boom = _beam(n)
+    x0 = boom.straight(np.zeros(3), np.array([1.0, 0.0, 0.0]))
+    k = _stiffness(boom, x0)
+    m = np.repeat(boom.mass, 3)
+    w2 = linalg.eigh(k, np.diag(m), eigvals_only=True)
+    omega = np.sqrt(np.sort(w2[w2 > 1e-6]))
+    exact = CANTILEVER_BETA_L[0] ** 2 * math.sqrt(boom.ei / (boom.mu * boom.length ** 4))
+    assert omega[0] == pytest.approx(exact, rel=tol)      # bending in y and z are a pair
+    assert omega[1] == pytest.approx(exact, rel=tol)
+
+
+def test_internal_forces_are_the_energy_gradient():
+    boom = _beam(6)
+    rng = np.random.default_rng(1)
+    t0 = np.array([0.0, 0.9, 0.3]) / math.hypot(0.9, 0.3)
+    x = boom.straight(np.zeros(3), t0) + np.vstack([np.zeros(3), rng.normal(0, 0.01, (6, 3))])
+    f = boom.internal_forces(x, np.zeros_like(x), t0, np.zeros(3), damping=False)
+    num = np.zeros_like(x)
+    h = 1e-7
+    for i in range(1, 7):
+        for j in range(3):
+            xp, xm = x.copy(), x.copy()
+            xp[i, j] += h
+            xm[i, j] -= h
+            num[i, j] = -(boom.strain_energy(xp, t0) - boom.strain_energy(xm, t0)) / (2 * h)
+    assert np.allclose(f[1:], num[1:], rtol=1e-5, atol=1e-3 * np.abs(f).max() * 1e-3)
+
+
+def test_damping_dissipates_and_ignores_rigid_motion():
+    boom = _beam(6, zeta=0.05)
+    t0 = np.array([1.0, 0.0, 0.0])
+    x = boom.straight(np.zeros(3), t0)
+    rng = np.random.default_rng(2)
+    v = rng.normal(0, 0.1, x.shape)
+    v[0] = 0
+    f_d = (boom.internal_forces(x, v, t0, np.zeros(3), v_carried=np.zeros_like(x))
+           - boom.internal_forces(x, np.zeros_like(v), t0, np.zeros(3)))
+    assert np.sum(f_d[1:] * v[1:]) < 0                       # power of damping < 0
+    # Rigid rotation about z with the root (carried by a ship turning at w): no damping.
+    w = np.array([0.0, 0.0, 0.3])
+    v_rigid = np.cross(w, x)
+    f_r = boom.internal_forces(x, v_rigid, t0, np.cross(w, t0), v_carried=v_rigid)
+    f_0 = boom.internal_forces(x, np.zeros_like(x), t0, np.zeros(3))
+    assert np.allclose(f_r, f_0, atol=1e-6 * np.abs(f_0).max() + 1e-9)

@@ -1,0 +1,88 @@
+"""Scenario files: defaults from the paper's tables, strict errors naming the key path."""
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from rescue_sim.model import ScenarioError, load_scenario, scenario_from_dict
+
+CONFIG = Path(__file__).resolve().parents[1] / 'config'
+
+
+def test_defaults_are_the_papers_tables():
+    sc = scenario_from_dict({})
+    assert sc.boat.mass == 2120.0
+    assert sc.boat.inertia == [2023.0, 4785.0, 4975.0]
+    assert sc.boat.cross_section_areas == [2.3, 4.8, 9.3]
+    assert (sc.boat.length, sc.boat.beam, sc.boat.height) == (4.6, 2.2, 1.1)
+    assert sc.ship.length_pp == 126.0 and sc.ship.beam == 20.8 and sc.ship.draft == 4.4
+    assert sc.contact.restitution == 0.8
+    assert sc.contact.youngs_modulus_boat == 55e9 and sc.contact.youngs_modulus_ship == 200e9
+    # Displacement trusted from the geometry, not Table 2's 14,680 t.
+    assert sc.ship_displacement() == pytest.approx(0.68 * 126 * 20.8 * 4.4 * 1025, rel=1e-12)
+
+
+def test_initial_gap_is_two_boat_widths():
+    sc = scenario_from_dict({})
+    assert sc.initial_gap() == pytest.approx(2.0 * 2.2, abs=1e-12)
+    sc5 = scenario_from_dict({'initial': {'distance_boat_widths': 2.5}})
+    assert sc5.initial_gap() == pytest.approx(5.5, abs=1e-12)
+
+
+def test_sea_state_table_fills_height_and_period():
+    sc = scenario_from_dict({'sea': {'sea_state': 5}})
+    assert sc.sea_height_period() == (3.25, 9.7)
+
+
+def test_regular_wave_period_from_wavelength():
+    sc = load_scenario(CONFIG / 'paper_exp1.yaml')
+    h, t = sc.sea_height_period()
+    assert h == 3.0
+    # Deep water: T = sqrt(2 pi L / g).
+    assert t == pytest.approx(math.sqrt(2 * math.pi * 245 / 9.81), rel=1e-12)
+
+
+@pytest.mark.parametrize('name', ['default.yaml', 'paper_exp1.yaml', 'paper_exp2.yaml'])
+def test_shipped_scenarios_load(name):
+    sc = load_scenario(CONFIG / name)
+    assert sc.duration > 0
+
+
+@pytest.mark.parametrize('data, path', [
+    ({'boat': {'mass': -5.0}}, 'boat.mass'),
+    ({'boat': {'mass': 'heavy'}}, 'boat.mass'),
+    ({'boat': {'mass': float('nan')}}, 'boat.mass'),
+    ({'boat': {'inertia': [1.0, 2.0]}}, 'boat.inertia'),
+    ({'boat': {'inertai': [1.0, 2.0, 3.0]}}, 'boat.inertai'),
+    ({'sea': {'spectrum': 'stormy'}}, 'sea.spectrum'),
+    ({'sea': {'sea_state': 12}}, 'sea.sea_state'),
+    ({'sea': {'spectrum': 'regular', 'sea_state': None, 'height': 20.0, 'period': 3.0}},
+     'sea.height'),
+    ({'winch': {'on_load_release': 'yes'}}, 'winch.on_load_release'),
+    ({'duration': float('inf')}, 'duration'),
+    ({'dureation': 3.0}, 'dureation'),
+    ({'boom': {'length': 8.0}}, 'boom.length'),
+])
+def test_bad_values_name_the_key(data, path):
+    with pytest.raises(ScenarioError) as err:
+        scenario_from_dict(data)
+    assert err.value.path == path
+    assert path in str(err.value)
+
+
+def test_typo_suggests_the_key():
+    with pytest.raises(ScenarioError, match="did you mean 'mass'"):
+        scenario_from_dict({'boat': {'mas': 2000.0}})
+
+
+def test_bad_file_exits_nonzero_with_key_path(tmp_path):
+    bad = tmp_path / 'bad.yaml'
+    bad.write_text('boat:\n  mass: -1\n')
+    proc = subprocess.run([sys.executable, '-m', 'rescue_sim.cli.main', 'check', str(bad)],
+                          capture_output=True, text=True,
+                          env={**__import__('os').environ,
+                               'PYTHONPATH': str(Path(__file__).resolve().parents[1])})
+    assert proc.returncode != 0
+    assert 'boat.mass' in proc.stderr
