@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._checks import SimulationFault, check_finite_state
+from ._checks import ScenarioError, SimulationFault, check_finite_state
 from .contact import ContactEvent, ContactTracker, contact_substep
 from .integrators import MultiRate, create_scheme
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
@@ -164,6 +164,10 @@ class Simulation:
         self.s.q, self.s.u, self.winch.payout = self._initial_state()
         self.last: Evaluation = self.system.evaluate(0.0, self.s.q, self.s.u, self._inputs(0.0))
         self._gap, self._rate = self._contact_gaps(self.last)
+        if self._gap.size and np.any(self._gap < 0):
+            raise ScenarioError('initial.swing_angle', sc.initial.swing_angle,
+                                f'the boat would start {-np.min(self._gap):.3f} m inside the '
+                                'ship\'s side; increase initial.distance_boat_widths')
         self.s.min_clearance = self._clearance_of(self._gap)
 
     def _initial_state(self) -> tuple[np.ndarray, np.ndarray, float]:

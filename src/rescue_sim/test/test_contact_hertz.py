@@ -1,0 +1,104 @@
+"""Boat against the ship's side: Hertz compression and permanent-indentation restitution."""
+import math
+
+import numpy as np
+import pytest
+
+from rescue_sim.model import Simulation
+from rescue_sim.model import contact as ct
+from rescue_sim.model.reference_models import isolated
+
+
+def test_paper_materials_give_the_reference_stiffness():
+    e_star = ct.effective_modulus(55e9, 0.45, 200e9, 0.3)
+    assert e_star == pytest.approx(52.5e9, rel=0.005)
+    assert ct.hertz_stiffness(e_star, 1.1) == pytest.approx(7.34e10, rel=0.005)
+
+
+def test_unloading_work_is_e_squared_of_loading():
+    k, e, dm = 7.34e10, 0.8, 2e-3
+    d = np.linspace(0, dm, 20001)
+    load = ct.normal_force(d, np.ones_like(d), np.zeros_like(d), k, e)
+    unload = ct.normal_force(d, -np.ones_like(d), np.full_like(d, dm), k, e)
+    w_load, w_unload = np.trapezoid(load, d), np.trapezoid(unload, d)
+    assert w_unload / w_load == pytest.approx(e ** 2, rel=1e-4)
+
+
+def _drop(speed, restitution=0.8):
+    sc = isolated({'contact': {'enabled': True, 'points': [[0.0, 0.0, 0.0]], 'friction': 0.0,
+                               'restitution': restitution},
+                   'output_rate': 200.0})
+    sim = Simulation(sc)
+    y = sc.ship.beam / 2 + sc.contact.radius + 2e-3
+    sim.set_boat_state([0.0, y, 3.0], velocity=[0.0, -speed, 0.0], hooked=False)
+    sim.run(0.05)
+    events = sim.take_events()
+    return sc, sim, events
+
+
+@pytest.mark.parametrize('speed', [0.5, 1.0, 2.0, 3.5])
+def test_sphere_on_plate_restitution_penetration_force(speed):
+    sc, sim, events = _drop(speed)
+    phases = [e.phase for e in events]
+    assert phases == [ct.COMPRESSION, ct.RESTITUTION, ct.SEPARATED]
+    first, peak, sep = events
+    assert first.impact_velocity == pytest.approx(speed, rel=1e-3)
+    assert -sep.normal_velocity / first.impact_velocity == pytest.approx(0.8, rel=0.005)
+    e_star = sim.system.e_star
+    dm = ct.hertz_max_penetration(sc.boat.mass, speed, e_star, sc.contact.radius)
+    assert sep.max_penetration == pytest.approx(dm, rel=0.01)
+    assert sep.peak_force == pytest.approx(sim.system.k_hertz * dm ** 1.5, rel=0.01)
+    assert sep.permanent_indentation == pytest.approx(sep.max_penetration * (1 - 0.8 ** 2))
+    assert first.contact_id == peak.contact_id == sep.contact_id
+
+
+def test_contact_substep_resolves_the_impact():
+    sc, sim, events = _drop(3.5)
+    t_c = events[-1].time - events[0].time
+    assert t_c == pytest.approx(ct.hertz_contact_time(sc.boat.mass, 3.5, sim.system.e_star,
+                                                      sc.contact.radius) / 0.8 ** 0.0,
+                                rel=0.25)
+    assert t_c / sim.dt_contact > 40
+
+
+def test_start_inside_the_side_is_refused():
+    from rescue_sim.model import ScenarioError
+    sc = isolated({'contact': {'enabled': True},
+                   'initial': {'distance_boat_widths': 0.15, 'swing_angle': -0.3}})
+    with pytest.raises(ScenarioError, match='initial.swing_angle'):
+        Simulation(sc)
+
+
+def test_no_force_with_an_open_gap():
+    sc = isolated({'contact': {'enabled': True}})
+    sim = Simulation(sc)
+    assert np.all(sim.last.contact_normal_force == 0)
+    assert sim.output().clearance > 0
+
+
+def test_grazing_contact_has_no_nan_and_does_not_stick():
+    sc = isolated({'contact': {'enabled': True, 'points': [[0.0, 0.0, 0.0]], 'friction': 0.3},
+                   'output_rate': 100.0})
+    sim = Simulation(sc)
+    y = sc.ship.beam / 2 + sc.contact.radius - 1e-5      # touching by 10 um
+    sim.set_boat_state([0.0, y, 3.0], velocity=[1.0, -1e-4, 0.0], hooked=False)
+    out = sim.run(0.3)
+    assert all(np.all(np.isfinite(o.boat_velocity)) for o in out)
+    # Sliding along the side: the light touch must not stop the boat.
+    assert out[-1].boat_velocity[0] > 0.95
+
+
+def test_boat_swung_into_the_side_rebounds_with_e():
+    sc = isolated({'contact': {'enabled': True, 'friction': 0.0},
+                   'initial': {'distance_boat_widths': 0.2, 'swing_angle': 0.3},
+                   'output_rate': 100.0})
+    sim = Simulation(sc)
+    sim.run(3.0)
+    events = sim.take_events()
+    first = [e for e in events if e.phase == ct.COMPRESSION]
+    seps = {e.contact_id: e for e in events if e.phase == ct.SEPARATED}
+    assert first, 'the swing must reach the side'
+    for ev in first:
+        out = seps[ev.contact_id]
+        ratio = -out.normal_velocity / ev.impact_velocity
+        assert ratio == pytest.approx(0.8, rel=0.02)
