@@ -26,6 +26,7 @@ setup(
             'wave = rescue_sim.nodes.wave_node:main',
             'winch = rescue_sim.nodes.winch_node:main',
             'bringup = rescue_sim.nodes.bringup:main',
+            'recorder = rescue_sim.nodes.recorder_node:main',
             'rescue-sim = rescue_sim.cli.main:main',
         ],
     },

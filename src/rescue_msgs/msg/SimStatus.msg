@@ -5,5 +5,8 @@ float64 real_time_factor         # [-] simulated seconds per wall second over th
 string phase                     # "hanging", "lowering", "waterborne", "released" or "fault"
 uint64 steps                     # integrator steps since start
 uint32 contacts                  # contacts with the ship's side so far
+float64 max_contact_force        # [N] largest contact force so far
+float64 height_above_water       # [m] boat keel above the local wave surface (< 0 when wet)
+float64 buoyancy                 # [N] vertical buoyancy on the boat
 float64 min_clearance            # [m] smallest gap between boat and ship's side so far
 string message                   # fault reason or other human-readable note

@@ -118,6 +118,9 @@ def status_message(out, real_time_factor: float = 0.0) -> dict:
     return {'header': header(out.time), 'sim_time': _finite(out.time),
             'real_time_factor': float(real_time_factor), 'phase': out.phase,
             'steps': int(out.steps), 'contacts': int(out.contacts),
+            'max_contact_force': _finite(out.max_contact_force),
+            'height_above_water': _finite(out.keel_clearance),
+            'buoyancy': _finite(out.buoyancy),
             'min_clearance': float(clearance), 'message': out.message}
 
 

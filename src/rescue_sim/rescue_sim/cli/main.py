@@ -68,6 +68,13 @@ def cmd_node(args) -> int:
     return mod.main([sys.argv[0]] + args.ros_args) or 0
 
 
+def cmd_launch(args) -> int:
+    from .launch import run_launch
+    _load(args.scenario)
+    return run_launch(str(Path(args.scenario).resolve()), args.bag, args.real_time_factor,
+                      args.after, args.timeout)
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog='rescue-sim', description=__doc__,
                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
@@ -83,6 +90,15 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument('--storage', choices=['mcap', 'sqlite3'], default='mcap')
     r.add_argument('--progress', action='store_true', help='show a progress bar')
     r.set_defaults(func=cmd_run)
+    la = sub.add_parser('launch', help='run the nodes over DDS and lower the boat (make run)',
+                        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    la.add_argument('scenario', nargs='?', default=str(_default_scenario()))
+    la.add_argument('--bag', help='bag directory (default bags/launch_<time>)')
+    la.add_argument('--real-time-factor', type=float, default=1.0)
+    la.add_argument('--after', type=float, default=5.0,
+                    help='simulated seconds to keep running after the result')
+    la.add_argument('--timeout', type=float, default=300.0, help='wall seconds for the result')
+    la.set_defaults(func=cmd_launch)
     n = sub.add_parser('node', help='run a node, like `ros2 run rescue_sim NAME`')
     n.add_argument('name', choices=['physics', 'wave', 'winch', 'bringup', 'recorder'])
     n.add_argument('ros_args', nargs=argparse.REMAINDER)

@@ -1,0 +1,108 @@
+"""``rescue-sim launch``: the default launch over DDS, as ``make run`` runs it.
+
+Starts physics, wave, winch and recorder as separate processes (loopback DDS), then acts as
+the trainee's autopilot script: sends a LowerBoat goal (release when waterborne), prints the
+feedback, waits for the result and a few seconds more, stops the nodes (the recorder closes
+its bag on SIGINT) and prints a summary of the run and of the bag.
+"""
+from __future__ import annotations
+
+import datetime
+import os
+import sys
+import time
+from collections import Counter
+from pathlib import Path
+
+
+def run_launch(scenario: str, bag: str | None, rtf: float, after: float,
+               timeout: float) -> int:
+    import rclpy
+    from rclpy.action import ActionClient
+    from rclpy.node import Node
+    from rescue_msgs.action import LowerBoat
+    from rescue_msgs.msg import ContactEvent, SimStatus
+
+    from ..nodes.bringup import start_processes, stop_processes
+    from ..nodes.common import QOS
+
+    os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+    stamp = datetime.datetime.now().strftime('%Y%m%d-%H%M%S')
+    bag = bag or f'bags/launch_{stamp}'
+    common = ['-p', f'scenario:={scenario}']
+    sim_time = ['-p', 'use_sim_time:=true']
+    procs = start_processes(['physics', 'wave', 'winch', 'recorder'], common, {
+        'physics': ['-p', 'winch_mode:=manual', '-p', f'real_time_factor:={rtf}'],
+        'wave': sim_time, 'winch': sim_time, 'recorder': sim_time + ['-p', f'output:={bag}']})
+    rclpy.init()
+    node = Node('launch_autopilot')
+    status = {}
+    contacts = []
+    node.create_subscription(SimStatus, '/sim/status', lambda m: status.update(last=m),
+                             QOS['reliable'])
+    node.create_subscription(ContactEvent, '/contact', contacts.append, QOS['reliable'])
+    client = ActionClient(node, LowerBoat, '/lower_boat')
+    code = 0
+    result = None
+    try:
+        if not client.wait_for_server(timeout_sec=30.0):
+            print('launch: /lower_boat not available after 30 s', file=sys.stderr)
+            return 1
+        printed = [-1.0]
+
+        def feedback(fb):
+            f = fb.feedback
+            st = status.get('last')
+            t = st.sim_time if st else 0.0
+            if t - printed[0] >= 2.0:
+                printed[0] = t
+                print(f'  t = {t:6.2f} s  {f.phase:10s} keel {f.height_above_water:6.2f} m '
+                      f'above water, tension {f.tension / 1e3:6.1f} kN')
+        print(f'launch: lowering the boat ({scenario})')
+        goal = client.send_goal_async(LowerBoat.Goal(speed=0.0, release_when_waterborne=True),
+                                      feedback_callback=feedback)
+        rclpy.spin_until_future_complete(node, goal, timeout_sec=30.0)
+        handle = goal.result()
+        if handle is None or not handle.accepted:
+            print('launch: LowerBoat goal rejected', file=sys.stderr)
+            return 1
+        fut = handle.get_result_async()
+        deadline = time.monotonic() + timeout
+        while not fut.done() and time.monotonic() < deadline:
+            rclpy.spin_once(node, timeout_sec=0.1)
+        if not fut.done():
+            print('launch: no result within the time limit', file=sys.stderr)
+            return 1
+        result = fut.result().result
+        t_end = (status['last'].sim_time if 'last' in status else 0.0) + after
+        wall_end = time.monotonic() + after / max(rtf, 0.1) + 10.0
+        while time.monotonic() < wall_end:
+            rclpy.spin_once(node, timeout_sec=0.1)
+            if 'last' in status and status['last'].sim_time >= t_end:
+                break
+        code = 0 if result.success else 1
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+        exit_codes = stop_processes(procs)
+    st = status.get('last')
+    print('\nlaunch summary')
+    if result is not None:
+        print(f'  result        {"success" if result.success else "failed"}: {result.message} '
+              f'after {result.duration:.2f} s of lowering')
+    if st is not None:
+        print(f'  final phase   {st.phase} at t = {st.sim_time:.2f} s '
+              f'(real-time factor {st.real_time_factor:.2f})')
+        print(f'  contacts      {st.contacts} (max force {st.max_contact_force / 1e3:.1f} kN)')
+        print(f'  min clearance {st.min_clearance:.2f} m to the ship\'s side')
+    print(f'  node exits    {dict(zip(["physics", "wave", "winch", "recorder"], exit_codes))}')
+    if Path(bag, 'metadata.yaml').exists():
+        from ..bag import read_messages
+        counts = Counter(topic for topic, _, _ in read_messages(bag))
+        print(f'  bag           {bag}: {sum(counts.values())} messages')
+        for topic in sorted(counts):
+            print(f'                {topic:14s} {counts[topic]}')
+    else:
+        print(f'  bag           {bag} was not closed properly', file=sys.stderr)
+        code = 1
+    return code

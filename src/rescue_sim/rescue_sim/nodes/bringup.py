@@ -1,0 +1,110 @@
+"""``bringup``: physics, wave and winch (and the recorder) together.
+
+In one process on a MultiThreadedExecutor by default, or as separate processes with
+``--processes`` (each one `lib/rescue_sim/<node>`, as ``ros2 run`` would start it).
+ROS arguments after ``--ros-args`` go to every node (e.g. ``-p scenario:=my.yaml``).
+DDS stays on loopback: ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST is set when missing.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import signal
+import subprocess
+import time
+import sys
+
+NODES = ['physics', 'wave', 'winch']
+
+
+def executable(name: str) -> str:
+    """Path of a rescue_sim executable, resolved like ``ros2 run`` does."""
+    from ament_index_python.packages import get_package_prefix
+    return os.path.join(get_package_prefix('rescue_sim'), 'lib', 'rescue_sim', name)
+
+
+def loopback_env() -> dict:
+    """The environment for child nodes, with discovery kept on this machine."""
+    env = dict(os.environ)
+    env.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+    if env['ROS_AUTOMATIC_DISCOVERY_RANGE'] != 'LOCALHOST':
+        print('bringup: ROS_AUTOMATIC_DISCOVERY_RANGE is not LOCALHOST; DDS may leave this '
+              'machine', file=sys.stderr)
+    return env
+
+
+def start_processes(names: list[str], ros_args: list[str], extra: dict | None = None
+                    ) -> list[subprocess.Popen]:
+    """Start each node as its own process; ``extra`` maps node -> more ros args."""
+    procs = []
+    for name in names:
+        args = [executable(name), '--ros-args', *ros_args, *(extra or {}).get(name, [])]
+        procs.append(subprocess.Popen(args, env=loopback_env()))
+    return procs
+
+
+def stop_processes(procs: list[subprocess.Popen], timeout: float = 10.0) -> list[int]:
+    """SIGINT each process, wait, and kill what is left; return the exit codes."""
+    for p in procs:
+        if p.poll() is None:
+            p.send_signal(signal.SIGINT)
+    codes = []
+    for p in procs:
+        try:
+            codes.append(p.wait(timeout=timeout))
+        except subprocess.TimeoutExpired:
+            p.kill()
+            codes.append(p.wait())
+    return codes
+
+
+def main(argv=None) -> int:
+    argv = list(sys.argv if argv is None else argv)
+    if '--ros-args' in argv:
+        i = argv.index('--ros-args')
+        own, ros_args = argv[1:i], argv[i + 1:]
+    else:
+        own, ros_args = argv[1:], []
+    parser = argparse.ArgumentParser(prog='bringup', description=__doc__,
+                                     formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    parser.add_argument('--processes', action='store_true', help='one process per node')
+    parser.add_argument('--record', action='store_true', help='also start the recorder')
+    args = parser.parse_args(own)
+    names = NODES + (['recorder'] if args.record else [])
+    os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+    if args.processes:
+        procs = start_processes(names, ros_args)
+        try:
+            while all(p.poll() is None for p in procs):
+                time.sleep(0.2)
+        except KeyboardInterrupt:
+            pass
+        codes = stop_processes(procs)
+        return max(codes) if codes else 0
+    import rclpy
+    from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+    from .physics_node import PhysicsNode
+    from .recorder_node import RecorderNode
+    from .wave_node import WaveNode
+    from .winch_node import WinchNode
+    rclpy.init(args=['bringup', '--ros-args', *ros_args])
+    nodes = []
+    try:
+        classes = {'physics': PhysicsNode, 'wave': WaveNode, 'winch': WinchNode,
+                   'recorder': RecorderNode}
+        nodes = [classes[n]() for n in names]
+        executor = MultiThreadedExecutor()
+        for n in nodes:
+            executor.add_node(n)
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        for n in nodes:
+            n.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,74 @@
+"""Shared bits of the rescue_sim nodes: QoS profiles, message classes, parameters, main()."""
+from __future__ import annotations
+
+import importlib
+from pathlib import Path
+
+import rclpy
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
+from rclpy.executors import ExternalShutdownException
+from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
+                       qos_profile_sensor_data)
+
+#: QoS of each topic kind (rescue_sim.topics.Topic.qos).
+QOS = {
+    'sensor': qos_profile_sensor_data,
+    'reliable': QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE,
+                           durability=DurabilityPolicy.VOLATILE,
+                           history=HistoryPolicy.KEEP_LAST),
+    'latched': QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                          durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                          history=HistoryPolicy.KEEP_LAST),
+    'clock': QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
+                        durability=DurabilityPolicy.VOLATILE, history=HistoryPolicy.KEEP_LAST),
+    'tf': QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
+                     durability=DurabilityPolicy.VOLATILE, history=HistoryPolicy.KEEP_LAST),
+}
+
+
+def msg_class(msgtype: str):
+    """The rclpy class of 'pkg/msg/Name'."""
+    pkg, kind, name = msgtype.split('/')
+    return getattr(importlib.import_module(f'{pkg}.{kind}'), name)
+
+
+def default_scenario_path() -> str:
+    """The installed config/default.yaml (or the source tree's)."""
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        p = Path(get_package_share_directory('rescue_sim')) / 'config' / 'default.yaml'
+        if p.exists():
+            return str(p)
+    except Exception:  # noqa: BLE001
+        pass
+    return str(Path(__file__).resolve().parents[2] / 'config' / 'default.yaml')
+
+
+def describe(text: str, *, lo: float | None = None, hi: float | None = None,
+             integer: bool = False, read_only: bool = False) -> ParameterDescriptor:
+    """A ParameterDescriptor with a description and an optional range."""
+    d = ParameterDescriptor(description=text, read_only=read_only)
+    if lo is not None and hi is not None:
+        if integer:
+            d.integer_range = [IntegerRange(from_value=int(lo), to_value=int(hi), step=1)]
+        else:
+            d.floating_point_range = [FloatingPointRange(from_value=float(lo),
+                                                         to_value=float(hi), step=0.0)]
+    return d
+
+
+def run_node(node_factory, args=None) -> int:
+    """Init rclpy, spin one node, and exit 0 on Ctrl-C or SIGTERM."""
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = node_factory()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        if rclpy.ok():
+            rclpy.try_shutdown()
+    return 0

@@ -1,0 +1,290 @@
+"""``physics`` node: steps the coupled model at a fixed rate and publishes the scene.
+
+Publishes (frame ``world`` throughout, see rescue_sim.topics): /ship/pose, /boat/pose,
+/boat/twist, /boat/accel, /boom/nodes, /sling/state, /contact, /sim/status, /clock, /tf
+(world -> ship, boom_tip, boat) and /markers. Subscribes /winch/command and /sea_state.
+Services ~/reset (std_srvs/Trigger) and ~/pause (std_srvs/SetBool). The timer runs on the
+steady clock; messages are stamped with simulation time, which /clock publishes.
+"""
+from __future__ import annotations
+
+import math
+import sys
+import time
+
+import numpy as np
+import rclpy
+from geometry_msgs.msg import TransformStamped
+from rcl_interfaces.msg import SetParametersResult
+from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
+from rescue_msgs.msg import SeaState, WinchCommand
+from std_srvs.srv import SetBool, Trigger
+from tf2_msgs.msg import TFMessage
+from visualization_msgs.msg import Marker, MarkerArray
+
+from .common import QOS, default_scenario_path, describe, msg_class, run_node
+from ..model import (ScenarioError, Sea, Simulation, SimulationFault, WaveComponents,
+                     load_scenario, with_overrides)
+from ..topics import (TOPICS, accel_message, contact_message, header, stamp, state_messages,
+                      status_message, to_rclpy)
+
+MARKER_RATE = 10.0  # [Hz]
+
+
+class PhysicsNode(Node):
+    """Translate between ROS and rescue_sim.model.Simulation."""
+
+    def __init__(self):
+        super().__init__('physics')
+        self.scenario_path = self.declare_parameter(
+            'scenario', default_scenario_path(),
+            describe('scenario YAML file', read_only=True)).value
+        self.rate = self.declare_parameter(
+            'rate', 50.0, describe('publish (and output) rate [Hz]', lo=1.0, hi=1000.0)).value
+        self.rtf = self.declare_parameter(
+            'real_time_factor', 1.0,
+            describe('simulated seconds per wall second, 0 = as fast as possible',
+                     lo=0.0, hi=1000.0)).value
+        seed = self.declare_parameter(
+            'seed', -1, describe('wave seed, -1 = the scenario\'s', lo=-1, hi=2**31 - 1,
+                                 integer=True, read_only=True)).value
+        winch_mode = self.declare_parameter(
+            'winch_mode', '', describe('override winch.mode: autopilot | hold | manual '
+                                       '(empty = the scenario\'s)', read_only=True)).value
+        overrides = {'output_rate': float(self.rate)}
+        if seed >= 0:
+            overrides['seed'] = int(seed)
+        if winch_mode:
+            overrides['winch'] = {'mode': winch_mode}
+        try:
+            self.scenario = with_overrides(load_scenario(self.scenario_path), overrides)
+        except (ScenarioError, OSError) as exc:
+            self.get_logger().fatal(f'cannot load scenario {self.scenario_path}: {exc}')
+            raise SystemExit(2) from None
+        self.sim = Simulation(self.scenario)
+        self.paused = False
+        self._last_command: tuple[int, float] | None = None
+        self.pubs = {name: self.create_publisher(msg_class(t.msgtype), name, QOS[t.qos])
+                     for name, t in TOPICS.items() if name != '/sea_state'}
+        self.msg_types = {name: msg_class(t.msgtype) for name, t in TOPICS.items()}
+        self.tf_pub = self.create_publisher(TFMessage, '/tf', QOS['tf'])
+        self.marker_pub = self.create_publisher(MarkerArray, '/markers', 10)
+        self.create_subscription(WinchCommand, '/winch/command', self.on_winch_command,
+                                 QOS['reliable'])
+        self.create_subscription(SeaState, '/sea_state', self.on_sea_state, QOS['latched'])
+        self.create_service(Trigger, '~/reset', self.on_reset)
+        self.create_service(SetBool, '~/pause', self.on_pause)
+        self.add_on_set_parameters_callback(self.on_parameters)
+        self._wall_mark = time.monotonic()
+        self._sim_mark = 0.0
+        self._rtf_measured = 0.0
+        self._last_marker = -math.inf
+        self.timer = None
+        self._make_timer()
+        self.publish(self.sim.output())
+        self.get_logger().info(
+            f'scenario {self.scenario_path}: {self.scenario.sea.spectrum} sea, boom '
+            f'{self.scenario.boom_length():.2f} m, gap {self.scenario.initial_gap():.2f} m; '
+            f'rate {self.rate} Hz, real-time factor {self.rtf}')
+
+    # -- timing ------------------------------------------------------------------------
+    def _make_timer(self) -> None:
+        if self.timer is not None:
+            self.destroy_timer(self.timer)
+        period = 1.0 / (self.rate * self.rtf) if self.rtf > 0 else 1e-4
+        self.timer = self.create_timer(period, self.on_tick,
+                                       clock=Clock(clock_type=ClockType.STEADY_TIME))
+
+    def on_parameters(self, params) -> SetParametersResult:
+        for p in params:
+            if p.name == 'rate':
+                if not isinstance(p.value, float) or not 1.0 <= p.value <= 1000.0:
+                    return SetParametersResult(successful=False,
+                                               reason='rate: must be a float in [1, 1000] Hz')
+            if p.name == 'real_time_factor':
+                if not isinstance(p.value, float) or not 0.0 <= p.value <= 1000.0:
+                    return SetParametersResult(
+                        successful=False, reason='real_time_factor: must be a float in '
+                                                 '[0, 1000]')
+        for p in params:
+            if p.name == 'rate':
+                self.rate = p.value
+                self.sim.output_interval = 1.0 / p.value
+            elif p.name == 'real_time_factor':
+                self.rtf = p.value
+        if any(p.name in ('rate', 'real_time_factor') for p in params):
+            self._make_timer()
+        return SetParametersResult(successful=True)
+
+    # -- stepping ----------------------------------------------------------------------
+    def on_tick(self) -> None:
+        if self.paused or self.sim.s.fault:
+            return
+        try:
+            out = self.sim.advance()
+        except SimulationFault as exc:
+            self.get_logger().error(f'simulation fault, stepping stopped: {exc}')
+            out = self.sim.output()
+            out.phase = 'fault'
+            out.message = str(exc)
+            self._publish_status(out)
+            return
+        for ev in self.sim.take_events():
+            self.pubs['/contact'].publish(to_rclpy(self.msg_types['/contact'],
+                                                   contact_message(ev)))
+        for smp in self.sim.take_accel_samples():
+            if abs(smp.time - out.time) > 1e-9:
+                self.pubs['/boat/accel'].publish(to_rclpy(
+                    self.msg_types['/boat/accel'],
+                    accel_message(smp.time, smp.accel, np.zeros(3))))
+        self.publish(out)
+
+    def publish(self, out) -> None:
+        now = time.monotonic()
+        if now - self._wall_mark >= 1.0:
+            self._rtf_measured = (out.time - self._sim_mark) / (now - self._wall_mark)
+            self._wall_mark, self._sim_mark = now, out.time
+        msgs = state_messages(out)
+        msgs['/sim/status'] = status_message(out, self._rtf_measured)
+        for topic, data in msgs.items():
+            self.pubs[topic].publish(to_rclpy(self.msg_types[topic], data))
+        self._publish_tf(out)
+        if out.time - self._last_marker >= 1.0 / MARKER_RATE - 1e-9:
+            self._last_marker = out.time
+            self.marker_pub.publish(self._markers(out))
+
+    def _publish_status(self, out) -> None:
+        self.pubs['/sim/status'].publish(to_rclpy(self.msg_types['/sim/status'],
+                                                  status_message(out, 0.0)))
+
+    def _publish_tf(self, out) -> None:
+        tfs = []
+        for child, pos, quat in (('ship', out.ship_position, out.ship_quaternion),
+                                 ('boom_tip', out.boom_nodes[-1], (1.0, 0.0, 0.0, 0.0)),
+                                 ('boat', out.boat_position, out.boat_quaternion)):
+            t = TransformStamped()
+            t.header.stamp.sec, t.header.stamp.nanosec = _stamp_parts(out.time)
+            t.header.frame_id = 'world'
+            t.child_frame_id = child
+            t.transform.translation.x, t.transform.translation.y, \
+                t.transform.translation.z = (float(v) for v in pos)
+            t.transform.rotation.w, t.transform.rotation.x, t.transform.rotation.y, \
+                t.transform.rotation.z = (float(v) for v in quat)
+            tfs.append(t)
+        self.tf_pub.publish(TFMessage(transforms=tfs))
+
+    def _markers(self, out) -> MarkerArray:
+        sc = self.scenario
+        arr = MarkerArray()
+        hdr = header(out.time)
+
+        def marker(mid, kind, ns, rgba):
+            m = Marker()
+            m.header.stamp.sec, m.header.stamp.nanosec = _stamp_parts(out.time)
+            m.header.frame_id = hdr['frame_id']
+            m.ns, m.id, m.type, m.action = ns, mid, kind, Marker.ADD
+            m.color.r, m.color.g, m.color.b, m.color.a = rgba
+            m.pose.orientation.w = 1.0
+            return m
+        hull = marker(0, Marker.CUBE, 'ship', (0.6, 0.6, 0.65, 0.6))
+        rot_ship = out.ship_quaternion
+        centre = np.array([0.0, 0.0, (sc.ship.depth - 2 * sc.ship.draft) / 2])
+        from ..model.rotations import quat_to_matrix
+        pos = out.ship_position + quat_to_matrix(rot_ship) @ centre
+        hull.pose.position.x, hull.pose.position.y, hull.pose.position.z = map(float, pos)
+        hull.pose.orientation.w, hull.pose.orientation.x, hull.pose.orientation.y, \
+            hull.pose.orientation.z = map(float, rot_ship)
+        hull.scale.x, hull.scale.y, hull.scale.z = (sc.ship.length_waterline, sc.ship.beam,
+                                                    sc.ship.depth)
+        boom = marker(1, Marker.LINE_STRIP, 'boom', (0.9, 0.5, 0.1, 1.0))
+        boom.scale.x = 0.15
+        boom.points = [_point(p) for p in out.boom_nodes]
+        sling = marker(2, Marker.LINE_LIST, 'sling', (0.1, 0.1, 0.1, 1.0))
+        sling.scale.x = 0.03
+        hook = out.boat_position + quat_to_matrix(out.boat_quaternion) @ np.array(
+            [0.0, 0.0, sc.boat.hook_offset])
+        sling.points = [_point(out.boom_nodes[-1]), _point(hook)] if out.hooked else []
+        boat = marker(3, Marker.CUBE, 'boat', (1.0, 0.4, 0.0, 0.9))
+        boat.pose.position.x, boat.pose.position.y, boat.pose.position.z = map(
+            float, out.boat_position)
+        boat.pose.orientation.w, boat.pose.orientation.x, boat.pose.orientation.y, \
+            boat.pose.orientation.z = map(float, out.boat_quaternion)
+        boat.scale.x, boat.scale.y, boat.scale.z = sc.boat.length, sc.boat.beam, sc.boat.height
+        arr.markers = [hull, boom, sling, boat]
+        return arr
+
+    # -- inputs ------------------------------------------------------------------------
+    def on_winch_command(self, msg: WinchCommand) -> None:
+        if msg.mode not in (WinchCommand.HOLD, WinchCommand.LOWER, WinchCommand.HOIST,
+                            WinchCommand.RELEASE):
+            self.get_logger().warning(f'winch command refused: mode: unknown mode {msg.mode}')
+            return
+        speed = float(msg.speed)
+        key = (int(msg.mode), speed)
+        if key == self._last_command and msg.mode != WinchCommand.RELEASE:
+            return                     # the winch node repeats its setpoint
+        ok, why = self.sim.command(int(msg.mode), speed if msg.mode in (1, 2) else None)
+        if key != self._last_command:
+            if ok:
+                self.get_logger().info(f'winch command: {why}')
+            else:
+                self.get_logger().warning(f'winch command refused: {why}')
+        self._last_command = key
+
+    def on_sea_state(self, msg: SeaState) -> None:
+        comps = msg.components
+        arr = np.array([[c.amplitude, c.omega, c.wavenumber, c.phase, c.direction]
+                        for c in comps], dtype=float).reshape(-1, 5)
+        if not np.all(np.isfinite(arr)) or np.any(arr[:, 0] < 0) or np.any(arr[:, 1:3] <= 0):
+            self.get_logger().error('sea state refused: components must be finite with '
+                                    'amplitude >= 0, omega > 0, wavenumber > 0')
+            return
+        if not math.isfinite(msg.ramp_time) or msg.ramp_time < 0:
+            self.get_logger().error(f'sea state refused: ramp_time: {msg.ramp_time}')
+            return
+        new = WaveComponents(arr[:, 0].copy(), arr[:, 1].copy(), arr[:, 2].copy(),
+                             arr[:, 3].copy(), arr[:, 4].copy())
+        cur = self.sim.sea.waves.components
+        if len(cur) == len(new) and all(np.array_equal(getattr(cur, f), getattr(new, f))
+                                        for f in ('amplitude', 'omega', 'phase', 'direction')):
+            return
+        sea = Sea.from_components(self.scenario, new, depth=float(msg.depth), ramp_time=0.0)
+        self.sim.set_sea(sea, ramp_time=float(msg.ramp_time))
+        self.get_logger().info(f'new sea ({msg.spectrum}, H {msg.height:.2f} m, T '
+                               f'{msg.period:.2f} s) blended in over {msg.ramp_time:.1f} s')
+
+    def on_reset(self, request, response):
+        self.sim.reset()
+        self._last_command = None
+        self.publish(self.sim.output())
+        response.success, response.message = True, 'simulation reset to t = 0'
+        return response
+
+    def on_pause(self, request, response):
+        self.paused = bool(request.data)
+        response.success = True
+        response.message = 'paused' if self.paused else 'running'
+        return response
+
+
+def _stamp_parts(t: float) -> tuple[int, int]:
+    s = stamp(t)
+    return s['sec'], s['nanosec']
+
+
+def _point(p):
+    from geometry_msgs.msg import Point
+    return Point(x=float(p[0]), y=float(p[1]), z=float(p[2]))
+
+
+def main(args=None) -> int:
+    """Run the physics node."""
+    return run_node(PhysicsNode, args)
+
+
+if __name__ == '__main__':
+    sys.exit(main(sys.argv))
+
+
+__all__ = ['PhysicsNode', 'main', 'rclpy']

@@ -1,0 +1,103 @@
+"""``wave`` node: owns the sea. Publishes /sea_state (transient local) and serves set_sea_state.
+
+The sea comes from the scenario's ``sea`` block (parameter ``scenario``) and ``seed``; a
+SetSeaState request is validated with the same rules as a scenario file (the error names
+the field), turned into a component list, and published with ``ramp_time`` so the physics
+blends it in. Frame of /sea_state: ``world``.
+"""
+from __future__ import annotations
+
+import math
+import sys
+
+from rclpy.node import Node
+from rescue_msgs.msg import SeaState
+from rescue_msgs.srv import SetSeaState
+
+from .common import QOS, default_scenario_path, describe, run_node
+from ..model import ScenarioError, load_scenario, with_overrides
+from ..model.waves import components_from_sea
+from ..topics import sea_state_message, to_rclpy
+
+
+class WaveNode(Node):
+    """Publish the sea and change it on request."""
+
+    def __init__(self):
+        super().__init__('wave')
+        path = self.declare_parameter('scenario', default_scenario_path(),
+                                      describe('scenario YAML file', read_only=True)).value
+        self.ramp_time = self.declare_parameter(
+            'ramp_time', 10.0, describe('default blend time of a new sea [s]',
+                                        lo=0.0, hi=600.0)).value
+        seed = self.declare_parameter('seed', -1, describe(
+            'wave seed, -1 = the scenario\'s', lo=-1, hi=2**31 - 1, integer=True,
+            read_only=True)).value
+        try:
+            sc = load_scenario(path)
+            if seed >= 0:
+                sc = with_overrides(sc, {'seed': int(seed)})
+        except (ScenarioError, OSError) as exc:
+            self.get_logger().fatal(f'cannot load scenario {path}: {exc}')
+            raise SystemExit(2) from None
+        self.scenario = sc
+        self.pub = self.create_publisher(SeaState, '/sea_state', QOS['latched'])
+        self.create_service(SetSeaState, 'set_sea_state', self.on_set_sea_state)
+        self.publish(sc, ramp_time=0.0)
+
+    def publish(self, sc, ramp_time: float) -> SeaState:
+        h, t = sc.sea_height_period()
+        comps = components_from_sea(sc.sea, h, t, sc.seed)
+        data = sea_state_message(0.0, sc.sea, h, t, comps, sc.seed)
+        data['ramp_time'] = float(ramp_time)
+        msg = to_rclpy(SeaState, data)
+        msg.header.stamp = self.get_clock().now().to_msg()
+        self.pub.publish(msg)
+        self.get_logger().info(f'sea: {sc.sea.spectrum}, H {h:.2f} m, T {t:.2f} s, '
+                               f'{len(comps)} components, ramp {ramp_time:.1f} s')
+        return msg
+
+    def on_set_sea_state(self, request, response):
+        req = request.sea
+        sea = {'spectrum': req.spectrum, 'direction': req.direction, 'depth': req.depth,
+               'gamma': req.gamma if req.gamma > 0 else self.scenario.sea.gamma,
+               'sea_state': None if req.sea_state_code == 255 else int(req.sea_state_code),
+               'height': req.height if req.height > 0 or req.spectrum == 'calm' else None,
+               'period': req.period if req.period > 0 else None,
+               'wavelength': req.wavelength if req.wavelength > 0 else None}
+        if req.spectrum == 'calm':
+            sea.update(height=0.0, period=None, wavelength=None)
+        for key in ('height', 'period', 'wavelength', 'direction', 'depth', 'gamma',
+                    'ramp_time'):
+            value = getattr(req, key)
+            if not math.isfinite(value):
+                response.accepted = False
+                response.message = f'sea.{key}: must be finite (got {value})'
+                return response
+        if req.ramp_time < 0:
+            response.accepted, response.message = False, 'sea.ramp_time: must be >= 0'
+            return response
+        overrides = {'sea': sea}
+        if req.seed > 0:
+            overrides['seed'] = int(req.seed)
+        try:
+            sc = with_overrides(self.scenario, overrides)
+        except ScenarioError as exc:
+            response.accepted, response.message = False, str(exc)
+            self.get_logger().warning(f'set_sea_state refused: {exc}')
+            return response
+        self.scenario = sc
+        ramp = req.ramp_time if req.ramp_time > 0 else self.ramp_time
+        self.publish(sc, ramp_time=ramp)
+        response.accepted = True
+        response.message = f'new sea published, blended in over {ramp:.1f} s'
+        return response
+
+
+def main(args=None) -> int:
+    """Run the wave node."""
+    return run_node(WaveNode, args)
+
+
+if __name__ == '__main__':
+    sys.exit(main(sys.argv))

@@ -1,0 +1,240 @@
+"""``winch`` node: the single point of control of the davit winch and the release hook.
+
+- /winch/operator (rescue_msgs/WinchCommand): operator tools; checked, then forwarded;
+- /winch/release (std_srvs/Trigger): open the hook (refused unless waterborne or on-load
+  release is allowed by the scenario);
+- /lower_boat (rescue_msgs/action/LowerBoat): autopilot scripts; lowers to the water and
+  optionally releases, with feedback and cancel;
+- publishes /winch/command for the physics node; reads /sim/status, /sling/state, /contact.
+"""
+from __future__ import annotations
+
+import math
+import sys
+import threading
+import time
+
+import rclpy
+from rclpy.action import ActionServer, CancelResponse, GoalResponse
+from rclpy.callback_groups import ReentrantCallbackGroup
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.node import Node
+from rescue_msgs.action import LowerBoat
+from rescue_msgs.msg import ContactEvent, SimStatus, SlingState, WinchCommand
+from std_srvs.srv import Trigger
+
+from .common import QOS, default_scenario_path, describe
+from ..model import ScenarioError, load_scenario
+
+POLL = 0.02          # [s] wall time between checks inside the action
+REPEAT = 0.2         # [s] the current setpoint is re-sent this often (late joiners, restarts)
+RELEASE_WAIT = 3.0   # [s] wall time the release service waits for the physics to confirm
+
+
+class WinchNode(Node):
+    """Validate and forward winch commands; run the LowerBoat action."""
+
+    def __init__(self):
+        super().__init__('winch')
+        path = self.declare_parameter('scenario', default_scenario_path(),
+                                      describe('scenario YAML file (winch limits)',
+                                               read_only=True)).value
+        self.timeout = self.declare_parameter(
+            'action_timeout', 600.0, describe('simulated seconds before a LowerBoat goal '
+                                              'aborts', lo=1.0, hi=1e5)).value
+        try:
+            self.scenario = load_scenario(path)
+        except (ScenarioError, OSError) as exc:
+            self.get_logger().fatal(f'cannot load scenario {path}: {exc}')
+            raise SystemExit(2) from None
+        self.cfg = self.scenario.winch
+        group = ReentrantCallbackGroup()
+        self.cmd_pub = self.create_publisher(WinchCommand, '/winch/command', QOS['reliable'])
+        self.create_subscription(WinchCommand, '/winch/operator', self.on_operator,
+                                 QOS['reliable'], callback_group=group)
+        self.create_subscription(SimStatus, '/sim/status', self.on_status, QOS['reliable'],
+                                 callback_group=group)
+        self.create_subscription(SlingState, '/sling/state', self.on_sling, QOS['sensor'],
+                                 callback_group=group)
+        self.create_subscription(ContactEvent, '/contact', self.on_contact, QOS['reliable'],
+                                 callback_group=group)
+        self.create_service(Trigger, '/winch/release', self.on_release, callback_group=group)
+        self.action = ActionServer(self, LowerBoat, '/lower_boat', self.execute,
+                                   goal_callback=self.on_goal, cancel_callback=self.on_cancel,
+                                   callback_group=group)
+        self.lock = threading.Lock()
+        self.setpoint: tuple[int, float] | None = None
+        self.create_timer(REPEAT, self.repeat, callback_group=group)
+        self.status: SimStatus | None = None
+        self.sling: SlingState | None = None
+        self.contacts = 0
+        self.max_force = 0.0
+
+    def destroy_node(self):
+        self.action.destroy()
+        return super().destroy_node()
+
+    # -- state from the physics ----------------------------------------------------------
+    def on_status(self, msg: SimStatus) -> None:
+        with self.lock:
+            self.status = msg
+
+    def on_sling(self, msg: SlingState) -> None:
+        with self.lock:
+            self.sling = msg
+
+    def on_contact(self, msg: ContactEvent) -> None:
+        with self.lock:
+            if msg.phase == ContactEvent.COMPRESSION:
+                self.contacts += 1
+            self.max_force = max(self.max_force, msg.peak_force)
+
+    # -- commands ----------------------------------------------------------------------
+    def check(self, mode: int, speed: float) -> str:
+        """Return '' when the command is within limits, else the reason (naming the field)."""
+        if mode not in (WinchCommand.HOLD, WinchCommand.LOWER, WinchCommand.HOIST,
+                        WinchCommand.RELEASE):
+            return f'mode: unknown mode {mode} (HOLD=0, LOWER=1, HOIST=2, RELEASE=3)'
+        if not math.isfinite(speed):
+            return f'speed: must be finite (got {speed})'
+        if speed < 0:
+            return f'speed: must be >= 0, the mode gives the direction (got {speed})'
+        if speed > self.cfg.max_speed:
+            return f'speed: {speed} m/s exceeds winch.max_speed {self.cfg.max_speed} m/s'
+        return ''
+
+    def send(self, mode: int, speed: float = 0.0) -> None:
+        """Make (mode, speed) the setpoint and publish it now (and every REPEAT s)."""
+        with self.lock:
+            self.setpoint = (mode, float(speed))
+        self._publish(mode, speed)
+
+    def _publish(self, mode: int, speed: float) -> None:
+        msg = WinchCommand(mode=mode, speed=float(speed))
+        msg.header.stamp = self.get_clock().now().to_msg()
+        self.cmd_pub.publish(msg)
+
+    def repeat(self) -> None:
+        """Re-send the setpoint: a command is a state, so a late or restarted physics
+        node still gets it. A release is repeated until the hook reports released."""
+        with self.lock:
+            sp, sling = self.setpoint, self.sling
+            if sp is not None and sp[0] == WinchCommand.RELEASE and sling is not None \
+                    and sling.hook_state == 'released':
+                sp = self.setpoint = (WinchCommand.HOLD, 0.0)
+        if sp is not None:
+            self._publish(*sp)
+
+    def on_operator(self, msg: WinchCommand) -> None:
+        why = self.check(msg.mode, msg.speed)
+        if why:
+            self.get_logger().warning(f'operator command refused: {why}')
+            return
+        self.send(msg.mode, msg.speed)
+
+    def on_release(self, request, response):
+        with self.lock:
+            sling, status = self.sling, self.status
+        if sling is not None and sling.hook_state == 'released':
+            response.success, response.message = True, 'hook already released'
+            return response
+        if self.cfg.release == 'never':
+            response.success, response.message = False, 'refused: winch.release is never'
+            return response
+        waterborne = status is not None and status.phase == 'waterborne'
+        if not waterborne and not self.cfg.on_load_release:
+            response.success = False
+            response.message = ('refused: boat not waterborne (hydrostatic interlock) and '
+                                'winch.on_load_release is false')
+            return response
+        self.send(WinchCommand.RELEASE)
+        deadline = time.monotonic() + RELEASE_WAIT
+        while time.monotonic() < deadline:
+            with self.lock:
+                if self.sling is not None and self.sling.hook_state == 'released':
+                    response.success, response.message = True, 'hook released'
+                    return response
+            time.sleep(POLL)
+        response.success, response.message = False, 'physics did not confirm the release'
+        return response
+
+    # -- action ------------------------------------------------------------------------
+    def on_goal(self, goal) -> GoalResponse:
+        speed = goal.speed if goal.speed > 0 else self.scenario.lowering_speed()
+        why = self.check(WinchCommand.LOWER, speed)
+        if why:
+            self.get_logger().warning(f'LowerBoat goal rejected: {why}')
+            return GoalResponse.REJECT
+        return GoalResponse.ACCEPT
+
+    def on_cancel(self, goal_handle) -> CancelResponse:
+        return CancelResponse.ACCEPT
+
+    def execute(self, goal_handle):
+        goal = goal_handle.request
+        speed = goal.speed if goal.speed > 0 else self.scenario.lowering_speed()
+        with self.lock:
+            contacts0, self.max_force = self.contacts, 0.0
+            t0 = self.status.sim_time if self.status else 0.0
+        self.send(WinchCommand.LOWER, speed)
+        released_sent = False
+        result = LowerBoat.Result()
+        while rclpy.ok():
+            with self.lock:
+                status, sling = self.status, self.sling
+                contacts, max_force = self.contacts - contacts0, self.max_force
+            if goal_handle.is_cancel_requested:
+                self.send(WinchCommand.HOLD)
+                goal_handle.canceled()
+                result.success, result.message = False, 'canceled; winch holding'
+                break
+            if status is not None:
+                fb = LowerBoat.Feedback(height_above_water=status.height_above_water,
+                                        tension=sling.tension if sling else 0.0,
+                                        phase=status.phase)
+                goal_handle.publish_feedback(fb)
+                result.duration = status.sim_time - t0
+                if status.phase == 'fault':
+                    goal_handle.abort()
+                    result.success, result.message = False, f'fault: {status.message}'
+                    break
+                if status.phase == 'waterborne' and goal.release_when_waterborne \
+                        and not released_sent:
+                    self.send(WinchCommand.RELEASE)
+                    released_sent = True
+                if status.phase == 'released' or (
+                        status.phase == 'waterborne' and not goal.release_when_waterborne):
+                    goal_handle.succeed()
+                    result.success = True
+                    result.message = f'boat {status.phase}'
+                    break
+                if status.sim_time - t0 > self.timeout:
+                    self.send(WinchCommand.HOLD)
+                    goal_handle.abort()
+                    result.success, result.message = False, 'timed out; winch holding'
+                    break
+            time.sleep(POLL)
+        result.contacts, result.max_contact_force = int(contacts), float(max_force)
+        return result
+
+
+def main(args=None) -> int:
+    """Run the winch node on a multi-threaded executor (the action waits in its own thread)."""
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = WinchNode()
+        executor = MultiThreadedExecutor()
+        executor.add_node(node)
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main(sys.argv))
