@@ -52,6 +52,13 @@ class PhysicsNode(Node):
         winch_mode = self.declare_parameter(
             'winch_mode', '', describe('override winch.mode: autopilot | hold | manual '
                                        '(empty = the scenario\'s)', read_only=True)).value
+        state_qos = self.declare_parameter(
+            'state_qos', 'sensor', describe('QoS of the high-rate state topics: sensor '
+                                            '(best effort) | reliable (for lossless '
+                                            'recording)', read_only=True)).value
+        if state_qos not in ('sensor', 'reliable'):
+            self.get_logger().fatal(f'state_qos: must be sensor or reliable (got {state_qos!r})')
+            raise SystemExit(2)
         overrides = {'output_rate': float(self.rate)}
         if seed >= 0:
             overrides['seed'] = int(seed)
@@ -65,7 +72,10 @@ class PhysicsNode(Node):
         self.sim = Simulation(self.scenario)
         self.paused = False
         self._last_command: tuple[int, float] | None = None
-        self.pubs = {name: self.create_publisher(msg_class(t.msgtype), name, QOS[t.qos])
+        def qos(kind):
+            return QOS['reliable_state'] if kind == 'sensor' and state_qos == 'reliable' \
+                else QOS[kind]
+        self.pubs = {name: self.create_publisher(msg_class(t.msgtype), name, qos(t.qos))
                      for name, t in TOPICS.items() if name != '/sea_state'}
         self.msg_types = {name: msg_class(t.msgtype) for name, t in TOPICS.items()}
         self.tf_pub = self.create_publisher(TFMessage, '/tf', QOS['tf'])

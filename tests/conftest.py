@@ -1,0 +1,115 @@
+"""Fixtures for the system tests: nodes as real processes over DDS, kept on loopback.
+
+Every process started here, and rclpy in the test process, runs with
+ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST and a ROS_DOMAIN_ID chosen for the test, so tests
+never see each other (or anything off this machine).
+"""
+from __future__ import annotations
+
+import itertools
+import os
+import random
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+import pytest
+
+rclpy = pytest.importorskip('rclpy', reason='system tests need the built workspace')
+
+REPO = Path(__file__).resolve().parents[1]
+CONFIG = REPO / 'src' / 'rescue_sim' / 'config'
+_domains = itertools.count(random.Random(os.getpid()).randrange(20, 150))
+
+
+def executable(name: str) -> str:
+    """Resolve a rescue_sim executable exactly as ``ros2 run rescue_sim NAME`` does."""
+    from ament_index_python.packages import get_package_prefix
+    return os.path.join(get_package_prefix('rescue_sim'), 'lib', 'rescue_sim', name)
+
+
+@pytest.fixture
+def ros_domain(monkeypatch):
+    """A fresh domain id for this test; loopback discovery for everything it starts."""
+    domain = str(next(_domains) % 200 + 10)
+    monkeypatch.setenv('ROS_DOMAIN_ID', domain)
+    monkeypatch.setenv('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+    return domain
+
+
+class Nodes:
+    """Start rescue_sim nodes as processes; stop them all at teardown."""
+
+    def __init__(self, tmp_path: Path):
+        self.procs: list[tuple[str, subprocess.Popen]] = []
+        self.tmp = tmp_path
+
+    def start(self, name: str, **params) -> subprocess.Popen:
+        args = [executable(name), '--ros-args']
+        for key, value in params.items():
+            if isinstance(value, bool):
+                value = 'true' if value else 'false'
+            args += ['-p', f'{key}:={value}']
+        env = dict(os.environ)
+        assert env['ROS_AUTOMATIC_DISCOVERY_RANGE'] == 'LOCALHOST'
+        log = open(self.tmp / f'{name}.log', 'w')
+        proc = subprocess.Popen(args, env=env, stdout=log, stderr=subprocess.STDOUT)
+        self.procs.append((name, proc))
+        return proc
+
+    def log(self, name: str) -> str:
+        return (self.tmp / f'{name}.log').read_text()
+
+    def stop(self, proc: subprocess.Popen, sig=signal.SIGINT, timeout: float = 10.0) -> int:
+        if proc.poll() is None:
+            proc.send_signal(sig)
+        try:
+            return proc.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            return proc.wait()
+
+    def stop_all(self) -> None:
+        for _, p in self.procs:
+            self.stop(p)
+
+
+@pytest.fixture
+def nodes(ros_domain, tmp_path):
+    n = Nodes(tmp_path)
+    yield n
+    n.stop_all()
+
+
+@pytest.fixture
+def probe(ros_domain):
+    """An rclpy node in the test process, on the test's domain."""
+    from rclpy.node import Node
+    ctx = rclpy.context.Context()
+    rclpy.init(context=ctx)
+    node = Node('test_probe', context=ctx)
+    from rclpy.executors import SingleThreadedExecutor
+    ex = SingleThreadedExecutor(context=ctx)
+    ex.add_node(node)
+    node.executor_ = ex
+    yield node
+    node.destroy_node()
+    ex.shutdown()
+    rclpy.shutdown(context=ctx)
+
+
+def spin_until(node, predicate, timeout: float) -> bool:
+    """Spin the probe until predicate() or timeout [s] of wall time."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if predicate():
+            return True
+        node.executor_.spin_once(timeout_sec=0.05)
+    return predicate()
+
+
+def spin_for(node, seconds: float) -> None:
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        node.executor_.spin_once(timeout_sec=0.02)
