@@ -24,3 +24,9 @@ fi
 cd "$here/ros2_ws"
 WS="$here/ros2_ws" colcon --log-base log build --base-paths ../src "${ignore[@]}" \
   --event-handlers console_cohesion- summary+ desktop_notification- status- terminal_title- "$@"
+# Compile the numba kernels into the install tree's cache once, so nodes start fast.
+set +u
+# shellcheck disable=SC1091
+source "$here/ros2_ws/install/setup.bash"
+set -u
+python -c "from rescue_sim.model.kernels import warm_up; warm_up()"

@@ -8,11 +8,11 @@ from __future__ import annotations
 
 import itertools
 import os
+from pathlib import Path
 import random
 import signal
 import subprocess
 import time
-from pathlib import Path
 
 import pytest
 

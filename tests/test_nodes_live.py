@@ -98,6 +98,7 @@ def test_set_sea_state_changes_the_ship_roll(nodes, probe):
 
 def test_contact_events_close_to_the_side_in_sea_state_5(nodes, probe, tmp_path):
     from rescue_msgs.msg import ContactEvent
+
     from rescue_sim.nodes.common import QOS
     path = tmp_path / 'ss5.yaml'
     path.write_text(yaml.safe_dump({'seed': 3, 'sea': {'spectrum': 'jonswap', 'sea_state': 5},
@@ -117,10 +118,11 @@ def test_contact_events_close_to_the_side_in_sea_state_5(nodes, probe, tmp_path)
 
 def test_live_topics_match_the_headless_bag(nodes, probe, tmp_path):
     from geometry_msgs.msg import PoseStamped
+
     from rescue_sim.bag import read_messages
     from rescue_sim.model import load_scenario
-    from rescue_sim.runner import run_headless
     from rescue_sim.nodes.common import QOS
+    from rescue_sim.runner import run_headless
     scenario = CONFIG / 'default.yaml'
     bag = tmp_path / 'headless'
     run_headless(load_scenario(scenario), bag=bag, duration=2.5)

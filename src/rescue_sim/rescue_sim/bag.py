@@ -9,12 +9,12 @@ import json
 import os
 from pathlib import Path
 
-from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, QosReliability
-from rosbags.interfaces import QosTime
+from rosbags.interfaces import (Qos, QosDurability, QosHistory, QosLiveliness, QosReliability,
+                                QosTime)
 from rosbags.rosbag2 import Reader, StoragePlugin, Writer
-from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+from rosbags.typesys import get_types_from_msg, get_typestore, Stores
 
-from .topics import TOPICS, to_rosbags
+from .topics import to_rosbags, TOPICS
 
 RESCUE_MSGS = ['WaveComponent', 'SeaState', 'ContactEvent', 'SlingState', 'WinchCommand',
                'SimStatus']
@@ -76,7 +76,7 @@ class BagWriter:
         for key, value in (metadata or {}).items():
             self.writer.set_custom_data(key, value if isinstance(value, str)
                                         else json.dumps(value))
-        self.counts = {name: 0 for name in self.conns}
+        self.counts = dict.fromkeys(self.conns, 0)
 
     def write(self, topic: str, t_ns: int, data: dict) -> None:
         """Serialize and write one message given as a nested dict."""

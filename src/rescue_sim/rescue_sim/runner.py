@@ -1,15 +1,15 @@
 """Headless runs: step the core as fast as it goes and record a rosbag2 bag (no ROS needed)."""
 from __future__ import annotations
 
-import math
-import time
 from dataclasses import dataclass, field
+import math
 from pathlib import Path
+import time
 
 import numpy as np
 import yaml
 
-from .model import Simulation, SimulationFault, scenario_to_dict
+from .model import scenario_to_dict, Simulation, SimulationFault
 from .topics import accel_message, contact_message, sea_state_message, state_messages
 
 
@@ -46,7 +46,7 @@ class RunSummary:
             f'phases        {phases}',
             f'final phase   {self.final_phase}' + (f' ({self.fault})' if self.fault else ''),
             f'contacts      {self.contacts} (max force {self.max_contact_force / 1e3:.1f} kN)',
-            f'min clearance {self.min_clearance:.2f} m to the ship\'s side',
+            f"min clearance {self.min_clearance:.2f} m to the ship's side",
             f'max tension   {self.max_tension / 1e3:.1f} kN, max boat acceleration '
             f'{self.max_boat_accel:.2f} m/s^2',
         ]
@@ -56,7 +56,7 @@ class RunSummary:
 def run_headless(scenario, *, bag: str | Path | None = None, duration: float | None = None,
                  storage: str = 'mcap', name: str = 'scenario', progress=None) -> RunSummary:
     """Run ``scenario`` for ``duration`` [s] (default: its own); record to ``bag`` if given."""
-    from .bag import BagWriter   # rosbags only when recording
+    from .bag import BagWriter  # rosbags only when recording
     sim = Simulation(scenario)
     duration = scenario.duration if duration is None else duration
     n_out = int(round(duration * scenario.output_rate))

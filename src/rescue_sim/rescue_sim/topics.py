@@ -11,8 +11,8 @@ child frames ``ship``, ``boom_tip`` and ``boat`` (bodies FLU at their reference 
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
+import math
 
 import numpy as np
 
@@ -138,9 +138,10 @@ def contact_message(ev) -> dict:
 def sea_state_message(t: float, sea_cfg, height: float, period: float, components,
                       seed: int) -> dict:
     """rescue_msgs/SeaState with its component list."""
-    wavelength = (2 * math.pi / float(np.interp(2 * math.pi / period, components.omega,
-                                                 components.k))
-                  if period > 0 and len(components) else 0.0)
+    wavelength = 0.0
+    if period > 0 and len(components):
+        k_p = float(np.interp(2 * math.pi / period, components.omega, components.k))
+        wavelength = 2 * math.pi / k_p
     if sea_cfg.spectrum == 'regular' and len(components):
         wavelength = 2 * math.pi / float(components.k[0])
     comps = [{'amplitude': float(a), 'omega': float(w), 'wavenumber': float(k),

@@ -3,11 +3,10 @@ import math
 
 import numpy as np
 import pytest
-from scipy import linalg
-
 from rescue_sim.model.boom import Boom, CANTILEVER_BETA_L
 from rescue_sim.model.reference_models import bisshopp_drucker
 from rescue_sim.model.scenario import BoomConfig
+from scipy import linalg
 
 
 def _beam(n, e=2.0e11, i=1.0e-6, a=1.0e-2, rho=7850.0, zeta=0.0):

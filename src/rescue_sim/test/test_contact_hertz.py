@@ -1,11 +1,9 @@
 """Boat against the ship's side: Hertz compression and permanent-indentation restitution."""
-import math
-
 import numpy as np
 import pytest
 
-from rescue_sim.model import Simulation
 from rescue_sim.model import contact as ct
+from rescue_sim.model import Simulation
 from rescue_sim.model.reference_models import isolated
 
 

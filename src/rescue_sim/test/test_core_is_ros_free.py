@@ -1,8 +1,8 @@
 """The physics core must not import ROS: any script can step it."""
 import ast
+from pathlib import Path
 import subprocess
 import sys
-from pathlib import Path
 
 MODEL = Path(__file__).resolve().parents[1] / 'rescue_sim' / 'model'
 

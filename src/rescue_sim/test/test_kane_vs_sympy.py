@@ -7,13 +7,12 @@ physical states (u = CG velocity in the world, angular velocity in the boat fram
 """
 import numpy as np
 import pytest
-import sympy as sm
-import sympy.physics.mechanics as me
-
 from rescue_sim.model import Simulation
 from rescue_sim.model.kane_assembly import Inputs
 from rescue_sim.model.reference_models import isolated
 from rescue_sim.model.rotations import quat_from_matrix
+import sympy as sm
+import sympy.physics.mechanics as me
 
 
 def _sympy_boat_on_spring():

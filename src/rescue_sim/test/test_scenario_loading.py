@@ -1,12 +1,12 @@
 """Scenario files: defaults from the paper's tables, strict errors naming the key path."""
 import math
+from pathlib import Path
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
 
-from rescue_sim.model import ScenarioError, load_scenario, scenario_from_dict
+from rescue_sim.model import load_scenario, scenario_from_dict, ScenarioError
 
 CONFIG = Path(__file__).resolve().parents[1] / 'config'
 

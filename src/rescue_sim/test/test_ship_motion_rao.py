@@ -4,9 +4,9 @@ import math
 import numpy as np
 import pytest
 
-from rescue_sim.model import Sea, scenario_from_dict
+from rescue_sim.model import scenario_from_dict, Sea
 from rescue_sim.model import waves as w
-from rescue_sim.model.ship_motion import ShipMotion, imo_roll_period
+from rescue_sim.model.ship_motion import imo_roll_period, ShipMotion
 
 
 def _ship(**ship):

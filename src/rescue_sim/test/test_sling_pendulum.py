@@ -5,8 +5,7 @@ import numpy as np
 import pytest
 
 from rescue_sim.model import Simulation
-from rescue_sim.model.reference_models import (compound_pendulum, isolated,
-                                               zero_crossing_periods)
+from rescue_sim.model.reference_models import compound_pendulum, isolated, zero_crossing_periods
 from rescue_sim.model.rotations import quat_from_euler
 from rescue_sim.model.winch import LOWER
 

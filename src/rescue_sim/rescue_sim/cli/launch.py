@@ -7,12 +7,12 @@ its bag on SIGINT) and prints a summary of the run and of the bag.
 """
 from __future__ import annotations
 
+from collections import Counter
 import datetime
 import os
+from pathlib import Path
 import sys
 import time
-from collections import Counter
-from pathlib import Path
 
 
 def run_launch(scenario: str, bag: str | None, rtf: float, after: float,
@@ -94,7 +94,7 @@ def run_launch(scenario: str, bag: str | None, rtf: float, after: float,
         print(f'  final phase   {st.phase} at t = {st.sim_time:.2f} s '
               f'(real-time factor {st.real_time_factor:.2f})')
         print(f'  contacts      {st.contacts} (max force {st.max_contact_force / 1e3:.1f} kN)')
-        print(f'  min clearance {st.min_clearance:.2f} m to the ship\'s side')
+        print(f"  min clearance {st.min_clearance:.2f} m to the ship's side")
     print(f'  node exits    {dict(zip(["physics", "wave", "winch", "recorder"], exit_codes))}')
     if Path(bag, 'metadata.yaml').exists():
         from ..bag import read_messages

@@ -2,8 +2,8 @@
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
+import sys
 
 
 def _default_scenario() -> Path:
@@ -18,7 +18,7 @@ def _default_scenario() -> Path:
 
 
 def _load(path: str):
-    from ..model import ScenarioError, load_scenario
+    from ..model import load_scenario, ScenarioError
     try:
         return load_scenario(path)
     except ScenarioError as exc:

@@ -7,8 +7,7 @@ One module per physical part: :mod:`.waves` (the sea), :mod:`.ship_motion` (RAOs
 API), :mod:`.scenario` (YAML schema). No ROS import anywhere in this package.
 """
 from ._checks import ScenarioError, SimulationFault
-from .scenario import (Scenario, load_scenario, scenario_from_dict, scenario_to_dict,
-                       with_overrides)
+from .scenario import load_scenario, Scenario, scenario_from_dict, scenario_to_dict, with_overrides
 from .sea import Sea
 from .simulation import Output, Simulation
 from .waves import WaveComponents, WaveField

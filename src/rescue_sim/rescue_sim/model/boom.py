@@ -103,12 +103,12 @@ class Boom:
         The row of node 0 is the reaction the root takes from the boom.
         """
         d = np.diff(x, axis=0)                           # (N, 3)
-        l = np.sqrt(np.einsum('ij,ij->i', d, d))
-        e = d / l[:, None]
+        seg = np.sqrt(np.einsum('ij,ij->i', d, d))
+        e = d / seg[:, None]
         dv = np.diff(v, axis=0)
         f = np.zeros_like(x)
         # Axial: T_i along e_i.
-        tension = self.k_axial * (l - self.l0)
+        tension = self.k_axial * (seg - self.l0)
         if damping and self.c_axial > 0:
             tension = tension + self.c_axial * np.einsum('ij,ij->i', e, dv)
         fe = tension[:, None] * e
@@ -117,10 +117,10 @@ class Boom:
         # Bending: joints j = 0..N-1 between e_{j-1} (t0 for j = 0) and e_j.
         ea = np.vstack([t0[None, :], e[:-1]])
         eb = e
-        la = np.concatenate([[1.0], l[:-1]])
+        la = np.concatenate([[1.0], seg[:-1]])
         c = np.einsum('ij,ij->i', ea, eb)
         # dc/d(d_b) = (e_a - c e_b) / l_b ; dc/d(d_a) = (e_b - c e_a) / l_a (not for j = 0).
-        gb = (ea - c[:, None] * eb) / l[:, None]
+        gb = (ea - c[:, None] * eb) / seg[:, None]
         ga = (eb - c[:, None] * ea) / la[:, None]
         kb = self.k_bend
         # F = -dU/dr = k dc/dr; segment b of joint j spans nodes j..j+1, segment a nodes j-1..j.
@@ -131,12 +131,12 @@ class Boom:
         f[1:-1] += fa[1:]
         f[:-2] -= fa[1:]
         if damping and np.any(self.c_bend > 0):
-            # w_j = de_b/dt - de_a/dt ; de/dt = (I - e e^T) dv / l.
-            edot = (dv - np.einsum('ij,ij->i', e, dv)[:, None] * e) / l[:, None]
+            # w_j = de_b/dt - de_a/dt ; de/dt = (I - e e^T) dv / seg.
+            edot = (dv - np.einsum('ij,ij->i', e, dv)[:, None] * e) / seg[:, None]
             ea_dot = np.vstack([t0_rate[None, :], edot[:-1]])
             w = self.c_bend[:, None] * (edot - ea_dot)
             # -dD/d(dv_b) = -P_b w / l_b ; -dD/d(dv_a) = +P_a w / l_a.
-            pb = (w - np.einsum('ij,ij->i', eb, w)[:, None] * eb) / l[:, None]
+            pb = (w - np.einsum('ij,ij->i', eb, w)[:, None] * eb) / seg[:, None]
             pa = (w - np.einsum('ij,ij->i', ea, w)[:, None] * ea) / la[:, None]
             f[1:] -= pb
             f[:-1] += pb
@@ -149,11 +149,11 @@ class Boom:
     def strain_energy(self, x: np.ndarray, t0: np.ndarray) -> float:
         """Elastic energy U [J] of node positions x (N+1, 3) with root tangent t0."""
         d = np.diff(x, axis=0)
-        l = np.linalg.norm(d, axis=1)
-        e = d / l[:, None]
+        seg = np.linalg.norm(d, axis=1)
+        e = d / seg[:, None]
         ea = np.vstack([t0[None, :], e[:-1]])
         c = np.einsum('ij,ij->i', ea, e)
-        return float(0.5 * self.k_axial * np.sum((l - self.l0) ** 2)
+        return float(0.5 * self.k_axial * np.sum((seg - self.l0) ** 2)
                      + np.sum(self.k_bend * (1 - c)))
 
     # ------------------------------------------------------------------------------

@@ -24,8 +24,8 @@ Contact lasts a few milliseconds: t_c = 2.87 (m^2 / (R E*^2 v))^(1/5) (Johnson e
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
+import math
 
 import numpy as np
 
@@ -48,7 +48,7 @@ def hertz_stiffness(e_star: float, radius: float) -> float:
 
 
 def hertz_max_penetration(mass: float, speed: float, e_star: float, radius: float) -> float:
-    """Peak indentation [m] of a sphere hitting a rigid plate: (15 m v^2 / (16 E* sqrt R))^(2/5)."""
+    """Peak indentation [m] of a sphere on a rigid plate: (15 m v^2 / (16 E* sqrt R))^(2/5)."""
     return (15 * mass * speed ** 2 / (16 * e_star * math.sqrt(radius))) ** 0.4
 
 

@@ -25,11 +25,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .boat import Hull, HydroLoads, hydro_loads
+from .boat import Hull, hydro_loads, HydroLoads
 from .boom import Boom
 from .constants import G
-from .contact import (ContactGeometry, ShipSide, contact_forces, effective_modulus,
-                      hertz_stiffness)
+from .contact import contact_forces, ContactGeometry, effective_modulus, hertz_stiffness, ShipSide
 from .rotations import cross, quat_rate, quat_step, quat_to_matrix
 from .ship_motion import ShipMotion, ShipState
 from .sling import Sling, SlingForce

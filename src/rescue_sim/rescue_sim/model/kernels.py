@@ -301,3 +301,16 @@ def pack_params(system, payout: float, payout_rate: float, hooked: bool,
 
 
 __all__ = ['fast_forces', 'fast_substeps', 'pack_params', 'HAVE_NUMBA']
+
+
+def warm_up() -> None:
+    """Compile (or load from numba's cache) the kernels on a tiny case."""
+    n = 2
+    p = np.zeros(20 + 3 * n)
+    p[0], p[3], p[4], p[6], p[12:16] = 1.0, 9.81, 1.0, 1.0, [1.0, 1.0, 1.0, 1.0]
+    p[16], p[20 + 2 * n:] = 0.5, 1.0
+    x = np.array([[0.5, 0.0, 0.0], [1.0, 0.0, 0.0]])
+    fast_substeps(1, 1e-4, np.array([1.0, 0.0, -1.0]), np.array([1.0, 0.0, 0.0, 0.0]), x,
+                  np.zeros(3), np.zeros(3), np.zeros((n, 3)), p,
+                  np.array([[0.0, 0, 0], [0, 0, 0], [0, 0, 0], [1, 0, 0], [0, 0, 0],
+                            [0, 0, 0], [0, 0, 0], [0, 0, 0]]), np.eye(3), np.zeros(6))

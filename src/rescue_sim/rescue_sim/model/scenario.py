@@ -1,4 +1,4 @@
-"""Scenario files: typed dataclasses whose defaults are the paper's Tables 1 and 2, and a strict YAML loader.
+"""Scenario files: typed dataclasses with the paper's Tables 1 and 2 as defaults; a strict loader.
 
 Every value is SI, angles in radians. Frames: ``world`` is inertial with its origin at the
 ship's midship on the still waterline, x toward the bow, y to port, z up (REP-103); ``ship``
@@ -26,12 +26,12 @@ Decisions where the paper is silent or inconsistent (also in the README):
 from __future__ import annotations
 
 import dataclasses
+from dataclasses import dataclass, field
 import math
+from pathlib import Path
 import types
 import typing
-from dataclasses import dataclass, field
-from pathlib import Path
-from typing import Any, Optional, Union, get_args, get_origin, get_type_hints
+from typing import Any, get_args, get_origin, get_type_hints, Optional, Union
 
 import yaml
 
@@ -132,7 +132,7 @@ class BoatConfig:
     mass: float = _p(2120.0, 'mass [kg]', lo=0.0, hi=1.0e6, lo_open=True)
     gm: float = _p(1.7, 'design transverse GM [m]; the simulated GM emerges from the hull and '
                    'is checked against it', lo=0.0, hi=20.0)
-    cg_offset: float = _p(0.2, 'CG below the hull\'s geometric centre [m]', lo=-5.0, hi=5.0)
+    cg_offset: float = _p(0.2, "CG below the hull's geometric centre [m]", lo=-5.0, hi=5.0)
     drag_coefficient_air: float = _p(0.5, 'drag coefficient in air [-]', lo=0.0, hi=10.0)
     drag_coefficient_water: float = _p(1.2, 'drag coefficient in water [-]', lo=0.0, hi=10.0)
     lift_coefficient: float = _p(0.4, 'lift coefficient [-]', lo=0.0, hi=10.0)
@@ -153,7 +153,7 @@ class InitialConfig:
                                                'explicit boom.length', lo=0.0, hi=20.0)
     height_above_water: float = _p(5.0, 'keel above still water at the start [m]',
                                    lo=0.0, hi=50.0)
-    swing_angle: float = _p(0.0, 'initial sling angle in the ship\'s transverse plane [rad], '
+    swing_angle: float = _p(0.0, "initial sling angle in the ship's transverse plane [rad], "
                             '+ outboard', lo=-1.2, hi=1.2)
 
 
@@ -171,7 +171,7 @@ class BoomConfig:
     root: Optional[list[float]] = _p(None, 'root position, ship frame [m]; null = 20 m aft of '
                                      'midship, 1 m inboard of the side, on deck', length=3)
     side: str = _p('port', 'port | starboard', choices=('port', 'starboard'))
-    youngs_modulus: float = _p(2.1e11, 'Young\'s modulus [Pa]', lo=1.0e6, hi=1.0e13)
+    youngs_modulus: float = _p(2.1e11, "Young's modulus [Pa]", lo=1.0e6, hi=1.0e13)
     second_moment: float = _p(2.0e-4, 'second moment of area [m^4]', lo=1.0e-10, hi=10.0)
     area: float = _p(1.3e-2, 'cross-section area [m^2]', lo=1.0e-7, hi=10.0)
     density: float = _p(7850.0, 'material density [kg/m^3]', lo=1.0, hi=3.0e4)
@@ -186,7 +186,7 @@ class SlingConfig:
     length: Optional[float] = _p(None, 'initial unstretched length [m]; null = from '
                                  'initial.height_above_water', lo=0.05, hi=200.0)
     diameter: float = _p(0.018, 'wire diameter [m]', lo=0.001, hi=0.2)
-    youngs_modulus: float = _p(1.0e11, 'Young\'s modulus on the metallic area [Pa]',
+    youngs_modulus: float = _p(1.0e11, "Young's modulus on the metallic area [Pa]",
                                lo=1.0e6, hi=1.0e13)
     fill_factor: float = _p(0.58, 'metallic area / (pi d^2 / 4) [-] (6x36 IWRC: 0.56-0.60)',
                             lo=0.1, hi=1.0)
@@ -204,7 +204,7 @@ class WinchConfig:
     speed: Optional[float] = _p(None, 'lowering speed [m/s]; null = LSA Code minimum '
                                 '0.4 + 0.02 H (H = davit head above water)', lo=0.0,
                                 hi=5.0, lo_open=True)
-    max_speed: float = _p(1.3, 'speed limit of the winch [m/s] (the Administration\'s '
+    max_speed: float = _p(1.3, "speed limit of the winch [m/s] (the Administration's "
                           'choice; fast rescue boats: 1.0)', lo=0.01, hi=5.0)
     hoist_speed: float = _p(0.8, 'default hoisting speed [m/s]', lo=0.01, hi=5.0)
     acceleration: float = _p(0.5, 'wire acceleration limit [m/s^2]', lo=0.01, hi=20.0)
@@ -221,14 +221,14 @@ class WinchConfig:
 class ContactConfig:
     """Boat against the ship's side: Hertz compression, permanent-indentation restitution."""
 
-    enabled: bool = _p(True, 'compute contact with the ship\'s side')
-    radius: float = _p(1.1, 'contact sphere radius [m] (half the boat\'s beam)', lo=0.01,
+    enabled: bool = _p(True, "compute contact with the ship's side")
+    radius: float = _p(1.1, "contact sphere radius [m] (half the boat's beam)", lo=0.01,
                        hi=20.0)
     points: list[list[float]] = _p([[1.7, 0.0, 0.2], [0.0, 0.0, 0.2], [-1.7, 0.0, 0.2]],
                                    'contact sphere centres, boat frame [m]')
-    youngs_modulus_boat: float = _p(55.0e9, 'boat Young\'s modulus [Pa]', lo=1.0e5, hi=1.0e13)
+    youngs_modulus_boat: float = _p(55.0e9, "boat Young's modulus [Pa]", lo=1.0e5, hi=1.0e13)
     poisson_boat: float = _p(0.45, 'boat Poisson ratio [-]', lo=0.0, hi=0.5)
-    youngs_modulus_ship: float = _p(200.0e9, 'ship Young\'s modulus [Pa]', lo=1.0e5,
+    youngs_modulus_ship: float = _p(200.0e9, "ship Young's modulus [Pa]", lo=1.0e5,
                                     hi=1.0e13)
     poisson_ship: float = _p(0.3, 'ship Poisson ratio [-]', lo=0.0, hi=0.5)
     restitution: float = _p(0.8, 'coefficient of restitution e [-]', lo=0.05, hi=1.0)

@@ -8,13 +8,13 @@ neglected in velocities (ramp times are many wave periods).
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
+import math
 
 import numpy as np
 
-from .ship_motion import ShipMotion, ShipState, rotation_zyx
-from .waves import WaveComponents, WaveField, WaveKinematics, components_from_sea
+from .ship_motion import rotation_zyx, ShipMotion, ShipState
+from .waves import components_from_sea, WaveComponents, WaveField, WaveKinematics
 
 
 @dataclass

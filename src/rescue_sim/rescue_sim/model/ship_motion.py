@@ -10,7 +10,8 @@ Degrees of freedom about the origin of the ``world`` frame (midship on the water
 - surge, sway: the water particle's horizontal excursion at half draft,
   :math:`X = i a e^{-kT/2}` along the wave direction (the ship follows long waves);
 - heave: box-hull strip estimate, Froude-Krylov on the bottom over a 1-DOF oscillator,
-  :math:`H_3 = C_{33} e^{-kT} s(k_x L/2) s(k_y B/2) / (C_{33} - \\omega^2 M_{33} + i\\omega B_{33})`
+  :math:`H_3 = C_{33} e^{-kT} s(k_x L/2) s(k_y B/2)
+  / (C_{33} - \\omega^2 M_{33} + i\\omega B_{33})`
   with s(x) = sin x / x, so H_3 -> 1 as omega -> 0 (Jensen, Mansour & Olsen 2004, simplified);
 - roll: effective-slope model :math:`\\ddot\\phi + 2\\zeta\\omega_4\\dot\\phi + \\omega_4^2\\phi
   = \\omega_4^2 \\gamma\\, \\partial\\eta/\\partial y` (positive roll lifts the port side);
@@ -24,8 +25,8 @@ The roll natural period is the IMO IS Code's :math:`T_\\phi = 2 C B / \\sqrt{GM}
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
+import math
 
 import numpy as np
 

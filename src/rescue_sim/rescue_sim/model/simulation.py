@@ -11,19 +11,19 @@ Launch phases: ``hanging`` (winch holding), ``lowering``, ``waterborne`` (buoyan
 """
 from __future__ import annotations
 
+from dataclasses import dataclass, field
 import logging
 import math
-from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._checks import ScenarioError, SimulationFault, check_finite_state
-from .contact import ContactEvent, ContactTracker, contact_substep
-from .integrators import MultiRate, create_scheme
+from ._checks import check_finite_state, ScenarioError, SimulationFault
+from .contact import contact_substep, ContactEvent, ContactTracker
+from .integrators import create_scheme, MultiRate
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
 from .rotations import quat_from_euler, quat_from_matrix, quat_to_matrix
 from .sea import Sea
-from .winch import HOIST, HOLD, LOWER, RELEASE, CommandError, Hook, Winch
+from .winch import CommandError, HOIST, HOLD, Hook, LOWER, RELEASE, Winch
 
 LOG = logging.getLogger(__name__)
 
@@ -167,7 +167,7 @@ class Simulation:
         if self._gap.size and np.any(self._gap < 0):
             raise ScenarioError('initial.swing_angle', sc.initial.swing_angle,
                                 f'the boat would start {-np.min(self._gap):.3f} m inside the '
-                                'ship\'s side; increase initial.distance_boat_widths')
+                                "ship's side; increase initial.distance_boat_widths")
         self.s.min_clearance = self._clearance_of(self._gap)
 
     def _initial_state(self) -> tuple[np.ndarray, np.ndarray, float]:
@@ -374,7 +374,8 @@ class Simulation:
         except CommandError as exc:
             return False, str(exc)
         self.s.lowering_started = True
-        return True, f'winch {("hold", "lower", "hoist")[mode]} at {abs(self.winch.target):.3f} m/s'
+        name = ('hold', 'lower', 'hoist')[mode]
+        return True, f'winch {name} at {abs(self.winch.target):.3f} m/s'
 
     def set_sea(self, sea: Sea, ramp_time: float = 0.0) -> None:
         """Blend a new sea in over ``ramp_time`` [s] from now (linear superposition)."""

@@ -12,8 +12,8 @@ tip node of the boom, light and tied to the wire, is bounded by the boom's own a
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
+import math
 
 import numpy as np
 

@@ -1,8 +1,10 @@
-"""Linear (Airy) waves: dispersion, spectra, seeded random-phase synthesis and vectorized kinematics.
+"""Linear (Airy) waves: dispersion, spectra, seeded random-phase synthesis, vectorized kinematics.
 
 Sign convention (world frame, z up, still water at z = 0): each component is
 
-.. math:: \\eta = a \\cos\\theta, \\quad \\theta = k (x\\cos\\beta + y\\sin\\beta) - \\omega t + \\varphi
+.. math::
+    \\eta = a \\cos\\theta, \\quad
+    \\theta = k (x\\cos\\beta + y\\sin\\beta) - \\omega t + \\varphi
 
 so it travels toward the direction ``beta``.
 
@@ -12,8 +14,8 @@ DNV-RP-C205 (2021), sections 3.2 (Airy theory), 3.5 (spectra); Wheeler (1970) st
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
+import math
 
 import numpy as np
 
@@ -72,7 +74,7 @@ def pierson_moskowitz(omega: np.ndarray, hs: float, tp: float) -> np.ndarray:
 
 
 def jonswap(omega: np.ndarray, hs: float, tp: float, gamma: float = 3.3) -> np.ndarray:
-    """JONSWAP spectrum [m^2 s]: A_gamma S_PM gamma^exp(-(w-wp)^2 / (2 s^2 wp^2)) (DNV-RP-C205 3.5.5)."""
+    """JONSWAP [m^2 s]: A_gamma S_PM gamma^exp(-(w-wp)^2 / (2 s^2 wp^2)), DNV-RP-C205 3.5.5."""
     omega = np.asarray(omega, dtype=float)
     wp = 2 * math.pi / tp
     sigma = np.where(omega <= wp, 0.07, 0.09)
@@ -83,7 +85,7 @@ def jonswap(omega: np.ndarray, hs: float, tp: float, gamma: float = 3.3) -> np.n
 
 @dataclass
 class WaveComponents:
-    """Arrays of shape (M,): amplitude [m], omega [rad/s], k [1/m], phase [rad], direction [rad]."""
+    """Arrays (M,): amplitude [m], omega [rad/s], k [1/m], phase [rad], direction [rad]."""
 
     amplitude: np.ndarray
     omega: np.ndarray

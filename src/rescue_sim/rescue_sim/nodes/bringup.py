@@ -11,8 +11,8 @@ import argparse
 import os
 import signal
 import subprocess
-import time
 import sys
+import time
 
 NODES = ['physics', 'wave', 'winch']
 
@@ -83,6 +83,7 @@ def main(argv=None) -> int:
         return max(codes) if codes else 0
     import rclpy
     from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+
     from .physics_node import PhysicsNode
     from .recorder_node import RecorderNode
     from .wave_node import WaveNode

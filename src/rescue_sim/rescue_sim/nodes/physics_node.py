@@ -12,10 +12,10 @@ import math
 import sys
 import time
 
-import numpy as np
-import rclpy
 from geometry_msgs.msg import TransformStamped
+import numpy as np
 from rcl_interfaces.msg import SetParametersResult
+import rclpy
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rescue_msgs.msg import SeaState, WinchCommand
@@ -23,11 +23,11 @@ from std_srvs.srv import SetBool, Trigger
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker, MarkerArray
 
-from .common import QOS, default_scenario_path, describe, msg_class, run_node
-from ..model import (ScenarioError, Sea, Simulation, SimulationFault, WaveComponents,
-                     load_scenario, with_overrides)
-from ..topics import (TOPICS, accel_message, contact_message, header, stamp, state_messages,
-                      status_message, to_rclpy)
+from .common import default_scenario_path, describe, msg_class, QOS, run_node
+from ..model import (load_scenario, ScenarioError, Sea, Simulation, SimulationFault,
+                     WaveComponents, with_overrides)
+from ..topics import (accel_message, contact_message, header, stamp, state_messages,
+                      status_message, to_rclpy, TOPICS)
 
 MARKER_RATE = 10.0  # [Hz]
 
@@ -40,6 +40,7 @@ class PhysicsNode(Node):
         self.scenario_path = self.declare_parameter(
             'scenario', default_scenario_path(),
             describe('scenario YAML file', read_only=True)).value
+        self.scenario_path = self.scenario_path or default_scenario_path()
         self.rate = self.declare_parameter(
             'rate', 50.0, describe('publish (and output) rate [Hz]', lo=1.0, hi=1000.0)).value
         self.rtf = self.declare_parameter(
@@ -47,11 +48,11 @@ class PhysicsNode(Node):
             describe('simulated seconds per wall second, 0 = as fast as possible',
                      lo=0.0, hi=1000.0)).value
         seed = self.declare_parameter(
-            'seed', -1, describe('wave seed, -1 = the scenario\'s', lo=-1, hi=2**31 - 1,
+            'seed', -1, describe("wave seed, -1 = the scenario's", lo=-1, hi=2**31 - 1,
                                  integer=True, read_only=True)).value
         winch_mode = self.declare_parameter(
             'winch_mode', '', describe('override winch.mode: autopilot | hold | manual '
-                                       '(empty = the scenario\'s)', read_only=True)).value
+                                       "(empty = the scenario's)", read_only=True)).value
         state_qos = self.declare_parameter(
             'state_qos', 'sensor', describe('QoS of the high-rate state topics: sensor '
                                             '(best effort) | reliable (for lossless '
@@ -72,6 +73,7 @@ class PhysicsNode(Node):
         self.sim = Simulation(self.scenario)
         self.paused = False
         self._last_command: tuple[int, float] | None = None
+
         def qos(kind):
             return QOS['reliable_state'] if kind == 'sensor' and state_qos == 'reliable' \
                 else QOS[kind]

@@ -8,12 +8,12 @@ and the scenario and seed in the bag's custom metadata. MCAP by default (``stora
 from __future__ import annotations
 
 import datetime
-import sys
 from pathlib import Path
+import sys
 
 from rclpy.node import Node
 
-from .common import QOS, default_scenario_path, describe, msg_class, run_node
+from .common import default_scenario_path, describe, msg_class, QOS, run_node
 from ..bag import qos_for, typestore
 from ..topics import TOPICS
 
@@ -38,6 +38,7 @@ class RecorderNode(Node):
         scenario = self.declare_parameter('scenario', default_scenario_path(),
                                           describe('scenario file stored in the metadata',
                                                    read_only=True)).value
+        scenario = scenario or default_scenario_path()
         unknown = [t for t in self.topics if t not in TOPICS and t not in EXTRA]
         if unknown:
             self.get_logger().fatal(f'topics: not rescue_sim topics: {", ".join(unknown)}')

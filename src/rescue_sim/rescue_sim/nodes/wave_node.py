@@ -14,8 +14,8 @@ from rclpy.node import Node
 from rescue_msgs.msg import SeaState
 from rescue_msgs.srv import SetSeaState
 
-from .common import QOS, default_scenario_path, describe, run_node
-from ..model import ScenarioError, load_scenario, with_overrides
+from .common import default_scenario_path, describe, QOS, run_node
+from ..model import load_scenario, ScenarioError, with_overrides
 from ..model.waves import components_from_sea
 from ..topics import sea_state_message, to_rclpy
 
@@ -27,11 +27,12 @@ class WaveNode(Node):
         super().__init__('wave')
         path = self.declare_parameter('scenario', default_scenario_path(),
                                       describe('scenario YAML file', read_only=True)).value
+        path = path or default_scenario_path()
         self.ramp_time = self.declare_parameter(
             'ramp_time', 10.0, describe('default blend time of a new sea [s]',
                                         lo=0.0, hi=600.0)).value
         seed = self.declare_parameter('seed', -1, describe(
-            'wave seed, -1 = the scenario\'s', lo=-1, hi=2**31 - 1, integer=True,
+            "wave seed, -1 = the scenario's", lo=-1, hi=2**31 - 1, integer=True,
             read_only=True)).value
         try:
             sc = load_scenario(path)

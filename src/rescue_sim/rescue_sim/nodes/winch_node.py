@@ -23,8 +23,8 @@ from rescue_msgs.action import LowerBoat
 from rescue_msgs.msg import ContactEvent, SimStatus, SlingState, WinchCommand
 from std_srvs.srv import Trigger
 
-from .common import QOS, default_scenario_path, describe
-from ..model import ScenarioError, load_scenario
+from .common import default_scenario_path, describe, QOS
+from ..model import load_scenario, ScenarioError
 
 POLL = 0.02          # [s] wall time between checks inside the action
 REPEAT = 0.2         # [s] the current setpoint is re-sent this often (late joiners, restarts)
@@ -39,6 +39,7 @@ class WinchNode(Node):
         path = self.declare_parameter('scenario', default_scenario_path(),
                                       describe('scenario YAML file (winch limits)',
                                                read_only=True)).value
+        path = path or default_scenario_path()
         self.timeout = self.declare_parameter(
             'action_timeout', 600.0, describe('simulated seconds before a LowerBoat goal '
                                               'aborts', lo=1.0, hi=1e5)).value
