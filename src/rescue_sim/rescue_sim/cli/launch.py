@@ -102,6 +102,17 @@ def run_launch(scenario: str, bag: str | None, rtf: float, after: float,
         print(f'  bag           {bag}: {sum(counts.values())} messages')
         for topic in sorted(counts):
             print(f'                {topic:14s} {counts[topic]}')
+        from ..analysis import BagError, load_run
+        from ..report import verdict, write_report
+        try:
+            run = load_run(bag)
+            report = write_report(run, Path(bag) / 'report.html')
+            failed = [name for name, ok, _ in verdict(run) if not ok]
+            print(f'  safety        {"pass" if not failed else "FAIL: " + ", ".join(failed)}')
+            print(f'  report        {report}')
+        except BagError as exc:
+            print(f'  report        not written: {exc}', file=sys.stderr)
+            code = 1
     else:
         print(f'  bag           {bag} was not closed properly', file=sys.stderr)
         code = 1

@@ -75,6 +75,93 @@ def cmd_launch(args) -> int:
                       args.after, args.timeout)
 
 
+def _run_of(bag: str):
+    from ..analysis import BagError, load_run
+    try:
+        return load_run(bag)
+    except BagError as exc:
+        print(f'rescue-sim: {exc}', file=sys.stderr)
+        raise SystemExit(2) from None
+
+
+def cmd_plot(args) -> int:
+    from ..plots import write_all
+    run = _run_of(args.bag)
+    out = args.out or str(Path(args.bag) / 'plots')
+    for p in write_all(run, out):
+        print(p)
+    return 0
+
+
+def cmd_report(args) -> int:
+    from ..report import write_report
+    run = _run_of(args.bag)
+    out = args.out or str(Path(args.bag) / 'report.html')
+    print(write_report(run, out))
+    return 0
+
+
+def cmd_export(args) -> int:
+    from ..export import export_csv
+    _run_of(args.bag)
+    for p in export_csv(args.bag, args.csv):
+        print(p)
+    return 0
+
+
+def cmd_replay(args) -> int:
+    from .replay import replay
+    _run_of(args.bag)
+    return replay(args.bag, args.rate)
+
+
+def cmd_study(args) -> int:
+    import json
+
+    import numpy as np
+    from tqdm import tqdm
+
+    from ..model import ScenarioError
+    from ..study import dist_key, make_tasks, run_tasks, summarize
+    distances = [round(float(d), 4) for d in np.arange(args.min_distance,
+                                                       args.max_distance + 1e-9, args.step)]
+    base = None
+    if args.scenario:
+        from ..model import scenario_to_dict
+        base = scenario_to_dict(_load(args.scenario))
+    try:
+        tasks = make_tasks(args.sea_state or [4, 5], distances, list(range(1, args.seeds + 1)),
+                           args.duration, base)
+    except ScenarioError as exc:
+        print(f'rescue-sim study: {exc}', file=sys.stderr)
+        return 2
+    with tqdm(total=len(tasks), unit='launch', file=sys.stderr) as bar:
+        results = run_tasks(tasks, dask=args.dask, workers=args.workers, progress=bar.update)
+    summary = summarize(results, distances)
+    print(f'safe-distance study: {args.seeds} seeds, {args.duration:.0f} s per launch, '
+          f'{"dask " + args.dask if args.dask else "process pool"}')
+    print('contact probability per initial distance [boat widths]:')
+    print('  distance  ' + '  '.join(f'SS{s["sea_state"]:<4d}' for s in summary))
+    for d in distances:
+        print(f'  {d:8.2f}  ' + '  '.join(f'{s["contact_probability"][dist_key(d)]:6.2f}'
+                                        for s in summary))
+    for s in summary:
+        print(f'sea state {s["sea_state"]}: safe distance {s["safe_distance_boat_widths"]} '
+              f'boat widths (paper: {dict([(4, 2.0), (5, 2.5)]).get(s["sea_state"], "-")})')
+    if args.json:
+        Path(args.json).write_text(json.dumps({'results': summary, 'runs': results}, indent=1))
+    if args.csv:
+        import csv
+        with open(args.csv, 'w', newline='') as fh:
+            w = csv.DictWriter(fh, fieldnames=list(results[0]))
+            w.writeheader()
+            w.writerows(results)
+    if args.png:
+        from ..plots import study_figure
+        study_figure(summary, distances, args.png)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog='rescue-sim', description=__doc__,
                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
@@ -99,6 +186,39 @@ def build_parser() -> argparse.ArgumentParser:
                     help='simulated seconds to keep running after the result')
     la.add_argument('--timeout', type=float, default=300.0, help='wall seconds for the result')
     la.set_defaults(func=cmd_launch)
+    pl = sub.add_parser('plot', help='PNG figures of a recorded run')
+    pl.add_argument('bag')
+    pl.add_argument('--out', help='folder (default BAG/plots)')
+    pl.set_defaults(func=cmd_plot)
+    rp = sub.add_parser('report', help='one HTML page for a recorded run')
+    rp.add_argument('bag')
+    rp.add_argument('--out', help='HTML file (default BAG/report.html)')
+    rp.set_defaults(func=cmd_report)
+    ex = sub.add_parser('export', help='CSV files of a recorded run')
+    ex.add_argument('bag')
+    ex.add_argument('--csv', required=True, help='output folder')
+    ex.set_defaults(func=cmd_export)
+    rl = sub.add_parser('replay', help='publish a recorded run on its topics with sim time')
+    rl.add_argument('bag')
+    rl.add_argument('--rate', type=float, default=1.0, help='playback speed factor')
+    rl.set_defaults(func=cmd_replay)
+    st = sub.add_parser('study', help='studies over many headless launches')
+    ss = st.add_subparsers(dest='study', required=True)
+    sd = ss.add_parser('safe-distance', help='smallest initial distance with no contact',
+                       formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    sd.add_argument('--sea-state', type=int, action='append', help='WMO code (repeat)')
+    sd.add_argument('--seeds', type=int, default=20, help='random seas per distance')
+    sd.add_argument('--duration', type=float, default=25.0, help='simulated s per launch')
+    sd.add_argument('--min-distance', type=float, default=1.0)
+    sd.add_argument('--max-distance', type=float, default=3.5)
+    sd.add_argument('--step', type=float, default=0.25)
+    sd.add_argument('--scenario', help='base scenario (default: built-in defaults)')
+    sd.add_argument('--workers', type=int, help='processes (default: all cores)')
+    sd.add_argument('--dask', metavar='ADDRESS', help='run on a Dask scheduler')
+    sd.add_argument('--json', help='write the results as JSON')
+    sd.add_argument('--csv', help='write every run as CSV')
+    sd.add_argument('--png', help='write the contact-probability figure')
+    sd.set_defaults(func=cmd_study)
     n = sub.add_parser('node', help='run a node, like `ros2 run rescue_sim NAME`')
     n.add_argument('name', choices=['physics', 'wave', 'winch', 'bringup', 'recorder'])
     n.add_argument('ros_args', nargs=argparse.REMAINDER)

@@ -238,6 +238,17 @@ class ContactConfig:
 
 
 @dataclass
+class SafetyConfig:
+    """Pass/fail criteria of a launch (run report, studies)."""
+
+    min_clearance: float = _p(0.0, 'smallest allowed gap to the ship\'s side [m]; 0 = no '
+                              'contact', lo=0.0, hi=50.0)
+    max_acceleration: float = _p(49.05, 'largest allowed boat acceleration [m/s^2] (5 g)',
+                                 lo=0.0, hi=1.0e6)
+    require_release: bool = _p(True, 'the boat must be released by the end of the run')
+
+
+@dataclass
 class Scenario:
     """A whole launch scenario."""
 
@@ -257,6 +268,7 @@ class Scenario:
     sling: SlingConfig = field(default_factory=SlingConfig)
     winch: WinchConfig = field(default_factory=WinchConfig)
     contact: ContactConfig = field(default_factory=ContactConfig)
+    safety: SafetyConfig = field(default_factory=SafetyConfig)
 
     # -- derived quantities, one place each ------------------------------------------
     def ship_displacement(self) -> float:
@@ -522,5 +534,6 @@ def with_overrides(sc: Scenario, overrides: dict) -> Scenario:
 
 
 __all__ = ['Scenario', 'SeaConfig', 'ShipConfig', 'BoatConfig', 'InitialConfig', 'BoomConfig',
-           'SlingConfig', 'WinchConfig', 'ContactConfig', 'ScenarioError', 'load_scenario',
+           'SlingConfig', 'WinchConfig', 'ContactConfig', 'SafetyConfig', 'ScenarioError',
+           'load_scenario',
            'scenario_from_dict', 'scenario_to_dict', 'with_overrides', 'SEA_STATE_TABLE', 'G']

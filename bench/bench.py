@@ -1,0 +1,200 @@
+"""Benchmarks of rescue_sim: headless speed, cost per evaluation, scaling, live node timing.
+
+Run through ``bench/run`` (it activates the workspace). Prints a table and writes
+``bench/results.json``. Every figure is the median of ``--repeats`` runs, each in a fresh
+subprocess (so peak memory is per case); the pure-numpy single-rate path is measured in the
+same run as the baseline of the compiled multi-rate path.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+CONFIG = HERE.parent / 'src' / 'rescue_sim' / 'config'
+
+
+def _case(args) -> dict:
+    """Run one headless case in this process and return its figures."""
+    import numpy as np
+    from rescue_sim.model import load_scenario, Simulation, with_overrides
+    from rescue_sim.model.kane_assembly import Inputs
+    sc = load_scenario(args.scenario)
+    over = {'integrator': args.integrator}
+    if args.nodes:
+        over['boom'] = {'nodes': args.nodes}
+    sc = with_overrides(sc, over)
+    sim = Simulation(sc)
+    sim.advance()                                  # compile / warm caches
+    n_out = int(round(args.duration * sc.output_rate))
+    t0 = time.perf_counter()
+    outs = [sim.advance() for _ in range(n_out)]
+    wall = time.perf_counter() - t0
+    sim_time = n_out / sc.output_rate
+    steps = outs[-1].steps - outs[0].steps + 1
+    # Cost of one full right-hand side (numpy) at the final state.
+    r = Inputs(sim.winch.payout, 0.0, not sim.hook.released, sim.tracker.delta_max)
+    k = 200
+    t1 = time.perf_counter()
+    for _ in range(k):
+        sim.system.evaluate(sim.time, sim.s.q, sim.s.u, r)
+    rhs_us = (time.perf_counter() - t1) / k * 1e6
+    substeps = None
+    if sim.fast is not None:
+        substeps = int(np.ceil(sim.dt_outer / sim.dt - 1e-9))
+    traj = np.array([o.boat_position for o in outs])
+    np.save(args.save, traj) if args.save else None
+    return {'real_time_factor': sim_time / wall, 'wall_s': wall, 'sim_s': sim_time,
+            'rhs_us': rhs_us, 'steps_per_sim_s': steps / sim_time,
+            'substeps_per_sim_s': (steps * substeps / sim_time) if substeps else None,
+            'peak_rss_mb': resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+            'phase': outs[-1].phase}
+
+
+def run_case(scenario: Path, integrator: str, nodes: int | None, duration: float,
+             repeats: int, save: str | None = None) -> dict:
+    """Median figures of ``repeats`` subprocess runs of one case."""
+    runs = []
+    for i in range(repeats):
+        cmd = [sys.executable, __file__, '--case', '--scenario', str(scenario),
+               '--integrator', integrator, '--duration', str(duration)]
+        if nodes:
+            cmd += ['--nodes', str(nodes)]
+        if save and i == 0:
+            cmd += ['--save', save]
+        out = subprocess.run(cmd, capture_output=True, text=True, check=True)
+        runs.append(json.loads(out.stdout.strip().splitlines()[-1]))
+    med = {}
+    for key in runs[0]:
+        vals = [r[key] for r in runs]
+        med[key] = statistics.median(vals) if isinstance(vals[0], (int, float)) \
+            and vals[0] is not None else vals[0]
+    return med
+
+
+def live_rate(rate: float, seconds: float) -> dict:
+    """Achieved publish rate and period jitter of a live physics node (real-time factor 1)."""
+    import numpy as np
+    import rclpy
+    from geometry_msgs.msg import PoseStamped
+    from rclpy.node import Node
+    from rclpy.qos import qos_profile_sensor_data
+    from ament_index_python.packages import get_package_prefix
+    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
+               ROS_DOMAIN_ID=str(150 + int(rate) % 50))
+    os.environ.update(env)
+    exe = os.path.join(get_package_prefix('rescue_sim'), 'lib', 'rescue_sim', 'physics')
+    proc = subprocess.Popen([exe, '--ros-args', '-p', f'rate:={rate}', '-p',
+                             'winch_mode:=hold'], env=env, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    ctx = rclpy.context.Context()
+    rclpy.init(context=ctx)
+    node = Node('bench_probe', context=ctx)
+    stamps = []
+    node.create_subscription(PoseStamped, '/boat/pose', lambda m: stamps.append(
+        time.monotonic()), qos_profile_sensor_data)
+    from rclpy.executors import SingleThreadedExecutor
+    ex = SingleThreadedExecutor(context=ctx)
+    ex.add_node(node)
+    try:
+        deadline = time.monotonic() + 30
+        while len(stamps) < 10 and time.monotonic() < deadline:
+            ex.spin_once(timeout_sec=0.05)
+        stamps.clear()
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            ex.spin_once(timeout_sec=0.01)
+    finally:
+        node.destroy_node()
+        rclpy.shutdown(context=ctx)
+        proc.terminate()
+        proc.wait(timeout=10)
+    periods = np.diff(stamps)
+    jitter = np.abs(periods - 1.0 / rate) * 1e3
+    return {'rate_hz': rate, 'achieved_hz': len(stamps) / seconds,
+            'achieved_ratio': len(stamps) / seconds / rate,
+            'jitter_p50_ms': float(np.percentile(jitter, 50)) if jitter.size else None,
+            'jitter_p99_ms': float(np.percentile(jitter, 99)) if jitter.size else None}
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(description=__doc__,
+                                formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    p.add_argument('--case', action='store_true', help=argparse.SUPPRESS)
+    p.add_argument('--scenario', default=str(CONFIG / 'default.yaml'))
+    p.add_argument('--integrator', default='multirate')
+    p.add_argument('--nodes', type=int)
+    p.add_argument('--duration', type=float, default=20.0, help='simulated seconds per case')
+    p.add_argument('--save', help=argparse.SUPPRESS)
+    p.add_argument('--repeats', type=int, default=3)
+    p.add_argument('--live-seconds', type=float, default=10.0)
+    p.add_argument('--quick', action='store_true', help='short runs, one repeat')
+    args = p.parse_args()
+    if args.case:
+        print(json.dumps(_case(args)))
+        return 0
+    if args.quick:
+        args.duration, args.repeats, args.live_seconds = 5.0, 1, 4.0
+    import numpy as np
+    results = {'machine': {'cpus': os.cpu_count(), 'python': sys.version.split()[0]},
+               'duration_sim_s': args.duration, 'repeats': args.repeats, 'cases': {}}
+    rows = []
+    tmp = Path(os.environ.get('TMPDIR', '/tmp'))
+    cases = [('default', CONFIG / 'default.yaml', 'multirate', None),
+             ('default (numpy baseline)', CONFIG / 'default.yaml', 'verlet', None),
+             ('paper_exp2', CONFIG / 'paper_exp2.yaml', 'multirate', None)]
+    cases += [(f'default N={n}', CONFIG / 'default.yaml', 'multirate', n) for n in (5, 10, 20, 40)]
+    for name, sc, integ, n in cases:
+        dur = args.duration if integ == 'multirate' else min(args.duration, 3.0)
+        save = str(tmp / f'bench_{integ}.npy') if name.startswith('default') and n is None \
+            else None
+        res = run_case(sc, integ, n, dur, args.repeats, save)
+        results['cases'][name] = res
+        rows.append((name, res))
+        print(f'{name:26s} RTF {res["real_time_factor"]:7.2f}  rhs {res["rhs_us"]:6.0f} us  '
+              f'steps/s {res["steps_per_sim_s"]:8.0f}  peak {res["peak_rss_mb"]:5.0f} MB',
+              flush=True)
+    base = results['cases']['default (numpy baseline)']['real_time_factor']
+    fast = results['cases']['default']['real_time_factor']
+    results['speedup_multirate_vs_numpy'] = fast / base
+    # Trajectory difference between the fast path and the fine-step numpy reference.
+    a, b = np.load(tmp / 'bench_multirate.npy'), np.load(tmp / 'bench_verlet.npy')
+    m = min(len(a), len(b))
+    results['trajectory_max_diff_m'] = float(np.max(np.abs(a[:m] - b[:m])))
+    results['trajectory_compared_s'] = m / 50.0
+    r5 = results['cases']['default N=5']['wall_s'] / results['cases']['default N=5']['sim_s']
+    r40 = results['cases']['default N=40']['wall_s'] / results['cases']['default N=40']['sim_s']
+    results['cost_ratio_N40_over_N5'] = r40 / r5
+    results['live'] = [live_rate(50.0, args.live_seconds), live_rate(200.0, args.live_seconds)]
+    print()
+    print(f'speed-up of the multi-rate path over the numpy path: '
+          f'{results["speedup_multirate_vs_numpy"]:.1f}x')
+    print(f'boat trajectory, multi-rate vs numpy single-rate over '
+          f'{results["trajectory_compared_s"]:.1f} s: max difference '
+          f'{results["trajectory_max_diff_m"]:.2e} m')
+    print(f'cost N=40 / N=5: {results["cost_ratio_N40_over_N5"]:.2f} (8x the nodes)')
+    for lv in results['live']:
+        print(f'live physics node at {lv["rate_hz"]:.0f} Hz: achieved {lv["achieved_hz"]:.1f} '
+              f'Hz ({100 * lv["achieved_ratio"]:.1f} %), period jitter p50 '
+              f'{lv["jitter_p50_ms"]:.2f} ms, p99 {lv["jitter_p99_ms"]:.2f} ms')
+    targets = {'RTF >= 100 (default, N=10)': fast >= 100,
+               'RTF >= 30 (N=40)': results['cases']['default N=40']['real_time_factor'] >= 30,
+               '200 Hz held, p99 < 2 ms': results['live'][1]['achieved_ratio'] >= 0.95
+               and (results['live'][1]['jitter_p99_ms'] or 99) < 2.0,
+               'cost no worse than linear in N': results['cost_ratio_N40_over_N5'] <= 8.0}
+    results['targets'] = targets
+    print('targets: ' + ', '.join(f'{k}: {"met" if v else "NOT met"}' for k, v in targets.items()))
+    (HERE / 'results.json').write_text(json.dumps(results, indent=2))
+    print(f'wrote {HERE / "results.json"}')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,53 @@
+"""``rescue-sim replay BAG``: publish a recorded run back on its topics, with /clock.
+
+Messages go out as the CDR bytes stored in the bag, in recording order, paced by their
+recorded times divided by ``--rate``; /clock follows the recorded simulation time, so RViz or
+Foxglove (use_sim_time) shows the run as it happened.
+"""
+from __future__ import annotations
+
+import os
+import sys
+import time
+from pathlib import Path
+
+
+def replay(bag: str, rate: float) -> int:
+    import rclpy
+    from rclpy.node import Node
+    from rosbags.rosbag2 import Reader
+
+    from ..nodes.common import msg_class, QOS
+    from ..topics import TOPICS
+    if rate <= 0:
+        print('rescue-sim replay: --rate must be > 0', file=sys.stderr)
+        return 2
+    os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+    rclpy.init()
+    node = Node('replay')
+    count = 0
+    try:
+        with Reader(Path(bag)) as reader:
+            pubs = {}
+            for c in reader.connections:
+                kind = TOPICS[c.topic].qos if c.topic in TOPICS else 'reliable'
+                pubs[c.topic] = node.create_publisher(msg_class(c.msgtype), c.topic,
+                                                      QOS['tf' if c.topic == '/tf' else kind])
+            time.sleep(1.0)                         # let subscribers match
+            start_wall, start_bag = time.monotonic(), None
+            for conn, t_ns, raw in reader.messages():
+                if start_bag is None:
+                    start_bag = t_ns
+                due = start_wall + (t_ns - start_bag) * 1e-9 / rate
+                delay = due - time.monotonic()
+                if delay > 0:
+                    time.sleep(delay)
+                pubs[conn.topic].publish(raw)
+                count += 1
+    except KeyboardInterrupt:
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    print(f'replayed {count} messages from {bag}')
+    return 0

@@ -1,0 +1,151 @@
+"""PNG figures of a recorded launch (matplotlib, no display needed)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use('Agg')
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from .analysis import Run  # noqa: E402
+
+
+def _ship_dims(run: Run) -> tuple[float, float, float, float]:
+    ship = run.scenario.get('ship', {})
+    boom = run.scenario.get('boom', {})
+    side = 1.0 if boom.get('side', 'port') == 'port' else -1.0
+    return (ship.get('beam', 20.8) / 2 * side, ship.get('draft', 4.4),
+            ship.get('depth', 11.4), side)
+
+
+def trajectory(run: Run, ax) -> None:
+    """Boat CG in the ship's transverse plane, with the side plating and the waterline."""
+    half, draft, depth, side = _ship_dims(run)
+    y, z = run.boat_in_ship[:, 1], run.boat_in_ship[:, 2]
+    ax.plot(y, z, lw=1.2, label='boat CG (ship frame)')
+    ax.plot(y[0], z[0], 'go', label='start')
+    ax.plot(y[-1], z[-1], 'rs', label='end')
+    ax.plot([half, half], [-draft, depth - draft], 'k-', lw=3, label="ship's side")
+    ax.axhline(0.0, color='tab:blue', lw=0.8, ls='--', label='still waterline')
+    for c in run.contacts:
+        if c.phase == 1:
+            ax.plot(half, c.point.z, 'rx', ms=10)
+    ax.set_xlabel('y, ship frame (port +) [m]')
+    ax.set_ylabel('z, ship frame [m]')
+    ax.set_title('Boat trajectory in the transverse plane')
+    ax.set_aspect('equal', adjustable='datalim')
+    ax.legend(loc='best', fontsize=8)
+    ax.grid(alpha=0.3)
+
+
+def sling(run: Run, ax) -> None:
+    """Sling tension and payout over time."""
+    ax.plot(run.sling_t, run.tension / 1e3, color='tab:red', label='tension')
+    ax.set_xlabel('time [s]')
+    ax.set_ylabel('tension [kN]', color='tab:red')
+    ax2 = ax.twinx()
+    ax2.plot(run.sling_t, run.payout, color='tab:blue', label='payout')
+    ax2.set_ylabel('payout (unstretched wire) [m]', color='tab:blue')
+    ax.set_title('Sling tension and payout')
+    ax.grid(alpha=0.3)
+
+
+def acceleration(run: Run, ax) -> None:
+    """Boat acceleration magnitude with contact events marked."""
+    if run.accel.size:
+        ax.plot(run.accel_t, np.linalg.norm(run.accel, axis=1), lw=0.8,
+                label='|a| boat CG')
+    for c in run.contacts:
+        if c.phase == 1:
+            t = c.header.stamp.sec + 1e-9 * c.header.stamp.nanosec
+            ax.axvline(t, color='r', lw=0.8, alpha=0.6)
+    ax.set_xlabel('time [s]')
+    ax.set_ylabel('acceleration [m/s^2]')
+    ax.set_yscale('symlog', linthresh=10.0)
+    ax.set_title('Boat acceleration (red: contacts)')
+    ax.grid(alpha=0.3)
+
+
+def ship(run: Run, ax) -> None:
+    """Ship roll and heave."""
+    ax.plot(run.ship_t, np.degrees(run.roll), label='roll')
+    ax.set_xlabel('time [s]')
+    ax.set_ylabel('roll [deg] (port up +)')
+    ax2 = ax.twinx()
+    ax2.plot(run.ship_t, run.ship_pos[:, 2], color='tab:green', label='heave')
+    ax2.set_ylabel('heave [m]', color='tab:green')
+    ax.set_title('Ship motion')
+    ax.grid(alpha=0.3)
+
+
+def boom(run: Run, ax, times: list[float] | None = None) -> None:
+    """Boom deflection from its undeformed line (root tangent, ship frame) at chosen times."""
+    if run.boom.size == 0:
+        ax.text(0.5, 0.5, 'no /boom/nodes in the bag', ha='center')
+        return
+    cfg = run.scenario.get('boom', {})
+    el = float(cfg.get('elevation', np.radians(15.0)))
+    side = 1.0 if cfg.get('side', 'port') == 'port' else -1.0
+    tangent = np.array([0.0, side * np.cos(el), np.sin(el)])
+    normal = np.array([0.0, -side * np.sin(el), np.cos(el)])     # up, in the boom's plane
+    times = times or [run.boom_t[0], run.boom_t[len(run.boom_t) // 2], run.boom_t[-1]]
+    for tt in times:
+        i = int(np.argmin(np.abs(run.boom_t - tt)))
+        j = int(np.argmin(np.abs(run.ship_t - run.boom_t[i])))
+        rel = (run.boom[i] - run.boom[i][0]) @ run.ship_rot[j]       # ship frame
+        ax.plot(rel @ tangent, (rel @ normal) * 1e3, marker='o', ms=3,
+                label=f't = {run.boom_t[i]:.1f} s')
+    ax.set_xlabel('distance along the undeformed boom [m]')
+    ax.set_ylabel('deflection, + up [mm]')
+    ax.set_title('Boom deflected shape (ship frame)')
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+
+
+def study_figure(summary: list[dict], distances: list[float], path: str | Path) -> Path:
+    """Contact probability against initial distance, one line per sea state."""
+    from .study import dist_key
+    fig, ax = plt.subplots(figsize=(8, 5), dpi=100)
+    for s in summary:
+        p = [s['contact_probability'][dist_key(d)] for d in distances]
+        ax.plot(distances, p, marker='o', label=f'sea state {s["sea_state"]}')
+        if s['safe_distance_boat_widths'] is not None:
+            ax.axvline(s['safe_distance_boat_widths'], ls=':', color=ax.lines[-1].get_color())
+    for d, ss in ((2.0, 4), (2.5, 5)):
+        ax.plot(d, 0, 'k^', ms=9)
+        ax.annotate(f'paper SS{ss}', (d, 0), textcoords='offset points', xytext=(4, 8))
+    ax.set_xlabel('initial distance boat side to ship side [boat widths]')
+    ax.set_ylabel('probability of touching the ship [-]')
+    ax.set_ylim(-0.05, 1.05)
+    ax.set_title('Safe-distance study, irregular beam seas')
+    ax.legend()
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    return Path(path)
+
+
+FIGURES = {'trajectory': trajectory, 'sling': sling, 'acceleration': acceleration,
+           'ship': ship, 'boom': boom}
+
+
+def write_all(run: Run, out: str | Path) -> list[Path]:
+    """Write one PNG per figure into ``out``; return the paths."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for name, fn in FIGURES.items():
+        fig, ax = plt.subplots(figsize=(8, 5), dpi=100)
+        fn(run, ax)
+        fig.tight_layout()
+        p = out / f'{name}.png'
+        fig.savefig(p)
+        plt.close(fig)
+        paths.append(p)
+    return paths
+
+
+__all__ = ['write_all', 'FIGURES']

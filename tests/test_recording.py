@@ -1,0 +1,119 @@
+"""Recorder through SIGINT, replay, plots, report and CSV export."""
+import signal
+import struct
+
+from conftest import CONFIG, spin_for, spin_until
+import pytest
+
+
+@pytest.fixture(scope='module')
+def headless_bag(tmp_path_factory):
+    from rescue_sim.model import load_scenario
+    from rescue_sim.runner import run_headless
+    bag = tmp_path_factory.mktemp('rec') / 'headless'
+    run_headless(load_scenario(CONFIG / 'default.yaml'), bag=bag, duration=13.0)
+    return bag
+
+
+def test_recorder_keeps_every_message_through_sigint(nodes, probe, tmp_path):
+    from rescue_msgs.msg import SimStatus
+    from rescue_sim.analysis import load_run
+    from rescue_sim.bag import custom_data, read_messages
+    from rescue_sim.nodes.common import QOS
+    out = tmp_path / 'live'
+    rec = nodes.start('recorder', output=str(out))
+    seen = []
+    probe.create_subscription(SimStatus, '/sim/status', seen.append, QOS['reliable'])
+    spin_for(probe, 2.0)                       # recorder and probe discover the topic
+    phys = nodes.start('physics', real_time_factor=2.0, rate=100.0)
+    assert spin_until(probe, lambda: len(seen) > 400, 60.0), nodes.log('physics')
+    assert nodes.stop(phys) == 0
+    spin_for(probe, 1.0)
+    assert nodes.stop(rec, signal.SIGINT) == 0, nodes.log('recorder')
+    got = {(m.header.stamp.sec, m.header.stamp.nanosec)
+           for _, _, m in read_messages(out, ['/sim/status'])}
+    sent = {(m.header.stamp.sec, m.header.stamp.nanosec) for m in seen}
+    # Discovery of the new publisher takes the recorder a moment (volatile topics are not
+    # replayed); from its first message on, nothing the probe saw may be missing.
+    first = min(got)
+    assert len({k for k in sent if k < first}) < 200       # < 1 s of sim time at 200 msg/s
+    missing = {k for k in sent if k >= first} - got
+    assert not missing, f'{len(missing)} status messages missing from the bag'
+    poses = sum(1 for _ in read_messages(out, ['/boat/pose']))
+    assert poses >= 0.99 * len(seen)
+    assert 'duration' in custom_data(out)['scenario']
+    run = load_run(out)                        # the live bag is a complete rescue_sim bag
+    assert run.t.size == poses
+
+
+def test_recorder_sigterm_also_closes_the_bag(nodes, tmp_path):
+    from rescue_sim.bag import read_messages
+    out = tmp_path / 'term'
+    rec = nodes.start('recorder', output=str(out), storage='sqlite3')
+    nodes.start('physics', real_time_factor=2.0)
+    import time
+    time.sleep(6.0)
+    assert nodes.stop(rec, signal.SIGTERM) == 0, nodes.log('recorder')
+    assert (out / 'metadata.yaml').exists()
+    assert sum(1 for _ in read_messages(out, ['/clock'])) > 10
+
+
+def test_replay_publishes_the_bag_in_order(ros_domain, probe, headless_bag):
+    import os
+    import subprocess
+    import sys
+    from geometry_msgs.msg import PoseStamped
+    from rescue_sim.bag import read_messages
+    from rescue_sim.nodes.common import QOS
+    ref = [m for _, _, m in read_messages(headless_bag, ['/boat/pose'])]
+    got = []
+    probe.create_subscription(PoseStamped, '/boat/pose', got.append, QOS['sensor'])
+    proc = subprocess.Popen([sys.executable, '-m', 'rescue_sim.cli.main', 'replay',
+                             str(headless_bag), '--rate', '4'], env=dict(os.environ))
+    try:
+        assert spin_until(probe, lambda: proc.poll() is not None, 60.0)
+        spin_for(probe, 0.5)
+    finally:
+        proc.kill()
+    stamps = [(m.header.stamp.sec, m.header.stamp.nanosec) for m in got]
+    assert stamps == sorted(stamps)
+    assert len(got) >= 0.95 * len(ref)
+    ref_by = {(m.header.stamp.sec, m.header.stamp.nanosec): m for m in ref}
+    for m in got:
+        r = ref_by[(m.header.stamp.sec, m.header.stamp.nanosec)]
+        assert m.pose.position.y == r.pose.position.y
+
+
+def test_plots_and_report_are_valid_files(headless_bag, tmp_path):
+    from rescue_sim.analysis import load_run
+    from rescue_sim.export import export_csv
+    from rescue_sim.plots import write_all
+    from rescue_sim.report import write_report
+    run = load_run(headless_bag)
+    for png in write_all(run, tmp_path / 'png'):
+        data = png.read_bytes()
+        assert data[:8] == b'\x89PNG\r\n\x1a\n'
+        width, height = struct.unpack('>II', data[16:24])
+        assert width >= 600 and height >= 400 and len(data) > 10_000
+    page = write_report(run, tmp_path / 'r.html').read_text()
+    assert page.startswith('<!DOCTYPE html>') and page.rstrip().endswith('</html>')
+    assert page.count('data:image/png;base64,') == 5
+    assert 'released' in page and 'Safety criteria' in page
+    csvs = {p.name: p for p in export_csv(headless_bag, tmp_path / 'csv')}
+    header = csvs['boat_pose.csv'].read_text().splitlines()[0]
+    assert 'pose.position.x' in header
+    assert len(csvs['boat_pose.csv'].read_text().splitlines()) == run.t.size + 1
+
+
+def test_plot_fails_clearly_on_a_bag_without_the_topics(tmp_path):
+    import subprocess
+    import sys
+    from rescue_sim.bag import BagWriter
+    bag = tmp_path / 'empty'
+    with BagWriter(bag, topics=['/clock']) as w:
+        w.write('/clock', 0, {'clock': {'sec': 0, 'nanosec': 0}})
+    for cmd in ('plot', 'report'):
+        proc = subprocess.run([sys.executable, '-m', 'rescue_sim.cli.main', cmd, str(bag)],
+                              capture_output=True, text=True)
+        assert proc.returncode == 2
+        assert 'lacks the topics /boat/pose' in proc.stderr
