@@ -1,8 +1,8 @@
 """A recorded launch as numpy arrays: read a bag once, derive what plots and reports show."""
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
+import math
 from pathlib import Path
 
 import numpy as np

@@ -4,8 +4,8 @@ from __future__ import annotations
 import base64
 import html
 import math
-import tempfile
 from pathlib import Path
+import tempfile
 
 from .analysis import Run
 from .model.scenario import SafetyConfig
@@ -23,7 +23,7 @@ def verdict(run: Run) -> list[tuple[str, bool, str]]:
     acc = run.max_accel()
     phases = run.phase_times()
     checks = [
-        ('no contact with the ship\'s side', cs['count'] == 0,
+        ("no contact with the ship's side", cs['count'] == 0,
          f'{cs["count"]} contacts, peak force {cs["max_force"] / 1e3:.1f} kN'),
         (f'clearance >= {min_clear:.2f} m', clearance >= min_clear,
          f'minimum {clearance:.2f} m' if math.isfinite(clearance) else 'not measured'),
@@ -74,7 +74,7 @@ def write_report(run: Run, out: str | Path) -> Path:
         f'{"pass" if ok else "FAIL"}</td><td>{html.escape(detail)}</td></tr>'
         for name, ok, detail in checks)
     cs = run.contact_summary()
-    page = f'''<!DOCTYPE html>
+    page = f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>rescue_sim run report</title>
 <style>body{{font-family:sans-serif;max-width:780px;margin:2em auto}}
 table{{border-collapse:collapse;margin:1em 0}}td,th{{border:1px solid #bbb;padding:4px 8px}}
@@ -91,7 +91,7 @@ largest impact speed {cs["max_impact_speed"]:.2f} m/s; largest boat acceleration
 {check_rows}</table>
 <h2>Figures</h2>{"".join(figs)}
 </body></html>
-'''
+"""
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(page)
     return out

@@ -8,15 +8,15 @@ deterministic, so a local process pool and a Dask cluster give identical results
 """
 from __future__ import annotations
 
-import math
-import os
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
+import math
+import os
 
 import numpy as np
 
-from .model import scenario_from_dict, scenario_to_dict, ScenarioError, Simulation
-from .model import SimulationFault, with_overrides
+from .model import (scenario_from_dict, scenario_to_dict, ScenarioError, Simulation,
+                    SimulationFault, with_overrides)
 
 
 @dataclass(frozen=True)

@@ -6,6 +6,10 @@ from pathlib import Path
 import sys
 
 
+#: The paper's safe initial distances [boat widths] by sea state.
+PAPER_SAFE = {4: 2.0, 5: 2.5}
+
+
 def _default_scenario() -> Path:
     try:
         from ament_index_python.packages import get_package_share_directory
@@ -143,11 +147,11 @@ def cmd_study(args) -> int:
     print('contact probability per initial distance [boat widths]:')
     print('  distance  ' + '  '.join(f'SS{s["sea_state"]:<4d}' for s in summary))
     for d in distances:
-        print(f'  {d:8.2f}  ' + '  '.join(f'{s["contact_probability"][dist_key(d)]:6.2f}'
-                                        for s in summary))
+        cells = [f'{s["contact_probability"][dist_key(d)]:6.2f}' for s in summary]
+        print(f'  {d:8.2f}  ' + '  '.join(cells))
     for s in summary:
         print(f'sea state {s["sea_state"]}: safe distance {s["safe_distance_boat_widths"]} '
-              f'boat widths (paper: {dict([(4, 2.0), (5, 2.5)]).get(s["sea_state"], "-")})')
+              f'boat widths (paper: {PAPER_SAFE.get(s["sea_state"], "-")})')
     if args.json:
         Path(args.json).write_text(json.dumps({'results': summary, 'runs': results}, indent=1))
     if args.csv:

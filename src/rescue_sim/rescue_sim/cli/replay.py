@@ -7,9 +7,9 @@ Foxglove (use_sim_time) shows the run as it happened.
 from __future__ import annotations
 
 import os
+from pathlib import Path
 import sys
 import time
-from pathlib import Path
 
 
 def replay(bag: str, rate: float) -> int:

@@ -82,9 +82,9 @@ class RungeKutta4:
 class MultiRate:
     """Impulse multiple time stepping (r-RESPA; Tuckerman, Berne & Martyna 1992).
 
-    Slow forces (gravity, air and water on the boat) kick the boat over half an outer step
-    at each end; in between, compiled velocity-Verlet substeps integrate everything under the
-    fast forces (boom strain and damping, the wire, the boat's gyroscopic term). Symplectic
+    Slow forces (air and water on the boat) kick the boat over half an outer step at each
+    end; in between, compiled velocity-Verlet substeps integrate everything under the fast
+    forces (boom strain and damping, the wire, gravity, the boat's gyroscopic term). Symplectic
     like Verlet; the costly water loads are evaluated once per outer step instead of once per
     boom step. Needs a flexible boom; contact is stepped by the single-rate Verlet scheme.
     """

@@ -251,7 +251,7 @@ class LaunchSystem:
 
     # -- multi-rate split (integrators.MultiRate) ---------------------------------------
     def slow_accelerations(self, t: float, q: np.ndarray, u: np.ndarray) -> SlowEvaluation:
-        """Boat accelerations from the slow loads (gravity, air and water) at (t, q, u).
+        """Boat accelerations from the slow loads (air and water) at (t, q, u).
 
         The mass data (translational mass with added mass, rotational inertia) are returned
         too: the fast substeps hold them over the outer step.
@@ -264,10 +264,8 @@ class LaunchSystem:
         m_t = self.mass * np.eye(3) + (rot * added[:3]) @ rot.T
         m_t_inv = np.linalg.inv(m_t)
         i_tot = self.inertia + added[3:]
-        force = hydro.force.copy()
-        force[2] -= self.mass * self.g
         a = np.zeros(self.nu)
-        a[0:3] = m_t_inv @ force
+        a[0:3] = m_t_inv @ hydro.force
         a[3:6] = hydro.torque / i_tot
         return SlowEvaluation(a, m_t_inv, i_tot, hydro)
 

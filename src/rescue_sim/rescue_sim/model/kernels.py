@@ -1,11 +1,12 @@
 """Compiled inner loop of the multi-rate scheme: boom, wire and boat under the fast forces.
 
-The physics is the same as :mod:`.boom`, :mod:`.sling` and :meth:`LaunchSystem.evaluate`
-(the pure-numpy path the tests compare against); this module only re-states the fast part in
-loops numba can compile. Fast forces: boom strain and dissipation, node gravity, the wire on
-the tip and on the hook, the boat's gyroscopic term. The ship's imposed motion over one outer
-step is the Taylor expansion p(s) = p + v s + a s^2 / 2 of its origin with the angular
-velocity held (error O(jerk dt^3), below 1e-9 m for dt = 5 ms).
+The physics is the same as :mod:`.boom`, :mod:`.sling` and
+:meth:`LaunchSystem.evaluate` (the pure-numpy path the tests compare against); this module
+only re-states the fast part in loops numba can compile. Fast forces: boom strain and
+dissipation, node gravity, the wire on the tip and on the hook, the boat's weight and
+gyroscopic term. The ship's imposed motion over one outer step is the Taylor expansion
+p(s) = p + v s + a s^2 / 2 of its origin with the angular velocity held (error
+O(jerk dt^3), about 1e-7 m for dt = 5 ms).
 
 State layout (as in kane_assembly): rg (3), quat (4), x (N, 3); vg (3), wb (3), v (N, 3).
 """
@@ -98,6 +99,7 @@ def fast_forces(s, rg, quat, x, vg, wb, v, p, root, f_nodes, out_boat):
     hx, hy, hz = p[10], p[11], p[12]
     i_tot0, i_tot1, i_tot2 = p[13], p[14], p[15]
     l0 = p[16]
+    boat_weight = p[17]
     # Root kinematics at s (Taylor), tangent rotated with the ship.
     p0 = np.empty(3)
     v0 = np.empty(3)
@@ -222,6 +224,7 @@ def fast_forces(s, rg, quat, x, vg, wb, v, p, root, f_nodes, out_boat):
     for k in range(3):
         f_nodes[n - 1, k] += tension * ev[k]
         out_boat[k] = -tension * ev[k]
+    out_boat[2] -= boat_weight
     fb = rot.T @ (-tension * ev)
     tq = np.empty(3)
     _cross(hb, fb, tq)
@@ -294,6 +297,7 @@ def pack_params(system, payout: float, payout_rate: float, hooked: bool,
     p[10:13] = system.hook_b
     p[13:16] = i_tot
     p[16] = b.l0
+    p[17] = system.mass * system.g
     p[20:20 + n] = b.k_bend
     p[20 + n:20 + 2 * n] = b.c_bend
     p[20 + 2 * n:20 + 3 * n] = b.mass

@@ -241,7 +241,7 @@ class ContactConfig:
 class SafetyConfig:
     """Pass/fail criteria of a launch (run report, studies)."""
 
-    min_clearance: float = _p(0.0, 'smallest allowed gap to the ship\'s side [m]; 0 = no '
+    min_clearance: float = _p(0.0, "smallest allowed gap to the ship's side [m]; 0 = no "
                               'contact', lo=0.0, hi=50.0)
     max_acceleration: float = _p(49.05, 'largest allowed boat acceleration [m/s^2] (5 g)',
                                  lo=0.0, hi=1.0e6)

@@ -124,6 +124,7 @@ class ShipMotion:
         self.m33 = 2.0 * displacement        # displacement plus heave added mass of about 1x
         self.omega_heave = math.sqrt(self.c33 / self.m33)
         self._amplitudes = self._response_amplitudes()
+        self._cache: tuple[float, ShipState] | None = None
 
     def raos(self, omega: np.ndarray, k: np.ndarray, direction: np.ndarray) -> np.ndarray:
         """Complex RAOs (6, M) per unit wave amplitude at the origin (rotations per metre).
@@ -158,7 +159,14 @@ class ShipMotion:
         return self.raos(c.omega, c.k, c.direction) * (c.amplitude * np.exp(1j * c.phase))
 
     def state(self, t: float) -> ShipState:
-        """Return the ship's pose and motion at time t [s]."""
+        """Return the ship's pose and motion at time t [s] (the last one is cached)."""
+        if self._cache is not None and self._cache[0] == t:
+            return self._cache[1]
+        st = self._state(t)
+        self._cache = (t, st)
+        return st
+
+    def _state(self, t: float) -> ShipState:
         amp = self._amplitudes
         if amp.shape[1] == 0:
             z3 = np.zeros(3)

@@ -32,10 +32,12 @@ STEP_SAFETY = 0.8
 #: Largest free-flight step [s] (the boat's own dynamics, the wire bounce).
 MAX_STEP = 2.0e-3
 #: Outer step of the multi-rate scheme [s] (water loads; the boom substeps inside).
-OUTER_STEP = 2.5e-3
+OUTER_STEP = 5.0e-3
 #: Speeds [m/s] and depths [m] beyond which the state counts as diverged.
 DIVERGED_SPEED = 200.0
 DIVERGED_DEPTH = 100.0
+#: Bound on the speed of the ship's side plating in waves [m/s] (clearance scheduling).
+SIDE_SPEED = 3.0
 
 
 @dataclass
@@ -116,7 +118,7 @@ class Simulation:
         self.dt_outer = self.dt
         if scenario.integrator == 'multirate' and self.system.boom is not None:
             self.fast = MultiRate(self.system, self.dt)
-            self.dt_outer = min(OUTER_STEP, self.output_interval_bound(), self._wire_bound())
+            self.dt_outer = min(OUTER_STEP, self.output_interval_bound())
         c = scenario.contact
         self.dt_contact = c.substep if c.substep is not None else contact_substep(
             scenario.boat.mass, self.system.e_star, c.radius)
@@ -164,6 +166,7 @@ class Simulation:
         self.s.q, self.s.u, self.winch.payout = self._initial_state()
         self.last: Evaluation = self.system.evaluate(0.0, self.s.q, self.s.u, self._inputs(0.0))
         self._gap, self._rate = self._contact_gaps(self.last)
+        self._gap_due = 0.0
         if self._gap.size and np.any(self._gap < 0):
             raise ScenarioError('initial.swing_angle', sc.initial.swing_angle,
                                 f'the boat would start {-np.min(self._gap):.3f} m inside the '
@@ -222,6 +225,7 @@ class Simulation:
         self._reset_schemes()
         self.last = self.system.evaluate(self.s.t, q, u, self._inputs(self.s.t))
         self._gap, self._rate = self._contact_gaps(self.last)
+        self._gap_due = self.s.t
 
     # -- stepping ------------------------------------------------------------------------
     @property
@@ -250,6 +254,16 @@ class Simulation:
         if ev.contact is None:
             return np.zeros(0), np.zeros(0)
         return -ev.contact.delta, ev.contact.rate
+
+    def _schedule_gap_check(self, u: np.ndarray) -> None:
+        """Next time the clearance must be recomputed: the gap cannot close by more than
+        half in the meantime (boat speed plus a bound on the side's speed and swing)."""
+        gap = self._clearance_of(self._gap)
+        if not math.isfinite(gap) or gap <= 0:
+            self._gap_due = self.s.t
+            return
+        speed = float(np.linalg.norm(u[0:3]) + 3.0 * np.linalg.norm(u[3:6])) + SIDE_SPEED
+        self._gap_due = self.s.t + 0.5 * gap / speed
 
     @staticmethod
     def _clearance_of(gaps: np.ndarray) -> float:
@@ -295,11 +309,14 @@ class Simulation:
             s.q, s.u = q, u
             if use_fast:
                 full = False
-                self._gap, self._rate = self.system.clearance(s.t, q, u)
+                if s.t >= self._gap_due:
+                    self._gap, self._rate = self.system.clearance(s.t, q, u)
+                    self._schedule_gap_check(u)
             else:
                 full = True
                 self.last = ev
                 self._gap, self._rate = self._contact_gaps(ev)
+                self._gap_due = s.t
                 if ev.contact is not None and self.system.contact_enabled:
                     new = self.tracker.update(s.t, ev.contact, ev.contact_normal_force)
                     self.events.extend(new)
