@@ -80,4 +80,36 @@ def zero_crossing_periods(t: np.ndarray, signal: np.ndarray) -> np.ndarray:
     return np.diff(tc)
 
 
-__all__ = ['isolated', 'compound_pendulum', 'bisshopp_drucker', 'zero_crossing_periods']
+
+
+def pendulum_on_moving_support(tip_yz, tip_acc_yz, length, length_rate, t_span, theta0=0.0,
+                               omega0=0.0, *, g: float = G, t_eval=None):
+    """Point mass on an inextensible string from a moving suspension point, transverse plane.
+
+    The simplified launch model in the spirit of Ekman (2006): rigid davit, boat as a
+    pendulum bob, the ship's motion imposed at the davit head. With r = P + l (sin th, -cos th)
+    the Lagrange equation is
+
+    l th'' + 2 l' th' + g sin th + P_y'' cos th + P_z'' sin th = 0.
+
+    tip_yz(t) -> (2,), tip_acc_yz(t) -> (2,), length(t), length_rate(t): callables.
+    Returns (t, y, z) of the bob, world frame.
+    """
+    from scipy.integrate import solve_ivp
+
+    def rhs(t, x):
+        th, om = x
+        ay, az = tip_acc_yz(t)
+        lv, ld = length(t), length_rate(t)
+        return [om, -(2 * ld * om + g * math.sin(th) + ay * math.cos(th)
+                      + az * math.sin(th)) / lv]
+
+    sol = solve_ivp(rhs, t_span, [theta0, omega0], t_eval=t_eval, rtol=1e-10, atol=1e-12,
+                    max_step=0.01)
+    p = np.array([tip_yz(t) for t in sol.t])
+    lv = np.array([length(t) for t in sol.t])
+    return sol.t, p[:, 0] + lv * np.sin(sol.y[0]), p[:, 1] - lv * np.cos(sol.y[0])
+
+
+__all__ = ['isolated', 'compound_pendulum', 'bisshopp_drucker', 'zero_crossing_periods',
+           'pendulum_on_moving_support']

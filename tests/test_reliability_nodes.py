@@ -1,0 +1,60 @@
+"""Faults and bad messages at the node level: the physics stays up and keeps its word."""
+import math
+
+from conftest import spin_for, spin_until
+import yaml
+
+
+def test_diverging_state_publishes_fault_stays_up_and_resets(nodes, probe, tmp_path):
+    from rescue_msgs.msg import SimStatus
+    from rescue_sim.nodes.common import QOS
+    from std_srvs.srv import Trigger
+    bad = tmp_path / 'diverge.yaml'
+    bad.write_text(yaml.safe_dump({'step': 0.01, 'sea': {'spectrum': 'calm'}}))
+    status = []
+    probe.create_subscription(SimStatus, '/sim/status', status.append, QOS['reliable'])
+    phys = nodes.start('physics', scenario=str(bad), real_time_factor=4.0)
+    assert spin_until(probe, lambda: any(s.phase == 'fault' for s in status), 60.0), \
+        nodes.log('physics')
+    fault = next(s for s in status if s.phase == 'fault')
+    assert 'diverged' in fault.message or 'non-finite' in fault.message
+    n = len(status)
+    spin_for(probe, 1.0)
+    assert len(status) == n                  # stepping stopped: nothing new is published
+    assert phys.poll() is None               # ... and the node is still up
+    cli = probe.create_client(Trigger, '/physics/reset')
+    assert cli.wait_for_service(timeout_sec=10.0)
+    fut = cli.call_async(Trigger.Request())
+    assert spin_until(probe, fut.done, 10.0)
+    assert fut.result().success
+    assert spin_until(probe, lambda: status[-1].phase == 'hanging', 10.0)
+    for s in status:
+        assert all(math.isfinite(v) for v in (s.sim_time, s.height_above_water, s.buoyancy))
+
+
+def test_bad_winch_commands_are_refused_and_the_sim_keeps_stepping(nodes, probe):
+    from geometry_msgs.msg import PoseStamped
+    from rclpy.qos import qos_profile_sensor_data
+    from rescue_msgs.msg import WinchCommand
+    from rescue_sim.nodes.common import QOS
+    poses = []
+    probe.create_subscription(PoseStamped, '/boat/pose', poses.append, qos_profile_sensor_data)
+    pub = probe.create_publisher(WinchCommand, '/winch/command', QOS['reliable'])
+    nodes.start('physics', winch_mode='manual', real_time_factor=2.0)
+    assert spin_until(probe, lambda: len(poses) > 10, 60.0)
+    for mode, speed in [(1, math.nan), (1, math.inf), (1, -1.0), (2, 50.0), (9, 0.5)]:
+        pub.publish(WinchCommand(mode=mode, speed=speed))
+        spin_for(probe, 0.2)
+    n = len(poses)
+    spin_for(probe, 2.0)
+    assert len(poses) > n + 50               # still stepping at 2x real time (100 msg/s)
+    log = nodes.log('physics')
+    assert 'speed: must be a finite number' in log
+    assert 'speed: must be >= 0' in log
+    assert 'exceeds winch.max_speed' in log
+    assert 'mode: unknown mode 9' in log
+    for p in poses:
+        assert all(math.isfinite(v) for v in (p.pose.position.x, p.pose.position.y,
+                                              p.pose.position.z))
+    z = [p.pose.position.z for p in poses]
+    assert max(z) - min(z) < 1.5             # nothing was lowered or hoisted

@@ -1,0 +1,337 @@
+#!/usr/bin/env python3
+"""Regenerate docs/validation.md, docs/validation.json and docs/figures/ in one command.
+
+    validation/run_all.py            # after `source ros2_ws/activate` (or make validation)
+
+Studies (the paper's checks, against references we can build honestly):
+1. Boom profile under the hanging boat: the lumped-mass boom (static and after settling
+   dynamically) against the Euler-Bernoulli cantilever with tip load and self weight, and
+   the tip against Bisshopp-Drucker's large-deflection solution.
+2. The paper's experiments 1 and 2 (regular beam waves H 3 m / 245 m, H 2 m / 60 m): boat
+   trajectories in y and z relative to the ship, with the maximum and mean absolute
+   deviation (the quantities of the paper's Tables 3 and 4) against (a) a much finer run of
+   the same model and (b) an independent pendulum on the moving davit head (rigid boom,
+   point mass, no water; Ekman 2006's approach), while the boat hangs and is lowered.
+3. A collision test: the boat swung into the side of the still ship; acceleration peaks and
+   the contact force history.
+The safe-distance study is separate (rescue-sim study safe-distance; docs/safe_distance.*).
+"""
+from __future__ import annotations
+
+import json
+import math
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use('Agg')
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / 'src' / 'rescue_sim'))
+
+from rescue_sim.model import load_scenario, Simulation, with_overrides  # noqa: E402
+from rescue_sim.model import contact as ct  # noqa: E402
+from rescue_sim.model.reference_models import (bisshopp_drucker, isolated,  # noqa: E402
+                                               pendulum_on_moving_support)
+
+DOCS = ROOT / 'docs'
+FIG = DOCS / 'figures'
+CONFIG = ROOT / 'src' / 'rescue_sim' / 'config'
+
+
+# -- 1. boom profile ------------------------------------------------------------------------
+
+def boom_profile(nodes: int = 10) -> dict:
+    """Static and settled boom shapes against the small-deflection closed form."""
+    sc = isolated({'boom': {'model': 'flexible', 'nodes': nodes}})
+    sim = Simulation(sc)
+    boom = sim.system.boom
+    el = sc.boom.elevation
+    root = np.asarray(sc.boom_root())
+    tangent = sim.system.tangent_ship
+    normal = np.array([0.0, -math.sin(el), math.cos(el)])   # port boom: up in its plane
+    static = sim.last.boom_x
+
+    def deflection(x):
+        rel = x - root
+        return rel @ tangent, rel @ normal
+
+    s_static, w_static = deflection(static)
+    # Settled dynamic profile: 6 s of the hanging boat (damped), mean of the last 2 s.
+    outs = sim.run(6.0)
+    tail = np.mean([o.boom_nodes for o in outs[-int(2 * sc.output_rate):]], axis=0)
+    s_dyn, w_dyn = deflection(tail)
+    # Euler-Bernoulli: tip load P and self weight q, both resolved normal to the boom.
+    length = boom.length
+    p_tip = (sc.boat.mass * 9.81 + boom.mass[-1] * 9.81 - boom.mu * boom.l0 / 2 * 9.81)
+    p_perp = p_tip * math.cos(el)
+    q_perp = boom.mu * 9.81 * math.cos(el)
+    x = np.linspace(0, length, 200)
+    w_eb = -(p_perp * x ** 2 * (3 * length - x) / (6 * boom.ei)
+             + q_perp * x ** 2 * (6 * length ** 2 - 4 * length * x + x ** 2) / (24 * boom.ei))
+    w_eb_nodes = np.interp(s_static, x, w_eb)
+    tip = abs(w_eb[-1])
+    err_static = float(np.max(np.abs(w_static - w_eb_nodes)) / tip)
+    err_dyn = float(np.max(np.abs(w_dyn - np.interp(s_dyn, x, w_eb))) / tip)
+    w_load = p_perp * length ** 2 / boom.ei
+    _, bd_delta, _ = bisshopp_drucker(w_load)
+    fig, ax = plt.subplots(figsize=(8, 4.5), dpi=100)
+    ax.plot(x, w_eb * 1e3, 'k-', label='Euler-Bernoulli (tip load + self weight)')
+    ax.plot(s_static, w_static * 1e3, 'o', label=f'lumped masses N={nodes}, static')
+    ax.plot(s_dyn, w_dyn * 1e3, 'x', ms=8, label='lumped masses, settled dynamically')
+    ax.set_xlabel('distance along the undeformed boom [m]')
+    ax.set_ylabel('deflection normal to the boom, + up [mm]')
+    ax.set_title('Boom profile under the hanging boat')
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(FIG / 'boom_profile.png')
+    plt.close(fig)
+    return {'nodes': nodes, 'tip_deflection_mm': float(-w_static[-1] * 1e3),
+            'tip_deflection_eb_mm': float(tip * 1e3),
+            'max_profile_error_static_rel': err_static,
+            'max_profile_error_settled_rel': err_dyn,
+            'load_parameter_W': float(w_load),
+            'bisshopp_drucker_tip_over_linear': float(bd_delta / (w_load / 3))}
+
+
+# -- 2. the paper's experiments -------------------------------------------------------------
+
+def _trajectory(sc, duration):
+    sim = Simulation(sc)
+    out = sim.run(duration)
+    t = np.array([o.time for o in out])
+    rel = []
+    for o in out:
+        from rescue_sim.model.rotations import quat_to_matrix
+        r = quat_to_matrix(o.ship_quaternion)
+        rel.append(r.T @ (o.boat_position - o.ship_position))
+    phases = [o.phase for o in out]
+    return sim, t, np.array(rel), phases, out
+
+
+def _deviation(a, b):
+    d = a - b
+    return {'max_y': float(d[np.argmax(np.abs(d[:, 0])), 0]),
+            'mean_abs_y': float(np.mean(np.abs(d[:, 0]))),
+            'max_z': float(d[np.argmax(np.abs(d[:, 1])), 1]),
+            'mean_abs_z': float(np.mean(np.abs(d[:, 1])))}
+
+
+def experiment(name: str, duration: float = 14.0, *, fine_run: bool = True) -> dict:
+    """Trajectory of a paper experiment against a fine run and the pendulum reference."""
+    sc = load_scenario(CONFIG / f'{name}.yaml')
+    sim, t, rel, phases, out = _trajectory(sc, duration)
+    if not fine_run:
+        return _against_pendulum(name, sc, sim, t, rel, phases, out, None, None)
+    fine_sc = with_overrides(sc, {'step': sim.dt / 2})
+    import rescue_sim.model.simulation as simmod
+    saved = simmod.OUTER_STEP
+    simmod.OUTER_STEP = saved / 5
+    try:
+        fine = Simulation(fine_sc)
+        _, t_f, rel_f, _, _ = _trajectory_from(fine, duration)
+    finally:
+        simmod.OUTER_STEP = saved
+    return _against_pendulum(name, sc, sim, t, rel, phases, out, t_f, rel_f)
+
+
+def _against_pendulum(name, sc, sim, t, rel, phases, out, t_f, rel_f) -> dict:
+    # Until the boat first touches the water (the pendulum has no water).
+    wet = next((i for i, o in enumerate(out) if o.keel_clearance < 0.05), len(out))
+    hang = slice(0, wet)
+    # Pendulum on the moving davit head: tip path from the ship motion of the same sea.
+    ship = sim.sea.ship
+    tip_ship = sim.system.tip_ship
+    lengths = np.array([o.sling_length for o in out])
+    cg_below_hook = sc.boat.hook_offset
+    t_all = t
+
+    def tip_world(tt):
+        st = ship.state(tt)
+        p, _, a = st.points(tip_ship[None, :])
+        return p[0], a[0]
+
+    payout_t = np.array([o.time for o in out])
+    l_total = lengths + cg_below_hook
+
+    def length(tt):
+        return float(np.interp(tt, payout_t, l_total))
+
+    def length_rate(tt):
+        h = 1e-3
+        return (length(tt + h) - length(tt - h)) / (2 * h)
+
+    tt, py, pz = pendulum_on_moving_support(
+        lambda s: tip_world(s)[0][1:], lambda s: tip_world(s)[1][1:], length, length_rate,
+        (0.0, float(t_all[max(wet - 1, 1)])), t_eval=t_all[:max(wet, 2)])
+    ref_rel = []
+    for k, s in enumerate(tt):
+        st = ship.state(s)
+        world = np.array([out[k].boat_position[0], py[k], pz[k]])
+        ref_rel.append(st.rotation.T @ (world - st.position))
+    ref_rel = np.array(ref_rel)
+    n = min(len(ref_rel), wet)
+    dev_pend = _deviation(rel[:n, 1:], ref_rel[:n, 1:])
+    if rel_f is None:
+        return {'compared_with_pendulum_until_s': float(t[n - 1]), 'vs_pendulum': dev_pend}
+    dev_fine = _deviation(rel[:, 1:], rel_f[:len(rel), 1:])
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6.5), dpi=100, sharex=True)
+    for ax, k, lab in ((axes[0], 1, 'y (port +)'), (axes[1], 2, 'z')):
+        ax.plot(t, rel[:, k], label='rescue_sim (default steps)')
+        ax.plot(t_f[:len(t)], rel_f[:len(t), k], '--', label='same model, finer steps')
+        ax.plot(tt[:n], ref_rel[:n, k], ':', lw=2, label='pendulum on moving davit head')
+        ax.set_ylabel(f'boat CG {lab}, ship frame [m]')
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    axes[1].set_xlabel('time [s]')
+    axes[0].set_title(f'{name}: boat trajectory relative to the ship')
+    fig.tight_layout()
+    fig.savefig(FIG / f'{name}_trajectory.png')
+    plt.close(fig)
+    return {'duration_s': float(t[-1]), 'compared_with_pendulum_until_s': float(t[n - 1]),
+            'vs_finer_run': dev_fine, 'vs_pendulum': dev_pend,
+            'phase_at_end': phases[-1]}
+
+
+def _trajectory_from(sim, duration):
+    out = sim.run(duration)
+    from rescue_sim.model.rotations import quat_to_matrix
+    t = np.array([o.time for o in out])
+    rel = np.array([quat_to_matrix(o.ship_quaternion).T @ (o.boat_position - o.ship_position)
+                    for o in out])
+    return sim, t, rel, [o.phase for o in out], out
+
+
+# -- 3. collision -------------------------------------------------------------------------
+
+def collision() -> dict:
+    """Boat swung into the still ship's side: force history and acceleration peaks."""
+    sc = isolated({'contact': {'enabled': True},
+                   'initial': {'distance_boat_widths': 0.2, 'swing_angle': 0.3},
+                   'boat': {'drag_coefficient_air': 0.5}, 'output_rate': 200.0})
+    sim = Simulation(sc)
+    sim.run(2.5)
+    events = sim.take_events()
+    samples = sim.take_accel_samples()
+    ta = np.array([s.time for s in samples])
+    acc = np.array([s.accel for s in samples])
+    first = [e for e in events if e.phase == ct.COMPRESSION]
+    seps = [e for e in events if e.phase == ct.SEPARATED]
+    fig, ax = plt.subplots(figsize=(8, 4.5), dpi=100)
+    t0 = ta[0] if ta.size else 0.0
+    ax.plot((ta - t0) * 1e3, acc[:, 1], label='horizontal (y) acceleration')
+    ax.plot((ta - t0) * 1e3, acc[:, 2], label='vertical (z) acceleration')
+    ax.set_xlabel('time from the first near-contact step [ms]')
+    ax.set_ylabel('boat CG acceleration [m/s^2]')
+    ax.set_title('Collision with the ship\'s side (3 contact spheres, e = 0.8)')
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(FIG / 'collision.png')
+    plt.close(fig)
+    return {'contacts': len(first),
+            'impact_velocity': float(first[0].impact_velocity) if first else 0.0,
+            'rebound_ratio': float(-seps[0].normal_velocity / first[0].impact_velocity)
+            if first and seps else 0.0,
+            'peak_force_per_sphere_kN': float(max(e.peak_force for e in seps) / 1e3)
+            if seps else 0.0,
+            'contact_time_ms': float((seps[0].time - first[0].time) * 1e3)
+            if first and seps else 0.0,
+            'peak_horizontal_accel': float(np.max(np.abs(acc[:, 1]))) if acc.size else 0.0,
+            'peak_vertical_accel': float(np.max(np.abs(acc[:, 2]))) if acc.size else 0.0}
+
+
+def write_markdown(res: dict) -> None:
+    b, c = res['boom_profile'], res['collision']
+    lines = ['# Validation', '',
+             'Generated by `validation/run_all.py`; numbers in `docs/validation.json`. '
+             'The paper compares with model tests we do not have; every number here says '
+             'which reference it is against.', '',
+             '## 1. Boom profile under the hanging boat', '',
+             f'Lumped-mass boom, N = {b["nodes"]}, under the boat (2120 kg) and its own weight. '
+             f'Load parameter W = PL^2/EI = {b["load_parameter_W"]:.3f}: a small deflection, so '
+             'the Euler-Bernoulli cantilever is the reference (Bisshopp-Drucker\'s tip deflection '
+             f'is {b["bisshopp_drucker_tip_over_linear"]:.4f} times the linear one at this W; the '
+             'large-deflection range W = 0.1-10 is checked in test_boom_cantilever.py).', '',
+             '| quantity | value |', '|---|---|',
+             f'| tip deflection, lumped masses (static) | {b["tip_deflection_mm"]:.2f} mm |',
+             f'| tip deflection, Euler-Bernoulli | {b["tip_deflection_eb_mm"]:.2f} mm |',
+             f'| max profile error, static / tip deflection | '
+             f'{100 * b["max_profile_error_static_rel"]:.2f} % |',
+             f'| max profile error, settled dynamically / tip deflection | '
+             f'{100 * b["max_profile_error_settled_rel"]:.2f} % |', '',
+             '![boom profile](figures/boom_profile.png)', '',
+             '## 2. The paper\'s experiments 1 and 2', '',
+             'Boat CG relative to the ship in y (horizontal, port +) and z. Deviations are '
+             'ours minus the reference [m]: "max" is the signed largest, "mean abs" the mean '
+             'absolute deviation, as in the paper\'s Tables 3 and 4. The finer run is the '
+             'same model with the outer step 5x and the substep 2x smaller (whole run); the '
+             'pendulum is an independent rigid-davit point-mass model on the moving davit '
+             'head, compared while the boat hangs and is lowered, before it touches the water. '
+             'The paper\'s own errors (0.11/0.12 m and 0.09/0.14 m) are against experiments.',
+             '', '| experiment | reference | max y | mean abs y | max z | mean abs z |',
+             '|---|---|---|---|---|---|']
+    for name in ('paper_exp1', 'paper_exp2'):
+        e = res[name]
+        for ref, key in (('finer run', 'vs_finer_run'),
+                         (f'pendulum (to {e["compared_with_pendulum_until_s"]:.1f} s)',
+                          'vs_pendulum')):
+            d = e[key]
+            lines.append(f'| {name} | {ref} | {d["max_y"]:+.3f} | {d["mean_abs_y"]:.3f} | '
+                         f'{d["max_z"]:+.3f} | {d["mean_abs_z"]:.3f} |')
+    lines += ['', '![exp1](figures/paper_exp1_trajectory.png)',
+              '![exp2](figures/paper_exp2_trajectory.png)', '',
+              'The pendulum leaves out the boom\'s flexibility, the wire\'s stretch and the '
+              'boat\'s rotation (it swings as a point at its CG), which is where the '
+              'deviations come from.', '',
+              '## 3. Collision with the ship\'s side', '',
+              'Still ship, boat swung 0.3 rad outboard from 0.2 boat widths off the side, three '
+              'contact spheres (R 1.1 m), E* = 52.5 GPa, e = 0.8.', '',
+              '| quantity | value |', '|---|---|',
+              f'| impact speed (normal, at the contact point) | {c["impact_velocity"]:.3f} m/s |',
+              f'| rebound ratio | {c["rebound_ratio"]:.4f} |',
+              f'| peak force per sphere | {c["peak_force_per_sphere_kN"]:.0f} kN |',
+              f'| contact time | {c["contact_time_ms"]:.2f} ms |',
+              f'| peak horizontal acceleration | {c["peak_horizontal_accel"]:.0f} m/s^2 |',
+              f'| peak vertical acceleration | {c["peak_vertical_accel"]:.1f} m/s^2 |', '',
+              '![collision](figures/collision.png)', '',
+              'With the paper\'s materials (GRP boat taken as 55 GPa against steel) the hull is '
+              'nearly rigid: a 0.7 m/s swing into the side gives MN forces over a few '
+              'milliseconds and accelerations of hundreds of g. A real boat\'s fendering and '
+              'hull flexibility would lower them; the vertical peak is small because the '
+              'contact normal is horizontal (friction and the roll it starts give the rest).',
+              '']
+    sd = DOCS / 'safe_distance.json'
+    if sd.exists():
+        data = json.loads(sd.read_text())['results']
+        lines += ['## 4. Safe-distance study', '',
+                  'Generated by `rescue-sim study safe-distance` (see `docs/safe_distance.json`).',
+                  '', '| sea state | safe distance (ours) | paper | runs |', '|---|---|---|---|']
+        for r in data:
+            lines.append(f'| {r["sea_state"]} | {r["safe_distance_boat_widths"]} boat widths | '
+                         f'{ {4: 2.0, 5: 2.5}.get(r["sea_state"], "-") } | {r["runs"]} |')
+        lines += ['', '![safe distance](figures/safe_distance.png)', '']
+    (DOCS / 'validation.md').write_text('\n'.join(lines))
+
+
+def main() -> int:
+    FIG.mkdir(parents=True, exist_ok=True)
+    res = {'boom_profile': boom_profile()}
+    print('boom profile', res['boom_profile'], flush=True)
+    for name in ('paper_exp1', 'paper_exp2'):
+        res[name] = experiment(name)
+        print(name, res[name], flush=True)
+    res['collision'] = collision()
+    print('collision', res['collision'], flush=True)
+    (DOCS / 'validation.json').write_text(json.dumps(res, indent=2))
+    write_markdown(res)
+    print(f'wrote {DOCS / "validation.md"}')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
