@@ -45,8 +45,10 @@ class Nodes:
         self.procs: list[tuple[str, subprocess.Popen]] = []
         self.tmp = tmp_path
 
-    def start(self, name: str, **params) -> subprocess.Popen:
+    def start(self, name: str, params_file: str | None = None, **params) -> subprocess.Popen:
         args = [executable(name), '--ros-args']
+        if params_file:
+            args += ['--params-file', params_file]
         for key, value in params.items():
             if isinstance(value, bool):
                 value = 'true' if value else 'false'

@@ -40,7 +40,7 @@ def test_recorder_keeps_every_message_through_sigint(nodes, probe, tmp_path):
     missing = {k for k in sent if k >= first} - got
     assert not missing, f'{len(missing)} status messages missing from the bag'
     poses = sum(1 for _ in read_messages(out, ['/boat/pose']))
-    assert poses >= 0.99 * len(seen)
+    assert poses >= 0.99 * len(got)          # best-effort poses as complete as reliable status
     assert 'duration' in custom_data(out)['scenario']
     run = load_run(out)                        # the live bag is a complete rescue_sim bag
     assert run.t.size == poses
@@ -117,3 +117,33 @@ def test_plot_fails_clearly_on_a_bag_without_the_topics(tmp_path):
                               capture_output=True, text=True)
         assert proc.returncode == 2
         assert 'lacks the topics /boat/pose' in proc.stderr
+
+
+def test_sigkilled_recorder_leaves_a_recoverable_bag(nodes, probe, tmp_path):
+    import subprocess
+    import sys
+    import time
+    from rescue_msgs.msg import SimStatus
+    from rescue_sim.bag import read_messages
+    from rescue_sim.nodes.common import QOS
+    out = tmp_path / 'killed'
+    rec = nodes.start('recorder', output=str(out), segment_period=0.5)
+    seen = []
+    probe.create_subscription(SimStatus, '/sim/status', seen.append, QOS['reliable'])
+    spin_for(probe, 2.0)
+    nodes.start('physics', real_time_factor=2.0)
+    assert spin_until(probe, lambda: len(seen) > 300, 60.0)
+    rec.kill()                                   # SIGKILL: no chance to close anything
+    rec.wait(timeout=10)
+    t_kill = time.monotonic()
+    del t_kill
+    assert not (out / 'metadata.yaml').exists()
+    proc = subprocess.run([sys.executable, '-m', 'rescue_sim.cli.main', 'recover', str(out)],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    got = [m.sim_time for _, _, m in read_messages(out, ['/sim/status'])]
+    assert got == sorted(got)
+    # Everything up to the last flush (0.5 s of wall time = 1 s of sim time at 2x) is there.
+    last_seen = max(m.sim_time for m in seen)
+    assert max(got) > last_seen - 1.0 - 0.5
+    assert len(got) >= len([m for m in seen if m.sim_time <= max(got)]) - 100

@@ -58,3 +58,37 @@ def test_bad_winch_commands_are_refused_and_the_sim_keeps_stepping(nodes, probe)
                                               p.pose.position.z))
     z = [p.pose.position.z for p in poses]
     assert max(z) - min(z) < 1.5             # nothing was lowered or hoisted
+
+
+def test_params_file_and_out_of_range_parameter_updates(nodes, probe, tmp_path):
+    from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
+    from rcl_interfaces.srv import SetParameters
+    from rescue_msgs.msg import SimStatus
+    from rescue_sim.nodes.common import QOS
+    params = tmp_path / 'physics.yaml'
+    params.write_text(yaml.safe_dump({'physics': {'ros__parameters': {
+        'rate': 20.0, 'real_time_factor': 3.0, 'winch_mode': 'hold'}}}))
+    status = []
+    probe.create_subscription(SimStatus, '/sim/status', status.append, QOS['reliable'])
+    nodes.start('physics', params_file=str(params))
+    assert spin_until(probe, lambda: len(status) > 5, 60.0), nodes.log('physics')
+    stamps = [s.sim_time for s in status[-5:]]
+    assert all(abs(b - a - 0.05) < 1e-9 for a, b in zip(stamps, stamps[1:]))   # 20 Hz
+    cli = probe.create_client(SetParameters, '/physics/set_parameters')
+    assert cli.wait_for_service(timeout_sec=10.0)
+
+    def set_param(name, value):
+        req = SetParameters.Request(parameters=[Parameter(name=name, value=ParameterValue(
+            type=ParameterType.PARAMETER_DOUBLE, double_value=value))])
+        fut = cli.call_async(req)
+        assert spin_until(probe, fut.done, 10.0)
+        return fut.result().results[0]
+    res = set_param('rate', 5000.0)
+    assert not res.successful and 'rate' in res.reason
+    res = set_param('real_time_factor', -1.0)
+    assert not res.successful and 'real_time_factor' in res.reason
+    n = len(status)
+    spin_for(probe, 1.0)
+    assert len(status) > n                   # still stepping after the refusals
+    res = set_param('rate', 50.0)
+    assert res.successful

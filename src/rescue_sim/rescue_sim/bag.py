@@ -112,4 +112,104 @@ def custom_data(path: str | os.PathLike) -> dict:
     return dict(meta['rosbag2_bagfile_information'].get('custom_data') or {})
 
 
-__all__ = ['BagWriter', 'read_messages', 'custom_data', 'typestore', 'msg_dir', 'qos_for']
+
+
+
+class SegmentedBag:
+    """A bag written in closed one-second segments, merged into one bag on close.
+
+    Crash safety: rosbags keeps an MCAP bag in memory and an sqlite3 bag in one open
+    transaction until it is closed, so a killed recorder would leave nothing. Here the data
+    goes to ``OUTPUT.parts/seg_NNNNN`` bags, each closed after ``segment_period`` seconds;
+    ``close()`` merges them into ``OUTPUT`` and removes the parts. After a crash,
+    :func:`recover` (``rescue-sim recover OUTPUT``) merges every closed segment: at most the
+    last ``segment_period`` seconds are lost.
+    """
+
+    def __init__(self, output: str | os.PathLike, connections: list[tuple[str, str, str]], *,
+                 storage: str = 'mcap', custom: dict | None = None,
+                 segment_period: float = 1.0, clock=None):
+        import time
+        self.output = Path(output)
+        if self.output.exists():
+            raise FileExistsError(f'output: {self.output} exists')
+        self.parts = self.output.with_name(self.output.name + '.parts')
+        self.parts.mkdir(parents=True)
+        self.ts = typestore()
+        self.plugin = StoragePlugin.MCAP if storage == 'mcap' else StoragePlugin.SQLITE3
+        self.connections = connections
+        self.custom = dict(custom or {})
+        self.period = segment_period
+        self.clock = clock or time.monotonic
+        self.index = 0
+        self.writer = None
+        self.conns = {}
+        self.counts = dict.fromkeys((c[0] for c in connections), 0)
+        self._open_segment()
+
+    def _open_segment(self) -> None:
+        path = self.parts / f'seg_{self.index:05d}'
+        self.writer = Writer(path, version=9, storage_plugin=self.plugin)
+        for key, value in self.custom.items():
+            self.writer.set_custom_data(key, value)
+        self.writer.open()
+        self.conns = {topic: self.writer.add_connection(topic, msgtype, typestore=self.ts,
+                                                        offered_qos_profiles=qos_for(kind))
+                      for topic, msgtype, kind in self.connections}
+        self.opened = self.clock()
+
+    def write(self, topic: str, t_ns: int, raw: bytes) -> None:
+        """Write one serialized message; roll to a new segment when the period is over."""
+        if self.clock() - self.opened >= self.period:
+            self.writer.close()
+            self.index += 1
+            self._open_segment()
+        self.writer.write(self.conns[topic], t_ns, raw)
+        self.counts[topic] += 1
+
+    def close(self) -> Path:
+        """Close the last segment and merge all of them into the output bag."""
+        self.writer.close()
+        return merge_segments(self.parts, self.output, self.plugin)
+
+
+def merge_segments(parts: Path, output: Path, plugin=None) -> Path:
+    """Merge the closed segment bags in ``parts`` into ``output`` and remove ``parts``."""
+    import shutil
+    segs = sorted(p for p in parts.glob('seg_*') if (p / 'metadata.yaml').exists())
+    if not segs:
+        raise FileNotFoundError(f'{parts}: no closed segment to recover')
+    custom = custom_data(segs[0])
+    if plugin is None:
+        plugin = StoragePlugin.MCAP if any(segs[0].glob('*.mcap')) else StoragePlugin.SQLITE3
+    writer = Writer(output, version=9, storage_plugin=plugin)
+    for key, value in custom.items():
+        writer.set_custom_data(key, value)
+    writer.open()
+    conns = {}
+    ts = typestore()
+    for seg in segs:
+        with Reader(seg) as reader:
+            for c in reader.connections:
+                if c.topic not in conns:
+                    conns[c.topic] = writer.add_connection(
+                        c.topic, c.msgtype, typestore=ts,
+                        offered_qos_profiles=c.ext.offered_qos_profiles)
+            for c, t, raw in reader.messages():
+                writer.write(conns[c.topic], t, raw)
+    writer.close()
+    shutil.rmtree(parts)
+    return output
+
+
+def recover(output: str | os.PathLike) -> Path:
+    """Rebuild OUTPUT from OUTPUT.parts after a crashed recording."""
+    output = Path(output)
+    parts = output.with_name(output.name + '.parts')
+    if not parts.is_dir():
+        raise FileNotFoundError(f'{parts}: nothing to recover')
+    return merge_segments(parts, output)
+
+
+__all__ = ['BagWriter', 'SegmentedBag', 'merge_segments', 'recover', 'read_messages',
+           'custom_data', 'typestore', 'msg_dir', 'qos_for']

@@ -1,8 +1,10 @@
 """Safe-distance study: launches over initial distances and seeds of irregular beam seas.
 
 For each sea state and each initial distance (in boat widths) the launch is run headless for
-every seed; a run "touches" when any part of the boat's hull reaches the ship's side before
-the end of the run. The safe distance of a sea state is the smallest distance from which on
+every seed; a run "touches" when any part of the boat's hull reaches the ship's side while
+the boat hangs, is lowered, is waterborne on the hook, or within AFTER_RELEASE seconds of the
+release. Later contacts are not the launch's: a released rescue boat motors away (and the
+model's Morison drag drifts an idle boat toward the ship in beam seas from the boat's side). The safe distance of a sea state is the smallest distance from which on
 no run touches (at that distance and every larger one swept). Runs are independent and
 deterministic, so a local process pool and a Dask cluster give identical results.
 """
@@ -17,6 +19,10 @@ import numpy as np
 
 from .model import (scenario_from_dict, scenario_to_dict, ScenarioError, Simulation,
                     SimulationFault, with_overrides)
+
+
+#: Seconds after the release during which a contact still counts as the launch's.
+AFTER_RELEASE = 2.0
 
 
 @dataclass(frozen=True)
@@ -39,14 +45,21 @@ def launch_outcome(task: Task) -> dict:
         'initial': {'distance_boat_widths': task.distance}})
     sim = Simulation(sc)
     fault = ''
+    released_at = None
+    out = sim.output()
     try:
-        out = sim.run(task.duration)[-1]
+        for _ in range(int(round(task.duration * sc.output_rate))):
+            out = sim.advance()
+            if out.phase == 'released' and released_at is None:
+                released_at = out.time
+            if released_at is not None and out.time >= released_at + AFTER_RELEASE:
+                break
     except SimulationFault as exc:
         out, fault = sim.output(), str(exc)
     return {'sea_state': task.sea_state, 'distance': task.distance, 'seed': task.seed,
             'contacts': int(out.contacts), 'min_clearance': float(out.min_clearance),
             'max_contact_force': float(out.max_contact_force), 'phase': out.phase,
-            'fault': fault}
+            'released_at': released_at, 'fault': fault}
 
 
 def make_tasks(sea_states: list[int], distances: list[float], seeds: list[int],

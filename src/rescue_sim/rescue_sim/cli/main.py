@@ -166,6 +166,16 @@ def cmd_study(args) -> int:
     return 0
 
 
+def cmd_recover(args) -> int:
+    from ..bag import recover
+    try:
+        print(recover(args.bag))
+    except FileNotFoundError as exc:
+        print(f'rescue-sim recover: {exc}', file=sys.stderr)
+        return 2
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog='rescue-sim', description=__doc__,
                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
@@ -223,6 +233,9 @@ def build_parser() -> argparse.ArgumentParser:
     sd.add_argument('--csv', help='write every run as CSV')
     sd.add_argument('--png', help='write the contact-probability figure')
     sd.set_defaults(func=cmd_study)
+    rc = sub.add_parser('recover', help='rebuild a bag from the segments of a crashed recorder')
+    rc.add_argument('bag', help='the recorder\'s output folder')
+    rc.set_defaults(func=cmd_recover)
     n = sub.add_parser('node', help='run a node, like `ros2 run rescue_sim NAME`')
     n.add_argument('name', choices=['physics', 'wave', 'winch', 'bringup', 'recorder'])
     n.add_argument('ros_args', nargs=argparse.REMAINDER)

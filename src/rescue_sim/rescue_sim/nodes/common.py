@@ -21,6 +21,11 @@ QOS = {
                           history=HistoryPolicy.KEEP_LAST),
     'clock': QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
                         durability=DurabilityPolicy.VOLATILE, history=HistoryPolicy.KEEP_LAST),
+    # Best effort like 'sensor' but with a deep queue: the recorder must not drop while it
+    # flushes a segment to disk.
+    'sensor_record': QoSProfile(depth=500, reliability=ReliabilityPolicy.BEST_EFFORT,
+                                durability=DurabilityPolicy.VOLATILE,
+                                history=HistoryPolicy.KEEP_LAST),
     'reliable_state': QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
                                  durability=DurabilityPolicy.VOLATILE,
                                  history=HistoryPolicy.KEEP_LAST),

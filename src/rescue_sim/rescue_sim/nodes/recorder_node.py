@@ -3,7 +3,9 @@
 Each message is stored as the CDR bytes received (raw subscription), with the topic's QoS,
 and the scenario and seed in the bag's custom metadata. MCAP by default (``storage``:
 ``mcap`` | ``sqlite3``). On SIGINT or SIGTERM the bag is closed so that it opens in
-``ros2 bag info`` and in rosbags.
+``ros2 bag info`` and in rosbags. Data reach the disk in closed segments every
+``segment_period`` seconds; after a crash (SIGKILL, power loss) ``rescue-sim recover OUTPUT``
+rebuilds the bag from them (see rescue_sim.bag.SegmentedBag).
 """
 from __future__ import annotations
 
@@ -14,7 +16,7 @@ import sys
 from rclpy.node import Node
 
 from .common import default_scenario_path, describe, msg_class, QOS, run_node
-from ..bag import qos_for, typestore
+from ..bag import SegmentedBag
 from ..topics import TOPICS
 
 EXTRA = {'/tf': ('tf2_msgs/msg/TFMessage', 'tf')}
@@ -25,7 +27,6 @@ class RecorderNode(Node):
 
     def __init__(self):
         super().__init__('recorder')
-        from rosbags.rosbag2 import StoragePlugin, Writer
         self.topics = list(self.declare_parameter(
             'topics', list(TOPICS) + list(EXTRA),
             describe('topics to record', read_only=True)).value)
@@ -46,48 +47,46 @@ class RecorderNode(Node):
         if storage not in ('mcap', 'sqlite3'):
             self.get_logger().fatal(f'storage: must be mcap or sqlite3 (got {storage!r})')
             raise SystemExit(2)
+        period = self.declare_parameter(
+            'segment_period', 1.0, describe('seconds between flushes to disk (crash safety)',
+                                            lo=0.1, hi=3600.0, read_only=True)).value
         Path(self.output).parent.mkdir(parents=True, exist_ok=True)
-        self.ts = typestore()
-        plugin = StoragePlugin.MCAP if storage == 'mcap' else StoragePlugin.SQLITE3
-        self.writer = Writer(Path(self.output), version=9, storage_plugin=plugin)
         try:
             text = Path(scenario).read_text()
         except OSError:
             text = ''
-        self.writer.set_custom_data('scenario', text)
-        self.writer.set_custom_data('scenario_path', str(scenario))
-        self.writer.open()
-        self.counts = {}
-        self.conns = {}
+        specs = []
         for name in self.topics:
             msgtype, qos = (TOPICS[name].msgtype, TOPICS[name].qos) if name in TOPICS \
                 else EXTRA[name]
-            self.conns[name] = self.writer.add_connection(
-                name, msgtype, typestore=self.ts,
-                offered_qos_profiles=qos_for(qos if qos != 'tf' else 'reliable'))
-            self.counts[name] = 0
+            specs.append((name, msgtype, qos if qos != 'tf' else 'reliable'))
+        try:
+            self.bag = SegmentedBag(self.output, specs, storage=storage, segment_period=period,
+                                    custom={'scenario': text, 'scenario_path': str(scenario)})
+        except FileExistsError as exc:
+            self.get_logger().fatal(str(exc))
+            raise SystemExit(2) from None
+        for name, msgtype, _ in specs:
+            kind = TOPICS[name].qos if name in TOPICS else EXTRA[name][1]
+            kind = 'sensor_record' if kind == 'sensor' else kind
             self.create_subscription(msg_class(msgtype), name, self._writer_for(name),
-                                     QOS[qos], raw=True)
+                                     QOS[kind], raw=True)
         self.closed = False
         self.get_logger().info(f'recording {len(self.topics)} topics to {self.output}')
 
     def _writer_for(self, name: str):
-        conn = self.conns[name]
-
         def write(raw: bytes) -> None:
             if self.closed:
                 return
-            t_ns = self.get_clock().now().nanoseconds
-            self.writer.write(conn, t_ns, raw)
-            self.counts[name] += 1
+            self.bag.write(name, self.get_clock().now().nanoseconds, raw)
         return write
 
     def close(self) -> None:
         """Close the bag once (metadata.yaml is written here)."""
         if not self.closed:
             self.closed = True
-            self.writer.close()
-            total = sum(self.counts.values())
+            self.bag.close()
+            total = sum(self.bag.counts.values())
             text = f'bag {self.output} closed: {total} messages'
             if self.context.ok():
                 self.get_logger().info(text)
