@@ -92,3 +92,34 @@ def test_params_file_and_out_of_range_parameter_updates(nodes, probe, tmp_path):
     assert len(status) > n                   # still stepping after the refusals
     res = set_param('rate', 50.0)
     assert res.successful
+
+
+def test_physics_restart_under_running_recorder_and_winch(nodes, probe, tmp_path):
+    from rescue_msgs.msg import SimStatus, WinchCommand
+    from rescue_sim.bag import read_messages
+    from rescue_sim.nodes.common import QOS
+    out = tmp_path / 'restart'
+    rec = nodes.start('recorder', output=str(out))
+    nodes.start('winch')
+    status = []
+    probe.create_subscription(SimStatus, '/sim/status', status.append, QOS['reliable'])
+    op = probe.create_publisher(WinchCommand, '/winch/operator', QOS['reliable'])
+    phys = nodes.start('physics', winch_mode='manual', real_time_factor=2.0)
+    assert spin_until(probe, lambda: len(status) > 20, 60.0)
+    op.publish(WinchCommand(mode=WinchCommand.LOWER, speed=0.5))
+    assert spin_until(probe, lambda: status[-1].phase == 'lowering'
+                      and status[-1].sim_time > 8.0, 30.0)
+    assert nodes.stop(phys) == 0
+    n_before = len(status)
+    spin_for(probe, 1.0)
+    nodes.start('physics', winch_mode='manual', real_time_factor=2.0)
+    # The new physics starts at t = 0 and gets the winch's repeated setpoint: it lowers again.
+    assert spin_until(probe, lambda: len(status) > n_before + 20
+                      and status[-1].phase == 'lowering', 60.0), nodes.log('physics')
+    assert min(s.sim_time for s in status[n_before:]) < status[n_before - 1].sim_time
+    spin_for(probe, 1.0)
+    assert nodes.stop(rec) == 0
+    times = [m.sim_time for _, _, m in read_messages(out, ['/sim/status'])]
+    # The recorder kept going across the restart: the bag holds both runs.
+    restart = next(i for i in range(1, len(times)) if times[i] < times[i - 1])
+    assert restart > 20 and len(times) - restart > 20
