@@ -101,10 +101,19 @@ class HydroLoads:
     wet_fraction: float
 
 
+#: Use the compiled twin of hydro_loads (kernels.hydro_kernel) where it applies.
+USE_COMPILED = True
+
+
 def hydro_loads(hull: Hull, boat, r_g: np.ndarray, rot: np.ndarray, v_g: np.ndarray,
                 omega_b: np.ndarray, waves: WaveField, t: float, *, rho_w: float = RHO_WATER,
-                rho_a: float = RHO_AIR, g: float = G) -> HydroLoads:
+                rho_a: float = RHO_AIR, g: float = G, compiled: bool | None = None
+                ) -> HydroLoads:
     """Return the loads of air and water on the boat at one instant.
+
+    The numpy code below is the reference; with ``compiled`` (default USE_COMPILED) a plain
+    WaveField is handed to the compiled twin kernels.hydro_kernel, which the tests hold to
+    this code.
 
     Parameters
     ----------
@@ -124,6 +133,8 @@ def hydro_loads(hull: Hull, boat, r_g: np.ndarray, rot: np.ndarray, v_g: np.ndar
         Time [s].
 
     """
+    if (USE_COMPILED if compiled is None else compiled) and isinstance(waves, WaveField):
+        return _hydro_compiled(hull, boat, r_g, rot, v_g, omega_b, waves, t, rho_w, rho_a, g)
     ncol = hull.area.size
     ez = rot[:, 2]
     cosz = max(float(ez[2]), 0.1)
@@ -217,4 +228,25 @@ def hydro_loads(hull: Hull, boat, r_g: np.ndarray, rot: np.ndarray, v_g: np.ndar
     return HydroLoads(force, torque_b, added, float(buoy), volume, keel_clearance, f_w)
 
 
-__all__ = ['Hull', 'HydroLoads', 'hydro_loads']
+def _hydro_compiled(hull, boat, r_g, rot, v_g, omega_b, waves, t, rho_w, rho_a, g):
+    from .kernels import hydro_kernel
+    key = (id(boat), rho_w, rho_a, g)
+    if getattr(hull, '_kernel_key', None) != key:
+        hull._geo = np.concatenate([[hull.keel_z, hull.height, hull.length, hull.beam,
+                                     hull.design_draft], hull.cross_section_areas,
+                                    hull.added_mass])
+        hull._coef = np.array([0.5 * rho_w * boat.drag_coefficient_water,
+                               0.5 * rho_a * boat.drag_coefficient_air,
+                               rho_w * boat.lift_coefficient, rho_w, g, PLAN_WET_DEPTH])
+        hull._kernel_key = key
+    out = np.empty(16)
+    hydro_kernel(np.ascontiguousarray(r_g, dtype=float), np.ascontiguousarray(rot),
+                 np.ascontiguousarray(v_g, dtype=float),
+                 np.ascontiguousarray(omega_b, dtype=float), hull.columns, hull.area,
+                 hull._geo, hull._coef, *waves.kernel_arrays(t), waves.depth, t,
+                 waves.max_elevation(), out)
+    return HydroLoads(out[0:3].copy(), out[3:6].copy(), out[6:12].copy(), float(out[12]),
+                      float(out[13]), float(out[14]), float(out[15]))
+
+
+__all__ = ['Hull', 'HydroLoads', 'hydro_loads', 'USE_COMPILED']

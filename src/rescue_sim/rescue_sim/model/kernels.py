@@ -318,3 +318,224 @@ def warm_up() -> None:
                   np.zeros(3), np.zeros(3), np.zeros((n, 3)), p,
                   np.array([[0.0, 0, 0], [0, 0, 0], [0, 0, 0], [1, 0, 0], [0, 0, 0],
                             [0, 0, 0], [0, 0, 0], [0, 0, 0]]), np.eye(3), np.zeros(6))
+
+
+@njit(cache=True)
+def _wave_point(x, y, z, t, amp, omega, kx, ky, k, cb, sb, phase, depth, want_kin, out):
+    """Elevation and (optionally) Wheeler-stretched kinematics at one point (see waves.py).
+
+    out: eta, eta_rate, vx, vy, vz, ax, ay, az.
+    """
+    m = amp.shape[0]
+    eta = 0.0
+    rate = 0.0
+    for j in range(m):
+        th = kx[j] * x + ky[j] * y - omega[j] * t + phase[j]
+        eta += amp[j] * math.cos(th)
+        rate += amp[j] * omega[j] * math.sin(th)
+    out[0] = eta
+    out[1] = rate
+    if not want_kin:
+        return
+    if depth > 0:
+        zs = (z - eta) * depth / max(depth + eta, 1e-6)
+    else:
+        zs = z - eta
+    if zs > 0.0:
+        zs = 0.0
+    vx = vy = vz = ax = ay = az = 0.0
+    for j in range(m):
+        th = kx[j] * x + ky[j] * y - omega[j] * t + phase[j]
+        c, s = math.cos(th), math.sin(th)
+        ekz = math.exp(k[j] * zs)
+        if depth > 0:
+            ebot = math.exp(-k[j] * (zs + 2 * depth))
+            e2 = math.exp(-2 * k[j] * depth)
+            fc = (ekz + ebot) / (1 - e2)
+            fs = (ekz - ebot) / (1 - e2)
+        else:
+            fc = fs = ekz
+        aw = amp[j] * omega[j]
+        aw2 = aw * omega[j]
+        vx += fc * c * aw * cb[j]
+        vy += fc * c * aw * sb[j]
+        vz += fs * s * aw
+        ax += fc * s * aw2 * cb[j]
+        ay += fc * s * aw2 * sb[j]
+        az -= fs * c * aw2
+    out[2], out[3], out[4], out[5], out[6], out[7] = vx, vy, vz, ax, ay, az
+
+
+@njit(cache=True)
+def hydro_kernel(r_g, rot, v_g, w_b, cols, area, geo, coef, amp, omega, kx, ky, k, cb, sb,
+                 phase, depth, t, max_eta, out):
+    """Compiled boat.hydro_loads (same equations, same order); see that function's doc.
+
+    geo: keel_z, height, length, beam, design_draft, A_x, A_y, A_z, added (6);
+    coef: 1/2 rho_w C_Dw, 1/2 rho_a C_Da, rho_w C_L, rho_w, g, plan_wet_depth.
+    out (16): force (3, world), torque (3, boat), added mass (6), buoyancy, volume,
+    keel clearance, wetted fraction. ``amp`` already carries the ramp.
+    """
+    nc = area.shape[0]
+    keel_z, height, length, beam, draft = geo[0], geo[1], geo[2], geo[3], geo[4]
+    a_x, a_y, a_z = geo[5], geo[6], geo[7]
+    cdw, cda, clr, rho_w, g, pwd = coef[0], coef[1], coef[2], coef[3], coef[4], coef[5]
+    cosz = max(rot[2, 2], 0.1)
+    lb = length * beam
+    bottom = np.empty((nc, 3))
+    bw = np.empty((nc, 3))
+    for i in range(nc):
+        bottom[i, 0], bottom[i, 1], bottom[i, 2] = cols[i, 0], cols[i, 1], keel_z
+        for r in range(3):
+            bw[i, r] = r_g[r] + rot[r, 0] * bottom[i, 0] + rot[r, 1] * bottom[i, 1] \
+                + rot[r, 2] * bottom[i, 2]
+    low = 0
+    for i in range(nc):
+        if bw[i, 2] < bw[low, 2]:
+            low = i
+    wp = np.empty(8)
+    eta = np.empty(nc)
+    if bw[low, 2] > max_eta + 1e-3:
+        skip = True
+        _wave_point(bw[low, 0], bw[low, 1], 0.0, t, amp, omega, kx, ky, k, cb, sb, phase,
+                    depth, False, wp)
+        keel_clear = bw[low, 2] - wp[0]
+        for i in range(nc):
+            eta[i] = -np.inf
+    else:
+        skip = False
+        keel_clear = np.inf
+        for i in range(nc):
+            _wave_point(bw[i, 0], bw[i, 1], 0.0, t, amp, omega, kx, ky, k, cb, sb, phase,
+                        depth, False, wp)
+            eta[i] = wp[0]
+            keel_clear = min(keel_clear, bw[i, 2] - eta[i])
+    s = np.empty(nc)
+    volume = 0.0
+    for i in range(nc):
+        si = (eta[i] - bw[i, 2]) / cosz if not skip else 0.0
+        s[i] = min(max(si, 0.0), height)
+        volume += area[i] * s[i]
+    force = np.zeros(3)
+    torque_w = np.zeros(3)
+    torque_b = np.zeros(3)
+    buoy = 0.0
+    wet_c = np.empty(3)
+    dry_c = np.empty(3)
+    arm = np.empty(3)
+    v_wet_all = np.empty((nc, 3))
+    acc_all = np.empty((nc, 3))
+    rate_all = np.empty(nc)
+    wxc = np.empty(3)
+    fd = np.empty(3)
+    fa = np.empty(3)
+    tq = np.empty(3)
+    for i in range(nc):
+        frac = area[i] / lb
+        wet = s[i] / height
+        wet_c[0], wet_c[1], wet_c[2] = bottom[i, 0], bottom[i, 1], bottom[i, 2] + s[i] / 2
+        dry_c[0], dry_c[1], dry_c[2] = bottom[i, 0], bottom[i, 1], \
+            bottom[i, 2] + (s[i] + height) / 2
+        for r in range(3):
+            arm[r] = rot[r, 0] * wet_c[0] + rot[r, 1] * wet_c[1] + rot[r, 2] * wet_c[2]
+        fb = rho_w * g * area[i] * s[i]
+        buoy += fb
+        torque_w[0] += arm[1] * fb
+        torque_w[1] -= arm[0] * fb
+        # Relative water velocity at the wet centroid (world), then boat axes.
+        _cross(w_b, wet_c, wxc)
+        vw = np.empty(3)
+        for r in range(3):
+            vw[r] = v_g[r] + rot[r, 0] * wxc[0] + rot[r, 1] * wxc[1] + rot[r, 2] * wxc[2]
+        if volume > 0:
+            _wave_point(r_g[0] + arm[0], r_g[1] + arm[1], r_g[2] + arm[2], t, amp, omega, kx,
+                        ky, k, cb, sb, phase, depth, True, wp)
+            vw[0] -= wp[2]
+            vw[1] -= wp[3]
+            vw[2] -= wp[4]
+            acc_all[i, 0], acc_all[i, 1], acc_all[i, 2] = wp[5], wp[6], wp[7]
+            rate_all[i] = wp[1]
+        v_wet_all[i] = vw
+        vb0 = rot[0, 0] * vw[0] + rot[1, 0] * vw[1] + rot[2, 0] * vw[2]
+        vb1 = rot[0, 1] * vw[0] + rot[1, 1] * vw[1] + rot[2, 1] * vw[2]
+        vb2 = rot[0, 2] * vw[0] + rot[1, 2] * vw[1] + rot[2, 2] * vw[2]
+        plan = min(max(s[i] / pwd, 0.0), 1.0)
+        fd[0] = -cdw * a_x * frac * wet * abs(vb0) * vb0
+        fd[1] = -cdw * a_y * frac * wet * abs(vb1) * vb1
+        fd[2] = -cdw * a_z * frac * plan * abs(vb2) * vb2
+        vh = math.hypot(vb0, vb1)
+        sp2 = vb0 * vb0 + vb1 * vb1 + vb2 * vb2
+        lift = -clr * a_z * frac * plan * vb2 * vh
+        n0, n1, n2 = 0.0, 0.0, 1.0
+        if sp2 > 1e-12:
+            n0 -= vb2 / sp2 * vb0
+            n1 -= vb2 / sp2 * vb1
+            n2 -= vb2 / sp2 * vb2
+        nn = math.sqrt(n0 * n0 + n1 * n1 + n2 * n2)
+        if nn <= 1e-12:
+            nn = 1.0
+        fd[0] += lift * n0 / nn
+        fd[1] += lift * n1 / nn
+        fd[2] += lift * n2 / nn
+        # Air on the dry part.
+        _cross(w_b, dry_c, wxc)
+        vd = np.empty(3)
+        for r in range(3):
+            vd[r] = v_g[r] + rot[r, 0] * wxc[0] + rot[r, 1] * wxc[1] + rot[r, 2] * wxc[2]
+        vd0 = rot[0, 0] * vd[0] + rot[1, 0] * vd[1] + rot[2, 0] * vd[2]
+        vd1 = rot[0, 1] * vd[0] + rot[1, 1] * vd[1] + rot[2, 1] * vd[2]
+        vd2 = rot[0, 2] * vd[0] + rot[1, 2] * vd[1] + rot[2, 2] * vd[2]
+        fa[0] = -cda * a_x * frac * (1 - wet) * abs(vd0) * vd0
+        fa[1] = -cda * a_y * frac * (1 - wet) * abs(vd1) * vd1
+        fa[2] = -cda * a_z * frac * (1 - plan) * abs(vd2) * vd2
+        for r in range(3):
+            force[r] += rot[r, 0] * (fd[0] + fa[0]) + rot[r, 1] * (fd[1] + fa[1]) \
+                + rot[r, 2] * (fd[2] + fa[2])
+        _cross(wet_c, fd, tq)
+        for r in range(3):
+            torque_b[r] += tq[r]
+        _cross(dry_c, fa, tq)
+        for r in range(3):
+            torque_b[r] += tq[r]
+    force[2] += buoy
+    mean_s = volume / lb
+    f_w = min(max(mean_s / (0.5 * draft), 0.0), 1.0)
+    for r in range(6):
+        out[6 + r] = geo[8 + r] * f_w
+    if volume > 0:
+        af = np.zeros(3)
+        vr = np.zeros(3)
+        for i in range(nc):
+            w = area[i] * s[i] / volume
+            for r in range(3):
+                af[r] += w * acc_all[i, r]
+                vr[r] += w * v_wet_all[i, r]
+        afb = rot.T @ af
+        fib = np.empty(3)
+        for r in range(3):
+            fib[r] = out[6 + r] * afb[r]
+        force += rot @ fib
+        force[0] += rho_w * volume * af[0]
+        force[1] += rho_w * volume * af[1]
+        if 0.0 < f_w < 1.0:
+            acc_ds = 0.0
+            for i in range(nc):
+                if s[i] > 0 and s[i] < height:
+                    _cross(w_b, bottom[i], wxc)
+                    vbz = v_g[2] + rot[2, 0] * wxc[0] + rot[2, 1] * wxc[1] + rot[2, 2] * wxc[2]
+                    acc_ds += area[i] * (rate_all[i] - vbz) / cosz
+            df_w = acc_ds / lb / (0.5 * draft)
+            if df_w > 0:
+                vrb = rot.T @ vr
+                ent = np.empty(3)
+                for r in range(3):
+                    ent[r] = geo[8 + r] * df_w * vrb[r]
+                force -= rot @ ent
+    tw = rot.T @ torque_w
+    for r in range(3):
+        out[r] = force[r]
+        out[3 + r] = torque_b[r] + tw[r]
+    out[12] = buoy
+    out[13] = volume
+    out[14] = keel_clear
+    out[15] = f_w

@@ -187,6 +187,14 @@ class WaveField:
         self._kx = c.k * np.cos(c.direction)
         self._ky = c.k * np.sin(c.direction)
         self._max_eta = float(np.sum(np.abs(c.amplitude)))
+        self._cos = np.cos(c.direction)
+        self._sin = np.sin(c.direction)
+
+    def kernel_arrays(self, t: float) -> tuple:
+        """(amplitude * ramp, omega, kx, ky, k, cos dir, sin dir, phase) for compiled code."""
+        c = self.components
+        return (c.amplitude * self.ramp(t), c.omega, self._kx, self._ky, c.k, self._cos,
+                self._sin, c.phase)
 
     def max_elevation(self) -> float:
         """Upper bound of the surface elevation [m]: the sum of the amplitudes."""
