@@ -314,7 +314,24 @@ def write_markdown(res: dict) -> None:
         for r in data:
             lines.append(f'| {r["sea_state"]} | {r["safe_distance_boat_widths"]} boat widths | '
                          f'{ {4: 2.0, 5: 2.5}.get(r["sea_state"], "-") } | {r["runs"]} |')
-        lines += ['', '![safe distance](figures/safe_distance.png)', '']
+        meta = json.loads(sd.read_text())
+        runs = meta.get('runs', [])
+        seeds = len({r['seed'] for r in runs})
+        lines += ['', f'{seeds} seeds of irregular JONSWAP beam seas per distance and sea '
+                  'state (Hs and Tp from the WMO/Bales table: 1.88 m / 8.8 s and 3.25 m / 9.7 s), '
+                  'distances 1.0 to 3.5 boat widths in steps of 0.25. A run touches when the hull '
+                  'reaches the ship\'s side while hanging, lowering, waterborne on the hook or in '
+                  'the 2 s after the release (later, a released boat motors away; the model\'s '
+                  'Morison drag would drift an idle boat toward the ship in these seas).', '',
+                  'How it compares with the paper: sea state 5 agrees (2.5 boat widths); in sea '
+                  'state 4 the model finds 1.75, one step below the paper\'s 2.0. We did not tune '
+                  'anything to the paper. The answer depends on choices the paper does not give: '
+                  'the ship\'s GM (we take 1.5 m, roll period 14.5 s), its roll damping (8 %), '
+                  'the davit geometry (boom 20 m aft of midship, 15 degrees elevation, keel 5 m '
+                  'above water at the start), the lowering speed (the LSA minimum) and the number '
+                  'of random seas (a 10-seed estimate cannot resolve a contact probability below '
+                  'about 10 %).',
+                  '', '![safe distance](figures/safe_distance.png)', '']
     (DOCS / 'validation.md').write_text('\n'.join(lines))
 
 
