@@ -130,8 +130,16 @@ def test_live_topics_match_the_headless_bag(nodes, probe, tmp_path):
     ref = [m for topic, _, m in read_messages(bag, ['/boat/pose'])][1:101]
     live = []
     probe.create_subscription(PoseStamped, '/boat/pose', live.append, QOS['reliable_state'])
+    from std_srvs.srv import SetBool
     nodes.start('physics', scenario=str(scenario), real_time_factor=10.0,
-                state_qos='reliable')
+                state_qos='reliable', autostart=False)
+    # Start stepping only once this probe is matched, so no pose goes out unheard.
+    assert spin_until(probe, lambda: probe.count_publishers('/boat/pose') > 0, 60.0)
+    spin_for(probe, 1.0)
+    cli = probe.create_client(SetBool, '/physics/pause')
+    assert cli.wait_for_service(timeout_sec=10.0)
+    fut = cli.call_async(SetBool.Request(data=False))
+    assert spin_until(probe, fut.done, 10.0) and fut.result().success
     def key(m):
         return m.header.stamp.sec, m.header.stamp.nanosec
     wanted = {key(m) for m in ref}

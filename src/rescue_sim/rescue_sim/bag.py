@@ -112,9 +112,6 @@ def custom_data(path: str | os.PathLike) -> dict:
     return dict(meta['rosbag2_bagfile_information'].get('custom_data') or {})
 
 
-
-
-
 class SegmentedBag:
     """A bag written in closed one-second segments, merged into one bag on close.
 

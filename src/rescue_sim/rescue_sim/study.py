@@ -4,8 +4,9 @@ For each sea state and each initial distance (in boat widths) the launch is run 
 every seed; a run "touches" when any part of the boat's hull reaches the ship's side while
 the boat hangs, is lowered, is waterborne on the hook, or within AFTER_RELEASE seconds of the
 release. Later contacts are not the launch's: a released rescue boat motors away (and the
-model's Morison drag drifts an idle boat toward the ship in beam seas from the boat's side). The safe distance of a sea state is the smallest distance from which on
-no run touches (at that distance and every larger one swept). Runs are independent and
+model's Morison drag drifts an idle boat toward the ship in beam seas from the boat's side).
+The safe distance of a sea state is the smallest distance from which on no run touches (at
+that distance and every larger one swept). Runs are independent and
 deterministic, so a local process pool and a Dask cluster give identical results.
 """
 from __future__ import annotations

@@ -6,7 +6,7 @@ from hypothesis import strategies as st
 import numpy as np
 import pytest
 
-from rescue_sim.model import (ScenarioError, scenario_from_dict, scenario_to_dict, Simulation,
+from rescue_sim.model import (scenario_from_dict, scenario_to_dict, ScenarioError, Simulation,
                               SimulationFault)
 from rescue_sim.model.reference_models import isolated
 

@@ -234,7 +234,7 @@ def build_parser() -> argparse.ArgumentParser:
     sd.add_argument('--png', help='write the contact-probability figure')
     sd.set_defaults(func=cmd_study)
     rc = sub.add_parser('recover', help='rebuild a bag from the segments of a crashed recorder')
-    rc.add_argument('bag', help='the recorder\'s output folder')
+    rc.add_argument('bag', help="the recorder's output folder")
     rc.set_defaults(func=cmd_recover)
     n = sub.add_parser('node', help='run a node, like `ros2 run rescue_sim NAME`')
     n.add_argument('name', choices=['physics', 'wave', 'winch', 'bringup', 'recorder'])

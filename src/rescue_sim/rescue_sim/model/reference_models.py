@@ -80,8 +80,6 @@ def zero_crossing_periods(t: np.ndarray, signal: np.ndarray) -> np.ndarray:
     return np.diff(tc)
 
 
-
-
 def pendulum_on_moving_support(tip_yz, tip_acc_yz, length, length_rate, t_span, theta0=0.0,
                                omega0=0.0, *, g: float = G, t_eval=None):
     """Point mass on an inextensible string from a moving suspension point, transverse plane.

@@ -71,7 +71,9 @@ class PhysicsNode(Node):
             self.get_logger().fatal(f'cannot load scenario {self.scenario_path}: {exc}')
             raise SystemExit(2) from None
         self.sim = Simulation(self.scenario)
-        self.paused = False
+        self.paused = not self.declare_parameter(
+            'autostart', True, describe('step from the start (false: wait for ~/pause false)',
+                                        read_only=True)).value
         self._last_command: tuple[int, float] | None = None
 
         def qos(kind):
