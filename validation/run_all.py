@@ -101,16 +101,7 @@ def boom_profile(nodes: int = 10) -> dict:
 # -- 2. the paper's experiments -------------------------------------------------------------
 
 def _trajectory(sc, duration):
-    sim = Simulation(sc)
-    out = sim.run(duration)
-    t = np.array([o.time for o in out])
-    rel = []
-    for o in out:
-        from rescue_sim.model.rotations import quat_to_matrix
-        r = quat_to_matrix(o.ship_quaternion)
-        rel.append(r.T @ (o.boat_position - o.ship_position))
-    phases = [o.phase for o in out]
-    return sim, t, np.array(rel), phases, out
+    return _trajectory_from(Simulation(sc), duration)
 
 
 def _deviation(a, b):

@@ -18,19 +18,23 @@ from __future__ import annotations
 import numpy as np
 
 
-class Leapfrog:
-    """Velocity Verlet with a cached end-of-step acceleration."""
-
-    name = 'verlet'
-    evaluations_per_step = 1
+class _CachedScheme:
+    """A scheme that keeps the evaluation at the end of its last step for the next one."""
 
     def __init__(self, system):
         self.system = system
         self.last = None
 
     def reset(self) -> None:
-        """Forget the cached acceleration (after the state or the inputs changed)."""
+        """Forget the cached evaluation (after the state or the inputs changed)."""
         self.last = None
+
+
+class Leapfrog(_CachedScheme):
+    """Velocity Verlet with a cached end-of-step acceleration."""
+
+    name = 'verlet'
+    evaluations_per_step = 1
 
     def step(self, t: float, q: np.ndarray, u: np.ndarray, dt: float, r):
         """Advance (q, u) from t to t + dt; return (q, u, evaluation at t + dt)."""
@@ -46,19 +50,11 @@ class Leapfrog:
         return q1, u1, ev
 
 
-class RungeKutta4:
+class RungeKutta4(_CachedScheme):
     """Classical RK4 on x = [q, u]; the quaternion is renormalized after each step."""
 
     name = 'rk4'
     evaluations_per_step = 4
-
-    def __init__(self, system):
-        self.system = system
-        self.last = None
-
-    def reset(self) -> None:
-        """Forget the cached first stage."""
-        self.last = None
 
     def step(self, t: float, q: np.ndarray, u: np.ndarray, dt: float, r):
         """Advance (q, u) from t to t + dt; return (q, u, evaluation at t + dt)."""
@@ -79,7 +75,7 @@ class RungeKutta4:
         return q1, u1, self.last
 
 
-class MultiRate:
+class MultiRate(_CachedScheme):
     """Impulse multiple time stepping (r-RESPA; Tuckerman, Berne & Martyna 1992).
 
     Slow forces (air and water on the boat) kick the boat over half an outer step at each
@@ -93,13 +89,8 @@ class MultiRate:
     evaluations_per_step = 1
 
     def __init__(self, system, substep: float):
-        self.system = system
+        super().__init__(system)   # self.last: the SlowEvaluation at the current state
         self.substep = substep
-        self.last = None          # SlowEvaluation at the current state
-
-    def reset(self) -> None:
-        """Forget the cached slow evaluation."""
-        self.last = None
 
     def step(self, t: float, q: np.ndarray, u: np.ndarray, dt: float, r):
         """Advance (q, u) over the outer step dt; return (q, u, slow evaluation at t + dt)."""
