@@ -84,3 +84,19 @@ def test_tension_never_negative():
     sim.set_boat_state(r_g + np.array([0.0, 0.0, -0.01]), velocity=[0.0, 0.0, 3.0])
     tensions = [o.tension for o in sim.run(1.0)]
     assert min(tensions) >= 0.0
+
+
+def test_hook_release_needs_the_water_unless_on_load_release():
+    from rescue_sim.model.winch import RELEASE
+    _, sim = _hanging()
+    ok, why = sim.command(RELEASE)
+    assert not ok and 'not waterborne' in why
+    assert sim.output().hooked and sim.output().hook_state == 'locked'
+    _, sim = _hanging({'winch': {'on_load_release': True}})
+    ok, why = sim.command(RELEASE)
+    assert ok and 'on load' in why
+    out = sim.advance(0.2)
+    assert out.hook_state == 'released' and out.tension == 0.0
+    assert out.boat_accel[2] == pytest.approx(-9.81, rel=1e-9)    # free fall in still air
+    _, sim = _hanging({'winch': {'release': 'never', 'on_load_release': True}})
+    assert not sim.command(RELEASE)[0]
