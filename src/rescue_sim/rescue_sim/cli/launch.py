@@ -109,7 +109,7 @@ def run_launch(scenario: str, bag: str | None, rtf: float, after: float,
             report = write_report(run, Path(bag) / 'report.html')
             failed = [name for name, ok, _ in verdict(run) if not ok]
             print(f'  safety        {"pass" if not failed else "FAIL: " + ", ".join(failed)}')
-            print(f'  report        {report}')
+            print(f'  report        {report.resolve()}')
         except BagError as exc:
             print(f'  report        not written: {exc}', file=sys.stderr)
             code = 1

@@ -23,8 +23,8 @@ from ..topics import sea_state_message, to_rclpy
 class WaveNode(Node):
     """Publish the sea and change it on request."""
 
-    def __init__(self):
-        super().__init__('wave')
+    def __init__(self, *, context=None):
+        super().__init__('wave', context=context)
         path = self.declare_parameter('scenario', default_scenario_path(),
                                       describe('scenario YAML file', read_only=True)).value
         path = path or default_scenario_path()

@@ -1,0 +1,90 @@
+"""Load: 20 subscribers on every topic and operator commands at 1 kHz, on loopback."""
+import os
+import subprocess
+import sys
+import textwrap
+import time
+
+from conftest import spin_for, spin_until
+
+SUBSCRIBERS = textwrap.dedent('''
+    import sys, time, rclpy
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.node import Node
+    from rescue_sim.nodes.common import QOS, msg_class
+    from rescue_sim.topics import TOPICS
+    rclpy.init()
+    node = Node('load_subscribers')
+    count = [0]
+    def cb(_):
+        count[0] += 1
+    for i in range(20):
+        for name, t in TOPICS.items():
+            node.create_subscription(msg_class(t.msgtype), name, cb, QOS[t.qos], raw=True)
+    ex = SingleThreadedExecutor()
+    ex.add_node(node)
+    end = time.time() + float(sys.argv[1])
+    while time.time() < end:
+        ex.spin_once(timeout_sec=0.05)
+    print(count[0], flush=True)
+''')
+
+COMMANDER = textwrap.dedent('''
+    import sys, time, rclpy
+    from rclpy.node import Node
+    from rescue_msgs.msg import WinchCommand
+    from rescue_sim.nodes.common import QOS
+    rclpy.init()
+    node = Node('load_commander')
+    pub = node.create_publisher(WinchCommand, '/winch/operator', QOS['reliable'])
+    end = time.time() + float(sys.argv[1])
+    n = 0
+    next_t = time.time()
+    while time.time() < end:
+        pub.publish(WinchCommand(mode=WinchCommand.HOLD, speed=0.0))
+        n += 1
+        next_t += 1e-3
+        delay = next_t - time.time()
+        if delay > 0:
+            time.sleep(delay)
+    print(n, flush=True)
+''')
+
+
+def test_rate_and_recording_hold_under_load(nodes, probe, tmp_path):
+    from rescue_msgs.msg import SimStatus
+    from rescue_sim.bag import read_messages
+    from rescue_sim.nodes.common import QOS
+    out = tmp_path / 'load'
+    rec = nodes.start('recorder', output=str(out))
+    nodes.start('winch')
+    status = []
+    probe.create_subscription(SimStatus, '/sim/status', status.append, QOS['reliable'])
+    phys = nodes.start('physics', winch_mode='manual')
+    assert spin_until(probe, lambda: len(status) > 10, 60.0)
+    seconds = 10.0
+    env = dict(os.environ)
+    subs = subprocess.Popen([sys.executable, '-c', SUBSCRIBERS, str(seconds + 4)],
+                            stdout=subprocess.PIPE, text=True, env=env)
+    cmd = subprocess.Popen([sys.executable, '-c', COMMANDER, str(seconds + 2)],
+                           stdout=subprocess.PIPE, text=True, env=env)
+    spin_for(probe, 2.0)                    # the load is on
+    n0, t0 = len(status), time.monotonic()
+    spin_for(probe, seconds)
+    rate = (len(status) - n0) / (time.monotonic() - t0)
+    sent = int(cmd.communicate(timeout=30)[0])
+    received = int(subs.communicate(timeout=30)[0])
+    assert sent >= 0.9 * 1000 * (seconds + 2)          # the commander really ran at 1 kHz
+    assert received > 20 * 9 * 50 * seconds * 0.5       # the 20 subscribers really listened
+    assert rate >= 0.95 * 50.0, f'{rate:.1f} Hz under load'
+    assert nodes.stop(phys) == 0
+    spin_for(probe, 1.0)
+    assert nodes.stop(rec) == 0
+    got = {(m.header.stamp.sec, m.header.stamp.nanosec)
+           for _, _, m in read_messages(out, ['/sim/status'])}
+    seen = {(m.header.stamp.sec, m.header.stamp.nanosec) for m in status}
+    first = min(got)
+    missing = {k for k in seen if k >= first} - got
+    assert not missing, f'the recorder dropped {len(missing)} status messages under load'
+    poses = sum(1 for _ in read_messages(out, ['/boat/pose']))
+    assert poses >= 0.99 * len(got)
