@@ -1,4 +1,5 @@
-"""rosbag2 bags written and read with the ``rosbags`` library (no rclpy needed).
+"""
+rosbag2 bags written and read with the ``rosbags`` library (no rclpy needed).
 
 Custom types come from rescue_msgs' .msg files: the installed share directory when the
 workspace is built (ament index), else the source tree next to this package.
@@ -106,14 +107,15 @@ def read_messages(path: str | os.PathLike, topics: list[str] | None = None):
 
 
 def custom_data(path: str | os.PathLike) -> dict:
-    """The bag's custom metadata (scenario, seed, ...), from its metadata.yaml."""
+    """Return the bag's custom metadata (scenario, seed, ...), from its metadata.yaml."""
     import yaml
     meta = yaml.safe_load((Path(path) / 'metadata.yaml').read_text())
     return dict(meta['rosbag2_bagfile_information'].get('custom_data') or {})
 
 
 class SegmentedBag:
-    """A bag written in closed one-second segments, merged into one bag on close.
+    """
+    A bag written in closed one-second segments, merged into one bag on close.
 
     Crash safety: rosbags keeps an MCAP bag in memory and an sqlite3 bag in one open
     transaction until it is closed, so a killed recorder would leave nothing. Here the data

@@ -33,11 +33,11 @@ class RunSummary:
 
     @property
     def real_time_factor(self) -> float:
-        """Simulated seconds per wall second."""
+        """Return simulated seconds per wall second."""
         return self.sim_time / self.wall_time if self.wall_time > 0 else math.inf
 
     def text(self) -> str:
-        """A short human-readable summary."""
+        """Return a short human-readable summary."""
         phases = ', '.join(f'{p} at {t:.2f} s' for p, t in self.phase_times.items())
         lines = [
             f'scenario      {self.scenario}',

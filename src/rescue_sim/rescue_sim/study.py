@@ -1,4 +1,5 @@
-"""Safe-distance study: launches over initial distances and seeds of irregular beam seas.
+"""
+Safe-distance study: launches over initial distances and seeds of irregular beam seas.
 
 For each sea state and each initial distance (in boat widths) the launch is run headless for
 every seed; a run "touches" when any part of the boat's hull reaches the ship's side while
@@ -65,7 +66,7 @@ def launch_outcome(task: Task) -> dict:
 
 def make_tasks(sea_states: list[int], distances: list[float], seeds: list[int],
                duration: float, base: dict | None = None) -> list[Task]:
-    """The sweep as a flat list, in a fixed order."""
+    """Return the sweep as a flat list, in a fixed order."""
     base = base if base is not None else scenario_to_dict(scenario_from_dict({}))
     # Validate once here (bad input fails before any work is sent out).
     for ss in sea_states:

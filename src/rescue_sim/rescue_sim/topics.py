@@ -1,4 +1,5 @@
-"""The topics rescue_sim publishes and records, and the one translation from the core to them.
+"""
+The topics rescue_sim publishes and records, and the one translation from the core to them.
 
 The same builders feed the live physics node (rclpy messages) and the headless runner
 (rosbags messages), so a bag and a live run of the same scenario carry the same numbers.

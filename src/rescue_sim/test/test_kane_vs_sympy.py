@@ -1,4 +1,5 @@
-"""The assembled Kane equations against sympy.physics.mechanics.KanesMethod.
+"""
+The assembled Kane equations against sympy.physics.mechanics.KanesMethod.
 
 Reduced system: the boat (6-DOF rigid body) on the elastic sling from a fixed point, in
 gravity (rigid boom, still ship, no air, no contact). sympy derives Fr + Fr* = 0 with

@@ -1,4 +1,5 @@
-"""``rescue-sim launch``: the default launch over DDS, as ``make run`` runs it.
+"""
+``rescue-sim launch``: the default launch over DDS, as ``make run`` runs it.
 
 Starts physics, wave, winch and recorder as separate processes (loopback DDS), then acts as
 the trainee's autopilot script: sends a LowerBoat goal (release when waterborne), prints the

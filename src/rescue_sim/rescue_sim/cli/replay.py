@@ -1,4 +1,5 @@
-"""``rescue-sim replay BAG``: publish a recorded run back on its topics, with /clock.
+"""
+``rescue-sim replay BAG``: publish a recorded run back on its topics, with /clock.
 
 Messages go out as the CDR bytes stored in the bag, in recording order, paced by their
 recorded times divided by ``--rate``; /clock follows the recorded simulation time, so RViz or

@@ -1,4 +1,5 @@
-"""rescue_sim.model: the ROS-free physics core of the rescue-boat launching simulator.
+"""
+rescue_sim.model: the ROS-free physics core of the rescue-boat launching simulator.
 
 One module per physical part: :mod:`.waves` (the sea), :mod:`.ship_motion` (RAOs),
 :mod:`.boat` (hull, buoyancy, drag), :mod:`.boom` (lumped-mass flexible boom),

@@ -1,4 +1,5 @@
-"""The rescue boat in air and water: hull geometry, buoyancy, drag, lift, added mass, wave loads.
+"""
+The rescue boat in air and water: hull geometry, buoyancy, drag, lift, added mass, wave loads.
 
 The hull is a box L x B x H (Table 1) split into Gauss-Legendre columns (``boat.hull_columns``).
 Each column is clipped against the local wave surface along the boat's z axis; its submerged
@@ -39,7 +40,8 @@ PLAN_WET_DEPTH = 0.05
 
 @dataclass
 class Hull:
-    """Box-hull discretization in the boat frame (origin at the CG).
+    """
+    Box-hull discretization in the boat frame (origin at the CG).
 
     columns: (C, 2) column x, y [m]; area: (C,) plan area of each column [m^2];
     keel_z: keel height relative to the CG [m] (negative); height: hull height [m];
@@ -84,7 +86,8 @@ class Hull:
 
 @dataclass
 class HydroLoads:
-    """Loads of air and water on the boat.
+    """
+    Loads of air and water on the boat.
 
     force: (3,) world [N] at the CG; torque: (3,) boat frame [N m] about the CG;
     added_mass: (6,) boat frame diagonal, already scaled by the wetted fraction;
@@ -109,7 +112,8 @@ def hydro_loads(hull: Hull, boat, r_g: np.ndarray, rot: np.ndarray, v_g: np.ndar
                 omega_b: np.ndarray, waves: WaveField, t: float, *, rho_w: float = RHO_WATER,
                 rho_a: float = RHO_AIR, g: float = G, compiled: bool | None = None
                 ) -> HydroLoads:
-    """Return the loads of air and water on the boat at one instant.
+    """
+    Return the loads of air and water on the boat at one instant.
 
     The numpy code below is the reference; with ``compiled`` (default USE_COMPILED) a plain
     WaveField is handed to the compiled twin kernels.hydro_kernel, which the tests hold to
@@ -131,6 +135,12 @@ def hydro_loads(hull: Hull, boat, r_g: np.ndarray, rot: np.ndarray, v_g: np.ndar
         The sea.
     t : float
         Time [s].
+    rho_w, rho_a : float
+        Water and air densities [kg/m^3].
+    g : float
+        Gravitational acceleration [m/s^2].
+    compiled : bool, optional
+        Use the compiled twin (default: USE_COMPILED).
 
     """
     if (USE_COMPILED if compiled is None else compiled) and isinstance(waves, WaveField):

@@ -1,4 +1,5 @@
-"""Flexible davit boom as lumped masses: axial and bending strain energy, Rayleigh dissipation.
+r"""
+Flexible davit boom as lumped masses: axial and bending strain energy, Rayleigh dissipation.
 
 Nodes 0..N along the boom, l0 = L / N. Node 0 is the root, clamped to the moving ship (its
 motion and the root tangent t0 are imposed); nodes 1..N are free, each a particle in inertial
@@ -7,14 +8,14 @@ force is -m_i a_i (Kane's method with J = I, shared/reference/physics.md section
 
 Strain energy (segment i from node i to i+1, unit vector e_i, length l_i):
 
-.. math:: U = \\sum_i \\frac{EA}{2 l_0} (l_i - l_0)^2
-            + \\sum_{j} k_j (1 - e_{j-1}\\cdot e_j),
-   \\qquad k_0 = 2EI/l_0 \\ (e_{-1} = t_0),\\ k_{j>0} = EI/l_0
+.. math:: U = \sum_i \frac{EA}{2 l_0} (l_i - l_0)^2
+            + \sum_{j} k_j (1 - e_{j-1}\cdot e_j),
+   \qquad k_0 = 2EI/l_0 \ (e_{-1} = t_0),\ k_{j>0} = EI/l_0
 
 (the 2EI/l0 clamp spring makes the chain converge to the elastica at O(1/N^2)).
 
-Dissipation (Rayleigh): :math:`D = \\tfrac12\\sum c_a \\dot l_i^2 + \\tfrac12\\sum c_{b,j}
-|\\dot e_j - \\dot e_{j-1}|^2 + \\tfrac12\\sum \\alpha m_i |v_i - v_{ship}(r_i)|^2`;
+Dissipation (Rayleigh): :math:`D = \tfrac12\sum c_a \dot l_i^2 + \tfrac12\sum c_{b,j}
+|\dot e_j - \dot e_{j-1}|^2 + \tfrac12\sum \alpha m_i |v_i - v_{ship}(r_i)|^2`;
 c_a = 2 zeta sqrt(EA mu / 2) per segment; c_b = beta k_j with beta = 2 zeta / omega_1
 (ratio zeta in the first bending mode) capped at 1 / omega_b,max so no mode is over-damped
 (an over-damped mode would set the explicit step); alpha makes up the first mode's ratio
@@ -38,7 +39,8 @@ CANTILEVER_BETA_L = (1.8751040687, 4.6940911330, 7.8547574382)
 
 
 class Boom:
-    """Lumped-mass flexible boom.
+    """
+    Lumped-mass flexible boom.
 
     Parameters
     ----------
@@ -95,7 +97,8 @@ class Boom:
     def internal_forces(self, x: np.ndarray, v: np.ndarray, t0: np.ndarray,
                         t0_rate: np.ndarray, *, damping: bool = True,
                         v_carried: np.ndarray | None = None) -> np.ndarray:
-        """Elastic and dissipative forces (N+1, 3) on all nodes: -dU/dr - dD/dv.
+        """
+        Elastic and dissipative forces (N+1, 3) on all nodes: -dU/dr - dD/dv.
 
         x, v: node positions and velocities (N+1, 3), world, node 0 the root;
         t0, t0_rate: root tangent (unit) and its time derivative, world; v_carried: the
@@ -160,7 +163,8 @@ class Boom:
     def static_shape(self, root: np.ndarray, tangent: np.ndarray, tip_force: np.ndarray, *,
                      gravity: bool = True, g: float = G, load_steps: int | None = None
                      ) -> np.ndarray:
-        """Static equilibrium positions (N+1, 3) under a constant tip force [N], world.
+        """
+        Return static equilibrium positions (N+1, 3) under a constant tip force [N], world.
 
         Solves sum of forces = 0 on the free nodes by Newton's method (central-difference
         Jacobian), loading in steps (continuation) so large deflections converge.

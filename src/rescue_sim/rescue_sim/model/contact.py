@@ -1,4 +1,5 @@
-"""Boat against the ship's side: Hertz compression, permanent-indentation restitution, friction.
+r"""
+Boat against the ship's side: Hertz compression, permanent-indentation restitution, friction.
 
 The boat's hull is a set of spheres (``contact.points``, radius ``contact.radius``) in the boat
 frame; the ship's side is its plating plane y_ship = +-B/2 (port/starboard), moving and rolling
@@ -9,9 +10,9 @@ velocity of the two material points at the contact, the ship's own velocity incl
 Normal force (Lankarani & Nikravesh 1994; Machado et al. 2012, eqs. 10 and 22):
 
 .. math::
-    F = K\\delta^{3/2} \\ \\text{(compression, } \\dot\\delta > 0),\\qquad
-    F = F_m \\left(\\frac{\\delta - \\delta_p}{\\delta_m - \\delta_p}\\right)^{3/2}
-        \\ \\text{(restitution)},\\qquad \\delta_p = \\delta_m (1 - e^2)
+    F = K\delta^{3/2} \ \text{(compression, } \dot\delta > 0),\qquad
+    F = F_m \left(\frac{\delta - \delta_p}{\delta_m - \delta_p}\right)^{3/2}
+        \ \text{(restitution)},\qquad \delta_p = \delta_m (1 - e^2)
 
 with K = 4/3 E* sqrt(R*) (Hertz; Johnson, Contact Mechanics, eq. 4.22), 1/E* =
 (1 - nu1^2)/E1 + (1 - nu2^2)/E2, R* = R against the flat plate. The unloading work over the
@@ -65,7 +66,8 @@ def contact_substep(mass: float, e_star: float, radius: float, *, speed: float =
 
 def normal_force(delta: np.ndarray, rate: np.ndarray, delta_max: np.ndarray, k: float,
                  e: float) -> np.ndarray:
-    """Normal force [N] of each sphere: Hertz loading, permanent-indentation unloading.
+    """
+    Return the normal force [N] of each sphere: Hertz loading, permanent-indentation unloading.
 
     delta: penetration [m]; rate: d delta / dt [m/s] (+ approaching); delta_max: the
     largest penetration of the current contact so far [m].
@@ -192,7 +194,7 @@ class ContactTracker:
         self.last_rate = np.zeros(p)
 
     def any_active(self) -> bool:
-        """True while any sphere is in contact."""
+        """Return True while any sphere is in contact."""
         return bool(self.active.any())
 
     def update(self, t: float, geo: ContactGeometry, fn: np.ndarray) -> list[ContactEvent]:

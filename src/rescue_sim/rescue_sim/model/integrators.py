@@ -1,4 +1,5 @@
-"""Time-stepping schemes, one class each, picked by name (:func:`create_scheme`).
+"""
+Time-stepping schemes, one class each, picked by name (:func:`create_scheme`).
 
 The physics never knows which scheme runs: a scheme sees a system with ``evaluate(t, q, u, r)``
 (returning an Evaluation whose ``udot`` is u'), ``qdot`` and ``drift``.
@@ -76,7 +77,8 @@ class RungeKutta4(_CachedScheme):
 
 
 class MultiRate(_CachedScheme):
-    """Impulse multiple time stepping (r-RESPA; Tuckerman, Berne & Martyna 1992).
+    """
+    Impulse multiple time stepping (r-RESPA; Tuckerman, Berne & Martyna 1992).
 
     Slow forces (air and water on the boat) kick the boat over half an outer step at each
     end; in between, compiled velocity-Verlet substeps integrate everything under the fast

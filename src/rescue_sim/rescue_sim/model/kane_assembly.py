@@ -1,4 +1,5 @@
-"""Kane's method for the coupled boat, flexible boom, sling and prescribed ship motion.
+"""
+Kane's method for the coupled boat, flexible boom, sling and prescribed ship motion.
 
 Generalized coordinates and speeds (x' = f(x, t, r, p), x = [q, u]; layout written here once):
 
@@ -37,8 +38,11 @@ from .waves import WaveField
 
 @dataclass
 class Inputs:
-    """Exogenous inputs r over a step: payout l0(t) = payout + payout_rate (t - t_ref) [m],
-    hook, contact memory."""
+    """
+    Exogenous inputs r over a step.
+
+    Payout l0(t) = payout + payout_rate (t - t_ref) [m], hook state, contact memory.
+    """
 
     payout: float
     payout_rate: float
@@ -82,7 +86,8 @@ def gyroscopic(omega_b: np.ndarray, inertia: np.ndarray) -> np.ndarray:
 
 def generalized_active_forces(rot: np.ndarray, boat_forces: np.ndarray, boat_arms: np.ndarray,
                               boat_torque_b: np.ndarray, node_forces: np.ndarray) -> np.ndarray:
-    """F_r = sum V_ir . R_i + Omega_r . T over forces and torques.
+    """
+    F_r = sum V_ir . R_i + Omega_r . T over forces and torques.
 
     boat_forces (K, 3) world forces at boat points with arms (K, 3) from the CG in the boat
     frame; boat_torque_b (3,) pure torque in the boat frame; node_forces (N, 3) world.
@@ -94,7 +99,8 @@ def generalized_active_forces(rot: np.ndarray, boat_forces: np.ndarray, boat_arm
 
 
 class LaunchSystem:
-    """The coupled mechanical system of one launch scenario.
+    """
+    The coupled mechanical system of one launch scenario.
 
     Parameters
     ----------
@@ -145,7 +151,7 @@ class LaunchSystem:
 
     # -- layout ------------------------------------------------------------------------
     def split(self, q: np.ndarray, u: np.ndarray):
-        """Views of the packed state: r_G, quaternion, nodes (N, 3); v_G, w_B, node speeds."""
+        """Return views of the state: r_G, quaternion, nodes (N, 3); v_G, w_B, node speeds."""
         n = self.n_nodes
         return (q[0:3], q[3:7], q[7:].reshape(n, 3), u[0:3], u[3:6], u[6:].reshape(n, 3))
 
@@ -251,7 +257,8 @@ class LaunchSystem:
 
     # -- multi-rate split (integrators.MultiRate) ---------------------------------------
     def slow_accelerations(self, t: float, q: np.ndarray, u: np.ndarray) -> SlowEvaluation:
-        """Boat accelerations from the slow loads (air and water) at (t, q, u).
+        """
+        Boat accelerations from the slow loads (air and water) at (t, q, u).
 
         The mass data (translational mass with added mass, rotational inertia) are returned
         too: the fast substeps hold them over the outer step.

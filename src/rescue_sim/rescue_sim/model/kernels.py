@@ -1,4 +1,5 @@
-"""Compiled inner loop of the multi-rate scheme: boom, wire and boat under the fast forces.
+"""
+Compiled inner loop of the multi-rate scheme: boom, wire and boat under the fast forces.
 
 The physics is the same as :mod:`.boom`, :mod:`.sling` and
 :meth:`LaunchSystem.evaluate` (the pure-numpy path the tests compare against); this module
@@ -84,7 +85,8 @@ def _rotate(v, w, s, out):
 
 @njit(cache=True)
 def fast_forces(s, rg, quat, x, vg, wb, v, p, root, f_nodes, out_boat):
-    """Fast forces at local time s in the outer step.
+    """
+    Fast forces at local time s in the outer step.
 
     p: float parameters (see :func:`pack_params`); root: (8, 3) rows root position, velocity,
     acceleration, tangent, ship angular velocity, ship origin position, velocity and
@@ -239,7 +241,8 @@ def fast_forces(s, rg, quat, x, vg, wb, v, p, root, f_nodes, out_boat):
 
 @njit(cache=True)
 def fast_substeps(n_sub, h, rg, quat, x, vg, wb, v, p, root, m_t_inv, a_slow):
-    """Velocity-Verlet substeps under the fast forces (in place); returns the last tension.
+    """
+    Velocity-Verlet substeps under the fast forces (in place); returns the last tension.
 
     m_t_inv (3, 3): inverse translational mass matrix of the boat (added mass held);
     a_slow (6,) is unused inside (slow kicks happen outside) and kept for symmetry.
@@ -322,7 +325,8 @@ def warm_up() -> None:
 
 @njit(cache=True)
 def _wave_point(x, y, z, t, amp, omega, kx, ky, k, cb, sb, phase, depth, want_kin, out):
-    """Elevation and (optionally) Wheeler-stretched kinematics at one point (see waves.py).
+    """
+    Elevation and (optionally) Wheeler-stretched kinematics at one point (see waves.py).
 
     out: eta, eta_rate, vx, vy, vz, ax, ay, az.
     """
@@ -369,7 +373,8 @@ def _wave_point(x, y, z, t, amp, omega, kx, ky, k, cb, sb, phase, depth, want_ki
 @njit(cache=True)
 def hydro_kernel(r_g, rot, v_g, w_b, cols, area, geo, coef, amp, omega, kx, ky, k, cb, sb,
                  phase, depth, t, max_eta, out):
-    """Compiled boat.hydro_loads (same equations, same order); see that function's doc.
+    """
+    Compiled boat.hydro_loads (same equations, same order); see that function's doc.
 
     geo: keel_z, height, length, beam, design_draft, A_x, A_y, A_z, added (6);
     coef: 1/2 rho_w C_Dw, 1/2 rho_a C_Da, rho_w C_L, rho_w, g, plan_wet_depth.

@@ -1,4 +1,5 @@
-"""Small reference cases and their closed-form answers, shared by the tests and validation/.
+"""
+Small reference cases and their closed-form answers, shared by the tests and validation/.
 
 Each builder returns a scenario that isolates one piece of physics (calm water, still ship,
 no drag...), and each oracle the textbook value it must reproduce.
@@ -32,7 +33,8 @@ def isolated(overrides: dict | None = None) -> Scenario:
 
 def compound_pendulum(length: float, hook_offset: float, mass: float, inertia: float, *,
                       g: float = G) -> tuple[np.ndarray, np.ndarray]:
-    """Linearized plane swing of a rigid body on a string: frequencies [rad/s] and modes.
+    """
+    Linearized plane swing of a rigid body on a string: frequencies [rad/s] and modes.
 
     String of length l to a hook at distance h above the CG; coordinates (string angle,
     body angle). M = [[m l^2, m l h], [m l h, m h^2 + I]], K = diag(m g l, m g h).
@@ -46,7 +48,8 @@ def compound_pendulum(length: float, hook_offset: float, mass: float, inertia: f
 
 
 def bisshopp_drucker(w: float) -> tuple[float, float, float]:
-    """Large-deflection tip-loaded cantilever (Bisshopp & Drucker 1945), W = P L^2 / EI.
+    """
+    Large-deflection tip-loaded cantilever (Bisshopp & Drucker 1945), W = P L^2 / EI.
 
     Returns (tip slope theta0 [rad], delta / L, x / L): alpha = sqrt(W) = K(p) - F(phi1, p),
     p^2 = (1 + sin theta0) / 2, sin phi1 = 1 / (p sqrt 2),
@@ -82,7 +85,8 @@ def zero_crossing_periods(t: np.ndarray, signal: np.ndarray) -> np.ndarray:
 
 def pendulum_on_moving_support(tip_yz, tip_acc_yz, length, length_rate, t_span, theta0=0.0,
                                omega0=0.0, *, g: float = G, t_eval=None):
-    """Point mass on an inextensible string from a moving suspension point, transverse plane.
+    """
+    Point mass on an inextensible string from a moving suspension point, transverse plane.
 
     The simplified launch model in the spirit of Ekman (2006): rigid davit, boat as a
     pendulum bob, the ship's motion imposed at the davit head. With r = P + l (sin th, -cos th)

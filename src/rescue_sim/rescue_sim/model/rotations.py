@@ -53,7 +53,7 @@ def quat_from_euler(roll: float, pitch: float, yaw: float) -> np.ndarray:
 
 
 def quat_from_matrix(r: np.ndarray) -> np.ndarray:
-    """Unit quaternion (w >= 0) of a rotation matrix."""
+    """Return the unit quaternion (w >= 0) of a rotation matrix."""
     tr = np.trace(r)
     if tr > 0:
         s = math.sqrt(tr + 1.0) * 2
@@ -85,7 +85,8 @@ def skew(v: np.ndarray) -> np.ndarray:
 
 
 def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Cross product a x b over the last axis; much cheaper than np.cross for small arrays.
+    """
+    Cross product a x b over the last axis; much cheaper than np.cross for small arrays.
 
     Shapes: (3,) x (3,), (N, 3) x (3,), (3,) x (N, 3) or (N, 3) x (N, 3).
     """

@@ -1,4 +1,5 @@
-"""Scenario files: typed dataclasses with the paper's Tables 1 and 2 as defaults; a strict loader.
+"""
+Scenario files: typed dataclasses with the paper's Tables 1 and 2 as defaults; a strict loader.
 
 Every value is SI, angles in radians. Frames: ``world`` is inertial with its origin at the
 ship's midship on the still waterline, x toward the bow, y to port, z up (REP-103); ``ship``

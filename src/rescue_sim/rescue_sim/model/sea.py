@@ -1,4 +1,5 @@
-"""The sea and the ship it moves, as one object that can be rebuilt from a component list.
+"""
+The sea and the ship it moves, as one object that can be rebuilt from a component list.
 
 A :class:`Sea` pairs a :class:`~rescue_sim.model.waves.WaveField` with the
 :class:`~rescue_sim.model.ship_motion.ShipMotion` it drives. A change of sea (the wave node's

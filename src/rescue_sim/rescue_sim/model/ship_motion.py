@@ -1,4 +1,5 @@
-"""Ship motion in waves from closed-form response amplitude operators (RAOs), any heading.
+r"""
+Ship motion in waves from closed-form response amplitude operators (RAOs), any heading.
 
 Why RAOs and not a time-domain ship model: the ship is 3,800 times heavier than the boat,
 so the boat's loads do not move it; its motion is prescribed (Kane's rheonomic terms). A
@@ -11,16 +12,16 @@ Degrees of freedom about the origin of the ``world`` frame (midship on the water
   :math:`X = i a e^{-kT/2}` along the wave direction (the ship follows long waves);
 - heave: box-hull strip estimate, Froude-Krylov on the bottom over a 1-DOF oscillator,
   :math:`H_3 = C_{33} e^{-kT} s(k_x L/2) s(k_y B/2)
-  / (C_{33} - \\omega^2 M_{33} + i\\omega B_{33})`
+  / (C_{33} - \omega^2 M_{33} + i\omega B_{33})`
   with s(x) = sin x / x, so H_3 -> 1 as omega -> 0 (Jensen, Mansour & Olsen 2004, simplified);
-- roll: effective-slope model :math:`\\ddot\\phi + 2\\zeta\\omega_4\\dot\\phi + \\omega_4^2\\phi
-  = \\omega_4^2 \\gamma\\, \\partial\\eta/\\partial y` (positive roll lifts the port side);
+- roll: effective-slope model :math:`\ddot\phi + 2\zeta\omega_4\dot\phi + \omega_4^2\phi
+  = \omega_4^2 \gamma\, \partial\eta/\partial y` (positive roll lifts the port side);
 - pitch: the same with the longitudinal slope, weighted over the length
   (3 (sin s - s cos s) / s^3, s = k_x L / 2), natural frequency that of heave;
 - yaw: not modelled (zero): there is no closed form of the same standing, and it is small
   in beam seas, the paper's case.
 
-The roll natural period is the IMO IS Code's :math:`T_\\phi = 2 C B / \\sqrt{GM}`,
+The roll natural period is the IMO IS Code's :math:`T_\phi = 2 C B / \sqrt{GM}`,
 :math:`C = 0.373 + 0.023 B/d - 0.043 L_{wl}/100`, unless the scenario gives it.
 """
 from __future__ import annotations
@@ -69,7 +70,8 @@ def rotation_zyx(roll: float, pitch: float, yaw: float) -> np.ndarray:
 
 @dataclass
 class ShipState:
-    """Ship pose and motion at one instant, all in the world frame.
+    """
+    Ship pose and motion at one instant, all in the world frame.
 
     position, velocity, acceleration: of the ship origin [m, m/s, m/s^2];
     rotation: (3, 3) ship -> world; omega, alpha: angular velocity and acceleration
@@ -85,7 +87,8 @@ class ShipState:
     euler: np.ndarray
 
     def points(self, r_ship: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Position, velocity, acceleration (world) of ship-fixed points r_ship (N, 3).
+        """
+        Position, velocity, acceleration (world) of ship-fixed points r_ship (N, 3).
 
         v = v_O + w x r, a = a_O + alpha x r + w x (w x r) with r = R r_ship.
         """
@@ -97,7 +100,8 @@ class ShipState:
 
 
 class ShipMotion:
-    """Prescribed ship motion: RAOs applied to a wave field's components.
+    """
+    Prescribed ship motion: RAOs applied to a wave field's components.
 
     Parameters
     ----------
@@ -127,7 +131,8 @@ class ShipMotion:
         self._cache: tuple[float, ShipState] | None = None
 
     def raos(self, omega: np.ndarray, k: np.ndarray, direction: np.ndarray) -> np.ndarray:
-        """Complex RAOs (6, M) per unit wave amplitude at the origin (rotations per metre).
+        """
+        Complex RAOs (6, M) per unit wave amplitude at the origin (rotations per metre).
 
         Rows: surge, sway, heave [m/m], roll, pitch, yaw [rad/m].
         """

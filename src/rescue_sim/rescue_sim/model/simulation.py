@@ -1,4 +1,5 @@
-"""The stepping API: a launch built from a scenario, advanced by output intervals.
+"""
+The stepping API: a launch built from a scenario, advanced by output intervals.
 
 ``Simulation(scenario).advance()`` moves the coupled model one output interval
 (1 / ``output_rate``) forward with as many internal steps as it needs: the scheme's stable step
@@ -96,7 +97,8 @@ class _State:
 
 
 class Simulation:
-    """One rescue-boat launch, ROS-free.
+    """
+    One rescue-boat launch, ROS-free.
 
     Parameters
     ----------
@@ -140,13 +142,13 @@ class Simulation:
         return min(bounds)
 
     def _wire_bound(self) -> float:
-        """A twentieth of the boat's bounce period on the wire at 1 m payout or less."""
+        """Return a twentieth of the boat's bounce period on the wire at 1 m payout or less."""
         sysm = self.system
         k_wire = sysm.sling.stiffness(max(0.3, min(self.sc.sling_length(), 1.0)))
         return 0.05 * 2 * math.pi / math.sqrt(k_wire / sysm.mass)
 
     def output_interval_bound(self) -> float:
-        """The output interval [s] (no step is longer)."""
+        """Return the output interval [s] (no step is longer)."""
         return 1.0 / self.sc.output_rate
 
     def reset(self) -> None:
@@ -230,12 +232,12 @@ class Simulation:
     # -- stepping ------------------------------------------------------------------------
     @property
     def time(self) -> float:
-        """Simulated time [s]."""
+        """Return the simulated time [s]."""
         return self.s.t
 
     @property
     def phase(self) -> str:
-        """Current launch phase."""
+        """Return the current launch phase."""
         return self.s.phase
 
     def _inputs(self, t: float) -> Inputs:
@@ -256,8 +258,12 @@ class Simulation:
         return -ev.contact.delta, ev.contact.rate
 
     def _schedule_gap_check(self, u: np.ndarray) -> None:
-        """Next time the clearance must be recomputed: the gap cannot close by more than
-        half in the meantime (boat speed plus a bound on the side's speed and swing)."""
+        """
+        Set the next time the clearance must be recomputed.
+
+        The gap cannot close by more than half in the meantime (boat speed plus a bound on
+        the side's speed and swing).
+        """
         gap = self._clearance_of(self._gap)
         if not math.isfinite(gap) or gap <= 0:
             self._gap_due = self.s.t
@@ -271,7 +277,8 @@ class Simulation:
         return float(np.min(g)) if g.size else math.inf
 
     def advance(self, duration: float | None = None) -> Output:
-        """Advance one output interval (or ``duration`` [s]); return the state at its end.
+        """
+        Advance one output interval (or ``duration`` [s]); return the state at its end.
 
         Raises SimulationFault (and enters phase ``fault``) when the state diverges.
         """
@@ -404,7 +411,7 @@ class Simulation:
 
     # -- outputs -------------------------------------------------------------------------
     def output(self) -> Output:
-        """The state now, as plain arrays."""
+        """Return the state now, as plain arrays."""
         s, ev, sysm = self.s, self.last, self.system
         r_g, quat, _, v_g, w_b, _ = sysm.split(s.q, s.u)
         rot = quat_to_matrix(quat)

@@ -1,7 +1,8 @@
-"""Wire sling from the boom tip to the boat's hook: tension only, axial damping, winch payout.
+r"""
+Wire sling from the boom tip to the boat's hook: tension only, axial damping, winch payout.
 
-.. math:: T = \\max\\big(0,\\ \\tfrac{EA}{l_0}(l - l_0) + c\\,\\dot l\\big)\\ \\text{if}\\ l > l_0,
-          \\ \\text{else}\\ 0, \\qquad c = 2\\zeta\\sqrt{\\tfrac{EA}{l_0} m}
+.. math:: T = \max\big(0,\ \tfrac{EA}{l_0}(l - l_0) + c\,\dot l\big)\ \text{if}\ l > l_0,
+          \ \text{else}\ 0, \qquad c = 2\zeta\sqrt{\tfrac{EA}{l_0} m}
 
 with EA on the metallic area (fill factor times pi d^2 / 4), l0 the unstretched length paid
 out by the winch and m the boat's mass, so zeta is the damping ratio of the boat bouncing on

@@ -1,16 +1,18 @@
-"""Linear (Airy) waves: dispersion, spectra, seeded random-phase synthesis, vectorized kinematics.
+r"""
+Linear (Airy) waves: dispersion, spectra, seeded random-phase synthesis, vectorized kinematics.
 
 Sign convention (world frame, z up, still water at z = 0): each component is
 
 .. math::
-    \\eta = a \\cos\\theta, \\quad
-    \\theta = k (x\\cos\\beta + y\\sin\\beta) - \\omega t + \\varphi
+    \eta = a \cos\theta, \quad
+    \theta = k (x\cos\beta + y\sin\beta) - \omega t + \varphi
 
 so it travels toward the direction ``beta``.
 
 References
 ----------
 DNV-RP-C205 (2021), sections 3.2 (Airy theory), 3.5 (spectra); Wheeler (1970) stretching.
+
 """
 from __future__ import annotations
 
@@ -26,7 +28,8 @@ SPECTRUM_RANGE = (0.5, 4.0)
 
 
 def dispersion_k(omega: float | np.ndarray, depth: float, *, g: float = G) -> np.ndarray:
-    """Wavenumber k [1/m] from omega^2 = g k tanh(k h) (deep water when depth = 0).
+    """
+    Wavenumber k [1/m] from omega^2 = g k tanh(k h) (deep water when depth = 0).
 
     Newton iteration from the Eckart guess; converges to machine precision in a few steps.
     """
@@ -118,7 +121,8 @@ def regular(height: float, period: float, direction: float, depth: float,
 
 def irregular(spectrum: str, hs: float, tp: float, *, direction: float, depth: float,
               n: int, seed: int, gamma: float = 3.3) -> WaveComponents:
-    """Random-phase components of a PM or JONSWAP sea: a_i = sqrt(2 S(w_i) dw).
+    """
+    Random-phase components of a PM or JONSWAP sea: a_i = sqrt(2 S(w_i) dw).
 
     Frequencies are equal bins over SPECTRUM_RANGE * omega_p, each jittered uniformly
     inside its bin so the record does not repeat after 2 pi / dw; phases are uniform.
@@ -163,7 +167,8 @@ class WaveKinematics:
 
 
 class WaveField:
-    """A linear sea: a component list, a depth and an optional start-up ramp.
+    """
+    A linear sea: a component list, a depth and an optional start-up ramp.
 
     Parameters
     ----------
@@ -222,7 +227,8 @@ class WaveField:
         return self.ramp(t) * (np.cos(th) @ self.components.amplitude)
 
     def _depth_factors(self, zs: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Return cosh k(z+h)/sinh kh, sinh k(z+h)/sinh kh, cosh k(z+h)/cosh kh, shape (N, M).
+        """
+        Return cosh k(z+h)/sinh kh, sinh k(z+h)/sinh kh, cosh k(z+h)/cosh kh, shape (N, M).
 
         Written with exponentials so they neither overflow nor lose precision at large kh.
         """
@@ -236,7 +242,8 @@ class WaveField:
         return (ekz + ebot) / (1 - e2), (ekz - ebot) / (1 - e2), (ekz + ebot) / (1 + e2)
 
     def kinematics(self, points: np.ndarray, t: float) -> WaveKinematics:
-        """Water velocity, acceleration and dynamic pressure at world points (N, 3).
+        """
+        Water velocity, acceleration and dynamic pressure at world points (N, 3).
 
         Points above the local surface get the surface values (Wheeler stretching maps the
         instantaneous surface to z = 0: z' = (z - eta) h / (h + eta), deep: z' = z - eta).

@@ -1,4 +1,5 @@
-"""Davit winch (hold, lower, hoist with speed and acceleration limits) and the release hook.
+"""
+Davit winch (hold, lower, hoist with speed and acceleration limits) and the release hook.
 
 Lowering speed default: LSA Code 6.1.2, S >= 0.4 + 0.02 H m/s with H the davit head height
 above the waterline; the maximum is left to the Administration (configurable). Hook (LSA
@@ -49,7 +50,8 @@ class Winch:
         self.target = {HOLD: 0.0, LOWER: float(speed), HOIST: -float(speed)}[mode]
 
     def advance(self, dt: float) -> float:
-        """Move the wire over dt [s] under the acceleration limit; return the mean speed.
+        """
+        Move the wire over dt [s] under the acceleration limit; return the mean speed.
 
         The speed changes linearly over the step, so the payout grows by the trapezoid
         (v_start + v_end) dt / 2 exactly.

@@ -1,4 +1,5 @@
-"""``bringup``: physics, wave and winch (and the recorder) together.
+"""
+``bringup``: physics, wave and winch (and the recorder) together.
 
 In one process on a MultiThreadedExecutor by default, or as separate processes with
 ``--processes`` (each one `lib/rescue_sim/<node>`, as ``ros2 run`` would start it).
@@ -24,7 +25,7 @@ def executable(name: str) -> str:
 
 
 def loopback_env() -> dict:
-    """The environment for child nodes, with discovery kept on this machine."""
+    """Return the environment for child nodes, with discovery kept on this machine."""
     env = dict(os.environ)
     env.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     if env['ROS_AUTOMATIC_DISCOVERY_RANGE'] != 'LOCALHOST':

@@ -35,13 +35,13 @@ QOS = {
 
 
 def msg_class(msgtype: str):
-    """The rclpy class of 'pkg/msg/Name'."""
+    """Return the rclpy class of 'pkg/msg/Name'."""
     pkg, kind, name = msgtype.split('/')
     return getattr(importlib.import_module(f'{pkg}.{kind}'), name)
 
 
 def default_scenario_path() -> str:
-    """The installed config/default.yaml (or the source tree's)."""
+    """Return the installed config/default.yaml (or the source tree's)."""
     try:
         from ament_index_python.packages import get_package_share_directory
         p = Path(get_package_share_directory('rescue_sim')) / 'config' / 'default.yaml'
@@ -54,7 +54,7 @@ def default_scenario_path() -> str:
 
 def describe(text: str, *, lo: float | None = None, hi: float | None = None,
              integer: bool = False, read_only: bool = False) -> ParameterDescriptor:
-    """A ParameterDescriptor with a description and an optional range."""
+    """Return a ParameterDescriptor with a description and an optional range."""
     d = ParameterDescriptor(description=text, read_only=read_only)
     if lo is not None and hi is not None:
         if integer:

@@ -1,4 +1,5 @@
-"""``physics`` node: steps the coupled model at a fixed rate and publishes the scene.
+"""
+``physics`` node: steps the coupled model at a fixed rate and publishes the scene.
 
 Publishes (frame ``world`` throughout, see rescue_sim.topics): /ship/pose, /boat/pose,
 /boat/twist, /boat/accel, /boom/nodes, /sling/state, /contact, /sim/status, /clock, /tf

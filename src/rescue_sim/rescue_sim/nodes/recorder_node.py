@@ -1,4 +1,5 @@
-"""``recorder`` node: records rescue_sim topics into a rosbag2 bag with the rosbags library.
+"""
+``recorder`` node: records rescue_sim topics into a rosbag2 bag with the rosbags library.
 
 Each message is stored as the CDR bytes received (raw subscription), with the topic's QoS,
 and the scenario and seed in the bag's custom metadata. MCAP by default (``storage``:

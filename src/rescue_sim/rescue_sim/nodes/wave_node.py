@@ -1,4 +1,5 @@
-"""``wave`` node: owns the sea. Publishes /sea_state (transient local) and serves set_sea_state.
+"""
+``wave`` node: owns the sea. Publishes /sea_state (transient local) and serves set_sea_state.
 
 The sea comes from the scenario's ``sea`` block (parameter ``scenario``) and ``seed``; a
 SetSeaState request is validated with the same rules as a scenario file (the error names

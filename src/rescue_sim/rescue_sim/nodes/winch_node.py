@@ -1,4 +1,5 @@
-"""``winch`` node: the single point of control of the davit winch and the release hook.
+"""
+``winch`` node: the single point of control of the davit winch and the release hook.
 
 - /winch/operator (rescue_msgs/WinchCommand): operator tools; checked, then forwarded;
 - /winch/release (std_srvs/Trigger): open the hook (refused unless waterborne or on-load
@@ -116,8 +117,12 @@ class WinchNode(Node):
         self.cmd_pub.publish(msg)
 
     def repeat(self) -> None:
-        """Re-send the setpoint: a command is a state, so a late or restarted physics
-        node still gets it. A release is repeated until the hook reports released."""
+        """
+        Re-send the setpoint.
+
+        A command is a state, so a late or restarted physics node still gets it. A release
+        is repeated until the hook reports released.
+        """
         with self.lock:
             sp, sling = self.setpoint, self.sling
             if sp is not None and sp[0] == WinchCommand.RELEASE and sling is not None \
