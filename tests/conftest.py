@@ -115,3 +115,21 @@ def spin_for(node, seconds: float) -> None:
     deadline = time.monotonic() + seconds
     while time.monotonic() < deadline:
         node.executor_.spin_once(timeout_sec=0.02)
+
+
+def assert_bag_has_every_status(bag, seen, *, late_start_limit: int = 200) -> set:
+    """Check a recorder bag against the /sim/status messages a probe saw; return the bag's.
+
+    Discovery of a new publisher takes the recorder a moment (volatile topics are not
+    replayed), so up to ``late_start_limit`` messages may be missing at the start; from the
+    recorder's first message on, nothing the probe saw may be missing.
+    """
+    from rescue_sim.bag import read_messages
+    got = {(m.header.stamp.sec, m.header.stamp.nanosec)
+           for _, _, m in read_messages(bag, ['/sim/status'])}
+    sent = {(m.header.stamp.sec, m.header.stamp.nanosec) for m in seen}
+    first = min(got)
+    assert len({k for k in sent if k < first}) < late_start_limit
+    missing = {k for k in sent if k >= first} - got
+    assert not missing, f'{len(missing)} status messages missing from the bag'
+    return got

@@ -5,7 +5,7 @@ import sys
 import textwrap
 import time
 
-from conftest import spin_for, spin_until
+from conftest import assert_bag_has_every_status, spin_for, spin_until
 
 SUBSCRIBERS = textwrap.dedent('''
     import sys, time, rclpy
@@ -80,11 +80,6 @@ def test_rate_and_recording_hold_under_load(nodes, probe, tmp_path):
     assert nodes.stop(phys) == 0
     spin_for(probe, 1.0)
     assert nodes.stop(rec) == 0
-    got = {(m.header.stamp.sec, m.header.stamp.nanosec)
-           for _, _, m in read_messages(out, ['/sim/status'])}
-    seen = {(m.header.stamp.sec, m.header.stamp.nanosec) for m in status}
-    first = min(got)
-    missing = {k for k in seen if k >= first} - got
-    assert not missing, f'the recorder dropped {len(missing)} status messages under load'
+    got = assert_bag_has_every_status(out, status)
     poses = sum(1 for _ in read_messages(out, ['/boat/pose']))
     assert poses >= 0.99 * len(got)

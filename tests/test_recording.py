@@ -2,7 +2,7 @@
 import signal
 import struct
 
-from conftest import CONFIG, spin_for, spin_until
+from conftest import assert_bag_has_every_status, CONFIG, spin_for, spin_until
 import pytest
 
 
@@ -30,18 +30,11 @@ def test_recorder_keeps_every_message_through_sigint(nodes, probe, tmp_path):
     assert nodes.stop(phys) == 0
     spin_for(probe, 1.0)
     assert nodes.stop(rec, signal.SIGINT) == 0, nodes.log('recorder')
-    got = {(m.header.stamp.sec, m.header.stamp.nanosec)
-           for _, _, m in read_messages(out, ['/sim/status'])}
-    sent = {(m.header.stamp.sec, m.header.stamp.nanosec) for m in seen}
-    # Discovery of the new publisher takes the recorder a moment (volatile topics are not
-    # replayed); from its first message on, nothing the probe saw may be missing.
-    first = min(got)
-    assert len({k for k in sent if k < first}) < 200       # < 1 s of sim time at 200 msg/s
-    missing = {k for k in sent if k >= first} - got
-    assert not missing, f'{len(missing)} status messages missing from the bag'
+    got = assert_bag_has_every_status(out, seen)
     poses = sum(1 for _ in read_messages(out, ['/boat/pose']))
     assert poses >= 0.99 * len(got)          # best-effort poses as complete as reliable status
-    assert 'duration' in custom_data(out)['scenario']
+    meta = custom_data(out)
+    assert 'duration' in meta['scenario'] and meta['seed'] == '1'
     run = load_run(out)                        # the live bag is a complete rescue_sim bag
     assert run.t.size == poses
 

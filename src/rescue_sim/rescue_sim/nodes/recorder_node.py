@@ -52,9 +52,15 @@ class RecorderNode(Node):
             'segment_period', 1.0, describe('seconds between flushes to disk (crash safety)',
                                             lo=0.1, hi=3600.0, read_only=True)).value
         Path(self.output).parent.mkdir(parents=True, exist_ok=True)
+        seed = self.declare_parameter('seed', -1, describe(
+            "wave seed stored in the metadata, -1 = the scenario's", lo=-1, hi=2**31 - 1,
+            integer=True, read_only=True)).value
         try:
             text = Path(scenario).read_text()
-        except OSError:
+            if seed < 0:
+                from ..model import load_scenario
+                seed = load_scenario(scenario).seed
+        except (OSError, ValueError):
             text = ''
         specs = []
         for name in self.topics:
@@ -63,7 +69,8 @@ class RecorderNode(Node):
             specs.append((name, msgtype, qos if qos != 'tf' else 'reliable'))
         try:
             self.bag = SegmentedBag(self.output, specs, storage=storage, segment_period=period,
-                                    custom={'scenario': text, 'scenario_path': str(scenario)})
+                                    custom={'scenario': text, 'scenario_path': str(scenario),
+                                            'seed': str(seed)})
         except FileExistsError as exc:
             self.get_logger().fatal(str(exc))
             raise SystemExit(2) from None
