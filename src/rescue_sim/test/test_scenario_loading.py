@@ -86,3 +86,10 @@ def test_bad_file_exits_nonzero_with_key_path(tmp_path):
                                'PYTHONPATH': str(Path(__file__).resolve().parents[1])})
     assert proc.returncode != 0
     assert 'boat.mass' in proc.stderr
+
+
+def test_scenario_key_reference_is_up_to_date():
+    from rescue_sim.model.scenario import schema_markdown
+    doc = Path(__file__).resolve().parents[3] / 'docs' / 'scenario.md'
+    assert doc.read_text() == schema_markdown(), 'run: rescue-sim keys --out docs/scenario.md'
+    assert '`boat.mass` | 2120 | mass [kg]' in doc.read_text()

@@ -176,6 +176,16 @@ def cmd_recover(args) -> int:
     return 0
 
 
+def cmd_keys(args) -> int:
+    from ..model.scenario import schema_markdown
+    text = schema_markdown()
+    if args.out:
+        Path(args.out).write_text(text)
+    else:
+        print(text, end='')
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog='rescue-sim', description=__doc__,
                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
@@ -183,6 +193,9 @@ def build_parser() -> argparse.ArgumentParser:
     c = sub.add_parser('check', help='validate a scenario file')
     c.add_argument('scenario')
     c.set_defaults(func=cmd_check)
+    k = sub.add_parser('keys', help='every scenario key with default, unit and range')
+    k.add_argument('--out', help='write Markdown to this file')
+    k.set_defaults(func=cmd_keys)
     r = sub.add_parser('run', help='run a scenario headless and record a bag',
                        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     r.add_argument('scenario', nargs='?', default=str(_default_scenario()))

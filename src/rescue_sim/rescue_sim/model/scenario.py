@@ -538,3 +538,44 @@ __all__ = ['Scenario', 'SeaConfig', 'ShipConfig', 'BoatConfig', 'InitialConfig',
            'SlingConfig', 'WinchConfig', 'ContactConfig', 'SafetyConfig', 'ScenarioError',
            'load_scenario',
            'scenario_from_dict', 'scenario_to_dict', 'with_overrides', 'SEA_STATE_TABLE', 'G']
+
+
+def schema_markdown() -> str:
+    """Return a Markdown table of every scenario key: default, meaning with unit, range."""
+    lines = ['# Scenario keys', '',
+             'Generated from `rescue_sim/model/scenario.py` (`rescue-sim keys`). SI units, '
+             'radians. `null` means derived from other keys (the rule is in the description).',
+             '']
+
+    def fmt(v):
+        if v is None:
+            return 'null'
+        if isinstance(v, float):
+            return f'{v:.6g}'
+        return str(v).replace('|', '\\|')
+
+    def rows(cls, prefix):
+        out = []
+        for f in dataclasses.fields(cls):
+            meta = f.metadata
+            default = f.default if f.default is not dataclasses.MISSING else f.default_factory()
+            if dataclasses.is_dataclass(default):
+                continue
+            rng = []
+            if meta.get('choices'):
+                rng.append(' \\| '.join(meta['choices']))
+            if meta.get('lo') is not None:
+                rng.append(('> ' if meta.get('lo_open') else '>= ') + fmt(meta['lo']))
+            if meta.get('hi') is not None:
+                rng.append('<= ' + fmt(meta['hi']))
+            out.append(f'| `{prefix}{f.name}` | {fmt(default)} | '
+                       f'{meta.get("doc", "").replace("|", "/")} | {", ".join(rng)} |')
+        return out
+    lines += ['| key | default | meaning | valid |', '|---|---|---|---|']
+    lines += rows(Scenario, '')
+    for f in dataclasses.fields(Scenario):
+        if f.default_factory is not dataclasses.MISSING:
+            sub = f.default_factory()
+            if dataclasses.is_dataclass(sub):
+                lines += rows(type(sub), f'{f.name}.')
+    return '\n'.join(lines) + '\n'
