@@ -140,11 +140,11 @@ def sea_state_message(t: float, sea_cfg, height: float, period: float, component
                       seed: int) -> dict:
     """rescue_msgs/SeaState with its component list."""
     wavelength = 0.0
-    if period > 0 and len(components):
-        k_p = float(np.interp(2 * math.pi / period, components.omega, components.k))
-        wavelength = 2 * math.pi / k_p
     if sea_cfg.spectrum == 'regular' and len(components):
         wavelength = 2 * math.pi / float(components.k[0])
+    elif period > 0 and len(components):
+        k_p = float(np.interp(2 * math.pi / period, components.omega, components.k))
+        wavelength = 2 * math.pi / k_p
     comps = [{'amplitude': float(a), 'omega': float(w), 'wavenumber': float(k),
               'phase': float(p), 'direction': float(d)}
              for a, w, k, p, d in zip(components.amplitude, components.omega, components.k,

@@ -5,20 +5,11 @@ import argparse
 from pathlib import Path
 import sys
 
+from ..resources import default_scenario_path
+
 
 #: The paper's safe initial distances [boat widths] by sea state.
 PAPER_SAFE = {4: 2.0, 5: 2.5}
-
-
-def _default_scenario() -> Path:
-    try:
-        from ament_index_python.packages import get_package_share_directory
-        p = Path(get_package_share_directory('rescue_sim')) / 'config' / 'default.yaml'
-        if p.exists():
-            return p
-    except Exception:  # noqa: BLE001 - not installed: use the source tree
-        pass
-    return Path(__file__).resolve().parents[2] / 'config' / 'default.yaml'
 
 
 def _load(path: str):
@@ -198,7 +189,7 @@ def build_parser() -> argparse.ArgumentParser:
     k.set_defaults(func=cmd_keys)
     r = sub.add_parser('run', help='run a scenario headless and record a bag',
                        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
-    r.add_argument('scenario', nargs='?', default=str(_default_scenario()))
+    r.add_argument('scenario', nargs='?', default=default_scenario_path())
     r.add_argument('--bag', help='bag directory to write (must not exist)')
     r.add_argument('--duration', type=float, help='simulated seconds (default: scenario)')
     r.add_argument('--storage', choices=['mcap', 'sqlite3'], default='mcap')
@@ -206,7 +197,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.set_defaults(func=cmd_run)
     la = sub.add_parser('launch', help='run the nodes over DDS and lower the boat (make run)',
                         formatter_class=argparse.ArgumentDefaultsHelpFormatter)
-    la.add_argument('scenario', nargs='?', default=str(_default_scenario()))
+    la.add_argument('scenario', nargs='?', default=default_scenario_path())
     la.add_argument('--bag', help='bag directory (default bags/launch_<time>)')
     la.add_argument('--real-time-factor', type=float, default=1.0)
     la.add_argument('--after', type=float, default=5.0,

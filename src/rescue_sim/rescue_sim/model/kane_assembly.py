@@ -200,10 +200,10 @@ class LaunchSystem:
             node_f[:, 2] -= self.boom.mass * self.g
             tip_x, tip_v = nodes[-1], v_nodes[-1]
         else:
-            bx = np.vstack([p0, self.tip_ship @ ship.rotation.T + ship.position])
+            tip_x, tip_v = self.tip(q, u, ship)
+            bx = np.vstack([p0, tip_x])
             bv = np.zeros_like(bx)
             node_f = np.zeros((0, 3))
-            tip_x, tip_v = self.tip(q, u, ship)
 
         # Sling between tip and hook.
         hook_arm = rot @ self.hook_b
@@ -289,8 +289,7 @@ class LaunchSystem:
         n = self.n_nodes
         rg, quat, x = q1[0:3], q1[3:7], q1[7:].reshape(n, 3)
         vg, wb, v = u1[0:3], u1[3:6], u1[6:].reshape(n, 3)
-        fast_substeps(n_sub, dt / n_sub, rg, quat, x, vg, wb, v, params, root, slow.m_t_inv,
-                      slow.a[0:6])
+        fast_substeps(n_sub, dt / n_sub, rg, quat, x, vg, wb, v, params, root, slow.m_t_inv)
         return q1, u1
 
     def clearance(self, t: float, q: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -240,12 +240,11 @@ def fast_forces(s, rg, quat, x, vg, wb, v, p, root, f_nodes, out_boat):
 
 
 @njit(cache=True)
-def fast_substeps(n_sub, h, rg, quat, x, vg, wb, v, p, root, m_t_inv, a_slow):
+def fast_substeps(n_sub, h, rg, quat, x, vg, wb, v, p, root, m_t_inv):
     """
     Velocity-Verlet substeps under the fast forces (in place); returns the last tension.
 
     m_t_inv (3, 3): inverse translational mass matrix of the boat (added mass held);
-    a_slow (6,) is unused inside (slow kicks happen outside) and kept for symmetry.
     """
     n = x.shape[0]
     mass = p[20 + 2 * n:20 + 3 * n]
@@ -320,7 +319,7 @@ def warm_up() -> None:
     fast_substeps(1, 1e-4, np.array([1.0, 0.0, -1.0]), np.array([1.0, 0.0, 0.0, 0.0]), x,
                   np.zeros(3), np.zeros(3), np.zeros((n, 3)), p,
                   np.array([[0.0, 0, 0], [0, 0, 0], [0, 0, 0], [1, 0, 0], [0, 0, 0],
-                            [0, 0, 0], [0, 0, 0], [0, 0, 0]]), np.eye(3), np.zeros(6))
+                            [0, 0, 0], [0, 0, 0], [0, 0, 0]]), np.eye(3))
 
 
 @njit(cache=True)

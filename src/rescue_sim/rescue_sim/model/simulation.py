@@ -111,6 +111,7 @@ class Simulation:
 
     def __init__(self, scenario, sea: Sea | None = None):
         self.sc = scenario
+        self.output_interval = 1.0 / scenario.output_rate
         self.sea = sea if sea is not None else Sea.from_scenario(scenario)
         self.system = LaunchSystem(scenario, self.sea.waves, self.sea.ship)
         single = 'verlet' if scenario.integrator == 'multirate' else scenario.integrator
@@ -120,19 +121,17 @@ class Simulation:
         self.dt_outer = self.dt
         if scenario.integrator == 'multirate' and self.system.boom is not None:
             self.fast = MultiRate(self.system, self.dt)
-            self.dt_outer = min(OUTER_STEP, self.output_interval_bound())
+            self.dt_outer = min(OUTER_STEP, self.output_interval)
         c = scenario.contact
         self.dt_contact = c.substep if c.substep is not None else contact_substep(
             scenario.boat.mass, self.system.e_star, c.radius)
-        self.output_interval = 1.0 / scenario.output_rate
-        names = [f'p{i}' for i in range(len(self.system.contact_points))]
-        self._names = names
+        self._names = [f'p{i}' for i in range(len(self.system.contact_points))]
         self.reset()
 
     # -- set-up --------------------------------------------------------------------------
     def stable_step(self) -> float:
         """Free-flight step [s]: a safe fraction of the stiffest mode's bound."""
-        bounds = [MAX_STEP, self.output_interval_bound()]
+        bounds = [MAX_STEP, self.output_interval]
         sysm = self.system
         if sysm.boom is not None:
             bounds.append(STEP_SAFETY * sysm.boom.stable_step())
@@ -146,10 +145,6 @@ class Simulation:
         sysm = self.system
         k_wire = sysm.sling.stiffness(max(0.3, min(self.sc.sling_length(), 1.0)))
         return 0.05 * 2 * math.pi / math.sqrt(k_wire / sysm.mass)
-
-    def output_interval_bound(self) -> float:
-        """Return the output interval [s] (no step is longer)."""
-        return 1.0 / self.sc.output_rate
 
     def reset(self) -> None:
         """Put the launch back at its initial state (t = 0, boat hanging in equilibrium)."""

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import importlib
-from pathlib import Path
 
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 import rclpy
@@ -38,18 +37,6 @@ def msg_class(msgtype: str):
     """Return the rclpy class of 'pkg/msg/Name'."""
     pkg, kind, name = msgtype.split('/')
     return getattr(importlib.import_module(f'{pkg}.{kind}'), name)
-
-
-def default_scenario_path() -> str:
-    """Return the installed config/default.yaml (or the source tree's)."""
-    try:
-        from ament_index_python.packages import get_package_share_directory
-        p = Path(get_package_share_directory('rescue_sim')) / 'config' / 'default.yaml'
-        if p.exists():
-            return str(p)
-    except Exception:  # noqa: BLE001
-        pass
-    return str(Path(__file__).resolve().parents[2] / 'config' / 'default.yaml')
 
 
 def describe(text: str, *, lo: float | None = None, hi: float | None = None,

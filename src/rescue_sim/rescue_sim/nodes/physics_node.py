@@ -24,9 +24,10 @@ from std_srvs.srv import SetBool, Trigger
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker, MarkerArray
 
-from .common import default_scenario_path, describe, msg_class, QOS, run_node
+from .common import describe, msg_class, QOS, run_node
 from ..model import (load_scenario, ScenarioError, Sea, Simulation, SimulationFault,
                      WaveComponents, with_overrides)
+from ..resources import default_scenario_path
 from ..topics import (accel_message, contact_message, header, stamp, state_messages,
                       status_message, to_rclpy, TOPICS)
 

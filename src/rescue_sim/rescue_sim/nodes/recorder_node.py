@@ -16,8 +16,9 @@ import sys
 
 from rclpy.node import Node
 
-from .common import default_scenario_path, describe, msg_class, QOS, run_node
+from .common import describe, msg_class, QOS, run_node
 from ..bag import SegmentedBag
+from ..resources import default_scenario_path
 from ..topics import TOPICS
 
 EXTRA = {'/tf': ('tf2_msgs/msg/TFMessage', 'tf')}

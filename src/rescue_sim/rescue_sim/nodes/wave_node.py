@@ -15,9 +15,10 @@ from rclpy.node import Node
 from rescue_msgs.msg import SeaState
 from rescue_msgs.srv import SetSeaState
 
-from .common import default_scenario_path, describe, QOS, run_node
+from .common import describe, QOS, run_node
 from ..model import load_scenario, ScenarioError, with_overrides
 from ..model.waves import components_from_sea
+from ..resources import default_scenario_path
 from ..topics import sea_state_message, to_rclpy
 
 

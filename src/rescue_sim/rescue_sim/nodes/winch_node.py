@@ -24,8 +24,9 @@ from rescue_msgs.action import LowerBoat
 from rescue_msgs.msg import ContactEvent, SimStatus, SlingState, WinchCommand
 from std_srvs.srv import Trigger
 
-from .common import default_scenario_path, describe, QOS
+from .common import describe, QOS
 from ..model import load_scenario, ScenarioError
+from ..resources import default_scenario_path
 
 POLL = 0.02          # [s] wall time between checks inside the action
 REPEAT = 0.2         # [s] the current setpoint is re-sent this often (late joiners, restarts)
