@@ -111,6 +111,15 @@ def spin_until(node, predicate, timeout: float) -> bool:
     return predicate()
 
 
+def wait_matched(node, publisher, timeout: float = 30.0) -> bool:
+    """Spin until ``publisher`` has at least one matched subscription.
+
+    Discovery runs each way on its own: seeing a node's messages does not mean the node
+    already sees ours, and a single message sent before the match is lost.
+    """
+    return spin_until(node, lambda: publisher.get_subscription_count() > 0, timeout)
+
+
 def spin_for(node, seconds: float) -> None:
     deadline = time.monotonic() + seconds
     while time.monotonic() < deadline:

@@ -1,7 +1,7 @@
 """Faults and bad messages at the node level: the physics stays up and keeps its word."""
 import math
 
-from conftest import spin_for, spin_until
+from conftest import spin_for, spin_until, wait_matched
 import yaml
 
 
@@ -42,6 +42,7 @@ def test_bad_winch_commands_are_refused_and_the_sim_keeps_stepping(nodes, probe)
     pub = probe.create_publisher(WinchCommand, '/winch/command', QOS['reliable'])
     nodes.start('physics', winch_mode='manual', real_time_factor=2.0)
     assert spin_until(probe, lambda: len(poses) > 10, 60.0)
+    assert wait_matched(probe, pub)
     for mode, speed in [(1, math.nan), (1, math.inf), (1, -1.0), (2, 50.0), (9, 0.5)]:
         pub.publish(WinchCommand(mode=mode, speed=speed))
         spin_for(probe, 0.2)
@@ -106,9 +107,11 @@ def test_physics_restart_under_running_recorder_and_winch(nodes, probe, tmp_path
     op = probe.create_publisher(WinchCommand, '/winch/operator', QOS['reliable'])
     phys = nodes.start('physics', winch_mode='manual', real_time_factor=2.0)
     assert spin_until(probe, lambda: len(status) > 20, 60.0)
+    assert wait_matched(probe, op)
     op.publish(WinchCommand(mode=WinchCommand.LOWER, speed=0.5))
+    # Lowering at 0.5 m/s takes the boat to the water about 11 s after the command.
     assert spin_until(probe, lambda: status[-1].phase == 'lowering'
-                      and status[-1].sim_time > 8.0, 30.0)
+                      and status[-1].sim_time > 5.0, 30.0), nodes.log('winch')
     assert nodes.stop(phys) == 0
     n_before = len(status)
     spin_for(probe, 1.0)
