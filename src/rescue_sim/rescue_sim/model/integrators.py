@@ -81,18 +81,26 @@ class MultiRate(_CachedScheme):
     Impulse multiple time stepping (r-RESPA; Tuckerman, Berne & Martyna 1992).
 
     Slow forces (air and water on the boat) kick the boat over half an outer step at each
-    end; in between, compiled velocity-Verlet substeps integrate everything under the fast
-    forces (boom strain and damping, the wire, gravity, the boat's gyroscopic term). Symplectic
-    like Verlet; the costly water loads are evaluated once per outer step instead of once per
-    boom step. Needs a flexible boom; contact is stepped by the single-rate Verlet scheme.
+    end; in between, compiled implicit-midpoint steps of the boom-wire-boat chain
+    (:mod:`.implicit_chain`) integrate everything under the fast forces (boom strain and
+    damping, the wire, gravity, the boat's gyroscopic term). Symplectic like Verlet; the
+    costly water loads are evaluated once per outer step, and the boom's stiff modes do not
+    limit the step. Needs a flexible boom; contact is stepped by the single-rate Verlet scheme.
     """
 
     name = 'multirate'
     evaluations_per_step = 1
 
     def __init__(self, system, substep: float):
+        from .kane_assembly import ChainCache
         super().__init__(system)   # self.last: the SlowEvaluation at the current state
         self.substep = substep
+        self.chain = ChainCache(system.n_nodes)
+
+    def reset(self) -> None:
+        """Forget the cached evaluation and the chain's Jacobian."""
+        super().reset()
+        self.chain.invalidate()
 
     def step(self, t: float, q: np.ndarray, u: np.ndarray, dt: float, r):
         """Advance (q, u) over the outer step dt; return (q, u, slow evaluation at t + dt)."""
@@ -101,7 +109,7 @@ class MultiRate(_CachedScheme):
             self.last = sys.slow_accelerations(t, q, u)
         u = u + 0.5 * dt * self.last.a
         n_sub = max(1, int(np.ceil(dt / self.substep - 1e-9)))
-        q, u = sys.fast_substeps(t, q, u, dt, n_sub, r, self.last)
+        q, u = sys.fast_steps(t, q, u, dt, n_sub, r, self.last, self.chain)
         self.last = sys.slow_accelerations(t + dt, q, u)
         u = u + 0.5 * dt * self.last.a
         return q, u, self.last

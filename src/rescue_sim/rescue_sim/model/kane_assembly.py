@@ -69,11 +69,25 @@ class Evaluation:
     boom_v: np.ndarray
 
 
+class ChainCache:
+    """What the implicit chain steps keep between calls: the Jacobian's LU factors."""
+
+    def __init__(self, n_nodes: int):
+        nc = n_nodes + 1
+        self.jac = np.zeros((3 * nc, 3 * nc))
+        self.info = np.zeros(4)     # [valid, worst Newton iterations, Jacobian builds, tension]
+
+    def invalidate(self) -> None:
+        """Forget the Jacobian (after a jump in the state or the inputs)."""
+        self.info[0] = 0.0
+
+
 @dataclass
 class SlowEvaluation:
     """Slow part of the boat's accelerations (nu,), with the mass data held over a step."""
 
     a: np.ndarray
+    m_t: np.ndarray
     m_t_inv: np.ndarray
     i_tot: np.ndarray
     hydro: HydroLoads
@@ -274,33 +288,79 @@ class LaunchSystem:
         a = np.zeros(self.nu)
         a[0:3] = m_t_inv @ hydro.force
         a[3:6] = hydro.torque / i_tot
-        return SlowEvaluation(a, m_t_inv, i_tot, hydro)
+        return SlowEvaluation(a, m_t, m_t_inv, i_tot, hydro)
 
-    def fast_substeps(self, t: float, q: np.ndarray, u: np.ndarray, dt: float, n_sub: int,
-                      r: Inputs, slow: SlowEvaluation) -> tuple[np.ndarray, np.ndarray]:
-        """Advance (q, u) over dt under the fast forces with n_sub compiled Verlet substeps."""
-        from .kernels import fast_substeps, pack_params
-        ship = self.ship.state(t)
-        p0, v0, a0, t0, _ = self.root_kinematics(ship)
-        root = np.array([p0, v0, a0, t0, ship.omega, ship.position, ship.velocity,
-                         ship.acceleration])
+    def fast_steps(self, t: float, q: np.ndarray, u: np.ndarray, dt: float, n_steps: int,
+                   r: Inputs, slow: SlowEvaluation, chain: 'ChainCache'
+                   ) -> tuple[np.ndarray, np.ndarray]:
+        """Advance (q, u) over dt under the fast forces with n_steps implicit chain steps."""
+        from .implicit_chain import chain_steps
+        from .kernels import pack_params
+        root = self._root_rows(self.ship.state(t))
         params = pack_params(self, r.payout_at(t), r.payout_rate, r.hooked, slow.i_tot)
         q1, u1 = q.copy(), u.copy()
         n = self.n_nodes
         rg, quat, x = q1[0:3], q1[3:7], q1[7:].reshape(n, 3)
         vg, wb, v = u1[0:3], u1[3:6], u1[6:].reshape(n, 3)
-        fast_substeps(n_sub, dt / n_sub, rg, quat, x, vg, wb, v, params, root, slow.m_t_inv)
+        ok = chain_steps(n_steps, dt / n_steps, rg, quat, x, vg, wb, v, params, root, slow.m_t,
+                         chain.jac, chain.info)
+        if not ok:
+            raise FloatingPointError('implicit boom step: Newton did not converge')
         return q1, u1
 
-    def clearance(self, t: float, q: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Gap [m] of each contact sphere to the ship's side and its closing rate [m/s]."""
-        rot = quat_to_matrix(q[3:7])
+    def _root_rows(self, ship: ShipState) -> np.ndarray:
+        """Imposed kinematics (8, 3) for the compiled kernels (kernels.root_at)."""
+        p0, v0, a0, t0, _ = self.root_kinematics(ship)
+        return np.array([p0, v0, a0, t0, ship.omega, ship.position, ship.velocity,
+                         ship.acceleration])
+
+    def evaluate_fast(self, t: float, q: np.ndarray, u: np.ndarray, r: Inputs,
+                      slow: SlowEvaluation) -> Evaluation:
+        """
+        What :meth:`evaluate` gives away from contact, from compiled parts (multi-rate outputs).
+
+        The fast forces come from kernels.fast_forces, the air and water loads from ``slow``
+        (found at this q and the speeds before the closing half-kick of the outer step).
+        """
+        from .kernels import fast_forces, pack_params
         ship = self.ship.state(t)
+        root = self._root_rows(ship)
+        params = pack_params(self, r.payout_at(t), r.payout_rate, r.hooked, slow.i_tot)
+        r_g, quat, nodes, v_g, w_b, v_nodes = self.split(q, u)
+        n = self.n_nodes
+        f = np.empty((n, 3))
+        fb = np.empty(8)
+        fast_forces(0.0, r_g, quat, np.ascontiguousarray(nodes), v_g, w_b,
+                    np.ascontiguousarray(v_nodes), params, root, f, fb)
+        hydro = slow.hydro
+        udot = np.empty(self.nu)
+        udot[0:3] = slow.m_t_inv @ (fb[0:3] + hydro.force)
+        udot[3:6] = (fb[3:6] + hydro.torque) / slow.i_tot
+        udot[6:] = (f / self.boom.mass[:, None]).ravel()
+        rot = quat_to_matrix(quat)
+        d = r_g + rot @ self.hook_b - nodes[-1]
+        length = float(fb[7])
+        e = d / length
+        v_hook = v_g + rot @ cross(w_b, self.hook_b)
+        rate = float(e @ (v_hook - v_nodes[-1]))
+        slack = not r.hooked or length <= r.payout_at(t)
+        sl = SlingForce(float(fb[6]), length, rate, e, slack)
+        geo = self._sphere_geometry(q, u, ship) if len(self.contact_points) else None
+        bx = np.vstack([root[0], nodes])
+        bv = np.vstack([root[1], v_nodes])
+        return Evaluation(udot, ship, sl, hydro, geo, np.zeros(len(self.contact_points)), bx, bv)
+
+    def _sphere_geometry(self, q: np.ndarray, u: np.ndarray, ship: ShipState) -> ContactGeometry:
+        rot = quat_to_matrix(q[3:7])
         arm = self.contact_points @ rot.T
         w_world = rot @ u[3:6]
         v_c = u[0:3] + cross(w_world, arm)
-        geo = self.side.geometry(q[0:3] + arm, self.sc.contact.radius, v_c, w_world, q[0:3],
-                                 ship)
+        return self.side.geometry(q[0:3] + arm, self.sc.contact.radius, v_c, w_world, q[0:3],
+                                  ship)
+
+    def clearance(self, t: float, q: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Gap [m] of each contact sphere to the ship's side and its closing rate [m/s]."""
+        geo = self._sphere_geometry(q, u, self.ship.state(t))
         return -geo.delta, geo.rate
 
     # -- kinematics --------------------------------------------------------------------
@@ -344,4 +404,4 @@ class LaunchSystem:
         return float(ke + pe)
 
 
-__all__ = ['LaunchSystem', 'Inputs', 'Evaluation', 'generalized_active_forces', 'gyroscopic']
+__all__ = ['LaunchSystem', 'Inputs', 'Evaluation', 'ChainCache', 'generalized_active_forces', 'gyroscopic']

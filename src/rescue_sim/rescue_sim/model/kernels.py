@@ -84,40 +84,36 @@ def _rotate(v, w, s, out):
 
 
 @njit(cache=True)
-def fast_forces(s, rg, quat, x, vg, wb, v, p, root, f_nodes, out_boat):
+def root_at(s, root, kin):
     """
-    Fast forces at local time s in the outer step.
+    Imposed kinematics at local time s of the outer step from ``root`` (8, 3) at s = 0.
 
-    p: float parameters (see :func:`pack_params`); root: (8, 3) rows root position, velocity,
-    acceleration, tangent, ship angular velocity, ship origin position, velocity and
-    acceleration, all at s = 0.
-    f_nodes (N, 3) receives node forces; out_boat (8,) receives force (3, world),
-    torque (3, boat frame), tension, wire length.
+    root rows: root position, velocity, acceleration, tangent, ship angular velocity, ship
+    origin position, velocity, acceleration. kin (6, 3) receives root position, velocity,
+    tangent, tangent rate, ship origin position and velocity at s.
     """
-    n = x.shape[0]
+    for k in range(3):
+        kin[0, k] = root[0, k] + root[1, k] * s + 0.5 * root[2, k] * s * s
+        kin[1, k] = root[1, k] + root[2, k] * s
+        kin[4, k] = root[5, k] + root[6, k] * s + 0.5 * root[7, k] * s * s
+        kin[5, k] = root[6, k] + root[7, k] * s
+    _rotate(root[3], root[4], s, kin[2])
+    _cross(root[4], kin[2], kin[3])
+
+
+@njit(cache=True)
+def boom_forces(n, x, v, p, kin, w_ship, f_nodes):
+    """
+    Boom strain, dissipation and node gravity on the free nodes 0..n-1 of x (boom.py).
+
+    x, v: node positions and velocities (at least n rows, world); kin from :func:`root_at`;
+    w_ship: ship angular velocity. f_nodes (at least n rows) is overwritten.
+    """
     k_axial, c_axial, alpha, g = p[0], p[1], p[2], p[3]
-    ea, zc, payout, payout_rate = p[4], p[5], p[6], p[7]
-    hooked, damping = p[8] > 0.5, p[9] > 0.5
-    hx, hy, hz = p[10], p[11], p[12]
-    i_tot0, i_tot1, i_tot2 = p[13], p[14], p[15]
+    damping = p[9] > 0.5
     l0 = p[16]
-    boat_weight = p[17]
-    # Root kinematics at s (Taylor), tangent rotated with the ship.
-    p0 = np.empty(3)
-    v0 = np.empty(3)
-    for k in range(3):
-        p0[k] = root[0, k] + root[1, k] * s + 0.5 * root[2, k] * s * s
-        v0[k] = root[1, k] + root[2, k] * s
-    w_ship = root[4]
-    t0 = np.empty(3)
-    _rotate(root[3], w_ship, s, t0)
-    t0r = np.empty(3)
-    _cross(w_ship, t0, t0r)
-    o_pos = np.empty(3)
-    o_vel = np.empty(3)
-    for k in range(3):
-        o_pos[k] = root[5, k] + root[6, k] * s + 0.5 * root[7, k] * s * s
-        o_vel[k] = root[6, k] + root[7, k] * s
+    p0, v0, t0, t0r = kin[0], kin[1], kin[2], kin[3]
+    o_pos, o_vel = kin[4], kin[5]
     for i in range(n):
         for k in range(3):
             f_nodes[i, k] = 0.0
@@ -201,90 +197,78 @@ def fast_forces(s, rg, quat, x, vg, wb, v, p, root, f_nodes, out_boat):
             _cross(w_ship, rel, wr)
             for k in range(3):
                 f_nodes[i, k] -= alpha * mass[i] * (v[i, k] - o_vel[k] - wr[k])
-    # Wire between the tip and the hook.
-    rot = np.empty((3, 3))
-    _quat_matrix(quat, rot)
-    hb = np.array([hx, hy, hz])
-    harm = rot @ hb
-    wxh = np.empty(3)
-    _cross(wb, hb, wxh)
-    vh = vg + rot @ wxh
-    d = rg + harm - x[n - 1]
-    length = math.sqrt(d[0] ** 2 + d[1] ** 2 + d[2] ** 2)
-    ev = d / length
-    tension = 0.0
-    lp = payout + payout_rate * s
-    if hooked and length > lp:
-        kw = ea / lp
-        tension = kw * (length - lp)
-        if damping and zc > 0:
-            lrate = ev[0] * (vh[0] - v[n - 1, 0]) + ev[1] * (vh[1] - v[n - 1, 1]) \
-                + ev[2] * (vh[2] - v[n - 1, 2])
-            tension += zc * math.sqrt(kw) * (lrate - payout_rate)
-        if tension < 0:
-            tension = 0.0
-    for k in range(3):
-        f_nodes[n - 1, k] += tension * ev[k]
-        out_boat[k] = -tension * ev[k]
-    out_boat[2] -= boat_weight
-    fb = rot.T @ (-tension * ev)
-    tq = np.empty(3)
-    _cross(hb, fb, tq)
-    # Gyroscopic term of the boat (I_tot held over the outer step).
-    iw0, iw1, iw2 = i_tot0 * wb[0], i_tot1 * wb[1], i_tot2 * wb[2]
-    out_boat[3] = tq[0] - (wb[1] * iw2 - wb[2] * iw1)
-    out_boat[4] = tq[1] - (wb[2] * iw0 - wb[0] * iw2)
-    out_boat[5] = tq[2] - (wb[0] * iw1 - wb[1] * iw0)
-    out_boat[6] = tension
-    out_boat[7] = length
 
 
 @njit(cache=True)
-def fast_substeps(n_sub, h, rg, quat, x, vg, wb, v, p, root, m_t_inv):
+def wire_force(s, rg, rot, x_tip, vg, wb, v_tip, p, ev):
     """
-    Velocity-Verlet substeps under the fast forces (in place); returns the last tension.
+    Wire tension [N] between the boom tip and the hook (sling.py); returns (tension, length).
 
-    m_t_inv (3, 3): inverse translational mass matrix of the boat (added mass held);
+    ev (3) receives the unit vector tip -> hook. The hook velocity is v_G + R (w_B x b).
+    """
+    ea, zc, payout, payout_rate = p[4], p[5], p[6], p[7]
+    hooked, damping = p[8] > 0.5, p[9] > 0.5
+    hb0, hb1, hb2 = p[10], p[11], p[12]
+    d = np.empty(3)
+    for r in range(3):
+        d[r] = rg[r] + rot[r, 0] * hb0 + rot[r, 1] * hb1 + rot[r, 2] * hb2 - x_tip[r]
+    length = math.sqrt(d[0] ** 2 + d[1] ** 2 + d[2] ** 2)
+    for r in range(3):
+        ev[r] = d[r] / length
+    lp = payout + payout_rate * s
+    if not hooked or length <= lp:
+        return 0.0, length
+    kw = ea / lp
+    tension = kw * (length - lp)
+    if damping and zc > 0:
+        w0 = wb[1] * hb2 - wb[2] * hb1
+        w1 = wb[2] * hb0 - wb[0] * hb2
+        w2 = wb[0] * hb1 - wb[1] * hb0
+        lrate = 0.0
+        for r in range(3):
+            vh = vg[r] + rot[r, 0] * w0 + rot[r, 1] * w1 + rot[r, 2] * w2
+            lrate += ev[r] * (vh - v_tip[r])
+        tension += zc * math.sqrt(kw) * (lrate - payout_rate)
+    return max(tension, 0.0), length
+
+
+@njit(cache=True)
+def boat_torque(rot, wb, tension, ev, p, out):
+    """Wire torque about the CG minus the gyroscopic term w x (I w), boat frame, into out (3)."""
+    hb0, hb1, hb2 = p[10], p[11], p[12]
+    f0 = -tension * (rot[0, 0] * ev[0] + rot[1, 0] * ev[1] + rot[2, 0] * ev[2])
+    f1 = -tension * (rot[0, 1] * ev[0] + rot[1, 1] * ev[1] + rot[2, 1] * ev[2])
+    f2 = -tension * (rot[0, 2] * ev[0] + rot[1, 2] * ev[1] + rot[2, 2] * ev[2])
+    iw0, iw1, iw2 = p[13] * wb[0], p[14] * wb[1], p[15] * wb[2]
+    out[0] = hb1 * f2 - hb2 * f1 - (wb[1] * iw2 - wb[2] * iw1)
+    out[1] = hb2 * f0 - hb0 * f2 - (wb[2] * iw0 - wb[0] * iw2)
+    out[2] = hb0 * f1 - hb1 * f0 - (wb[0] * iw1 - wb[1] * iw0)
+
+
+@njit(cache=True)
+def fast_forces(s, rg, quat, x, vg, wb, v, p, root, f_nodes, out_boat):
+    """
+    Fast forces at local time s in the outer step.
+
+    p: float parameters (see :func:`pack_params`); root: (8, 3), see :func:`root_at`.
+    f_nodes (N, 3) receives node forces; out_boat (8,) receives force (3, world),
+    torque (3, boat frame), tension, wire length.
     """
     n = x.shape[0]
-    mass = p[20 + 2 * n:20 + 3 * n]
-    i_tot = p[13:16]
-    f = np.empty((n, 3))
-    fb = np.empty(8)
-    fast_forces(0.0, rg, quat, x, vg, wb, v, p, root, f, fb)
-    ab = m_t_inv @ fb[0:3]
-    aw = fb[3:6] / i_tot
-    vh = np.empty(3)
-    wh = np.empty(3)
-    vn = np.empty((n, 3))
-    for step in range(n_sub):
-        s1 = (step + 1) * h
-        for k in range(3):
-            vg[k] += 0.5 * h * ab[k]
-            wb[k] += 0.5 * h * aw[k]
-            rg[k] += h * vg[k]
-        _quat_step(quat, wb, h)
-        for i in range(n):
-            for k in range(3):
-                v[i, k] += 0.5 * h * f[i, k] / mass[i]
-                x[i, k] += h * v[i, k]
-        # Predicted end velocities for the velocity-dependent forces.
-        for k in range(3):
-            vh[k] = vg[k] + 0.5 * h * ab[k]
-            wh[k] = wb[k] + 0.5 * h * aw[k]
-        for i in range(n):
-            for k in range(3):
-                vn[i, k] = v[i, k] + 0.5 * h * f[i, k] / mass[i]
-        fast_forces(s1, rg, quat, x, vh, wh, vn, p, root, f, fb)
-        ab = m_t_inv @ fb[0:3]
-        aw = fb[3:6] / i_tot
-        for k in range(3):
-            vg[k] += 0.5 * h * ab[k]
-            wb[k] += 0.5 * h * aw[k]
-        for i in range(n):
-            for k in range(3):
-                v[i, k] += 0.5 * h * f[i, k] / mass[i]
-    return fb[6]
+    kin = np.empty((6, 3))
+    root_at(s, root, kin)
+    boom_forces(n, x, v, p, kin, root[4], f_nodes)
+    rot = np.empty((3, 3))
+    _quat_matrix(quat, rot)
+    ev = np.empty(3)
+    tension, length = wire_force(s, rg, rot, x[n - 1], vg, wb, v[n - 1], p, ev)
+    for k in range(3):
+        f_nodes[n - 1, k] += tension * ev[k]
+        out_boat[k] = -tension * ev[k]
+    out_boat[2] -= p[17]
+    boat_torque(rot, wb, tension, ev, p, out_boat[3:6])
+    out_boat[6] = tension
+    out_boat[7] = length
 
 
 def pack_params(system, payout: float, payout_rate: float, hooked: bool,
@@ -306,20 +290,26 @@ def pack_params(system, payout: float, payout_rate: float, hooked: bool,
     return p
 
 
-__all__ = ['fast_forces', 'fast_substeps', 'pack_params', 'HAVE_NUMBA']
+__all__ = ['fast_forces', 'boom_forces', 'wire_force', 'boat_torque', 'root_at', 'pack_params',
+           'HAVE_NUMBA']
 
 
 def warm_up() -> None:
-    """Compile (or load from numba's cache) the kernels on a tiny case."""
+    """Compile (or load from numba's cache) the fast-path kernels on a tiny case."""
+    from .implicit_chain import chain_steps
     n = 2
     p = np.zeros(20 + 3 * n)
-    p[0], p[3], p[4], p[6], p[12:16] = 1.0, 9.81, 1.0, 1.0, [1.0, 1.0, 1.0, 1.0]
-    p[16], p[20 + 2 * n:] = 0.5, 1.0
+    p[0], p[3], p[4], p[6], p[8], p[12:16] = 1.0, 9.81, 1.0, 1.0, 1.0, [1.0, 1.0, 1.0, 1.0]
+    p[16], p[17], p[20 + 2 * n:] = 0.5, 9.81, 1.0
     x = np.array([[0.5, 0.0, 0.0], [1.0, 0.0, 0.0]])
-    fast_substeps(1, 1e-4, np.array([1.0, 0.0, -1.0]), np.array([1.0, 0.0, 0.0, 0.0]), x,
-                  np.zeros(3), np.zeros(3), np.zeros((n, 3)), p,
-                  np.array([[0.0, 0, 0], [0, 0, 0], [0, 0, 0], [1, 0, 0], [0, 0, 0],
-                            [0, 0, 0], [0, 0, 0], [0, 0, 0]]), np.eye(3))
+    root = np.zeros((8, 3))
+    root[3, 0] = 1.0
+    chain_steps(1, 1e-3, np.array([1.0, 0.0, -2.0]), np.array([1.0, 0.0, 0.0, 0.0]), x,
+                np.zeros(3), np.zeros(3), np.zeros((n, 3)), p, root, np.eye(3),
+                np.zeros((3 * n + 3, 3 * n + 3)), np.zeros(4))
+    fast_forces(0.0, np.array([1.0, 0.0, -2.0]), np.array([1.0, 0.0, 0.0, 0.0]), x,
+                np.zeros(3), np.zeros(3), np.zeros((n, 3)), p, root, np.zeros((n, 3)),
+                np.zeros(8))
 
 
 @njit(cache=True)

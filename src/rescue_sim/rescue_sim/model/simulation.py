@@ -32,8 +32,10 @@ LOG = logging.getLogger(__name__)
 STEP_SAFETY = 0.8
 #: Largest free-flight step [s] (the boat's own dynamics, the wire bounce).
 MAX_STEP = 2.0e-3
-#: Outer step of the multi-rate scheme [s] (water loads; the boom substeps inside).
-OUTER_STEP = 5.0e-3
+#: Outer step of the multi-rate scheme [s] (water loads; the implicit chain steps inside).
+OUTER_STEP = 2.0e-2
+#: Largest implicit chain step [s] (the boat's bounce on the wire sets the rest).
+FAST_STEP = 5.0e-3
 #: Speeds [m/s] and depths [m] beyond which the state counts as diverged.
 DIVERGED_SPEED = 200.0
 DIVERGED_DEPTH = 100.0
@@ -120,7 +122,7 @@ class Simulation:
         self.fast: MultiRate | None = None
         self.dt_outer = self.dt
         if scenario.integrator == 'multirate' and self.system.boom is not None:
-            self.fast = MultiRate(self.system, self.dt)
+            self.fast = MultiRate(self.system, min(FAST_STEP, self._wire_bound()))
             self.dt_outer = min(OUTER_STEP, self.output_interval)
         c = scenario.contact
         self.dt_contact = c.substep if c.substep is not None else contact_substep(
@@ -327,7 +329,8 @@ class Simulation:
             s.min_clearance = min(s.min_clearance, self._clearance_of(self._gap))
             self._update_phase(ev.hydro.buoyancy)
         if not full:
-            self.last = self.system.evaluate(s.t, s.q, s.u, self._inputs(s.t))
+            self.last = self.system.evaluate_fast(s.t, s.q, s.u, self._inputs(s.t),
+                                                  self.fast.last)
         return self.output()
 
     def run(self, duration: float) -> list[Output]:

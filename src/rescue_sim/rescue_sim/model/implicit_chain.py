@@ -1,0 +1,238 @@
+r"""
+Implicit fast step of the boom-wire-boat chain: the stiff forces without the stiff step.
+
+The boom's axial and bending modes (up to about 1e4 rad/s) and the light tip node on the
+wire would hold an explicit scheme to steps of 1e-4 s or less, shrinking as 1/N^2. Here the
+fast forces (boom strain and dissipation, node gravity, the wire, the boat's weight) act on a
+*chain* of N boom nodes plus the boat's centre of gravity, integrated by the implicit
+midpoint rule (symplectic, A-stable, second order; Hairer, Lubich & Wanner 2006, sec. VI.3):
+
+.. math:: M (u_1 - u_0) = h\,F\!\left(x_0 + \tfrac h2 \bar u,\ \bar u\right),\qquad
+          x_1 = x_0 + h \bar u,\qquad \bar u = \tfrac12 (u_0 + u_1)
+
+solved for the mid-step speed by Newton's method,
+:math:`J = 2M - h\,\partial F/\partial\bar u = 2M - h(\tfrac h2 K + C)`. Each chain node's
+force depends only on nodes within two of it (a bending joint spans three nodes), so J is
+banded (half-bandwidth 8) and is built from 15 force evaluations by colouring (nodes i and
+i + 5 are perturbed together; Curtis, Powell & Reid 1974) and factorized by a banded LU in
+O(N): the cost is linear in the number of boom nodes. J is kept from step to step and
+rebuilt when Newton slows down (a simplified Newton method).
+
+The boat's attitude is split off (Strang): half a velocity-Verlet flow of the rotation
+under the wire's torque and the gyroscopic term, the chain's translation over the full step
+with the attitude held, then the other half of the rotation. The boat's attitude modes on
+the wire are slow (a few rad/s), so the explicit rotation takes the same step.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .kernels import _quat_matrix, _quat_step, boat_torque, boom_forces, njit, root_at, \
+    wire_force
+
+#: Half-bandwidth of the chain Jacobian (two nodes of three coordinates, plus two).
+BAND = 8
+#: Nodes perturbed together in the coloured finite-difference Jacobian.
+COLOURS = 5
+#: Velocity perturbation of the finite-difference Jacobian [m/s].
+JAC_DELTA = 1e-6
+#: Newton converged when the largest mid-step speed correction is below this [m/s].
+NEWTON_TOL = 1e-10
+#: The Jacobian is rebuilt when an iteration shrinks the correction by less than this.
+SLOW_CONTRACTION = 0.02
+#: Most Newton iterations allowed in a step.
+MAX_ITER = 12
+
+
+@njit(cache=True)
+def chain_forces(s, xc, vc, rot, wb, p, root, f):
+    """
+    Fast forces (N+1, 3) on the chain: boom nodes 0..N-1 and the boat's CG (row N).
+
+    xc, vc (N+1, 3): positions and velocities (world); rot, wb: the boat's attitude and body
+    angular velocity, held. Returns the wire tension [N].
+    """
+    n = xc.shape[0] - 1
+    kin = np.empty((6, 3))
+    root_at(s, root, kin)
+    boom_forces(n, xc, vc, p, kin, root[4], f)
+    ev = np.empty(3)
+    tension, _ = wire_force(s, xc[n], rot, xc[n - 1], vc[n], wb, vc[n - 1], p, ev)
+    for k in range(3):
+        f[n - 1, k] += tension * ev[k]
+        f[n, k] = -tension * ev[k]
+    f[n, 2] -= p[17]
+    return tension
+
+
+@njit(cache=True)
+def band_lu(a, b):
+    """In-place LU factorization without pivoting of a (n, n) with half-bandwidth b."""
+    n = a.shape[0]
+    for k in range(n - 1):
+        piv = a[k, k]
+        top = min(n, k + b + 1)
+        for i in range(k + 1, top):
+            lik = a[i, k] / piv
+            a[i, k] = lik
+            if lik != 0.0:
+                for j in range(k + 1, top):
+                    a[i, j] -= lik * a[k, j]
+
+
+@njit(cache=True)
+def band_solve(lu, b, rhs):
+    """Solve (L U) z = rhs in place with the factors from :func:`band_lu`."""
+    n = lu.shape[0]
+    for i in range(n):
+        acc = rhs[i]
+        for j in range(max(0, i - b), i):
+            acc -= lu[i, j] * rhs[j]
+        rhs[i] = acc
+    for i in range(n - 1, -1, -1):
+        acc = rhs[i]
+        for j in range(i + 1, min(n, i + b + 1)):
+            acc -= lu[i, j] * rhs[j]
+        rhs[i] = acc / lu[i, i]
+
+
+@njit(cache=True)
+def _residual(s, h, x0, v0, vm, rot, wb, p, root, mass, m_t, xm, f, res):
+    """R = 2 M (vm - v0) - h F(x0 + h/2 vm, vm), flattened into res; returns the tension."""
+    nc = x0.shape[0]
+    for i in range(nc):
+        for k in range(3):
+            xm[i, k] = x0[i, k] + 0.5 * h * vm[i, k]
+    tension = chain_forces(s, xm, vm, rot, wb, p, root, f)
+    n = nc - 1
+    for i in range(n):
+        for k in range(3):
+            res[3 * i + k] = 2 * mass[i] * (vm[i, k] - v0[i, k]) - h * f[i, k]
+    for k in range(3):
+        acc = 0.0
+        for m in range(3):
+            acc += m_t[k, m] * (vm[n, m] - v0[n, m])
+        res[3 * n + k] = 2 * acc - h * f[n, k]
+    return tension
+
+
+@njit(cache=True)
+def _jacobian(s, h, x0, v0, vm, rot, wb, p, root, mass, m_t, jac):
+    """Banded dR/d(vm) by coloured forward differences, then its LU factors in jac."""
+    nc = x0.shape[0]
+    n3 = 3 * nc
+    xm = np.empty((nc, 3))
+    f = np.empty((nc, 3))
+    r0 = np.empty(n3)
+    r1 = np.empty(n3)
+    _residual(s, h, x0, v0, vm, rot, wb, p, root, mass, m_t, xm, f, r0)
+    for i in range(n3):
+        for j in range(max(0, i - BAND), min(n3, i + BAND + 1)):
+            jac[i, j] = 0.0
+    vp = vm.copy()
+    for colour in range(COLOURS):
+        for k in range(3):
+            for i in range(colour, nc, COLOURS):
+                vp[i, k] += JAC_DELTA
+            _residual(s, h, x0, v0, vp, rot, wb, p, root, mass, m_t, xm, f, r1)
+            for i in range(colour, nc, COLOURS):
+                vp[i, k] = vm[i, k]
+                col = 3 * i + k
+                for row in range(max(0, 3 * (i - 2)), min(n3, 3 * (i + 3))):
+                    jac[row, col] = (r1[row] - r0[row]) / JAC_DELTA
+    band_lu(jac, BAND)
+
+
+@njit(cache=True)
+def _rotation_half(s, h, rg, quat, wb, xtip, vg, vtip, p, rot, ev, tq):
+    """Velocity Verlet over h for the boat's attitude under the wire torque (chain held)."""
+    i0, i1, i2 = p[13], p[14], p[15]
+    _quat_matrix(quat, rot)
+    tension, _ = wire_force(s, rg, rot, xtip, vg, wb, vtip, p, ev)
+    boat_torque(rot, wb, tension, ev, p, tq)
+    wb[0] += 0.5 * h * tq[0] / i0
+    wb[1] += 0.5 * h * tq[1] / i1
+    wb[2] += 0.5 * h * tq[2] / i2
+    _quat_step(quat, wb, h)
+    _quat_matrix(quat, rot)
+    tension, _ = wire_force(s + h, rg, rot, xtip, vg, wb, vtip, p, ev)
+    boat_torque(rot, wb, tension, ev, p, tq)
+    wb[0] += 0.5 * h * tq[0] / i0
+    wb[1] += 0.5 * h * tq[1] / i1
+    wb[2] += 0.5 * h * tq[2] / i2
+
+
+@njit(cache=True)
+def chain_steps(n_steps, h, rg, quat, x, vg, wb, v, p, root, m_t, jac, info):
+    """
+    Advance the state by n_steps implicit chain steps of h from local time 0 (in place).
+
+    jac (3(N+1), 3(N+1)): the Jacobian's LU factors, kept between calls; info (4): [0] 1 if
+    jac is valid (set by this function), [1] receives the most Newton iterations a step
+    took, [2] the number of Jacobian builds, [3] the last tension. Returns False when Newton
+    did not converge (the state is then undefined).
+    """
+    n = x.shape[0]
+    nc = n + 1
+    mass = p[20 + 2 * n:20 + 3 * n]
+    x0 = np.empty((nc, 3))
+    v0 = np.empty((nc, 3))
+    vm = np.empty((nc, 3))
+    xm = np.empty((nc, 3))
+    f = np.empty((nc, 3))
+    res = np.empty(3 * nc)
+    rot = np.empty((3, 3))
+    ev = np.empty(3)
+    tq = np.empty(3)
+    worst = 0
+    for step in range(n_steps):
+        s0 = step * h
+        _rotation_half(s0, 0.5 * h, rg, quat, wb, x[n - 1], vg, v[n - 1], p, rot, ev, tq)
+        for i in range(n):
+            for k in range(3):
+                x0[i, k] = x[i, k]
+                v0[i, k] = v[i, k]
+        for k in range(3):
+            x0[n, k] = rg[k]
+            v0[n, k] = vg[k]
+        vm[:, :] = v0             # predictor: no acceleration (the light nodes ring)
+        sm = s0 + 0.5 * h
+        it = 0
+        rebuilt = False
+        prev = np.inf
+        while True:
+            if info[0] < 0.5:
+                _jacobian(sm, h, x0, v0, vm, rot, wb, p, root, mass, m_t, jac)
+                info[0] = 1.0
+                info[2] += 1
+                rebuilt = True
+            info[3] = _residual(sm, h, x0, v0, vm, rot, wb, p, root, mass, m_t, xm, f, res)
+            band_solve(jac, BAND, res)
+            big = 0.0
+            for i in range(nc):
+                for k in range(3):
+                    d = res[3 * i + k]
+                    vm[i, k] -= d
+                    big = max(big, abs(d))
+            it += 1
+            if big < NEWTON_TOL:
+                break
+            if not (big == big) or it >= MAX_ITER:
+                return False
+            if big > SLOW_CONTRACTION * prev and not rebuilt:
+                info[0] = 0.0
+            prev = big
+        worst = max(worst, it)
+        for i in range(n):
+            for k in range(3):
+                x[i, k] = x0[i, k] + h * vm[i, k]
+                v[i, k] = 2 * vm[i, k] - v0[i, k]
+        for k in range(3):
+            rg[k] = x0[n, k] + h * vm[n, k]
+            vg[k] = 2 * vm[n, k] - v0[n, k]
+        _rotation_half(sm, 0.5 * h, rg, quat, wb, x[n - 1], vg, v[n - 1], p, rot, ev, tq)
+    info[1] = worst
+    return True
+
+
+__all__ = ['chain_steps', 'chain_forces', 'band_lu', 'band_solve', 'BAND']
