@@ -10,7 +10,8 @@ def test_diverging_state_publishes_fault_stays_up_and_resets(nodes, probe, tmp_p
     from rescue_sim.nodes.common import QOS
     from std_srvs.srv import Trigger
     bad = tmp_path / 'diverge.yaml'
-    bad.write_text(yaml.safe_dump({'step': 0.01, 'sea': {'spectrum': 'calm'}}))
+    bad.write_text(yaml.safe_dump({'integrator': 'verlet', 'step': 0.01,
+                                   'sea': {'spectrum': 'calm'}}))
     status = []
     probe.create_subscription(SimStatus, '/sim/status', status.append, QOS['reliable'])
     phys = nodes.start('physics', scenario=str(bad), real_time_factor=4.0)

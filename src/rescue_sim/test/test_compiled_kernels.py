@@ -36,3 +36,39 @@ def test_hydro_kernel_matches_numpy(depth, spectrum):
         checked += a.volume > 0
     assert checked > 20           # most states were in the water
     assert math.isfinite(a.force[0])
+
+
+def test_banded_lu_solves_like_numpy():
+    from rescue_sim.model.implicit_chain import band_lu, band_solve, BAND
+    rng = np.random.default_rng(3)
+    n = 33
+    a = np.zeros((n, n))
+    for i in range(n):
+        for j in range(max(0, i - BAND), min(n, i + BAND + 1)):
+            a[i, j] = rng.normal()
+        a[i, i] += 4 * BAND           # diagonally dominant, as 2M + h^2 K/2 + h C is
+    rhs = rng.normal(size=n)
+    lu = a.copy()
+    band_lu(lu, BAND)
+    z = rhs.copy()
+    band_solve(lu, BAND, z)
+    assert np.allclose(z, np.linalg.solve(a, rhs), rtol=1e-12, atol=1e-12)
+
+
+def test_compiled_output_evaluation_matches_numpy():
+    from rescue_sim.model import Simulation
+    from rescue_sim.model.reference_models import isolated
+    sim = Simulation(isolated({'boom': {'model': 'flexible', 'nodes': 6},
+                               'initial': {'swing_angle': 0.1}}))
+    sim.run(0.5)                       # swinging, boom vibrating
+    sysm, s = sim.system, sim.s
+    r = sim._inputs(s.t)
+    slow = sysm.slow_accelerations(s.t, s.q, s.u)
+    a = sysm.evaluate(s.t, s.q, s.u, r)
+    b = sysm.evaluate_fast(s.t, s.q, s.u, r, slow)
+    assert np.allclose(a.udot, b.udot, rtol=1e-9, atol=1e-9 * np.abs(a.udot).max())
+    assert b.sling.tension == pytest.approx(a.sling.tension, rel=1e-12)
+    assert b.sling.length == pytest.approx(a.sling.length, rel=1e-14)
+    assert b.sling.rate == pytest.approx(a.sling.rate, rel=1e-9, abs=1e-12)
+    assert np.allclose(a.boom_x, b.boom_x, rtol=0, atol=1e-14)
+    assert a.sling.tension > 1e4 and np.abs(a.udot[6:]).max() > 1e-3

@@ -70,7 +70,8 @@ _SIM = Simulation(isolated({'winch': {'mode': 'manual'}}))
 
 
 def test_diverging_state_is_a_fault_and_reset_recovers():
-    sc = scenario_from_dict({'step': 0.01, 'sea': {'spectrum': 'calm'}})   # far too coarse
+    sc = scenario_from_dict({'integrator': 'verlet', 'step': 0.01,
+                             'sea': {'spectrum': 'calm'}})   # far too coarse
     sim = Simulation(sc)
     with pytest.raises(SimulationFault) as err:
         sim.run(5.0)

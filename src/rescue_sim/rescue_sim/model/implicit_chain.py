@@ -53,9 +53,9 @@ def chain_forces(s, xc, vc, rot, wb, p, root, f):
     angular velocity, held. Returns the wire tension [N].
     """
     n = xc.shape[0] - 1
-    kin = np.empty((6, 3))
+    kin = np.empty((7, 3))
     root_at(s, root, kin)
-    boom_forces(n, xc, vc, p, kin, root[4], f)
+    boom_forces(n, xc, vc, p, kin, f)
     ev = np.empty(3)
     tension, _ = wire_force(s, xc[n], rot, xc[n - 1], vc[n], wb, vc[n - 1], p, ev)
     for k in range(3):

@@ -162,6 +162,8 @@ class LaunchSystem:
         self.nq = 7 + 3 * self.n_nodes
         self.nu = 6 + 3 * self.n_nodes
         self.damping = True      # structural and wire damping (tests switch it off)
+        self._root_cache: dict = {}      # id(ShipState) -> (state, root kinematics)
+        self._params: np.ndarray | None = None
 
     # -- layout ------------------------------------------------------------------------
     def split(self, q: np.ndarray, u: np.ndarray):
@@ -171,9 +173,16 @@ class LaunchSystem:
 
     def root_kinematics(self, ship: ShipState):
         """Imposed root position, velocity, acceleration and root tangent and its rate."""
+        cached = self._root_cache.get(id(ship))
+        if cached is not None and cached[0] is ship:
+            return cached[1]
         p, v, a = ship.points(self.root_ship[None, :])
         t0 = ship.rotation @ self.tangent_ship
-        return p[0], v[0], a[0], t0, cross(ship.omega, t0)
+        out = (p[0], v[0], a[0], t0, cross(ship.omega, t0))
+        if len(self._root_cache) > 3:
+            self._root_cache.clear()
+        self._root_cache[id(ship)] = (ship, out)
+        return out
 
     def tip(self, q: np.ndarray, u: np.ndarray, ship: ShipState) -> tuple[np.ndarray, np.ndarray]:
         """Boom tip position and velocity (world)."""
@@ -283,7 +292,7 @@ class LaunchSystem:
                             g=self.g)
         added = hydro.added_mass
         m_t = self.mass * np.eye(3) + (rot * added[:3]) @ rot.T
-        m_t_inv = np.linalg.inv(m_t)
+        m_t_inv = (rot / (self.mass + added[:3])) @ rot.T     # m I = R (m I) R^T
         i_tot = self.inertia + added[3:]
         a = np.zeros(self.nu)
         a[0:3] = m_t_inv @ hydro.force
@@ -295,9 +304,8 @@ class LaunchSystem:
                    ) -> tuple[np.ndarray, np.ndarray]:
         """Advance (q, u) over dt under the fast forces with n_steps implicit chain steps."""
         from .implicit_chain import chain_steps
-        from .kernels import pack_params
-        root = self._root_rows(self.ship.state(t))
-        params = pack_params(self, r.payout_at(t), r.payout_rate, r.hooked, slow.i_tot)
+        root = self._root_rows(self.ship.state(t), self.ship.state(t + dt), dt)
+        params = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, slow.i_tot)
         q1, u1 = q.copy(), u.copy()
         n = self.n_nodes
         rg, quat, x = q1[0:3], q1[3:7], q1[7:].reshape(n, 3)
@@ -308,24 +316,41 @@ class LaunchSystem:
             raise FloatingPointError('implicit boom step: Newton did not converge')
         return q1, u1
 
-    def _root_rows(self, ship: ShipState) -> np.ndarray:
-        """Imposed kinematics (8, 3) for the compiled kernels (kernels.root_at)."""
-        p0, v0, a0, t0, _ = self.root_kinematics(ship)
-        return np.array([p0, v0, a0, t0, ship.omega, ship.position, ship.velocity,
-                         ship.acceleration])
+    def kernel_params(self, payout: float, payout_rate: float, hooked: bool,
+                      i_tot: np.ndarray) -> np.ndarray:
+        """Parameter vector of the compiled kernels (kernels.pack_params), reused."""
+        from .kernels import pack_params, set_inputs
+        if self._params is None or self._params[9] != float(self.damping):
+            self._params = pack_params(self, payout, payout_rate, hooked, i_tot)
+        else:
+            set_inputs(self._params, payout, payout_rate, hooked, i_tot)
+        return self._params
+
+    def _root_rows(self, start: ShipState, end: ShipState | None = None,
+                   dt: float = 1.0) -> np.ndarray:
+        """Imposed kinematics (15, 3) over [t, t + dt] for the compiled kernels (root_at)."""
+        rows = np.empty((15, 3))
+        for i, ship in enumerate((start, end if end is not None else start)):
+            p0, v0, _, t0, t0_rate = self.root_kinematics(ship)
+            rows[2 * i], rows[2 * i + 1] = p0, v0
+            rows[4 + 2 * i], rows[5 + 2 * i] = t0, t0_rate
+            rows[8 + 2 * i], rows[9 + 2 * i] = ship.position, ship.velocity
+            rows[12 + i] = ship.omega
+        rows[14] = (dt, 0.0, 0.0)
+        return rows
 
     def evaluate_fast(self, t: float, q: np.ndarray, u: np.ndarray, r: Inputs,
                       slow: SlowEvaluation) -> Evaluation:
         """
-        What :meth:`evaluate` gives away from contact, from compiled parts (multi-rate outputs).
+        Return what :meth:`evaluate` gives away from contact, from compiled parts (outputs).
 
         The fast forces come from kernels.fast_forces, the air and water loads from ``slow``
         (found at this q and the speeds before the closing half-kick of the outer step).
         """
-        from .kernels import fast_forces, pack_params
+        from .kernels import fast_forces
         ship = self.ship.state(t)
         root = self._root_rows(ship)
-        params = pack_params(self, r.payout_at(t), r.payout_rate, r.hooked, slow.i_tot)
+        params = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, slow.i_tot)
         r_g, quat, nodes, v_g, w_b, v_nodes = self.split(q, u)
         n = self.n_nodes
         f = np.empty((n, 3))
@@ -404,4 +429,5 @@ class LaunchSystem:
         return float(ke + pe)
 
 
-__all__ = ['LaunchSystem', 'Inputs', 'Evaluation', 'ChainCache', 'generalized_active_forces', 'gyroscopic']
+__all__ = ['LaunchSystem', 'Inputs', 'Evaluation', 'ChainCache', 'generalized_active_forces',
+           'gyroscopic']

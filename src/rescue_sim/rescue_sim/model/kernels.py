@@ -5,9 +5,9 @@ The physics is the same as :mod:`.boom`, :mod:`.sling` and
 :meth:`LaunchSystem.evaluate` (the pure-numpy path the tests compare against); this module
 only re-states the fast part in loops numba can compile. Fast forces: boom strain and
 dissipation, node gravity, the wire on the tip and on the hook, the boat's weight and
-gyroscopic term. The ship's imposed motion over one outer step is the Taylor expansion
-p(s) = p + v s + a s^2 / 2 of its origin with the angular velocity held (error
-O(jerk dt^3), about 1e-7 m for dt = 5 ms).
+gyroscopic term. The ship's imposed motion over one outer step is the cubic Hermite
+between its exact states at the two ends (continuous in position and velocity from step
+to step; error O(dt^4 d4x/dt4), about 1e-9 m for dt = 20 ms).
 
 State layout (as in kane_assembly): rg (3), quat (4), x (N, 3); vg (3), wb (3), v (N, 3).
 """
@@ -84,36 +84,59 @@ def _rotate(v, w, s, out):
 
 
 @njit(cache=True)
-def root_at(s, root, kin):
-    """
-    Imposed kinematics at local time s of the outer step from ``root`` (8, 3) at s = 0.
-
-    root rows: root position, velocity, acceleration, tangent, ship angular velocity, ship
-    origin position, velocity, acceleration. kin (6, 3) receives root position, velocity,
-    tangent, tangent rate, ship origin position and velocity at s.
-    """
+def _hermite(s, dt, rows, i, out, rate):
+    """Cubic Hermite between (rows[i], rows[i+1]) at s = 0 and (rows[i+2], rows[i+3]) at dt."""
+    tau = s / dt
+    t2, t3 = tau * tau, tau * tau * tau
+    h00, h10, h01, h11 = 2 * t3 - 3 * t2 + 1, t3 - 2 * t2 + tau, -2 * t3 + 3 * t2, t3 - t2
+    d00, d10, d01, d11 = 6 * t2 - 6 * tau, 3 * t2 - 4 * tau + 1, -6 * t2 + 6 * tau, 3 * t2 - 2 * tau
     for k in range(3):
-        kin[0, k] = root[0, k] + root[1, k] * s + 0.5 * root[2, k] * s * s
-        kin[1, k] = root[1, k] + root[2, k] * s
-        kin[4, k] = root[5, k] + root[6, k] * s + 0.5 * root[7, k] * s * s
-        kin[5, k] = root[6, k] + root[7, k] * s
-    _rotate(root[3], root[4], s, kin[2])
-    _cross(root[4], kin[2], kin[3])
+        out[k] = (h00 * rows[i, k] + h10 * dt * rows[i + 1, k] + h01 * rows[i + 2, k]
+                  + h11 * dt * rows[i + 3, k])
+        rate[k] = (d00 * rows[i, k] + d01 * rows[i + 2, k]) / dt + d10 * rows[i + 1, k] \
+            + d11 * rows[i + 3, k]
 
 
 @njit(cache=True)
-def boom_forces(n, x, v, p, kin, w_ship, f_nodes):
+def root_at(s, root, kin):
+    """
+    Imposed kinematics at local time s in [0, dt] of the outer step.
+
+    root (15, 3): position and velocity of the boom root at the start and the end of the
+    step (rows 0-3), the root tangent and its rate (4-7), the ship origin's position and
+    velocity (8-11), the ship's angular velocity at both ends (12, 13), and dt (row 14,
+    first entry). Each pair is joined by a cubic Hermite, so the root moves continuously
+    from one outer step into the next. kin (7, 3) receives root position, velocity,
+    tangent (unit), tangent rate, ship origin position and velocity, angular velocity at s.
+    """
+    dt = root[14, 0]
+    _hermite(s, dt, root, 0, kin[0], kin[1])
+    _hermite(s, dt, root, 4, kin[2], kin[3])
+    _hermite(s, dt, root, 8, kin[4], kin[5])
+    # Unit tangent and the rate of the normalized vector: (I - t t^T) t' / |t|.
+    norm = math.sqrt(kin[2, 0] ** 2 + kin[2, 1] ** 2 + kin[2, 2] ** 2)
+    for k in range(3):
+        kin[2, k] /= norm
+    dot = kin[2, 0] * kin[3, 0] + kin[2, 1] * kin[3, 1] + kin[2, 2] * kin[3, 2]
+    tau = s / dt
+    for k in range(3):
+        kin[3, k] = (kin[3, k] - dot * kin[2, k]) / norm
+        kin[6, k] = (1 - tau) * root[12, k] + tau * root[13, k]
+
+
+@njit(cache=True)
+def boom_forces(n, x, v, p, kin, f_nodes):
     """
     Boom strain, dissipation and node gravity on the free nodes 0..n-1 of x (boom.py).
 
-    x, v: node positions and velocities (at least n rows, world); kin from :func:`root_at`;
-    w_ship: ship angular velocity. f_nodes (at least n rows) is overwritten.
+    x, v: node positions and velocities (at least n rows, world); kin from :func:`root_at`.
+    f_nodes (at least n rows) is overwritten.
     """
     k_axial, c_axial, alpha, g = p[0], p[1], p[2], p[3]
     damping = p[9] > 0.5
     l0 = p[16]
     p0, v0, t0, t0r = kin[0], kin[1], kin[2], kin[3]
-    o_pos, o_vel = kin[4], kin[5]
+    o_pos, o_vel, w_ship = kin[4], kin[5], kin[6]
     for i in range(n):
         for k in range(3):
             f_nodes[i, k] = 0.0
@@ -250,14 +273,14 @@ def fast_forces(s, rg, quat, x, vg, wb, v, p, root, f_nodes, out_boat):
     """
     Fast forces at local time s in the outer step.
 
-    p: float parameters (see :func:`pack_params`); root: (8, 3), see :func:`root_at`.
+    p: float parameters (see :func:`pack_params`); root: (15, 3), see :func:`root_at`.
     f_nodes (N, 3) receives node forces; out_boat (8,) receives force (3, world),
     torque (3, boat frame), tension, wire length.
     """
     n = x.shape[0]
-    kin = np.empty((6, 3))
+    kin = np.empty((7, 3))
     root_at(s, root, kin)
-    boom_forces(n, x, v, p, kin, root[4], f_nodes)
+    boom_forces(n, x, v, p, kin, f_nodes)
     rot = np.empty((3, 3))
     _quat_matrix(quat, rot)
     ev = np.empty(3)
@@ -290,7 +313,14 @@ def pack_params(system, payout: float, payout_rate: float, hooked: bool,
     return p
 
 
-__all__ = ['fast_forces', 'boom_forces', 'wire_force', 'boat_torque', 'root_at', 'pack_params',
+def set_inputs(p: np.ndarray, payout: float, payout_rate: float, hooked: bool,
+               i_tot: np.ndarray) -> None:
+    """Update the per-step entries of a :func:`pack_params` vector in place."""
+    p[6], p[7], p[8] = payout, payout_rate, 1.0 if hooked else 0.0
+    p[13:16] = i_tot
+
+
+__all__ = ['fast_forces', 'set_inputs', 'boom_forces', 'wire_force', 'boat_torque', 'root_at', 'pack_params',
            'HAVE_NUMBA']
 
 
@@ -302,8 +332,8 @@ def warm_up() -> None:
     p[0], p[3], p[4], p[6], p[8], p[12:16] = 1.0, 9.81, 1.0, 1.0, 1.0, [1.0, 1.0, 1.0, 1.0]
     p[16], p[17], p[20 + 2 * n:] = 0.5, 9.81, 1.0
     x = np.array([[0.5, 0.0, 0.0], [1.0, 0.0, 0.0]])
-    root = np.zeros((8, 3))
-    root[3, 0] = 1.0
+    root = np.zeros((15, 3))
+    root[4, 0] = root[6, 0] = root[14, 0] = 1.0
     chain_steps(1, 1e-3, np.array([1.0, 0.0, -2.0]), np.array([1.0, 0.0, 0.0, 0.0]), x,
                 np.zeros(3), np.zeros(3), np.zeros((n, 3)), p, root, np.eye(3),
                 np.zeros((3 * n + 3, 3 * n + 3)), np.zeros(4))

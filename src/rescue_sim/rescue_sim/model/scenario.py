@@ -255,10 +255,13 @@ class Scenario:
 
     duration: float = _p(40.0, 'simulated time [s]', lo=0.0, hi=1.0e5, lo_open=True)
     seed: int = _p(1, 'seed of the random wave phases', lo=0, hi=2**32 - 1)
-    step: Optional[float] = _p(None, 'integration step hint [s]; null = from the stability '
-                               'bound of the boom and sling', lo=1.0e-7, hi=0.1)
+    step: Optional[float] = _p(None, 'integration step [s]: the single-rate step (verlet, rk4) '
+                               'or the implicit boom step (multirate); null = from the '
+                               'stability and accuracy bounds of the boom and sling',
+                               lo=1.0e-7, hi=0.1)
     output_rate: float = _p(50.0, 'output (publish and record) rate [Hz]', lo=0.1, hi=5000.0)
-    integrator: str = _p('multirate', 'multirate (compiled boom substeps, default) | verlet '
+    integrator: str = _p('multirate', 'multirate (compiled implicit boom steps inside the '
+                         'water-load step, default) | verlet '
                          '(single-rate, pure numpy) | rk4 (reference)',
                          choices=('multirate', 'verlet', 'rk4'))
     sea: SeaConfig = field(default_factory=SeaConfig)

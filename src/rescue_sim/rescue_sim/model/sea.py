@@ -4,8 +4,9 @@ The sea and the ship it moves, as one object that can be rebuilt from a componen
 A :class:`Sea` pairs a :class:`~rescue_sim.model.waves.WaveField` with the
 :class:`~rescue_sim.model.ship_motion.ShipMotion` it drives. A change of sea (the wave node's
 SetSeaState) blends the old and the new sea linearly over a ramp time: both are linear, so
-(1 - r) old + r new is again a linear sea and nothing jumps. The ramp's own time derivative is
-neglected in velocities (ramp times are many wave periods).
+(1 - r) old + r new is again a linear sea and nothing jumps. The water's velocities neglect
+the ramp's own time derivative (ramp times are wave periods or more); the ship's motion
+keeps it, since the stiff boom root turns any mismatch into force.
 """
 from __future__ import annotations
 
@@ -58,12 +59,18 @@ class _BlendedField:
         self.depth = b.depth
 
     def weight(self, t: float) -> float:
+        return self.weights(t)[0]
+
+    def weights(self, t: float) -> tuple[float, float, float]:
+        """Ramp r(t) and its first two time derivatives."""
         x = (t - self.t0) / self.ramp_time
         if x <= 0:
-            return 0.0
+            return 0.0, 0.0, 0.0
         if x >= 1:
-            return 1.0
-        return 0.5 * (1 - math.cos(math.pi * x))
+            return 1.0, 0.0, 0.0
+        w = math.pi / self.ramp_time
+        return (0.5 * (1 - math.cos(math.pi * x)), 0.5 * w * math.sin(math.pi * x),
+                0.5 * w * w * math.cos(math.pi * x))
 
     def ramp(self, t: float) -> float:
         return 1.0
@@ -84,7 +91,12 @@ class _BlendedField:
 
 
 class _BlendedShip:
-    """Ship motion blended like the field (small angles: Euler angles blend linearly)."""
+    """
+    Ship motion blended like the field (small angles: Euler angles blend linearly).
+
+    Velocities and accelerations carry the ramp's derivatives (product rule), so they stay
+    the time derivatives of the blended pose: the boom root is stiff and feels any mismatch.
+    """
 
     def __init__(self, a: ShipMotion, b: ShipMotion, field: _BlendedField):
         self.a, self.b, self.field = a, b, field
@@ -92,14 +104,21 @@ class _BlendedShip:
         self.roll_period = b.roll_period
 
     def state(self, t: float) -> ShipState:
-        r = self.field.weight(t)
+        r, r1, r2 = self.field.weights(t)
         sa, sb = self.a.state(t), self.b.state(t)
 
         def mix(name: str) -> np.ndarray:
             return (1 - r) * getattr(sa, name) + r * getattr(sb, name)
+
+        def diff(name: str) -> np.ndarray:
+            return getattr(sb, name) - getattr(sa, name)
         euler = mix('euler')
-        return ShipState(mix('position'), rotation_zyx(*euler), mix('velocity'), mix('omega'),
-                         mix('acceleration'), mix('alpha'), euler)
+        velocity = mix('velocity') + r1 * diff('position')
+        omega = mix('omega') + r1 * diff('euler')
+        accel = mix('acceleration') + 2 * r1 * diff('velocity') + r2 * diff('position')
+        alpha = mix('alpha') + 2 * r1 * diff('omega') + r2 * diff('euler')
+        return ShipState(mix('position'), rotation_zyx(*euler), velocity, omega, accel, alpha,
+                         euler)
 
 
 __all__ = ['Sea']

@@ -92,6 +92,14 @@ class ShipState:
 
         v = v_O + w x r, a = a_O + alpha x r + w x (w x r) with r = R r_ship.
         """
+        r_ship = np.asarray(r_ship, dtype=float)
+        if r_ship.size == 3:
+            r = (self.rotation @ r_ship.reshape(3)).reshape(1, 3)
+            w = self.omega
+            wr = cross(w, r[0])
+            v = self.velocity + wr
+            a = self.acceleration + cross(self.alpha, r[0]) + cross(w, wr)
+            return self.position + r, v.reshape(1, 3), a.reshape(1, 3)
         r = np.atleast_2d(r_ship) @ self.rotation.T
         w = self.omega
         v = self.velocity + cross(w, r)

@@ -118,11 +118,15 @@ class Simulation:
         self.system = LaunchSystem(scenario, self.sea.waves, self.sea.ship)
         single = 'verlet' if scenario.integrator == 'multirate' else scenario.integrator
         self.scheme = create_scheme(single, self.system)
-        self.dt = scenario.step if scenario.step is not None else self.stable_step()
+        multirate = scenario.integrator == 'multirate' and self.system.boom is not None
+        self.dt = scenario.step if scenario.step is not None and not multirate \
+            else self.stable_step()
         self.fast: MultiRate | None = None
         self.dt_outer = self.dt
-        if scenario.integrator == 'multirate' and self.system.boom is not None:
-            self.fast = MultiRate(self.system, min(FAST_STEP, self._wire_bound()))
+        if multirate:
+            chain_step = scenario.step if scenario.step is not None else min(
+                FAST_STEP, 2 * self._wire_bound())
+            self.fast = MultiRate(self.system, chain_step)
             self.dt_outer = min(OUTER_STEP, self.output_interval)
         c = scenario.contact
         self.dt_contact = c.substep if c.substep is not None else contact_substep(
