@@ -72,3 +72,53 @@ def test_compiled_output_evaluation_matches_numpy():
     assert b.sling.rate == pytest.approx(a.sling.rate, rel=1e-9, abs=1e-12)
     assert np.allclose(a.boom_x, b.boom_x, rtol=0, atol=1e-14)
     assert a.sling.tension > 1e4 and np.abs(a.udot[6:]).max() > 1e-3
+
+
+@pytest.mark.parametrize('ramp', [0.0, 30.0])
+def test_ship_state_kernel_matches_numpy(ramp):
+    sc = scenario_from_dict({'sea': {'spectrum': 'jonswap', 'sea_state': 5, 'ramp_time': ramp,
+                                     'direction': -1.2}})
+    ship = Sea.from_scenario(sc).ship
+    for t in (0.0, 3.7, 12.5, 29.9, 55.0):
+        a, b = ship._state(t, compiled=False), ship._state(t, compiled=True)
+        for name in ('position', 'velocity', 'acceleration', 'omega', 'alpha', 'euler',
+                     'rotation'):
+            va, vb = getattr(a, name), getattr(b, name)
+            assert np.allclose(va, vb, rtol=1e-10, atol=1e-12), (t, name, va, vb)
+    rolls = [ship._state(t).euler[0] for t in np.linspace(30.0, 90.0, 121)]
+    assert np.max(np.abs(rolls)) > 5e-3                        # the ship does roll
+
+
+def test_ship_velocity_is_the_rate_of_its_position_under_the_ramp():
+    sc = scenario_from_dict({'sea': {'spectrum': 'jonswap', 'sea_state': 5, 'ramp_time': 10.0}})
+    ship = Sea.from_scenario(sc).ship
+    h = 1e-4
+    for t in (2.0, 5.0, 9.0):
+        a, b, c = ship._state(t - h), ship._state(t), ship._state(t + h)
+        assert np.allclose((c.position - a.position) / (2 * h), b.velocity, atol=1e-7)
+        assert np.allclose((c.velocity - a.velocity) / (2 * h), b.acceleration, atol=1e-6)
+        assert np.allclose((c.euler - a.euler) / (2 * h), b.omega, atol=2e-3 * np.abs(
+            b.omega).max() + 1e-8)
+
+
+def test_sphere_gaps_kernel_matches_numpy_geometry():
+    from rescue_sim.model import Simulation
+    sc = scenario_from_dict({'sea': {'spectrum': 'jonswap', 'sea_state': 5},
+                             'initial': {'distance_boat_widths': 0.6}})
+    sim = Simulation(sc)
+    rng = np.random.default_rng(11)
+    near = 0
+    for _ in range(40):
+        q, u = sim.s.q.copy(), sim.s.u.copy()
+        q[0:3] += rng.normal(0, [0.5, 0.8, 2.0])
+        q[3:7] = quat_from_euler(*rng.normal(0, 0.3, 3))
+        u[0:6] = rng.normal(0, 1.0, 6)
+        t = rng.uniform(0, 60)
+        ga, ra = sim.system.clearance(t, q, u, compiled=False)
+        gb, rb = sim.system.clearance(t, q, u, compiled=True)
+        assert np.array_equal(np.isinf(ga), np.isinf(gb))
+        fin = np.isfinite(ga)
+        assert np.allclose(ga[fin], gb[fin], rtol=0, atol=1e-12)
+        assert np.allclose(ra, rb, rtol=1e-12, atol=1e-12)
+        near += int(np.any(ga[fin] < 1.0))
+    assert near > 5                   # the check saw spheres close to the side

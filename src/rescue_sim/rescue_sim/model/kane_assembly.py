@@ -155,7 +155,9 @@ class LaunchSystem:
         c = scenario.contact
         self.contact_enabled = c.enabled
         self.side = ShipSide(scenario.ship, side)
-        self.contact_points = np.asarray(c.points, dtype=float).reshape(-1, 3)
+        self.contact_points = np.ascontiguousarray(np.reshape(c.points, (-1, 3)), dtype=float)
+        sd = self.side
+        self._side_params = np.array([sd.half_beam, sd.outboard, sd.z_min, sd.z_max, sd.x_half])
         self.e_star = effective_modulus(c.youngs_modulus_boat, c.poisson_boat,
                                         c.youngs_modulus_ship, c.poisson_ship)
         self.k_hertz = hertz_stiffness(self.e_star, c.radius)
@@ -345,7 +347,8 @@ class LaunchSystem:
         Return what :meth:`evaluate` gives away from contact, from compiled parts (outputs).
 
         The fast forces come from kernels.fast_forces, the air and water loads from ``slow``
-        (found at this q and the speeds before the closing half-kick of the outer step).
+        (found at this q and the speeds before the closing half-kick of the outer step). No
+        contact geometry (``contact`` is None): away from contact :meth:`clearance` has it.
         """
         from .kernels import fast_forces
         ship = self.ship.state(t)
@@ -370,10 +373,9 @@ class LaunchSystem:
         rate = float(e @ (v_hook - v_nodes[-1]))
         slack = not r.hooked or length <= r.payout_at(t)
         sl = SlingForce(float(fb[6]), length, rate, e, slack)
-        geo = self._sphere_geometry(q, u, ship) if len(self.contact_points) else None
         bx = np.vstack([root[0], nodes])
         bv = np.vstack([root[1], v_nodes])
-        return Evaluation(udot, ship, sl, hydro, geo, np.zeros(len(self.contact_points)), bx, bv)
+        return Evaluation(udot, ship, sl, hydro, None, np.zeros(len(self.contact_points)), bx, bv)
 
     def _sphere_geometry(self, q: np.ndarray, u: np.ndarray, ship: ShipState) -> ContactGeometry:
         rot = quat_to_matrix(q[3:7])
@@ -383,10 +385,20 @@ class LaunchSystem:
         return self.side.geometry(q[0:3] + arm, self.sc.contact.radius, v_c, w_world, q[0:3],
                                   ship)
 
-    def clearance(self, t: float, q: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def clearance(self, t: float, q: np.ndarray, u: np.ndarray, *, compiled: bool = True
+                  ) -> tuple[np.ndarray, np.ndarray]:
         """Gap [m] of each contact sphere to the ship's side and its closing rate [m/s]."""
-        geo = self._sphere_geometry(q, u, self.ship.state(t))
-        return -geo.delta, geo.rate
+        ship = self.ship.state(t)
+        if not compiled:
+            geo = self._sphere_geometry(q, u, ship)
+            return -geo.delta, geo.rate
+        from .kernels import sphere_gaps
+        gap = np.empty(len(self.contact_points))
+        rate = np.empty_like(gap)
+        sphere_gaps(self.contact_points, self.sc.contact.radius, q[0:3], quat_to_matrix(q[3:7]),
+                    u[0:3], u[3:6], ship.position, ship.rotation, ship.velocity, ship.omega,
+                    self._side_params, gap, rate)
+        return gap, rate
 
     # -- kinematics --------------------------------------------------------------------
     def qdot(self, q: np.ndarray, u: np.ndarray) -> np.ndarray:

@@ -89,7 +89,8 @@ def _hermite(s, dt, rows, i, out, rate):
     tau = s / dt
     t2, t3 = tau * tau, tau * tau * tau
     h00, h10, h01, h11 = 2 * t3 - 3 * t2 + 1, t3 - 2 * t2 + tau, -2 * t3 + 3 * t2, t3 - t2
-    d00, d10, d01, d11 = 6 * t2 - 6 * tau, 3 * t2 - 4 * tau + 1, -6 * t2 + 6 * tau, 3 * t2 - 2 * tau
+    d00, d01 = 6 * t2 - 6 * tau, -6 * t2 + 6 * tau
+    d10, d11 = 3 * t2 - 4 * tau + 1, 3 * t2 - 2 * tau
     for k in range(3):
         out[k] = (h00 * rows[i, k] + h10 * dt * rows[i + 1, k] + h01 * rows[i + 2, k]
                   + h11 * dt * rows[i + 3, k])
@@ -313,6 +314,108 @@ def pack_params(system, payout: float, payout_rate: float, hooked: bool,
     return p
 
 
+@njit(cache=True)
+def ship_state_kernel(t, amp_re, amp_im, omega, r, r1, r2, rows, rot):
+    """
+    Compiled ShipMotion._state: RAO sums, ramp, Euler kinematics (same equations).
+
+    amp_re, amp_im (6, M): complex response amplitudes; r, r1, r2: ramp and its rates.
+    rows (7, 3) receives position, velocity, acceleration, angular velocity, angular
+    acceleration, Euler angles (roll, pitch, yaw); rot (3, 3) the rotation ship -> world.
+    """
+    m = omega.shape[0]
+    x0 = np.zeros(6)
+    x1 = np.zeros(6)
+    x2 = np.zeros(6)
+    for j in range(m):
+        c, s = math.cos(omega[j] * t), math.sin(omega[j] * t)
+        w = omega[j]
+        for d in range(6):
+            # Re(A e^{-i w t}), Re(-i w A e^{-i w t}), Re(-w^2 A e^{-i w t}).
+            re = amp_re[d, j] * c + amp_im[d, j] * s
+            im = amp_im[d, j] * c - amp_re[d, j] * s
+            x0[d] += re
+            x1[d] += w * im
+            x2[d] -= w * w * re
+    x = np.empty(6)
+    xd = np.empty(6)
+    xdd = np.empty(6)
+    for d in range(6):
+        x[d] = r * x0[d]
+        xd[d] = r * x1[d] + r1 * x0[d]
+        xdd[d] = r * x2[d] + 2 * r1 * x1[d] + r2 * x0[d]
+    roll, pitch, yaw = x[3], x[4], x[5]
+    rd, pd, yd = xd[3], xd[4], xd[5]
+    rdd, pdd, ydd = xdd[3], xdd[4], xdd[5]
+    cr, sr = math.cos(roll), math.sin(roll)
+    cp, sp = math.cos(pitch), math.sin(pitch)
+    cy, sy = math.cos(yaw), math.sin(yaw)
+    rot[0, 0], rot[0, 1], rot[0, 2] = cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr
+    rot[1, 0], rot[1, 1], rot[1, 2] = sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr
+    rot[2, 0], rot[2, 1], rot[2, 2] = -sp, cp * sr, cp * cr
+    # omega = yd e_z + pd e_y' + rd e_x'' (e_y' = Rz e_y, e_x'' = Rz Ry e_x).
+    eyz = np.array([-sy, cy, 0.0])
+    exzy = np.array([cy * cp, sy * cp, -sp])
+    wzy = np.array([pd * eyz[0], pd * eyz[1], yd])
+    ez_x_ey = np.array([-cy, -sy, 0.0])            # e_z x e_y'
+    tmp = np.empty(3)
+    _cross(wzy, exzy, tmp)
+    for k in range(3):
+        rows[0, k] = x[k]
+        rows[1, k] = xd[k]
+        rows[2, k] = xdd[k]
+        rows[3, k] = wzy[k] + rd * exzy[k]
+        rows[4, k] = pdd * eyz[k] + pd * yd * ez_x_ey[k] + rdd * exzy[k] + rd * tmp[k]
+        rows[5, k] = x[3 + k]
+    rows[4, 2] += ydd
+
+
+@njit(cache=True)
+def sphere_gaps(points_b, radius, r_g, rot, v_g, w_b, ship_pos, ship_rot, ship_vel, ship_w,
+                side, gap, rate):
+    """
+    Compiled ShipSide.geometry reduced to what scheduling needs: gap = -delta and its rate.
+
+    points_b (P, 3): sphere centres in the boat frame; side: half beam, outboard sign,
+    z_min, z_max, x_half of the side plate (ship frame). gap (P,) [m] is +inf where a sphere
+    is beyond the plate's ends; rate (P,) [m/s] is the closing speed along the side's normal.
+    """
+    half_beam, outboard, z_min, z_max, x_half = side[0], side[1], side[2], side[3], side[4]
+    nw = np.empty(3)
+    ww = np.empty(3)
+    for r in range(3):
+        nw[r] = outboard * ship_rot[r, 1]
+        ww[r] = rot[r, 0] * w_b[0] + rot[r, 1] * w_b[1] + rot[r, 2] * w_b[2]
+    c = np.empty(3)
+    rel = np.empty(3)
+    tmp = np.empty(3)
+    for i in range(points_b.shape[0]):
+        for r in range(3):
+            c[r] = r_g[r] + rot[r, 0] * points_b[i, 0] + rot[r, 1] * points_b[i, 1] \
+                + rot[r, 2] * points_b[i, 2]
+        lx = ly = lz = 0.0
+        for r in range(3):
+            d = c[r] - ship_pos[r]
+            lx += ship_rot[r, 0] * d
+            ly += ship_rot[r, 1] * d
+            lz += ship_rot[r, 2] * d
+        inside = z_min < lz < z_max and abs(lx) < x_half
+        gap[i] = (outboard * ly - half_beam - radius) if inside else np.inf
+        # Relative velocity of the boat's surface point nearest the side, along -normal.
+        closing = 0.0
+        for r in range(3):
+            rel[r] = c[r] - radius * nw[r] - r_g[r]
+        _cross(ww, rel, tmp)
+        vb = np.empty(3)
+        for r in range(3):
+            vb[r] = v_g[r] + tmp[r]
+            rel[r] = c[r] - radius * nw[r] - ship_pos[r]
+        _cross(ship_w, rel, tmp)
+        for r in range(3):
+            closing -= (vb[r] - ship_vel[r] - tmp[r]) * nw[r]
+        rate[i] = closing
+
+
 def set_inputs(p: np.ndarray, payout: float, payout_rate: float, hooked: bool,
                i_tot: np.ndarray) -> None:
     """Update the per-step entries of a :func:`pack_params` vector in place."""
@@ -320,8 +423,8 @@ def set_inputs(p: np.ndarray, payout: float, payout_rate: float, hooked: bool,
     p[13:16] = i_tot
 
 
-__all__ = ['fast_forces', 'set_inputs', 'boom_forces', 'wire_force', 'boat_torque', 'root_at', 'pack_params',
-           'HAVE_NUMBA']
+__all__ = ['fast_forces', 'set_inputs', 'ship_state_kernel', 'sphere_gaps', 'boom_forces',
+           'wire_force', 'boat_torque', 'root_at', 'pack_params', 'HAVE_NUMBA']
 
 
 def warm_up() -> None:

@@ -36,6 +36,11 @@ from .rotations import cross
 from .waves import WaveField
 
 
+#: Use the compiled twin of the RAO sums (kernels.ship_state_kernel); the numpy code is the
+#: reference the tests hold it to.
+USE_COMPILED = True
+
+
 def imo_roll_period(beam: float, draft: float, length_waterline: float, gm: float) -> float:
     """IMO IS Code 2008 roll period [s]: T = 2 C B / sqrt(GM)."""
     c = 0.373 + 0.023 * beam / draft - 0.043 * length_waterline / 100.0
@@ -136,6 +141,8 @@ class ShipMotion:
         self.m33 = 2.0 * displacement        # displacement plus heave added mass of about 1x
         self.omega_heave = math.sqrt(self.c33 / self.m33)
         self._amplitudes = self._response_amplitudes()
+        self._amp_re = np.ascontiguousarray(self._amplitudes.real)
+        self._amp_im = np.ascontiguousarray(self._amplitudes.imag)
         self._cache: tuple[float, ShipState] | None = None
 
     def raos(self, omega: np.ndarray, k: np.ndarray, direction: np.ndarray) -> np.ndarray:
@@ -179,17 +186,27 @@ class ShipMotion:
         self._cache = (t, st)
         return st
 
-    def _state(self, t: float) -> ShipState:
+    def _state(self, t: float, compiled: bool | None = None) -> ShipState:
         amp = self._amplitudes
         if amp.shape[1] == 0:
             z3 = np.zeros(3)
             return ShipState(z3, np.eye(3), z3.copy(), z3.copy(), z3.copy(), z3.copy(),
                              z3.copy())
+        r, r1, r2 = self.waves.ramp_rates(t)
+        if USE_COMPILED if compiled is None else compiled:
+            from .kernels import ship_state_kernel
+            rows = np.empty((7, 3))
+            rot = np.empty((3, 3))
+            ship_state_kernel(t, self._amp_re, self._amp_im, self.waves.components.omega,
+                              r, r1, r2, rows, rot)
+            return ShipState(rows[0], rot, rows[1], rows[3], rows[2], rows[4], rows[5])
         w = self.waves.components.omega
-        e = np.exp(-1j * w * t) * self.waves.ramp(t)
-        x = (amp @ e).real
-        xd = (amp @ (-1j * w * e)).real
-        xdd = (amp @ (-(w ** 2) * e)).real
+        e = np.exp(-1j * w * t)
+        x0, x1, x2 = (amp @ e).real, (amp @ (-1j * w * e)).real, (amp @ (-(w ** 2) * e)).real
+        # Ramped sea: x = r x0, so x' = r x0' + r' x0 and x'' = r x0'' + 2 r' x0' + r'' x0.
+        x = r * x0
+        xd = r * x1 + r1 * x0
+        xdd = r * x2 + 2 * r1 * x1 + r2 * x0
         roll, pitch, yaw = x[3:]
         rd, pd, yd = xd[3:]
         rdd, pdd, ydd = xdd[3:]

@@ -335,6 +335,10 @@ class Simulation:
         if not full:
             self.last = self.system.evaluate_fast(s.t, s.q, s.u, self._inputs(s.t),
                                                   self.fast.last)
+            if self._gap.size:
+                self._gap, self._rate = self.system.clearance(s.t, s.q, s.u)
+                self._schedule_gap_check(s.u)
+                s.min_clearance = min(s.min_clearance, self._clearance_of(self._gap))
         return self.output()
 
     def run(self, duration: float) -> list[Output]:
@@ -430,7 +434,7 @@ class Simulation:
             sling_length=ev.sling.length, tension=ev.sling.tension, slack=ev.sling.slack,
             hooked=not self.hook.released, hook_state=self.hook.state,
             buoyancy=ev.hydro.buoyancy, keel_clearance=ev.hydro.keel_clearance,
-            clearance=self._clearance_of(self._contact_gaps(ev)[0]), contacts=self.tracker.count,
+            clearance=self._clearance_of(self._gap), contacts=self.tracker.count,
             max_contact_force=self.tracker.max_force, min_clearance=s.min_clearance,
             message=s.fault)
 

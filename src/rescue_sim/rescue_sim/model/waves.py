@@ -213,6 +213,14 @@ class WaveField:
             return 0.0
         return 0.5 * (1 - math.cos(math.pi * t / self.ramp_time))
 
+    def ramp_rates(self, t: float) -> tuple[float, float, float]:
+        """Return the ramp factor and its first two time derivatives [1/s, 1/s^2]."""
+        if self.ramp_time <= 0 or t >= self.ramp_time or t <= 0:
+            return self.ramp(t), 0.0, 0.0
+        w = math.pi / self.ramp_time
+        x = w * t
+        return 0.5 * (1 - math.cos(x)), 0.5 * w * math.sin(x), 0.5 * w * w * math.cos(x)
+
     def _theta(self, x: np.ndarray, y: np.ndarray, t: float) -> np.ndarray:
         c = self.components
         return (np.multiply.outer(x, self._kx) + np.multiply.outer(y, self._ky)
