@@ -446,10 +446,20 @@ def warm_up() -> None:
 
 
 @njit(cache=True)
-def _wave_point(x, y, z, t, amp, omega, kx, ky, k, cb, sb, phase, depth, want_kin, out):
-    """
-    Elevation and (optionally) Wheeler-stretched kinematics at one point (see waves.py).
+def _wave_eta(x, y, t, amp, omega, kx, ky, phase):
+    """Surface elevation at one point (waves.py): sum a cos(k . x - w t + phase)."""
+    eta = 0.0
+    for j in range(amp.shape[0]):
+        eta += amp[j] * math.cos(kx[j] * x + ky[j] * y - omega[j] * t + phase[j])
+    return eta
 
+
+@njit(cache=True)
+def _wave_point(x, y, z, t, amp, omega, kx, ky, k, cb, sb, phase, depth, cs, out):
+    """
+    Elevation, its rate and Wheeler-stretched kinematics at one point (see waves.py).
+
+    cs (2, M): scratch for the cosines and sines (each computed once per component).
     out: eta, eta_rate, vx, vy, vz, ax, ay, az.
     """
     m = amp.shape[0]
@@ -457,12 +467,13 @@ def _wave_point(x, y, z, t, amp, omega, kx, ky, k, cb, sb, phase, depth, want_ki
     rate = 0.0
     for j in range(m):
         th = kx[j] * x + ky[j] * y - omega[j] * t + phase[j]
-        eta += amp[j] * math.cos(th)
-        rate += amp[j] * omega[j] * math.sin(th)
+        c, s = math.cos(th), math.sin(th)
+        cs[0, j] = c
+        cs[1, j] = s
+        eta += amp[j] * c
+        rate += amp[j] * omega[j] * s
     out[0] = eta
     out[1] = rate
-    if not want_kin:
-        return
     if depth > 0:
         zs = (z - eta) * depth / max(depth + eta, 1e-6)
     else:
@@ -471,8 +482,7 @@ def _wave_point(x, y, z, t, amp, omega, kx, ky, k, cb, sb, phase, depth, want_ki
         zs = 0.0
     vx = vy = vz = ax = ay = az = 0.0
     for j in range(m):
-        th = kx[j] * x + ky[j] * y - omega[j] * t + phase[j]
-        c, s = math.cos(th), math.sin(th)
+        c, s = cs[0, j], cs[1, j]
         ekz = math.exp(k[j] * zs)
         if depth > 0:
             ebot = math.exp(-k[j] * (zs + 2 * depth))
@@ -521,21 +531,18 @@ def hydro_kernel(r_g, rot, v_g, w_b, cols, area, geo, coef, amp, omega, kx, ky, 
         if bw[i, 2] < bw[low, 2]:
             low = i
     wp = np.empty(8)
+    cs = np.empty((2, amp.shape[0]))
     eta = np.empty(nc)
     if bw[low, 2] > max_eta + 1e-3:
         skip = True
-        _wave_point(bw[low, 0], bw[low, 1], 0.0, t, amp, omega, kx, ky, k, cb, sb, phase,
-                    depth, False, wp)
-        keel_clear = bw[low, 2] - wp[0]
+        keel_clear = bw[low, 2] - _wave_eta(bw[low, 0], bw[low, 1], t, amp, omega, kx, ky, phase)
         for i in range(nc):
             eta[i] = -np.inf
     else:
         skip = False
         keel_clear = np.inf
         for i in range(nc):
-            _wave_point(bw[i, 0], bw[i, 1], 0.0, t, amp, omega, kx, ky, k, cb, sb, phase,
-                        depth, False, wp)
-            eta[i] = wp[0]
+            eta[i] = _wave_eta(bw[i, 0], bw[i, 1], t, amp, omega, kx, ky, phase)
             keel_clear = min(keel_clear, bw[i, 2] - eta[i])
     s = np.empty(nc)
     volume = 0.0
@@ -576,7 +583,7 @@ def hydro_kernel(r_g, rot, v_g, w_b, cols, area, geo, coef, amp, omega, kx, ky, 
             vw[r] = v_g[r] + rot[r, 0] * wxc[0] + rot[r, 1] * wxc[1] + rot[r, 2] * wxc[2]
         if volume > 0:
             _wave_point(r_g[0] + arm[0], r_g[1] + arm[1], r_g[2] + arm[2], t, amp, omega, kx,
-                        ky, k, cb, sb, phase, depth, True, wp)
+                        ky, k, cb, sb, phase, depth, cs, wp)
             vw[0] -= wp[2]
             vw[1] -= wp[3]
             vw[2] -= wp[4]
