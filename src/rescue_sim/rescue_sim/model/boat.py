@@ -238,8 +238,9 @@ def hydro_loads(hull: Hull, boat, r_g: np.ndarray, rot: np.ndarray, v_g: np.ndar
     return HydroLoads(force, torque_b, added, float(buoy), volume, keel_clearance, f_w)
 
 
-def _hydro_compiled(hull, boat, r_g, rot, v_g, omega_b, waves, t, rho_w, rho_a, g):
-    from .kernels import hydro_kernel
+def kernel_inputs(hull, boat, waves, t, rho_w: float = RHO_WATER, rho_a: float = RHO_AIR,
+                  g: float = G) -> tuple:
+    """Hull and wave arguments of kernels.hydro_kernel after (r_g, rot, v_g, omega_b)."""
     key = (id(boat), rho_w, rho_a, g)
     if getattr(hull, '_kernel_key', None) != key:
         hull._geo = np.concatenate([[hull.keel_z, hull.height, hull.length, hull.beam,
@@ -249,12 +250,22 @@ def _hydro_compiled(hull, boat, r_g, rot, v_g, omega_b, waves, t, rho_w, rho_a, 
                                0.5 * rho_a * boat.drag_coefficient_air,
                                rho_w * boat.lift_coefficient, rho_w, g, PLAN_WET_DEPTH])
         hull._kernel_key = key
+    return (hull.columns, hull.area, hull._geo, hull._coef, *waves.kernel_arrays(t),
+            waves.depth, t, waves.max_elevation())
+
+
+def _hydro_compiled(hull, boat, r_g, rot, v_g, omega_b, waves, t, rho_w, rho_a, g):
+    from .kernels import hydro_kernel
     out = np.empty(16)
     hydro_kernel(np.ascontiguousarray(r_g, dtype=float), np.ascontiguousarray(rot),
                  np.ascontiguousarray(v_g, dtype=float),
-                 np.ascontiguousarray(omega_b, dtype=float), hull.columns, hull.area,
-                 hull._geo, hull._coef, *waves.kernel_arrays(t), waves.depth, t,
-                 waves.max_elevation(), out)
+                 np.ascontiguousarray(omega_b, dtype=float),
+                 *kernel_inputs(hull, boat, waves, t, rho_w, rho_a, g), out)
+    return loads_from_array(out)
+
+
+def loads_from_array(out: np.ndarray) -> HydroLoads:
+    """Return the HydroLoads held in the 16 outputs of kernels.hydro_kernel."""
     return HydroLoads(out[0:3].copy(), out[3:6].copy(), out[6:12].copy(), float(out[12]),
                       float(out[13]), float(out[14]), float(out[15]))
 

@@ -16,6 +16,8 @@ The physics never knows which scheme runs: a scheme sees a system with ``evaluat
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 
@@ -92,24 +94,32 @@ class MultiRate(_CachedScheme):
     evaluations_per_step = 1
 
     def __init__(self, system, substep: float):
-        from .kane_assembly import ChainCache
+        from .multirate_kernel import Carry
         super().__init__(system)   # self.last: the SlowEvaluation at the current state
         self.substep = substep
-        self.chain = ChainCache(system.n_nodes)
+        self.carry = Carry(system.n_nodes)
 
     def reset(self) -> None:
-        """Forget the cached evaluation and the chain's Jacobian."""
+        """Forget the cached evaluation, the carried slow loads and the chain's Jacobian."""
         super().reset()
-        self.chain.invalidate()
+        self.carry.invalidate()
 
     def step(self, t: float, q: np.ndarray, u: np.ndarray, dt: float, r):
         """Advance (q, u) over the outer step dt; return (q, u, slow evaluation at t + dt)."""
-        sys = self.system
+        sys, c = self.system, self.carry
+        n_sub = max(1, int(np.ceil(dt / self.substep - 1e-9)))
+        if sys.outer_step_compiles():
+            q, u = sys.multirate_step(t, q, u, dt, n_sub, r, c)
+            self.last = c.slow_evaluation()
+            return q, u, self.last
+        # The same step with the pieces called from Python (a blended sea has no compiled
+        # twin of its water loads).
+        c.slow_valid = False
+        c.end_t = math.nan
         if self.last is None:
             self.last = sys.slow_accelerations(t, q, u)
         u = u + 0.5 * dt * self.last.a
-        n_sub = max(1, int(np.ceil(dt / self.substep - 1e-9)))
-        q, u = sys.fast_steps(t, q, u, dt, n_sub, r, self.last, self.chain)
+        q, u = sys.fast_steps(t, q, u, dt, n_sub, r, self.last, c)
         self.last = sys.slow_accelerations(t + dt, q, u)
         u = u + 0.5 * dt * self.last.a
         return q, u, self.last

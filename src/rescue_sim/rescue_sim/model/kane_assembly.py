@@ -69,19 +69,6 @@ class Evaluation:
     boom_v: np.ndarray
 
 
-class ChainCache:
-    """What the implicit chain steps keep between calls: the Jacobian's LU factors."""
-
-    def __init__(self, n_nodes: int):
-        nc = n_nodes + 1
-        self.jac = np.zeros((3 * nc, 3 * nc))
-        self.info = np.zeros(4)     # [valid, worst Newton iterations, Jacobian builds, tension]
-
-    def invalidate(self) -> None:
-        """Forget the Jacobian (after a jump in the state or the inputs)."""
-        self.info[0] = 0.0
-
-
 @dataclass
 class SlowEvaluation:
     """Slow part of the boat's accelerations (nu,), with the mass data held over a step."""
@@ -302,8 +289,7 @@ class LaunchSystem:
         return SlowEvaluation(a, m_t, m_t_inv, i_tot, hydro)
 
     def fast_steps(self, t: float, q: np.ndarray, u: np.ndarray, dt: float, n_steps: int,
-                   r: Inputs, slow: SlowEvaluation, chain: 'ChainCache'
-                   ) -> tuple[np.ndarray, np.ndarray]:
+                   r: Inputs, slow: SlowEvaluation, chain) -> tuple[np.ndarray, np.ndarray]:
         """Advance (q, u) over dt under the fast forces with n_steps implicit chain steps."""
         from .implicit_chain import chain_steps
         root = self._root_rows(self.ship.state(t), self.ship.state(t + dt), dt)
@@ -316,6 +302,40 @@ class LaunchSystem:
                          chain.jac, chain.info)
         if not ok:
             raise FloatingPointError('implicit boom step: Newton did not converge')
+        return q1, u1
+
+    def outer_step_compiles(self) -> bool:
+        """Return True when the whole outer step can run compiled (a plain sea, no blend)."""
+        from .boat import USE_COMPILED
+        return USE_COMPILED and isinstance(self.waves, WaveField) and isinstance(
+            self.ship, ShipMotion)
+
+    def multirate_step(self, t: float, q: np.ndarray, u: np.ndarray, dt: float, n_steps: int,
+                       r: Inputs, carry) -> tuple[np.ndarray, np.ndarray]:
+        """Advance (q, u) over the outer step dt in one compiled call (multirate_kernel)."""
+        from .boat import kernel_inputs
+        from .multirate_kernel import multirate_step, slow_loads
+        q1, u1 = q.copy(), u.copy()
+        n = self.n_nodes
+        rg, quat, x = q1[0:3], q1[3:7], q1[7:].reshape(n, 3)
+        vg, wb, v = u1[0:3], u1[3:6], u1[6:].reshape(n, 3)
+        c = carry
+        if not c.slow_valid:
+            water = kernel_inputs(self.hull, self.boat_cfg, self.waves, t, g=self.g)
+            slow_loads(rg, quat, vg, wb, *water, self.mass, self.inertia, c.hydro, c.a, c.m_t,
+                       c.m_t_inv, c.i_tot)
+            c.slow_valid = True
+        root = self._root_rows(self.ship.state(t), self.ship.state(t + dt), dt)
+        params = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, c.i_tot)
+        ok = multirate_step(dt, n_steps, rg, quat, x, vg, wb, v, params, root, c.jac, c.info,
+                            *kernel_inputs(self.hull, self.boat_cfg, self.waves, t + dt,
+                                           g=self.g),
+                            self.mass, self.inertia, c.hydro, c.a, c.m_t, c.m_t_inv, c.i_tot,
+                            c.f_end, c.end)
+        if not ok:
+            c.invalidate()
+            raise FloatingPointError('implicit boom step: Newton did not converge')
+        c.end_t = t + dt
         return q1, u1
 
     def kernel_params(self, payout: float, payout_rate: float, hooked: bool,
@@ -342,7 +362,7 @@ class LaunchSystem:
         return rows
 
     def evaluate_fast(self, t: float, q: np.ndarray, u: np.ndarray, r: Inputs,
-                      slow: SlowEvaluation) -> Evaluation:
+                      slow: SlowEvaluation, carry=None) -> Evaluation:
         """
         Return what :meth:`evaluate` gives away from contact, from compiled parts (outputs).
 
@@ -350,29 +370,34 @@ class LaunchSystem:
         (found at this q and the speeds before the closing half-kick of the outer step). No
         contact geometry (``contact`` is None): away from contact :meth:`clearance` has it.
         """
-        from .kernels import fast_forces
         ship = self.ship.state(t)
         root = self._root_rows(ship)
-        params = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, slow.i_tot)
         r_g, quat, nodes, v_g, w_b, v_nodes = self.split(q, u)
         n = self.n_nodes
-        f = np.empty((n, 3))
-        fb = np.empty(8)
-        fast_forces(0.0, r_g, quat, np.ascontiguousarray(nodes), v_g, w_b,
-                    np.ascontiguousarray(v_nodes), params, root, f, fb)
         hydro = slow.hydro
         udot = np.empty(self.nu)
-        udot[0:3] = slow.m_t_inv @ (fb[0:3] + hydro.force)
-        udot[3:6] = (fb[3:6] + hydro.torque) / slow.i_tot
-        udot[6:] = (f / self.boom.mass[:, None]).ravel()
-        rot = quat_to_matrix(quat)
-        d = r_g + rot @ self.hook_b - nodes[-1]
-        length = float(fb[7])
-        e = d / length
-        v_hook = v_g + rot @ cross(w_b, self.hook_b)
-        rate = float(e @ (v_hook - v_nodes[-1]))
+        if carry is not None and carry.end_t == t:
+            end = carry.end            # found by the compiled outer step at this state
+            udot[0:6] = end[0:6]
+            udot[6:] = (carry.f_end / self.boom.mass[:, None]).ravel()
+            tension, length, rate, e = float(end[6]), float(end[7]), float(end[8]), end[9:12]
+        else:
+            from .kernels import fast_forces
+            params = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, slow.i_tot)
+            f = np.empty((n, 3))
+            fb = np.empty(8)
+            fast_forces(0.0, r_g, quat, np.ascontiguousarray(nodes), v_g, w_b,
+                        np.ascontiguousarray(v_nodes), params, root, f, fb)
+            udot[0:3] = slow.m_t_inv @ (fb[0:3] + hydro.force)
+            udot[3:6] = (fb[3:6] + hydro.torque) / slow.i_tot
+            udot[6:] = (f / self.boom.mass[:, None]).ravel()
+            rot = quat_to_matrix(quat)
+            length = float(fb[7])
+            e = (r_g + rot @ self.hook_b - nodes[-1]) / length
+            v_hook = v_g + rot @ cross(w_b, self.hook_b)
+            tension, rate = float(fb[6]), float(e @ (v_hook - v_nodes[-1]))
         slack = not r.hooked or length <= r.payout_at(t)
-        sl = SlingForce(float(fb[6]), length, rate, e, slack)
+        sl = SlingForce(tension, length, rate, e.copy(), slack)
         bx = np.vstack([root[0], nodes])
         bv = np.vstack([root[1], v_nodes])
         return Evaluation(udot, ship, sl, hydro, None, np.zeros(len(self.contact_points)), bx, bv)
@@ -441,5 +466,5 @@ class LaunchSystem:
         return float(ke + pe)
 
 
-__all__ = ['LaunchSystem', 'Inputs', 'Evaluation', 'ChainCache', 'generalized_active_forces',
+__all__ = ['LaunchSystem', 'Inputs', 'Evaluation', 'generalized_active_forces',
            'gyroscopic']

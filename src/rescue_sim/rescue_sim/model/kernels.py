@@ -440,6 +440,9 @@ def warm_up() -> None:
     chain_steps(1, 1e-3, np.array([1.0, 0.0, -2.0]), np.array([1.0, 0.0, 0.0, 0.0]), x,
                 np.zeros(3), np.zeros(3), np.zeros((n, 3)), p, root, np.eye(3),
                 np.zeros((3 * n + 3, 3 * n + 3)), np.zeros(4))
+    from .multirate_kernel import mass_data
+    mass_data(np.eye(3), np.zeros(6), 1.0, np.ones(3), np.empty((3, 3)), np.empty((3, 3)),
+              np.empty(3))
     fast_forces(0.0, np.array([1.0, 0.0, -2.0]), np.array([1.0, 0.0, 0.0, 0.0]), x,
                 np.zeros(3), np.zeros(3), np.zeros((n, 3)), p, root, np.zeros((n, 3)),
                 np.zeros(8))

@@ -132,6 +132,7 @@ class Simulation:
         self.dt_contact = c.substep if c.substep is not None else contact_substep(
             scenario.boat.mass, self.system.e_star, c.radius)
         self._names = [f'p{i}' for i in range(len(self.system.contact_points))]
+        self._target_sea: tuple[Sea, float] | None = None
         self.reset()
 
     # -- set-up --------------------------------------------------------------------------
@@ -289,6 +290,9 @@ class Simulation:
         t_end = s.t + (self.output_interval if duration is None else duration)
         full = True
         while t_end - s.t > 1e-12:
+            if self._target_sea is not None and s.t >= self._target_sea[1]:
+                self._install_sea(self._target_sea[0])
+                self._target_sea = None
             fine = self._near_contact(self.dt_outer if self.fast else self.dt)
             use_fast = self.fast is not None and not fine
             scheme = self.fast if use_fast else self.scheme
@@ -334,7 +338,7 @@ class Simulation:
             self._update_phase(ev.hydro.buoyancy)
         if not full:
             self.last = self.system.evaluate_fast(s.t, s.q, s.u, self._inputs(s.t),
-                                                  self.fast.last)
+                                                  self.fast.last, self.fast.carry)
             if self._gap.size:
                 self._gap, self._rate = self.system.clearance(s.t, s.q, s.u)
                 self._schedule_gap_check(s.u)
@@ -410,9 +414,14 @@ class Simulation:
     def set_sea(self, sea: Sea, ramp_time: float = 0.0) -> None:
         """Blend a new sea in over ``ramp_time`` [s] from now (linear superposition)."""
         blended = self.sea.blend_to(sea, self.s.t, ramp_time)
-        self.sea = blended
-        self.system.waves = blended.waves
-        self.system.ship = blended.ship
+        self._install_sea(blended)
+        # Once the ramp is over the blend equals the new sea: swap it in (compiled loads).
+        self._target_sea = (sea, self.s.t + ramp_time) if blended is not sea else None
+
+    def _install_sea(self, sea: Sea) -> None:
+        self.sea = sea
+        self.system.waves = sea.waves
+        self.system.ship = sea.ship
         self._reset_schemes()
 
     # -- outputs -------------------------------------------------------------------------
