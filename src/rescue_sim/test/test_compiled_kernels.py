@@ -72,6 +72,15 @@ def test_compiled_output_evaluation_matches_numpy():
     assert b.sling.rate == pytest.approx(a.sling.rate, rel=1e-9, abs=1e-12)
     assert np.allclose(a.boom_x, b.boom_x, rtol=0, atol=1e-14)
     assert a.sling.tension > 1e4 and np.abs(a.udot[6:]).max() > 1e-3
+    # The end-of-step outputs of the compiled outer step (sim.last) at the same state: the
+    # boat hangs in air, so the loads found before the closing half-kick differ only by air
+    # drag at a speed 10 ms of slow acceleration apart.
+    c = sim.last
+    assert sim.fast.carry.end_t == s.t
+    assert np.allclose(a.udot, c.udot, rtol=1e-7, atol=1e-7 * np.abs(a.udot).max())
+    assert c.sling.tension == pytest.approx(a.sling.tension, rel=1e-12)
+    assert c.sling.rate == pytest.approx(a.sling.rate, rel=1e-9, abs=1e-12)
+    assert np.allclose(a.sling.direction, c.sling.direction, rtol=0, atol=1e-14)
 
 
 @pytest.mark.parametrize('ramp', [0.0, 30.0])

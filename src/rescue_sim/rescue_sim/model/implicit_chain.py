@@ -37,7 +37,7 @@ COLOURS = 5
 #: Velocity perturbation of the finite-difference Jacobian [m/s].
 JAC_DELTA = 1e-6
 #: Newton converged when the largest mid-step speed correction is below this [m/s].
-NEWTON_TOL = 1e-10
+NEWTON_TOL = 1e-8
 #: The Jacobian is rebuilt when an iteration shrinks the correction by less than this.
 SLOW_CONTRACTION = 0.02
 #: Most Newton iterations allowed in a step.

@@ -324,17 +324,25 @@ class LaunchSystem:
             water = kernel_inputs(self.hull, self.boat_cfg, self.waves, t, g=self.g)
             slow_loads(rg, quat, vg, wb, *water, self.mass, self.inertia, c.hydro, c.a, c.m_t,
                        c.m_t_inv, c.i_tot)
+            st = self.ship.state(t)
+            c.ship[0] = [st.position, st.velocity, st.acceleration, st.omega, st.alpha,
+                         st.euler, np.zeros(3)]
+            c.ship_rot[0] = st.rotation
             c.slow_valid = True
-        root = self._root_rows(self.ship.state(t), self.ship.state(t + dt), dt)
         params = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, c.i_tot)
-        ok = multirate_step(dt, n_steps, rg, quat, x, vg, wb, v, params, root, c.jac, c.info,
+        ok = multirate_step(dt, n_steps, rg, quat, x, vg, wb, v, params, c.jac, c.info,
+                            c.ship[0], c.ship_rot[0], *self.ship.kernel_arrays(t + dt),
+                            self.root_ship, self.tangent_ship,
                             *kernel_inputs(self.hull, self.boat_cfg, self.waves, t + dt,
                                            g=self.g),
                             self.mass, self.inertia, c.hydro, c.a, c.m_t, c.m_t_inv, c.i_tot,
-                            c.f_end, c.end)
+                            c.ship[1], c.ship_rot[1], c.root, c.f_end, c.end)
         if not ok:
             c.invalidate()
             raise FloatingPointError('implicit boom step: Newton did not converge')
+        self.ship.remember(t + dt, c.ship[1], c.ship_rot[1])
+        c.ship[0] = c.ship[1]
+        c.ship_rot[0] = c.ship_rot[1]
         c.end_t = t + dt
         return q1, u1
 
@@ -371,18 +379,19 @@ class LaunchSystem:
         contact geometry (``contact`` is None): away from contact :meth:`clearance` has it.
         """
         ship = self.ship.state(t)
-        root = self._root_rows(ship)
         r_g, quat, nodes, v_g, w_b, v_nodes = self.split(q, u)
         n = self.n_nodes
         hydro = slow.hydro
         udot = np.empty(self.nu)
         if carry is not None and carry.end_t == t:
+            root = carry.root[2:4]     # the root at the end of the compiled outer step
             end = carry.end            # found by the compiled outer step at this state
             udot[0:6] = end[0:6]
             udot[6:] = (carry.f_end / self.boom.mass[:, None]).ravel()
             tension, length, rate, e = float(end[6]), float(end[7]), float(end[8]), end[9:12]
         else:
             from .kernels import fast_forces
+            root = self._root_rows(ship)
             params = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, slow.i_tot)
             f = np.empty((n, 3))
             fb = np.empty(8)

@@ -428,24 +428,14 @@ __all__ = ['fast_forces', 'set_inputs', 'ship_state_kernel', 'sphere_gaps', 'boo
 
 
 def warm_up() -> None:
-    """Compile (or load from numba's cache) the fast-path kernels on a tiny case."""
-    from .implicit_chain import chain_steps
-    n = 2
-    p = np.zeros(20 + 3 * n)
-    p[0], p[3], p[4], p[6], p[8], p[12:16] = 1.0, 9.81, 1.0, 1.0, 1.0, [1.0, 1.0, 1.0, 1.0]
-    p[16], p[17], p[20 + 2 * n:] = 0.5, 9.81, 1.0
-    x = np.array([[0.5, 0.0, 0.0], [1.0, 0.0, 0.0]])
-    root = np.zeros((15, 3))
-    root[4, 0] = root[6, 0] = root[14, 0] = 1.0
-    chain_steps(1, 1e-3, np.array([1.0, 0.0, -2.0]), np.array([1.0, 0.0, 0.0, 0.0]), x,
-                np.zeros(3), np.zeros(3), np.zeros((n, 3)), p, root, np.eye(3),
-                np.zeros((3 * n + 3, 3 * n + 3)), np.zeros(4))
-    from .multirate_kernel import mass_data
-    mass_data(np.eye(3), np.zeros(6), 1.0, np.ones(3), np.empty((3, 3)), np.empty((3, 3)),
-              np.empty(3))
-    fast_forces(0.0, np.array([1.0, 0.0, -2.0]), np.array([1.0, 0.0, 0.0, 0.0]), x,
-                np.zeros(3), np.zeros(3), np.zeros((n, 3)), p, root, np.zeros((n, 3)),
-                np.zeros(8))
+    """Compile (or load from numba's cache) every kernel by running a short launch."""
+    from .reference_models import isolated
+    from .simulation import Simulation
+    sim = Simulation(isolated({'boom': {'model': 'flexible', 'nodes': 3},
+                               'sea': {'spectrum': 'regular', 'height': 1.0, 'period': 6.0},
+                               'output_rate': 20.0}))
+    sim.run(0.2)
+    sim.system.clearance(sim.time, sim.s.q, sim.s.u)
 
 
 @njit(cache=True)

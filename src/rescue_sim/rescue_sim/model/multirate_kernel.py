@@ -19,7 +19,7 @@ import math
 import numpy as np
 
 from .implicit_chain import chain_steps
-from .kernels import _cross, _quat_matrix, fast_forces, hydro_kernel, njit
+from .kernels import _cross, _quat_matrix, fast_forces, hydro_kernel, njit, ship_state_kernel
 
 
 @njit(cache=True)
@@ -53,17 +53,55 @@ def slow_loads(rg, quat, vg, wb, cols, area, geo, coef, amp, omega, kx, ky, k, c
 
 
 @njit(cache=True)
-def multirate_step(dt, n_fast, rg, quat, x, vg, wb, v, p, root, jac, info, cols, area, geo,
-                   coef, amp, omega, kx, ky, k, cb, sb, phase, depth, t1, max_eta, mass,
-                   inertia, hydro, a, m_t, m_t_inv, i_tot, f_end, end):
+def root_rows(ship_a, rot_a, ship_b, rot_b, root_ship, tangent_ship, dt, out):
+    """
+    Root rows (15, 3) of kernels.root_at from the ship's states at both ends of the step.
+
+    ship_a, ship_b (7, 3): rows of kernels.ship_state_kernel; root point p = O + R r, its
+    velocity v_O + w x (R r), tangent t = R t_s and its rate w x t (LaunchSystem.root_kinematics).
+    """
+    arm = np.empty(3)
+    wxa = np.empty(3)
+    for i in range(2):
+        ship = ship_a if i == 0 else ship_b
+        rot = rot_a if i == 0 else rot_b
+        for r in range(3):
+            arm[r] = rot[r, 0] * root_ship[0] + rot[r, 1] * root_ship[1] + rot[r, 2] * root_ship[2]
+            out[4 + 2 * i, r] = rot[r, 0] * tangent_ship[0] + rot[r, 1] * tangent_ship[1] \
+                + rot[r, 2] * tangent_ship[2]
+        _cross(ship[3], arm, wxa)
+        for r in range(3):
+            out[2 * i, r] = ship[0, r] + arm[r]
+            out[2 * i + 1, r] = ship[1, r] + wxa[r]
+            out[8 + 2 * i, r] = ship[0, r]
+            out[9 + 2 * i, r] = ship[1, r]
+            out[12 + i, r] = ship[3, r]
+        _cross(ship[3], out[4 + 2 * i], wxa)
+        for r in range(3):
+            out[5 + 2 * i, r] = wxa[r]
+    out[14, 0] = dt
+    out[14, 1] = 0.0
+    out[14, 2] = 0.0
+
+
+@njit(cache=True)
+def multirate_step(dt, n_fast, rg, quat, x, vg, wb, v, p, jac, info, ship_a, rot_a, amp_re,
+                   amp_im, omega_s, r0, r1, r2, root_ship, tangent_ship, cols, area, geo, coef,
+                   amp, omega, kx, ky, k, cb, sb, phase, depth, t1, max_eta, mass, inertia,
+                   hydro, a, m_t, m_t_inv, i_tot, ship_b, rot_b, root, f_end, end):
     """
     One outer step of dt (state in place); False when the chain's Newton failed.
 
     p: kernel parameters; i_tot (3), and p[13:16] with it, receive the new added inertia;
-    t1: the time at the end of the step (the wave arrays are for t1); the rest as in
-    :func:`slow_loads` and implicit_chain.chain_steps. f_end (N, 3) receives the fast node
-    forces at the end, ``end`` (12) the end-of-step outputs (module doc).
+    ship_a, rot_a: the ship at the start (kernels.ship_state_kernel rows); amp_re ... r2:
+    its RAO arrays and the ramp at t1, the end of the step; root_ship, tangent_ship: the boom
+    root and its tangent in the ship frame; the wave arrays are for t1; the rest as in
+    :func:`slow_loads` and implicit_chain.chain_steps. Out: ship_b, rot_b (the ship at t1),
+    root (15, 3) (kernels.root_at), f_end (N, 3) the fast node forces at the end, ``end`` (12)
+    the end-of-step outputs (module doc).
     """
+    ship_state_kernel(t1, amp_re, amp_im, omega_s, r0, r1, r2, ship_b, rot_b)
+    root_rows(ship_a, rot_a, ship_b, rot_b, root_ship, tangent_ship, dt, root)
     for r in range(3):
         vg[r] += 0.5 * dt * a[r]
         wb[r] += 0.5 * dt * a[3 + r]
@@ -117,6 +155,9 @@ class Carry:
         self.end = np.zeros(12)
         self.end_t = math.nan       # the time the end-of-step outputs belong to
         self.slow_valid = False
+        self.ship = np.zeros((2, 7, 3))     # ship rows at the start and (out) the end
+        self.ship_rot = np.zeros((2, 3, 3))
+        self.root = np.zeros((15, 3))
 
     def invalidate(self) -> None:
         """Forget the Jacobian and the slow loads (after a jump in the state or the inputs)."""

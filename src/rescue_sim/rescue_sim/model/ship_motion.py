@@ -186,20 +186,31 @@ class ShipMotion:
         self._cache = (t, st)
         return st
 
+    def kernel_arrays(self, t: float) -> tuple:
+        """(amp_re, amp_im, omega, r, r', r'') of kernels.ship_state_kernel at time t."""
+        return (self._amp_re, self._amp_im, self.waves.components.omega,
+                *self.waves.ramp_rates(t))
+
+    def remember(self, t: float, rows: np.ndarray, rot: np.ndarray) -> ShipState:
+        """Cache (and return) the state at t that compiled code found with ship_state_kernel."""
+        st = ShipState(rows[0].copy(), rot.copy(), rows[1].copy(), rows[3].copy(),
+                       rows[2].copy(), rows[4].copy(), rows[5].copy())
+        self._cache = (t, st)
+        return st
+
     def _state(self, t: float, compiled: bool | None = None) -> ShipState:
         amp = self._amplitudes
         if amp.shape[1] == 0:
             z3 = np.zeros(3)
             return ShipState(z3, np.eye(3), z3.copy(), z3.copy(), z3.copy(), z3.copy(),
                              z3.copy())
-        r, r1, r2 = self.waves.ramp_rates(t)
         if USE_COMPILED if compiled is None else compiled:
             from .kernels import ship_state_kernel
             rows = np.empty((7, 3))
             rot = np.empty((3, 3))
-            ship_state_kernel(t, self._amp_re, self._amp_im, self.waves.components.omega,
-                              r, r1, r2, rows, rot)
+            ship_state_kernel(t, *self.kernel_arrays(t), rows, rot)
             return ShipState(rows[0], rot, rows[1], rows[3], rows[2], rows[4], rows[5])
+        r, r1, r2 = self.waves.ramp_rates(t)
         w = self.waves.components.omega
         e = np.exp(-1j * w * t)
         x0, x1, x2 = (amp @ e).real, (amp @ (-1j * w * e)).real, (amp @ (-(w ** 2) * e)).real

@@ -133,6 +133,7 @@ class Simulation:
             scenario.boat.mass, self.system.e_star, c.radius)
         self._names = [f'p{i}' for i in range(len(self.system.contact_points))]
         self._target_sea: tuple[Sea, float] | None = None
+        self._near_key: tuple | None = None
         self.reset()
 
     # -- set-up --------------------------------------------------------------------------
@@ -251,8 +252,13 @@ class Simulation:
             return False
         if self.tracker.any_active():
             return True
+        key = self._near_key           # the gaps change only where they are recomputed
+        if key is not None and key[0] is self._gap and key[1] == dt:
+            return key[2]
         closing = np.maximum(self._rate, 0.0)
-        return bool(np.any(self._gap < closing * dt * 4 + 2e-3))
+        near = bool(np.any(self._gap < closing * dt * 4 + 2e-3))
+        self._near_key = (self._gap, dt, near)
+        return near
 
     def _contact_gaps(self, ev: Evaluation) -> tuple[np.ndarray, np.ndarray]:
         if ev.contact is None:
@@ -275,8 +281,7 @@ class Simulation:
 
     @staticmethod
     def _clearance_of(gaps: np.ndarray) -> float:
-        g = gaps[np.isfinite(gaps)]
-        return float(np.min(g)) if g.size else math.inf
+        return float(gaps.min()) if gaps.size else math.inf     # +inf: beyond the plate
 
     def advance(self, duration: float | None = None) -> Output:
         """
@@ -351,12 +356,15 @@ class Simulation:
         return [self.advance() for _ in range(n)]
 
     def _check(self, q: np.ndarray, u: np.ndarray) -> None:
+        speed = float(np.abs(u).max())        # NaN if any speed is NaN
+        if speed <= DIVERGED_SPEED and q[2] >= -DIVERGED_DEPTH and np.isfinite(q).all():
+            return
         check_finite_state('boat/boom coordinates q', q)
         check_finite_state('boat/boom speeds u', u)
-        if np.max(np.abs(u)) > DIVERGED_SPEED:
+        if speed > DIVERGED_SPEED:
             i = int(np.argmax(np.abs(u)))
             part = 'boat' if i < 6 else f'boom node {(i - 6) // 3 + 1}'
-            raise SimulationFault(f'diverged: speed {np.max(np.abs(u)):.3g} m/s in {part}')
+            raise SimulationFault(f'diverged: speed {speed:.3g} m/s in {part}')
         if q[2] < -DIVERGED_DEPTH:
             raise SimulationFault(f'diverged: boat {-q[2]:.3g} m below the surface')
 
