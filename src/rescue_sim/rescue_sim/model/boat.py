@@ -245,7 +245,7 @@ def kernel_inputs(hull, boat, waves, t, rho_w: float = RHO_WATER, rho_a: float =
     if getattr(hull, '_kernel_key', None) != key:
         hull._geo = np.concatenate([[hull.keel_z, hull.height, hull.length, hull.beam,
                                      hull.design_draft], hull.cross_section_areas,
-                                    hull.added_mass])
+                                    hull.added_mass, [boat.hull_columns[1]]])
         hull._coef = np.array([0.5 * rho_w * boat.drag_coefficient_water,
                                0.5 * rho_a * boat.drag_coefficient_air,
                                rho_w * boat.lift_coefficient, rho_w, g, PLAN_WET_DEPTH])

@@ -40,8 +40,10 @@ JAC_DELTA = 1e-6
 NEWTON_TOL = 1e-8
 #: The Jacobian is rebuilt when an iteration shrinks the correction by less than this.
 SLOW_CONTRACTION = 0.02
-#: Most Newton iterations allowed in a step.
-MAX_ITER = 12
+#: Most Newton iterations, and Jacobian rebuilds, allowed in a step (a jump in the imposed
+#: motion or the wire can take a few full Newton iterations).
+MAX_ITER = 25
+MAX_REBUILDS = 4
 
 
 @njit(cache=True)
@@ -198,14 +200,14 @@ def chain_steps(n_steps, h, rg, quat, x, vg, wb, v, p, root, m_t, jac, info):
         vm[:, :] = v0             # predictor: no acceleration (the light nodes ring)
         sm = s0 + 0.5 * h
         it = 0
-        rebuilt = False
+        rebuilds = 0
         prev = np.inf
         while True:
             if info[0] < 0.5:
                 _jacobian(sm, h, x0, v0, vm, rot, wb, p, root, mass, m_t, jac)
                 info[0] = 1.0
                 info[2] += 1
-                rebuilt = True
+                rebuilds += 1
             info[3] = _residual(sm, h, x0, v0, vm, rot, wb, p, root, mass, m_t, xm, f, res)
             band_solve(jac, BAND, res)
             big = 0.0
@@ -219,7 +221,7 @@ def chain_steps(n_steps, h, rg, quat, x, vg, wb, v, p, root, m_t, jac, info):
                 break
             if not (big == big) or it >= MAX_ITER:
                 return False
-            if big > SLOW_CONTRACTION * prev and not rebuilt:
+            if big > SLOW_CONTRACTION * prev and rebuilds < MAX_REBUILDS:
                 info[0] = 0.0
             prev = big
         worst = max(worst, it)

@@ -448,19 +448,32 @@ def _wave_eta(x, y, t, amp, omega, kx, ky, phase):
 
 
 @njit(cache=True)
-def _wave_point(x, y, z, t, amp, omega, kx, ky, k, cb, sb, phase, depth, cs, out):
+def _small_sincos(d):
+    """cos d and sin d; a Taylor series below |d| = 0.05 (error < 1e-16), else the library."""
+    if abs(d) >= 0.05:
+        return math.cos(d), math.sin(d)
+    d2 = d * d
+    c = 1 - d2 / 2 * (1 - d2 / 12 * (1 - d2 / 30 * (1 - d2 / 56)))
+    sn = d * (1 - d2 / 6 * (1 - d2 / 20 * (1 - d2 / 42 * (1 - d2 / 72))))
+    return c, sn
+
+
+@njit(cache=True)
+def _wave_point(z, ec, es, shift, gamma, amp, omega, k, cb, sb, depth, cs, out):
     """
     Elevation, its rate and Wheeler-stretched kinematics at one point (see waves.py).
 
-    cs (2, M): scratch for the cosines and sines (each computed once per component).
-    out: eta, eta_rate, vx, vy, vz, ax, ay, az.
+    The phase of component j at the point is that of a nearby point, cos/sin in ec, es,
+    advanced by shift * gamma[j] (small: the wet centroid above its column's bottom point).
+    cs (2, M): scratch for the cosines and sines. out: eta, eta_rate, vx, vy, vz, ax, ay, az.
     """
     m = amp.shape[0]
     eta = 0.0
     rate = 0.0
     for j in range(m):
-        th = kx[j] * x + ky[j] * y - omega[j] * t + phase[j]
-        c, s = math.cos(th), math.sin(th)
+        cd, sd = _small_sincos(shift * gamma[j])
+        c = ec[j] * cd - es[j] * sd
+        s = es[j] * cd + ec[j] * sd
         cs[0, j] = c
         cs[1, j] = s
         eta += amp[j] * c
@@ -496,12 +509,44 @@ def _wave_point(x, y, z, t, amp, omega, kx, ky, k, cb, sb, phase, depth, cs, out
 
 
 @njit(cache=True)
+def _grid_phases(r_g, rot, cols, ny, keel_z, t, omega, kx, ky, phase, ec, es, gamma):
+    """
+    cos and sin of every component's phase at every column's bottom point, (C, M) each.
+
+    The bottom points r_G + R (a_m, b_n, keel_z) form a tensor grid in the boat frame, so
+    exp(i theta) = exp(i theta_0) exp(i a_m alpha) exp(i b_n beta) with alpha = k . R e_x,
+    beta = k . R e_y (horizontal parts): 1 + nx + ny sines and cosines per component instead
+    of nx ny. gamma (M) receives k . R e_z, the phase per metre along the boat's z axis.
+    """
+    nc = cols.shape[0]
+    nx = nc // ny
+    m = omega.shape[0]
+    for j in range(m):
+        th0 = kx[j] * (r_g[0] + rot[0, 2] * keel_z) + ky[j] * (r_g[1] + rot[1, 2] * keel_z) \
+            - omega[j] * t + phase[j]
+        c0, s0 = math.cos(th0), math.sin(th0)
+        al = kx[j] * rot[0, 0] + ky[j] * rot[1, 0]
+        be = kx[j] * rot[0, 1] + ky[j] * rot[1, 1]
+        gamma[j] = kx[j] * rot[0, 2] + ky[j] * rot[1, 2]
+        for mx in range(nx):
+            ca, sa = math.cos(cols[mx * ny, 0] * al), math.sin(cols[mx * ny, 0] * al)
+            c1, s1 = c0 * ca - s0 * sa, s0 * ca + c0 * sa
+            for n in range(ny):
+                i = mx * ny + n
+                bb = cols[i, 1] * be
+                cbb, sbb = math.cos(bb), math.sin(bb)
+                ec[i, j] = c1 * cbb - s1 * sbb
+                es[i, j] = s1 * cbb + c1 * sbb
+
+
+@njit(cache=True)
 def hydro_kernel(r_g, rot, v_g, w_b, cols, area, geo, coef, amp, omega, kx, ky, k, cb, sb,
                  phase, depth, t, max_eta, out):
     """
     Compiled boat.hydro_loads (same equations, same order); see that function's doc.
 
-    geo: keel_z, height, length, beam, design_draft, A_x, A_y, A_z, added (6);
+    geo: keel_z, height, length, beam, design_draft, A_x, A_y, A_z, added (6), and the
+    number of columns across the beam (the columns are a tensor grid, x-major);
     coef: 1/2 rho_w C_Dw, 1/2 rho_a C_Da, rho_w C_L, rho_w, g, plan_wet_depth.
     out (16): force (3, world), torque (3, boat), added mass (6), buoyancy, volume,
     keel clearance, wetted fraction. ``amp`` already carries the ramp.
@@ -526,6 +571,9 @@ def hydro_kernel(r_g, rot, v_g, w_b, cols, area, geo, coef, amp, omega, kx, ky, 
     wp = np.empty(8)
     cs = np.empty((2, amp.shape[0]))
     eta = np.empty(nc)
+    ec = np.empty((0, 0))
+    es = np.empty((0, 0))
+    gamma = np.empty(0)
     if bw[low, 2] > max_eta + 1e-3:
         skip = True
         keel_clear = bw[low, 2] - _wave_eta(bw[low, 0], bw[low, 1], t, amp, omega, kx, ky, phase)
@@ -534,8 +582,17 @@ def hydro_kernel(r_g, rot, v_g, w_b, cols, area, geo, coef, amp, omega, kx, ky, 
     else:
         skip = False
         keel_clear = np.inf
+        m = amp.shape[0]
+        ec = np.empty((nc, m))
+        es = np.empty((nc, m))
+        gamma = np.empty(m)
+        _grid_phases(r_g, rot, cols, int(geo[14]), keel_z, t, omega, kx, ky, phase, ec, es,
+                     gamma)
         for i in range(nc):
-            eta[i] = _wave_eta(bw[i, 0], bw[i, 1], t, amp, omega, kx, ky, phase)
+            e = 0.0
+            for j in range(m):
+                e += amp[j] * ec[i, j]
+            eta[i] = e
             keel_clear = min(keel_clear, bw[i, 2] - eta[i])
     s = np.empty(nc)
     volume = 0.0
@@ -575,8 +632,8 @@ def hydro_kernel(r_g, rot, v_g, w_b, cols, area, geo, coef, amp, omega, kx, ky, 
         for r in range(3):
             vw[r] = v_g[r] + rot[r, 0] * wxc[0] + rot[r, 1] * wxc[1] + rot[r, 2] * wxc[2]
         if volume > 0:
-            _wave_point(r_g[0] + arm[0], r_g[1] + arm[1], r_g[2] + arm[2], t, amp, omega, kx,
-                        ky, k, cb, sb, phase, depth, cs, wp)
+            _wave_point(r_g[2] + arm[2], ec[i], es[i], s[i] / 2, gamma, amp, omega, k, cb, sb,
+                        depth, cs, wp)
             vw[0] -= wp[2]
             vw[1] -= wp[3]
             vw[2] -= wp[4]
