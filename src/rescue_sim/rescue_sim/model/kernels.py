@@ -449,7 +449,7 @@ def _wave_eta(x, y, t, amp, omega, kx, ky, phase):
 
 @njit(cache=True)
 def _small_sincos(d):
-    """cos d and sin d; a Taylor series below |d| = 0.05 (error < 1e-16), else the library."""
+    """Return (cos d, sin d): a Taylor series below |d| = 0.05 (error < 1e-16), else libm."""
     if abs(d) >= 0.05:
         return math.cos(d), math.sin(d)
     d2 = d * d
@@ -511,7 +511,7 @@ def _wave_point(z, ec, es, shift, gamma, amp, omega, k, cb, sb, depth, cs, out):
 @njit(cache=True)
 def _grid_phases(r_g, rot, cols, ny, keel_z, t, omega, kx, ky, phase, ec, es, gamma):
     """
-    cos and sin of every component's phase at every column's bottom point, (C, M) each.
+    Put the cosine and sine of each component's phase at each column's bottom point in ec, es.
 
     The bottom points r_G + R (a_m, b_n, keel_z) form a tensor grid in the boat frame, so
     exp(i theta) = exp(i theta_0) exp(i a_m alpha) exp(i b_n beta) with alpha = k . R e_x,
