@@ -87,7 +87,9 @@ class MultiRate(_CachedScheme):
     (:mod:`.implicit_chain`) integrate everything under the fast forces (boom strain and
     damping, the wire, gravity, the boat's gyroscopic term). Symplectic like Verlet; the
     costly water loads are evaluated once per outer step, and the boom's stiff modes do not
-    limit the step. Needs a flexible boom; contact is stepped by the single-rate Verlet scheme.
+    limit the step. Speed-dependent loads (drag) take the predicted end-of-step speeds, as in
+    :class:`Leapfrog`, which keeps a floating boat's drift second-order accurate. Needs a
+    flexible boom; contact is stepped by the single-rate Verlet scheme.
     """
 
     name = 'multirate'
@@ -120,7 +122,7 @@ class MultiRate(_CachedScheme):
             self.last = sys.slow_accelerations(t, q, u)
         u = u + 0.5 * dt * self.last.a
         q, u = sys.fast_steps(t, q, u, dt, n_sub, r, self.last, c)
-        self.last = sys.slow_accelerations(t + dt, q, u)
+        self.last = sys.slow_accelerations(t + dt, q, u + 0.5 * dt * self.last.a)
         u = u + 0.5 * dt * self.last.a
         return q, u, self.last
 

@@ -107,7 +107,13 @@ def multirate_step(dt, n_fast, rg, quat, x, vg, wb, v, p, jac, info, ship_a, rot
         wb[r] += 0.5 * dt * a[3 + r]
     if not chain_steps(n_fast, dt / n_fast, rg, quat, x, vg, wb, v, p, root, m_t, jac, info):
         return False
-    slow_loads(rg, quat, vg, wb, cols, area, geo, coef, amp, omega, kx, ky, k, cb, sb, phase,
+    # Speed-dependent loads (drag) at the predicted end-of-step speeds, as in Leapfrog.
+    vp = np.empty(3)
+    wp = np.empty(3)
+    for r in range(3):
+        vp[r] = vg[r] + 0.5 * dt * a[r]
+        wp[r] = wb[r] + 0.5 * dt * a[3 + r]
+    slow_loads(rg, quat, vp, wp, cols, area, geo, coef, amp, omega, kx, ky, k, cb, sb, phase,
                depth, t1, max_eta, mass, inertia, hydro, a, m_t, m_t_inv, i_tot)
     for r in range(3):
         p[13 + r] = i_tot[r]
