@@ -112,6 +112,25 @@ def _deviation(a, b):
             'mean_abs_z': float(np.mean(np.abs(d[:, 1])))}
 
 
+#: The paper's safe initial distances [boat widths] per sea state.
+PAPER_SAFE = {4: 2.0, 5: 2.5}
+
+
+def _paper_comparison(results: list) -> str:
+    """One sentence per sea state: ours against the paper's safe distance."""
+    parts = []
+    for r in results:
+        ours, paper = r['safe_distance_boat_widths'], PAPER_SAFE.get(r['sea_state'])
+        if paper is None:
+            continue
+        if ours == paper:
+            parts.append(f'sea state {r["sea_state"]} agrees ({ours} boat widths)')
+        else:
+            parts.append(f'in sea state {r["sea_state"]} the model finds {ours} boat widths, '
+                         f'the paper {paper}')
+    return '; '.join(parts) + '.'
+
+
 def experiment(name: str, duration: float = 14.0, *, fine_run: bool = True) -> dict:
     """Trajectory of a paper experiment against a fine run and the pendulum reference."""
     sc = load_scenario(CONFIG / f'{name}.yaml')
@@ -260,7 +279,8 @@ def write_markdown(res: dict) -> None:
              'Boat CG relative to the ship in y (horizontal, port +) and z. Deviations are '
              'ours minus the reference [m]: "max" is the signed largest, "mean abs" the mean '
              'absolute deviation, as in the paper\'s Tables 3 and 4. The finer run is the '
-             'same model with the outer step 5x and the substep 2x smaller (whole run); the '
+             'same model with the outer step 5x and the implicit boom step 4x smaller '
+             '(whole run); the '
              'pendulum is an independent rigid-davit point-mass model on the moving davit '
              'head, compared while the boat hangs and is lowered, before it touches the water. '
              'The paper\'s own errors (0.11/0.12 m and 0.09/0.14 m) are against experiments.',
@@ -304,7 +324,7 @@ def write_markdown(res: dict) -> None:
                   '', '| sea state | safe distance (ours) | paper | runs |', '|---|---|---|---|']
         for r in data:
             lines.append(f'| {r["sea_state"]} | {r["safe_distance_boat_widths"]} boat widths | '
-                         f'{ {4: 2.0, 5: 2.5}.get(r["sea_state"], "-") } | {r["runs"]} |')
+                         f'{PAPER_SAFE.get(r["sea_state"], "-")} | {r["runs"]} |')
         meta = json.loads(sd.read_text())
         runs = meta.get('runs', [])
         seeds = len({r['seed'] for r in runs})
@@ -314,14 +334,13 @@ def write_markdown(res: dict) -> None:
                   'reaches the ship\'s side while hanging, lowering, waterborne on the hook or in '
                   'the 2 s after the release (later, a released boat motors away; the model\'s '
                   'Morison drag would drift an idle boat toward the ship in these seas).', '',
-                  'How it compares with the paper: sea state 5 agrees (2.5 boat widths); in sea '
-                  'state 4 the model finds 1.75, one step below the paper\'s 2.0. We did not tune '
-                  'anything to the paper. The answer depends on choices the paper does not give: '
-                  'the ship\'s GM (we take 1.5 m, roll period 14.5 s), its roll damping (8 %), '
-                  'the davit geometry (boom 20 m aft of midship, 15 degrees elevation, keel 5 m '
-                  'above water at the start), the lowering speed (the LSA minimum) and the number '
-                  'of random seas (a 10-seed estimate cannot resolve a contact probability below '
-                  'about 10 %).',
+                  'How it compares with the paper: ' + _paper_comparison(meta['results'])
+                  + ' We did not tune anything to the paper. The answer depends on choices '
+                  'the paper does not give: the ship\'s GM (we take 1.5 m, roll period 14.5 s), '
+                  'its roll damping (8 %), the davit geometry (boom 20 m aft of midship, 15 '
+                  'degrees elevation, keel 5 m above water at the start), the lowering speed (the '
+                  f'LSA minimum) and the number of random seas (a {seeds}-seed estimate cannot '
+                  f'resolve a contact probability below about {100 / max(seeds, 1):.0f} %).',
                   '', '![safe distance](figures/safe_distance.png)', '']
     (DOCS / 'validation.md').write_text('\n'.join(lines))
 
