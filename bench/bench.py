@@ -3,7 +3,8 @@
 Run through ``bench/run`` (it activates the workspace). Prints a table and writes
 ``bench/results.json``. Every figure is the median of ``--repeats`` runs, each in a fresh
 subprocess (so peak memory is per case); the pure-numpy single-rate path is measured in the
-same run as the baseline of the compiled multi-rate path.
+same run as the baseline of the compiled multi-rate path, and a fine-step run of the same
+model (outer step / 5, implicit boom step / 4) is the accuracy reference.
 """
 from __future__ import annotations
 
@@ -24,6 +25,7 @@ CONFIG = HERE.parent / 'src' / 'rescue_sim' / 'config'
 def _case(args) -> dict:
     """Run one headless case in this process and return its figures."""
     import numpy as np
+    import rescue_sim.model.simulation as simmod
     from rescue_sim.model import load_scenario, Simulation, with_overrides
     from rescue_sim.model.kane_assembly import Inputs
     sc = load_scenario(args.scenario)
@@ -31,6 +33,11 @@ def _case(args) -> dict:
     if args.nodes:
         over['boom'] = {'nodes': args.nodes}
     sc = with_overrides(sc, over)
+    if args.fine:
+        # The same model with the outer step 5x and the implicit boom step 4x smaller.
+        chain = Simulation(sc).fast.substep
+        sc = with_overrides(sc, {'step': chain / 4})
+        simmod.OUTER_STEP /= 5
     sim = Simulation(sc)
     sim.advance()                                  # compile / warm caches
     n_out = int(round(args.duration * sc.output_rate))
@@ -46,20 +53,22 @@ def _case(args) -> dict:
     for _ in range(k):
         sim.system.evaluate(sim.time, sim.s.q, sim.s.u, r)
     rhs_us = (time.perf_counter() - t1) / k * 1e6
-    substeps = None
+    chain_steps = jac = None
     if sim.fast is not None:
-        substeps = int(np.ceil(sim.dt_outer / sim.dt - 1e-9))
+        chain_steps = steps * int(np.ceil(sim.dt_outer / sim.fast.substep - 1e-9)) / sim_time
+        jac = sim.fast.carry.info[2] / (sim_time + sim.output_interval)
     traj = np.array([o.boat_position for o in outs])
     np.save(args.save, traj) if args.save else None
     return {'real_time_factor': sim_time / wall, 'wall_s': wall, 'sim_s': sim_time,
-            'rhs_us': rhs_us, 'steps_per_sim_s': steps / sim_time,
-            'substeps_per_sim_s': (steps * substeps / sim_time) if substeps else None,
+            'us_per_step': wall / steps * 1e6, 'rhs_us': rhs_us,
+            'steps_per_sim_s': steps / sim_time, 'chain_steps_per_sim_s': chain_steps,
+            'jacobians_per_sim_s': jac,
             'peak_rss_mb': resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
             'phase': outs[-1].phase}
 
 
 def run_case(scenario: Path, integrator: str, nodes: int | None, duration: float,
-             repeats: int, save: str | None = None) -> dict:
+             repeats: int, save: str | None = None, fine: bool = False) -> dict:
     """Median figures of ``repeats`` subprocess runs of one case."""
     runs = []
     for i in range(repeats):
@@ -67,6 +76,8 @@ def run_case(scenario: Path, integrator: str, nodes: int | None, duration: float
                '--integrator', integrator, '--duration', str(duration)]
         if nodes:
             cmd += ['--nodes', str(nodes)]
+        if fine:
+            cmd += ['--fine']
         if save and i == 0:
             cmd += ['--save', save]
         out = subprocess.run(cmd, capture_output=True, text=True, check=True)
@@ -133,6 +144,7 @@ def main() -> int:
     p.add_argument('--nodes', type=int)
     p.add_argument('--duration', type=float, default=20.0, help='simulated seconds per case')
     p.add_argument('--save', help=argparse.SUPPRESS)
+    p.add_argument('--fine', action='store_true', help=argparse.SUPPRESS)
     p.add_argument('--repeats', type=int, default=3)
     p.add_argument('--live-seconds', type=float, default=10.0)
     p.add_argument('--quick', action='store_true', help='short runs, one repeat')
@@ -151,24 +163,35 @@ def main() -> int:
              ('default (numpy baseline)', CONFIG / 'default.yaml', 'verlet', None),
              ('paper_exp2', CONFIG / 'paper_exp2.yaml', 'multirate', None)]
     cases += [(f'default N={n}', CONFIG / 'default.yaml', 'multirate', n) for n in (5, 10, 20, 40)]
+    cases += [('default (fine-step reference)', CONFIG / 'default.yaml', 'multirate', None)]
     for name, sc, integ, n in cases:
+        fine = 'fine-step' in name
         dur = args.duration if integ == 'multirate' else min(args.duration, 3.0)
-        save = str(tmp / f'bench_{integ}.npy') if name.startswith('default') and n is None \
-            else None
-        res = run_case(sc, integ, n, dur, args.repeats, save)
+        save = None
+        if name.startswith('default') and n is None:
+            save = str(tmp / f'bench_{"fine" if fine else integ}.npy')
+        res = run_case(sc, integ, n, dur, 1 if fine else args.repeats, save, fine)
         results['cases'][name] = res
         rows.append((name, res))
-        print(f'{name:26s} RTF {res["real_time_factor"]:7.2f}  rhs {res["rhs_us"]:6.0f} us  '
-              f'steps/s {res["steps_per_sim_s"]:8.0f}  peak {res["peak_rss_mb"]:5.0f} MB',
-              flush=True)
+        chain = res['chain_steps_per_sim_s']
+        print(f'{name:30s} RTF {res["real_time_factor"]:7.2f}  {res["us_per_step"]:7.0f} us/step'
+              f'  steps/s {res["steps_per_sim_s"]:6.0f}  chain steps/s '
+              f'{chain if chain is not None else 0:5.0f}  numpy rhs {res["rhs_us"]:4.0f} us  '
+              f'peak {res["peak_rss_mb"]:4.0f} MB', flush=True)
     base = results['cases']['default (numpy baseline)']['real_time_factor']
     fast = results['cases']['default']['real_time_factor']
     results['speedup_multirate_vs_numpy'] = fast / base
-    # Trajectory difference between the fast path and the fine-step numpy reference.
+    # Trajectory difference between the fast path and (a) the single-rate numpy reference at
+    # the explicit stable step over its short run, (b) the fine-step run over the whole launch.
     a, b = np.load(tmp / 'bench_multirate.npy'), np.load(tmp / 'bench_verlet.npy')
     m = min(len(a), len(b))
     results['trajectory_max_diff_m'] = float(np.max(np.abs(a[:m] - b[:m])))
     results['trajectory_compared_s'] = m / 50.0
+    f = np.load(tmp / 'bench_fine.npy')
+    m = min(len(a), len(f))
+    results['trajectory_vs_fine_max_diff_m'] = float(np.max(np.abs(a[:m] - f[:m])))
+    results['trajectory_vs_fine_mean_diff_m'] = float(np.mean(np.abs(a[:m] - f[:m])))
+    results['trajectory_vs_fine_compared_s'] = m / 50.0
     r5 = results['cases']['default N=5']['wall_s'] / results['cases']['default N=5']['sim_s']
     r40 = results['cases']['default N=40']['wall_s'] / results['cases']['default N=40']['sim_s']
     results['cost_ratio_N40_over_N5'] = r40 / r5
@@ -179,6 +202,11 @@ def main() -> int:
     print(f'boat trajectory, multi-rate vs numpy single-rate over '
           f'{results["trajectory_compared_s"]:.1f} s: max difference '
           f'{results["trajectory_max_diff_m"]:.2e} m')
+    print(f'boat trajectory, multi-rate vs the fine-step run (outer step / 5, boom step / 4) '
+          f'over {results["trajectory_vs_fine_compared_s"]:.1f} s (phase at the end: '
+          f'{results["cases"]["default"]["phase"]}): max '
+          f'{results["trajectory_vs_fine_max_diff_m"]:.2e} m, mean '
+          f'{results["trajectory_vs_fine_mean_diff_m"]:.2e} m')
     print(f'cost N=40 / N=5: {results["cost_ratio_N40_over_N5"]:.2f} (8x the nodes)')
     for lv in results['live']:
         print(f'live physics node at {lv["rate_hz"]:.0f} Hz: achieved {lv["achieved_hz"]:.1f} '
