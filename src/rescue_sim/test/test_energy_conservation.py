@@ -46,3 +46,15 @@ def test_multirate_matches_single_rate_reference():
         oa, ob = a.advance(), b.advance()
     assert np.max(np.abs(oa.boat_position - ob.boat_position)) < 1e-4
     assert np.max(np.abs(oa.boom_nodes - ob.boom_nodes)) < 1e-4
+
+
+def test_stiff_boom_takes_a_large_step_and_keeps_its_energy():
+    # N = 20: an explicit scheme would need steps below the boom's stability bound (tens of
+    # microseconds); the implicit chain steps take 5 ms and still conserve the energy.
+    sim, e_rest = _swinging('multirate', nodes=20)
+    assert sim.fast.substep >= 100 * sim.system.boom.stable_step()
+    e0 = _energy(sim)
+    swing = e0 - e_rest
+    assert swing > 50.0
+    drift = [abs(_energy(sim) - e0) for _ in sim.run(5.0)]
+    assert max(drift) / swing < 1e-4

@@ -11,7 +11,7 @@ The physics never knows which scheme runs: a scheme sees a system with ``evaluat
 - ``rk4``: classical Runge-Kutta, fourth order, four evaluations per step; the reference
   for accuracy checks.
 - ``multirate``: :class:`MultiRate`, the default with a flexible boom: slow water loads at
-  the outer step, compiled boom substeps inside (the fast path; ``verlet`` is the pure-numpy
+  the outer step, compiled implicit boom steps inside (the fast path; ``verlet`` is the pure-numpy
   path it is checked against).
 """
 from __future__ import annotations

@@ -273,7 +273,7 @@ class LaunchSystem:
         Boat accelerations from the slow loads (air and water) at (t, q, u).
 
         The mass data (translational mass with added mass, rotational inertia) are returned
-        too: the fast substeps hold them over the outer step.
+        too: the implicit chain steps hold them over the outer step.
         """
         r_g, quat, _, v_g, w_b, _ = self.split(q, u)
         rot = quat_to_matrix(quat)

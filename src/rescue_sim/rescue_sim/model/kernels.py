@@ -521,6 +521,8 @@ def _grid_phases(r_g, rot, cols, ny, keel_z, t, omega, kx, ky, phase, ec, es, ga
     nc = cols.shape[0]
     nx = nc // ny
     m = omega.shape[0]
+    cy = np.empty(ny)
+    sy = np.empty(ny)
     for j in range(m):
         th0 = kx[j] * (r_g[0] + rot[0, 2] * keel_z) + ky[j] * (r_g[1] + rot[1, 2] * keel_z) \
             - omega[j] * t + phase[j]
@@ -528,15 +530,16 @@ def _grid_phases(r_g, rot, cols, ny, keel_z, t, omega, kx, ky, phase, ec, es, ga
         al = kx[j] * rot[0, 0] + ky[j] * rot[1, 0]
         be = kx[j] * rot[0, 1] + ky[j] * rot[1, 1]
         gamma[j] = kx[j] * rot[0, 2] + ky[j] * rot[1, 2]
+        for n in range(ny):
+            cy[n] = math.cos(cols[n, 1] * be)
+            sy[n] = math.sin(cols[n, 1] * be)
         for mx in range(nx):
             ca, sa = math.cos(cols[mx * ny, 0] * al), math.sin(cols[mx * ny, 0] * al)
             c1, s1 = c0 * ca - s0 * sa, s0 * ca + c0 * sa
             for n in range(ny):
                 i = mx * ny + n
-                bb = cols[i, 1] * be
-                cbb, sbb = math.cos(bb), math.sin(bb)
-                ec[i, j] = c1 * cbb - s1 * sbb
-                es[i, j] = s1 * cbb + c1 * sbb
+                ec[i, j] = c1 * cy[n] - s1 * sy[n]
+                es[i, j] = s1 * cy[n] + c1 * sy[n]
 
 
 @njit(cache=True)
