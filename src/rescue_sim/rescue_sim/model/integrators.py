@@ -107,19 +107,24 @@ class MultiRate(_CachedScheme):
         self.carry.invalidate()
 
     def step(self, t: float, q: np.ndarray, u: np.ndarray, dt: float, r):
-        """Advance (q, u) over the outer step dt; return (q, u, slow evaluation at t + dt)."""
+        """
+        Advance (q, u) over the outer step dt; return (q, u, slow loads at t + dt).
+
+        The slow loads are a SlowEvaluation, or the compiled path's Carry (the same
+        attributes through Carry.slow_evaluation(); ``buoyancy`` directly).
+        """
         sys, c = self.system, self.carry
         n_sub = max(1, int(np.ceil(dt / self.substep - 1e-9)))
         if sys.outer_step_compiles():
             q, u = sys.multirate_step(t, q, u, dt, n_sub, r, c)
-            self.last = c.slow_evaluation()
-            return q, u, self.last
+            self.last = None           # the carry holds the slow loads (c.slow_evaluation())
+            return q, u, c
         # The same step with the pieces called from Python (a blended sea has no compiled
         # twin of its water loads).
+        if self.last is None:
+            self.last = c.slow_evaluation() if c.slow_valid else sys.slow_accelerations(t, q, u)
         c.slow_valid = False
         c.end_t = math.nan
-        if self.last is None:
-            self.last = sys.slow_accelerations(t, q, u)
         u = u + 0.5 * dt * self.last.a
         q, u = sys.fast_steps(t, q, u, dt, n_sub, r, self.last, c)
         self.last = sys.slow_accelerations(t + dt, q, u + 0.5 * dt * self.last.a)

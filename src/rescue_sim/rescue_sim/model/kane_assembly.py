@@ -68,6 +68,11 @@ class Evaluation:
     boom_x: np.ndarray
     boom_v: np.ndarray
 
+    @property
+    def buoyancy(self) -> float:
+        """Vertical buoyancy [N]."""
+        return self.hydro.buoyancy
+
 
 @dataclass
 class SlowEvaluation:
@@ -78,6 +83,11 @@ class SlowEvaluation:
     m_t_inv: np.ndarray
     i_tot: np.ndarray
     hydro: HydroLoads
+
+    @property
+    def buoyancy(self) -> float:
+        """Vertical buoyancy [N]."""
+        return self.hydro.buoyancy
 
 
 def gyroscopic(omega_b: np.ndarray, inertia: np.ndarray) -> np.ndarray:
@@ -370,7 +380,7 @@ class LaunchSystem:
         return rows
 
     def evaluate_fast(self, t: float, q: np.ndarray, u: np.ndarray, r: Inputs,
-                      slow: SlowEvaluation, carry=None) -> Evaluation:
+                      slow: SlowEvaluation | None, carry=None) -> Evaluation:
         """
         Return what :meth:`evaluate` gives away from contact, from compiled parts (outputs).
 
@@ -381,9 +391,10 @@ class LaunchSystem:
         ship = self.ship.state(t)
         r_g, quat, nodes, v_g, w_b, v_nodes = self.split(q, u)
         n = self.n_nodes
-        hydro = slow.hydro
         udot = np.empty(self.nu)
         if carry is not None and carry.end_t == t:
+            from .boat import loads_from_array
+            hydro = loads_from_array(carry.hydro)
             root = carry.root[2:4]     # the root at the end of the compiled outer step
             end = carry.end            # found by the compiled outer step at this state
             udot[0:6] = end[0:6]
@@ -391,6 +402,8 @@ class LaunchSystem:
             tension, length, rate, e = float(end[6]), float(end[7]), float(end[8]), end[9:12]
         else:
             from .kernels import fast_forces
+            slow = slow if slow is not None else carry.slow_evaluation()
+            hydro = slow.hydro
             root = self._root_rows(ship)
             params = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, slow.i_tot)
             f = np.empty((n, 3))
@@ -407,8 +420,10 @@ class LaunchSystem:
             tension, rate = float(fb[6]), float(e @ (v_hook - v_nodes[-1]))
         slack = not r.hooked or length <= r.payout_at(t)
         sl = SlingForce(tension, length, rate, e.copy(), slack)
-        bx = np.vstack([root[0], nodes])
-        bv = np.vstack([root[1], v_nodes])
+        bx = np.empty((n + 1, 3))
+        bx[0], bx[1:] = root[0], nodes
+        bv = np.empty((n + 1, 3))
+        bv[0], bv[1:] = root[1], v_nodes
         return Evaluation(udot, ship, sl, hydro, None, np.zeros(len(self.contact_points)), bx, bv)
 
     def _sphere_geometry(self, q: np.ndarray, u: np.ndarray, ship: ShipState) -> ContactGeometry:

@@ -171,6 +171,11 @@ class Carry:
         self.slow_valid = False
         self.end_t = math.nan
 
+    @property
+    def buoyancy(self) -> float:
+        """Vertical buoyancy [N] at the end of the last step."""
+        return float(self.hydro[12])
+
     def slow_evaluation(self):
         """Return the carried slow loads as a kane_assembly.SlowEvaluation (copies)."""
         from .boat import loads_from_array

@@ -22,7 +22,7 @@ from ._checks import check_finite_state, ScenarioError, SimulationFault
 from .contact import contact_substep, ContactEvent, ContactTracker
 from .integrators import create_scheme, MultiRate
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
-from .rotations import quat_from_euler, quat_from_matrix, quat_to_matrix
+from .rotations import quat_from_euler, quat_to_matrix
 from .sea import Sea
 from .winch import CommandError, HOIST, HOLD, Hook, LOWER, RELEASE, Winch
 
@@ -76,6 +76,12 @@ class Output:
     max_contact_force: float
     min_clearance: float
     message: str = ''
+
+
+def _ship_quaternion(ship) -> np.ndarray:
+    """Quaternion (w >= 0) of the ship's R = Rz(yaw) Ry(pitch) Rx(roll), from its angles."""
+    q = quat_from_euler(*ship.euler)
+    return -q if q[0] < 0 else q
 
 
 @dataclass
@@ -276,7 +282,8 @@ class Simulation:
         if not math.isfinite(gap) or gap <= 0:
             self._gap_due = self.s.t
             return
-        speed = float(np.linalg.norm(u[0:3]) + 3.0 * np.linalg.norm(u[3:6])) + SIDE_SPEED
+        speed = math.sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) + 3.0 * math.sqrt(
+            u[3] * u[3] + u[4] * u[4] + u[5] * u[5]) + SIDE_SPEED
         self._gap_due = self.s.t + 0.5 * gap / speed
 
     @staticmethod
@@ -340,7 +347,7 @@ class Simulation:
                     if fine or self.tracker.any_active():
                         self.accel_samples.append(AccelSample(s.t, ev.udot[0:3].copy()))
             s.min_clearance = min(s.min_clearance, self._clearance_of(self._gap))
-            self._update_phase(ev.hydro.buoyancy)
+            self._update_phase(ev.buoyancy)
         if not full:
             self.last = self.system.evaluate_fast(s.t, s.q, s.u, self._inputs(s.t),
                                                   self.fast.last, self.fast.carry)
@@ -441,7 +448,7 @@ class Simulation:
         ship = ev.ship
         return Output(
             time=s.t, steps=s.steps, phase=s.phase,
-            ship_position=ship.position.copy(), ship_quaternion=quat_from_matrix(ship.rotation),
+            ship_position=ship.position.copy(), ship_quaternion=_ship_quaternion(ship),
             ship_velocity=ship.velocity.copy(), ship_omega=ship.omega.copy(),
             ship_euler=ship.euler.copy(),
             boat_position=r_g.copy(), boat_quaternion=quat.copy(), boat_velocity=v_g.copy(),
