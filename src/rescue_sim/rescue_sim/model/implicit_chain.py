@@ -36,8 +36,9 @@ BAND = 8
 COLOURS = 5
 #: Velocity perturbation of the finite-difference Jacobian [m/s].
 JAC_DELTA = 1e-6
-#: Newton converged when the largest mid-step speed correction is below this [m/s].
-NEWTON_TOL = 1e-8
+#: Newton converged when the largest mid-step speed correction is below this [m/s]; what
+#: remains is the contraction (below SLOW_CONTRACTION, typically 1e-3) times this.
+NEWTON_TOL = 1e-6
 #: The Jacobian is rebuilt when an iteration shrinks the correction by less than this.
 SLOW_CONTRACTION = 0.02
 #: Most Newton iterations, and Jacobian rebuilds, allowed in a step (a jump in the imposed
