@@ -1,11 +1,17 @@
 """
-Compiled inner loop of the multi-rate scheme: boom, wire and boat under the fast forces.
+Compiled twins (numba) of the numpy physics the fast path needs, one function each.
 
-The physics is the same as :mod:`.boom`, :mod:`.sling` and
-:meth:`LaunchSystem.evaluate` (the pure-numpy path the tests compare against); this module
-only re-states the fast part in loops numba can compile. Fast forces: boom strain and
-dissipation, node gravity, the wire on the tip and on the hook, the boat's weight and
-gyroscopic term. The ship's imposed motion over one outer step is the cubic Hermite
+- fast forces (:func:`fast_forces` from :func:`boom_forces`, :func:`wire_force`,
+  :func:`boat_torque`): the same equations as :mod:`.boom`, :mod:`.sling` and
+  :meth:`LaunchSystem.evaluate`: boom strain and dissipation, node gravity, the wire on the
+  tip and on the hook, the boat's weight and gyroscopic term;
+- the imposed root motion over an outer step (:func:`root_at`);
+- the ship's RAO sums (:func:`ship_state_kernel`, twin of ShipMotion._state);
+- the sphere-to-side gaps (:func:`sphere_gaps`, twin of ShipSide.geometry);
+- the air and water loads (:func:`hydro_kernel`, twin of boat.hydro_loads).
+
+The numpy code stays the reference: the tests hold every twin to it. The implicit chain
+steps and the whole outer step are in :mod:`.implicit_chain` and :mod:`.multirate_kernel`. The ship's imposed motion over one outer step is the cubic Hermite
 between its exact states at the two ends (continuous in position and velocity from step
 to step; error O(dt^4 d4x/dt4), about 1e-9 m for dt = 20 ms).
 
