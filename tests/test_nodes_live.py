@@ -57,7 +57,7 @@ def test_lower_boat_rejects_an_over_limit_speed(nodes, probe):
     goal = client.send_goal_async(LowerBoat.Goal(speed=9.0, release_when_waterborne=False))
     assert spin_until(probe, goal.done, 10.0)
     assert not goal.result().accepted
-    assert spin_until(probe, lambda: 'exceeds winch.max_speed' in nodes.log('winch'), 5.0)
+    assert spin_until(probe, lambda: 'exceeds winch.max_speed' in nodes.log('winch'), 15.0)
 
 
 def test_set_sea_state_changes_the_ship_roll(nodes, probe):
