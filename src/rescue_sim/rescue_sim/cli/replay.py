@@ -3,7 +3,8 @@
 
 Messages go out as the CDR bytes stored in the bag, in recording order, paced by their
 recorded times divided by ``--rate``; /clock follows the recorded simulation time, so RViz or
-Foxglove (use_sim_time) shows the run as it happened.
+Foxglove (use_sim_time) shows the run as it happened. It starts when a first subscriber has
+matched (or after 10 s without one), so a viewer started just before sees the run from t = 0.
 """
 from __future__ import annotations
 
@@ -11,6 +12,18 @@ import os
 from pathlib import Path
 import sys
 import time
+
+
+#: Longest wait [s] for a first subscriber before the replay starts regardless.
+MATCH_WAIT = 10.0
+
+
+def _wait_for_subscribers(pubs: list, timeout: float) -> None:
+    """Wait until some publisher has a matched subscriber (then a moment for the others)."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline and not any(p.get_subscription_count() for p in pubs):
+        time.sleep(0.05)
+    time.sleep(0.5)
 
 
 def replay(bag: str, rate: float) -> int:
@@ -34,7 +47,7 @@ def replay(bag: str, rate: float) -> int:
                 kind = TOPICS[c.topic].qos if c.topic in TOPICS else 'reliable'
                 pubs[c.topic] = node.create_publisher(msg_class(c.msgtype), c.topic,
                                                       QOS['tf' if c.topic == '/tf' else kind])
-            time.sleep(1.0)                         # let subscribers match
+            _wait_for_subscribers(list(pubs.values()), MATCH_WAIT)
             start_wall, start_bag = time.monotonic(), None
             for conn, t_ns, raw in reader.messages():
                 if start_bag is None:
