@@ -11,9 +11,10 @@ Compiled twins (numba) of the numpy physics the fast path needs, one function ea
 - the air and water loads (:func:`hydro_kernel`, twin of boat.hydro_loads).
 
 The numpy code stays the reference: the tests hold every twin to it. The implicit chain
-steps and the whole outer step are in :mod:`.implicit_chain` and :mod:`.multirate_kernel`. The ship's imposed motion over one outer step is the cubic Hermite
-between its exact states at the two ends (continuous in position and velocity from step
-to step; error O(dt^4 d4x/dt4), about 1e-9 m for dt = 20 ms).
+steps and the whole outer step are in :mod:`.implicit_chain` and :mod:`.multirate_kernel`.
+The ship's imposed motion over one outer step is the cubic Hermite between its exact states
+at the two ends (continuous in position and velocity from step to step; error
+O(dt^4 d4x/dt4), about 1e-9 m for dt = 20 ms).
 
 State layout (as in kane_assembly): rg (3), quat (4), x (N, 3); vg (3), wb (3), v (N, 3).
 """
