@@ -53,14 +53,26 @@ def _case(args) -> dict:
     for _ in range(k):
         sim.system.evaluate(sim.time, sim.s.q, sim.s.u, r)
     rhs_us = (time.perf_counter() - t1) / k * 1e6
-    chain_steps = jac = None
+    chain_steps = jac = fast_rhs_us = None
     if sim.fast is not None:
+        # Cost of one compiled fast-force evaluation (what each Newton iteration pays).
+        from rescue_sim.model.kernels import fast_forces
+        sysm, n = sim.system, sim.system.n_nodes
+        q, u = sim.s.q, sim.s.u
+        x, v = np.ascontiguousarray(q[7:].reshape(n, 3)), np.ascontiguousarray(u[6:].reshape(n, 3))
+        p = sysm.kernel_params(sim.winch.payout, 0.0, not sim.hook.released, sim.fast.carry.i_tot)
+        root = sysm._root_rows(sysm.ship.state(sim.time))
+        f, fb = np.empty((n, 3)), np.empty(8)
+        t1 = time.perf_counter()
+        for _ in range(20 * k):
+            fast_forces(0.0, q[0:3], q[3:7], x, u[0:3], u[3:6], v, p, root, f, fb)
+        fast_rhs_us = (time.perf_counter() - t1) / (20 * k) * 1e6
         chain_steps = steps * int(np.ceil(sim.dt_outer / sim.fast.substep - 1e-9)) / sim_time
         jac = sim.fast.carry.info[2] / (sim_time + sim.output_interval)
     traj = np.array([o.boat_position for o in outs])
     np.save(args.save, traj) if args.save else None
     return {'real_time_factor': sim_time / wall, 'wall_s': wall, 'sim_s': sim_time,
-            'us_per_step': wall / steps * 1e6, 'rhs_us': rhs_us,
+            'us_per_step': wall / steps * 1e6, 'rhs_us': rhs_us, 'fast_rhs_us': fast_rhs_us,
             'steps_per_sim_s': steps / sim_time, 'chain_steps_per_sim_s': chain_steps,
             'jacobians_per_sim_s': jac,
             'peak_rss_mb': resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
@@ -176,8 +188,9 @@ def main() -> int:
         chain = res['chain_steps_per_sim_s']
         print(f'{name:30s} RTF {res["real_time_factor"]:7.2f}  {res["us_per_step"]:7.0f} us/step'
               f'  steps/s {res["steps_per_sim_s"]:6.0f}  chain steps/s '
-              f'{chain if chain is not None else 0:5.0f}  numpy rhs {res["rhs_us"]:4.0f} us  '
-              f'peak {res["peak_rss_mb"]:4.0f} MB', flush=True)
+              f'{chain if chain is not None else 0:5.0f}  rhs numpy {res["rhs_us"]:4.0f} us, '
+              f'compiled {res["fast_rhs_us"] or 0:4.1f} us  peak {res["peak_rss_mb"]:4.0f} MB',
+              flush=True)
     base = results['cases']['default (numpy baseline)']['real_time_factor']
     fast = results['cases']['default']['real_time_factor']
     results['speedup_multirate_vs_numpy'] = fast / base

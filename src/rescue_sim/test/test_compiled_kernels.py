@@ -131,3 +131,15 @@ def test_sphere_gaps_kernel_matches_numpy_geometry():
         assert np.allclose(ra, rb, rtol=1e-12, atol=1e-12)
         near += int(np.any(ga[fin] < 1.0))
     assert near > 5                   # the check saw spheres close to the side
+
+
+def test_numba_cache_follows_every_compiled_source():
+    # numba does not recompile a cached caller when a jitted callee in another file changes;
+    # the cache folder is keyed on all compiled sources, so each must be listed.
+    from pathlib import Path
+    from rescue_sim.model import kernels
+    model = Path(kernels.__file__).resolve().parent
+    jitted = {p.name for p in model.glob('*.py') if '@njit' in p.read_text()}
+    assert jitted == set(kernels.COMPILED_SOURCES)
+    folder = kernels.cache_dir()
+    assert folder.parent.name == '__pycache__' and folder.name.startswith('numba-')

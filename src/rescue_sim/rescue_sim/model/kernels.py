@@ -20,12 +20,38 @@ State layout (as in kane_assembly): rg (3), quat (4), x (N, 3); vg (3), wb (3), 
 """
 from __future__ import annotations
 
+import hashlib
 import math
+import os
+from pathlib import Path
 
 import numpy as np
 
+#: The files whose compiled functions call one another (their caches must move together).
+COMPILED_SOURCES = ('kernels.py', 'implicit_chain.py', 'multirate_kernel.py')
+
+
+def cache_dir() -> Path:
+    """
+    Return numba's cache folder for this version of the compiled sources.
+
+    numba recompiles a cached function when its own file changes, not when a jitted function
+    it calls from another file does (multirate_step carries compiled copies of chain_steps and
+    hydro_kernel), so a stale cache would run old code. One folder per hash of all the
+    compiled sources makes every change start from a clean cache.
+    """
+    here = Path(__file__).resolve().parent
+    digest = hashlib.sha1()
+    for name in COMPILED_SOURCES:
+        digest.update((here / name).read_bytes())
+    return here / '__pycache__' / f'numba-{digest.hexdigest()[:16]}'
+
+
 try:
+    import numba
     from numba import njit
+    if not os.environ.get('NUMBA_CACHE_DIR'):     # an explicit choice of the user wins
+        numba.config.CACHE_DIR = str(cache_dir())
     HAVE_NUMBA = True
 except ImportError:  # pragma: no cover - numba is in requirements.txt
     HAVE_NUMBA = False
