@@ -1,0 +1,40 @@
+"""A new sea blended in mid-run: continuous ship motion, no fault, the compiled path after."""
+import math
+
+import numpy as np
+
+from rescue_sim.model import load_scenario, Sea, Simulation, with_overrides
+from rescue_sim.resources import default_scenario_path
+
+
+def _scenario(**sea):
+    sc = load_scenario(default_scenario_path())
+    return with_overrides(sc, {'winch': {'mode': 'hold'}, **({'sea': sea} if sea else {})})
+
+
+def test_blended_sea_is_continuous_and_hands_back_to_the_compiled_step():
+    sc = _scenario()
+    sim = Simulation(sc)
+    sim.run(4.0)
+    new = Sea.from_scenario(_scenario(spectrum='regular', height=3.0, period=14.5,
+                                      sea_state=None, direction=-math.pi / 2))
+    t0 = sim.time
+    sim.set_sea(new, ramp_time=2.0)
+    assert not sim.system.outer_step_compiles()          # the blend runs the Python path
+    outs = sim.run(6.0)
+    assert sim.system.waves is new.waves and sim.system.ship is new.ship
+    assert sim.system.outer_step_compiles()
+    pos = np.array([o.ship_position for o in outs])
+    vel = np.array([o.ship_velocity for o in outs])
+    dt = sim.output_interval
+    # The ship's velocity integrates to its position through the ramp (trapezoid rule; the
+    # half-cosine ramp's acceleration jumps at its ends, so no derivative test there). Without
+    # the ramp's rate in the velocity the step error is 2.7 cm here.
+    step = pos[1:] - pos[:-1]
+    trapezoid = 0.5 * (vel[1:] + vel[:-1]) * dt
+    assert np.max(np.abs(step - trapezoid)) < 1e-4
+    roll = np.array([o.ship_euler[0] for o in outs])
+    assert np.max(np.abs(np.diff(roll))) < 0.02            # no jump in roll either
+    assert all(o.phase == 'hanging' for o in outs)
+    assert all(np.isfinite(o.tension) and o.tension > 1e4 for o in outs)
+    assert outs[-1].time > t0 + 5.9
