@@ -463,12 +463,16 @@ __all__ = ['fast_forces', 'set_inputs', 'ship_state_kernel', 'sphere_gaps', 'boo
 def warm_up() -> None:
     """Compile (or load from numba's cache) every kernel by running a short launch."""
     from .reference_models import isolated
+    from .sea import Sea
     from .simulation import Simulation
-    sim = Simulation(isolated({'boom': {'model': 'flexible', 'nodes': 3},
-                               'sea': {'spectrum': 'regular', 'height': 1.0, 'period': 6.0},
-                               'output_rate': 20.0}))
+    sc = isolated({'boom': {'model': 'flexible', 'nodes': 3},
+                   'sea': {'spectrum': 'regular', 'height': 1.0, 'period': 6.0},
+                   'output_rate': 20.0})
+    sim = Simulation(sc)
     sim.run(0.2)
     sim.system.clearance(sim.time, sim.s.q, sim.s.u)
+    sim.set_sea(Sea.from_scenario(sc), ramp_time=0.1)     # the Python-orchestrated path
+    sim.run(0.2)
 
 
 @njit(cache=True)
