@@ -185,11 +185,12 @@ def main() -> int:
         res = run_case(sc, integ, n, dur, 1 if fine else args.repeats, save, fine)
         results['cases'][name] = res
         rows.append((name, res))
-        chain = res['chain_steps_per_sim_s']
+        chain, fast_rhs = res['chain_steps_per_sim_s'], res['fast_rhs_us']
+        chain = f'{chain:5.0f}' if chain is not None else '    -'
+        fast_rhs = f'{fast_rhs:4.1f} us' if fast_rhs is not None else '   -   '
         print(f'{name:30s} RTF {res["real_time_factor"]:7.2f}  {res["us_per_step"]:7.0f} us/step'
-              f'  steps/s {res["steps_per_sim_s"]:6.0f}  chain steps/s '
-              f'{chain if chain is not None else 0:5.0f}  rhs numpy {res["rhs_us"]:4.0f} us, '
-              f'compiled {res["fast_rhs_us"] or 0:4.1f} us  peak {res["peak_rss_mb"]:4.0f} MB',
+              f'  steps/s {res["steps_per_sim_s"]:6.0f}  chain steps/s {chain}  rhs numpy '
+              f'{res["rhs_us"]:4.0f} us, compiled {fast_rhs}  peak {res["peak_rss_mb"]:4.0f} MB',
               flush=True)
     base = results['cases']['default (numpy baseline)']['real_time_factor']
     fast = results['cases']['default']['real_time_factor']
