@@ -147,6 +147,31 @@ def live_rate(rate: float, seconds: float) -> dict:
             'jitter_p99_ms': float(np.percentile(jitter, 99)) if jitter.size else None}
 
 
+def plot(results: dict, path: Path) -> Path:
+    """PNG: real-time factor and cost per step against the boom's node count."""
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    ns = [5, 10, 20, 40]
+    cases = [results['cases'][f'default N={n}'] for n in ns]
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
+    a.plot(ns, [c['real_time_factor'] for c in cases], 'o-', label='multi-rate (compiled)')
+    a.axhline(100, color='grey', ls='--', lw=0.8, label='target, N = 10')
+    a.axhline(30, color='grey', ls=':', lw=0.8, label='target, N = 40')
+    a.set(xlabel='boom nodes N', ylabel='real-time factor', ylim=(0, None),
+          title='Headless speed, default launch (one core)')
+    a.set_xticks(ns, [str(n) for n in ns])
+    a.legend(fontsize=8)
+    b.plot(ns, [c['wall_s'] / c['sim_s'] * 1e3 for c in cases], 'o-')
+    b.set(xlabel='boom nodes N', ylabel='wall ms per simulated s',
+          ylim=(0, None), title=f'Cost N=40 / N=5: {results["cost_ratio_N40_over_N5"]:.2f}')
+    b.set_xticks(ns, [str(n) for n in ns])
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
 def main() -> int:
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
@@ -234,7 +259,7 @@ def main() -> int:
     results['targets'] = targets
     print('targets: ' + ', '.join(f'{k}: {"met" if v else "NOT met"}' for k, v in targets.items()))
     (HERE / 'results.json').write_text(json.dumps(results, indent=2))
-    print(f'wrote {HERE / "results.json"}')
+    print(f'wrote {HERE / "results.json"} and {plot(results, HERE / "scaling.png")}')
     return 0
 
 
