@@ -1,0 +1,21 @@
+"""The fast path's work per simulated second, counted (speed itself is for bench/run)."""
+import pytest
+
+from rescue_sim.model import load_scenario, Simulation, with_overrides
+from rescue_sim.resources import default_scenario_path
+
+
+@pytest.mark.parametrize('nodes', [10, 40])
+def test_outer_steps_chain_steps_and_jacobians_stay_few(nodes):
+    sc = with_overrides(load_scenario(default_scenario_path()), {'boom': {'nodes': nodes}})
+    sim = Simulation(sc)
+    outs = sim.run(14.0)                       # hanging, lowering, water entry, release
+    assert outs[-1].phase == 'released'
+    carry = sim.fast.carry
+    # One outer step per 20 ms output interval, four 5 ms implicit boom steps in each,
+    # whatever N is: the boom's stiffness no longer sets the step.
+    assert outs[-1].steps == round(14.0 * sc.output_rate) and sim.dt_outer == 0.02
+    assert sim.fast.substep == pytest.approx(0.005)
+    # The simplified Newton method keeps its Jacobian for many steps and converges fast.
+    assert carry.info[2] / 14.0 < 20            # Jacobian builds per simulated second
+    assert carry.info[1] <= 8                   # Newton iterations in the last call's worst step
