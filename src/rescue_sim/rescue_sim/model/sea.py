@@ -11,12 +11,12 @@ keeps it, since the stiff boom root turns any mismatch into force.
 from __future__ import annotations
 
 from dataclasses import dataclass
-import math
 
 import numpy as np
 
 from .ship_motion import rotation_zyx, ShipMotion, ShipState
-from .waves import components_from_sea, WaveComponents, WaveField, WaveKinematics
+from .waves import (components_from_sea, half_cosine_ramp, WaveComponents, WaveField,
+                    WaveKinematics)
 
 
 @dataclass
@@ -63,14 +63,7 @@ class _BlendedField:
 
     def weights(self, t: float) -> tuple[float, float, float]:
         """Ramp r(t) and its first two time derivatives."""
-        x = (t - self.t0) / self.ramp_time
-        if x <= 0:
-            return 0.0, 0.0, 0.0
-        if x >= 1:
-            return 1.0, 0.0, 0.0
-        w = math.pi / self.ramp_time
-        return (0.5 * (1 - math.cos(math.pi * x)), 0.5 * w * math.sin(math.pi * x),
-                0.5 * w * w * math.cos(math.pi * x))
+        return half_cosine_ramp(t, self.t0, self.ramp_time)
 
     def ramp(self, t: float) -> float:
         return 1.0

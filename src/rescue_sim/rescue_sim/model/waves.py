@@ -166,6 +166,24 @@ class WaveKinematics:
     eta_rate: np.ndarray
 
 
+def half_cosine_ramp(t: float, t0: float, duration: float) -> tuple[float, float, float]:
+    """
+    Half-cosine ramp r = (1 - cos(pi x)) / 2, x = (t - t0) / duration, and dr/dt, d2r/dt2.
+
+    0 before t0, 1 from t0 + duration on (and for a duration <= 0).
+    """
+    if duration <= 0:
+        return 1.0, 0.0, 0.0
+    x = (t - t0) / duration
+    if x >= 1:
+        return 1.0, 0.0, 0.0
+    if x <= 0:
+        return 0.0, 0.0, 0.0
+    w = math.pi / duration
+    return (0.5 * (1 - math.cos(math.pi * x)), 0.5 * w * math.sin(math.pi * x),
+            0.5 * w * w * math.cos(math.pi * x))
+
+
 class WaveField:
     """
     A linear sea: a component list, a depth and an optional start-up ramp.
@@ -207,19 +225,11 @@ class WaveField:
 
     def ramp(self, t: float) -> float:
         """Return the ramp factor in [0, 1] at time t [s]."""
-        if self.ramp_time <= 0 or t >= self.ramp_time:
-            return 1.0
-        if t <= 0:
-            return 0.0
-        return 0.5 * (1 - math.cos(math.pi * t / self.ramp_time))
+        return half_cosine_ramp(t, 0.0, self.ramp_time)[0]
 
     def ramp_rates(self, t: float) -> tuple[float, float, float]:
         """Return the ramp factor and its first two time derivatives [1/s, 1/s^2]."""
-        if self.ramp_time <= 0 or t >= self.ramp_time or t <= 0:
-            return self.ramp(t), 0.0, 0.0
-        w = math.pi / self.ramp_time
-        x = w * t
-        return 0.5 * (1 - math.cos(x)), 0.5 * w * math.sin(x), 0.5 * w * w * math.cos(x)
+        return half_cosine_ramp(t, 0.0, self.ramp_time)
 
     def _theta(self, x: np.ndarray, y: np.ndarray, t: float) -> np.ndarray:
         c = self.components
@@ -291,4 +301,4 @@ class WaveField:
 
 __all__ = ['dispersion_k', 'dispersion_omega', 'group_velocity', 'pierson_moskowitz', 'jonswap',
            'WaveComponents', 'WaveField', 'WaveKinematics', 'calm', 'regular', 'irregular',
-           'components_from_sea']
+           'components_from_sea', 'half_cosine_ramp']
