@@ -161,7 +161,6 @@ class LaunchSystem:
         self.nq = 7 + 3 * self.n_nodes
         self.nu = 6 + 3 * self.n_nodes
         self.damping = True      # structural and wire damping (tests switch it off)
-        self._root_cache: dict = {}      # id(ShipState) -> (state, root kinematics)
         self._params: np.ndarray | None = None
 
     # -- layout ------------------------------------------------------------------------
@@ -172,16 +171,9 @@ class LaunchSystem:
 
     def root_kinematics(self, ship: ShipState):
         """Imposed root position, velocity, acceleration and root tangent and its rate."""
-        cached = self._root_cache.get(id(ship))
-        if cached is not None and cached[0] is ship:
-            return cached[1]
         p, v, a = ship.points(self.root_ship[None, :])
         t0 = ship.rotation @ self.tangent_ship
-        out = (p[0], v[0], a[0], t0, cross(ship.omega, t0))
-        if len(self._root_cache) > 3:
-            self._root_cache.clear()
-        self._root_cache[id(ship)] = (ship, out)
-        return out
+        return p[0], v[0], a[0], t0, cross(ship.omega, t0)
 
     def tip(self, q: np.ndarray, u: np.ndarray, ship: ShipState) -> tuple[np.ndarray, np.ndarray]:
         """Boom tip position and velocity (world)."""
@@ -305,9 +297,7 @@ class LaunchSystem:
         root = self._root_rows(self.ship.state(t), self.ship.state(t + dt), dt)
         params = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, slow.i_tot)
         q1, u1 = q.copy(), u.copy()
-        n = self.n_nodes
-        rg, quat, x = q1[0:3], q1[3:7], q1[7:].reshape(n, 3)
-        vg, wb, v = u1[0:3], u1[3:6], u1[6:].reshape(n, 3)
+        rg, quat, x, vg, wb, v = self.split(q1, u1)
         ok = chain_steps(n_steps, dt / n_steps, rg, quat, x, vg, wb, v, params, root, slow.m_t,
                          chain.jac, chain.info)
         if not ok:
@@ -326,18 +316,14 @@ class LaunchSystem:
         from .boat import kernel_inputs
         from .multirate_kernel import multirate_step, slow_loads
         q1, u1 = q.copy(), u.copy()
-        n = self.n_nodes
-        rg, quat, x = q1[0:3], q1[3:7], q1[7:].reshape(n, 3)
-        vg, wb, v = u1[0:3], u1[3:6], u1[6:].reshape(n, 3)
+        rg, quat, x, vg, wb, v = self.split(q1, u1)
         c = carry
         if not c.slow_valid:
             water = kernel_inputs(self.hull, self.boat_cfg, self.waves, t, g=self.g)
             slow_loads(rg, quat, vg, wb, *water, self.mass, self.inertia, c.hydro, c.a, c.m_t,
                        c.m_t_inv, c.i_tot)
             st = self.ship.state(t)
-            c.ship[0] = [st.position, st.velocity, st.acceleration, st.omega, st.alpha,
-                         st.euler, np.zeros(3)]
-            c.ship_rot[0] = st.rotation
+            c.ship[0], c.ship_rot[0] = st.rows(), st.rotation
             c.slow_valid = True
         params = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, c.i_tot)
         ok = multirate_step(dt, n_steps, rg, quat, x, vg, wb, v, params, c.jac, c.info,
@@ -369,14 +355,11 @@ class LaunchSystem:
     def _root_rows(self, start: ShipState, end: ShipState | None = None,
                    dt: float = 1.0) -> np.ndarray:
         """Imposed kinematics (15, 3) over [t, t + dt] for the compiled kernels (root_at)."""
+        from .multirate_kernel import root_rows
+        end = end if end is not None else start
         rows = np.empty((15, 3))
-        for i, ship in enumerate((start, end if end is not None else start)):
-            p0, v0, _, t0, t0_rate = self.root_kinematics(ship)
-            rows[2 * i], rows[2 * i + 1] = p0, v0
-            rows[4 + 2 * i], rows[5 + 2 * i] = t0, t0_rate
-            rows[8 + 2 * i], rows[9 + 2 * i] = ship.position, ship.velocity
-            rows[12 + i] = ship.omega
-        rows[14] = (dt, 0.0, 0.0)
+        root_rows(start.rows(), start.rotation, end.rows(), end.rotation, self.root_ship,
+                  self.tangent_ship, dt, rows)
         return rows
 
     def evaluate_fast(self, t: float, q: np.ndarray, u: np.ndarray, r: Inputs,

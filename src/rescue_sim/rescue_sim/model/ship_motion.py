@@ -91,20 +91,22 @@ class ShipState:
     alpha: np.ndarray
     euler: np.ndarray
 
+    @classmethod
+    def from_rows(cls, rows: np.ndarray, rotation: np.ndarray) -> 'ShipState':
+        """Build the state held in kernels.ship_state_kernel's rows (7, 3), as views of them."""
+        return cls(rows[0], rotation, rows[1], rows[3], rows[2], rows[4], rows[5])
+
+    def rows(self) -> np.ndarray:
+        """Return the state laid out as kernels.ship_state_kernel's 7 x 3 (last one unused)."""
+        return np.array([self.position, self.velocity, self.acceleration, self.omega,
+                         self.alpha, self.euler, np.zeros(3)])
+
     def points(self, r_ship: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """
         Position, velocity, acceleration (world) of ship-fixed points r_ship (N, 3).
 
         v = v_O + w x r, a = a_O + alpha x r + w x (w x r) with r = R r_ship.
         """
-        r_ship = np.asarray(r_ship, dtype=float)
-        if r_ship.size == 3:
-            r = (self.rotation @ r_ship.reshape(3)).reshape(1, 3)
-            w = self.omega
-            wr = cross(w, r[0])
-            v = self.velocity + wr
-            a = self.acceleration + cross(self.alpha, r[0]) + cross(w, wr)
-            return self.position + r, v.reshape(1, 3), a.reshape(1, 3)
         r = np.atleast_2d(r_ship) @ self.rotation.T
         w = self.omega
         v = self.velocity + cross(w, r)
@@ -193,8 +195,7 @@ class ShipMotion:
 
     def remember(self, t: float, rows: np.ndarray, rot: np.ndarray) -> ShipState:
         """Cache (and return) the state at t that compiled code found with ship_state_kernel."""
-        st = ShipState(rows[0].copy(), rot.copy(), rows[1].copy(), rows[3].copy(),
-                       rows[2].copy(), rows[4].copy(), rows[5].copy())
+        st = ShipState.from_rows(rows.copy(), rot.copy())
         self._cache = (t, st)
         return st
 
@@ -209,7 +210,7 @@ class ShipMotion:
             rows = np.empty((7, 3))
             rot = np.empty((3, 3))
             ship_state_kernel(t, *self.kernel_arrays(t), rows, rot)
-            return ShipState(rows[0], rot, rows[1], rows[3], rows[2], rows[4], rows[5])
+            return ShipState.from_rows(rows, rot)
         r, r1, r2 = self.waves.ramp_rates(t)
         w = self.waves.components.omega
         e = np.exp(-1j * w * t)
