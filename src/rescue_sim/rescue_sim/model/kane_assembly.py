@@ -367,40 +367,33 @@ class LaunchSystem:
         """
         Return what :meth:`evaluate` gives away from contact, from compiled parts (outputs).
 
-        The fast forces come from kernels.fast_forces, the air and water loads from ``slow``
-        (found at this q and the speeds before the closing half-kick of the outer step). No
+        The fast forces come from multirate_kernel.end_outputs (at the end of the compiled
+        outer step, or here), the air and water loads from ``slow`` or the carry (found at
+        this q and the predicted end-of-step speeds). No
         contact geometry (``contact`` is None): away from contact :meth:`clearance` has it.
         """
         ship = self.ship.state(t)
         r_g, quat, nodes, v_g, w_b, v_nodes = self.split(q, u)
         n = self.n_nodes
-        udot = np.empty(self.nu)
         if carry is not None and carry.end_t == t:
             from .boat import loads_from_array
             hydro = loads_from_array(carry.hydro)
             root = carry.root[2:4]     # the root at the end of the compiled outer step
-            end = carry.end            # found by the compiled outer step at this state
-            udot[0:6] = end[0:6]
-            udot[6:] = (carry.f_end / self.boom.mass[:, None]).ravel()
-            tension, length, rate, e = float(end[6]), float(end[7]), float(end[8]), end[9:12]
+            end, f_end = carry.end, carry.f_end    # found by that step at this state
         else:
-            from .kernels import fast_forces
+            from .multirate_kernel import end_outputs
             slow = slow if slow is not None else carry.slow_evaluation()
             hydro = slow.hydro
             root = self._root_rows(ship)
             params = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, slow.i_tot)
-            f = np.empty((n, 3))
-            fb = np.empty(8)
-            fast_forces(0.0, r_g, quat, np.ascontiguousarray(nodes), v_g, w_b,
-                        np.ascontiguousarray(v_nodes), params, root, f, fb)
-            udot[0:3] = slow.m_t_inv @ (fb[0:3] + hydro.force)
-            udot[3:6] = (fb[3:6] + hydro.torque) / slow.i_tot
-            udot[6:] = (f / self.boom.mass[:, None]).ravel()
-            rot = quat_to_matrix(quat)
-            length = float(fb[7])
-            e = (r_g + rot @ self.hook_b - nodes[-1]) / length
-            v_hook = v_g + rot @ cross(w_b, self.hook_b)
-            tension, rate = float(fb[6]), float(e @ (v_hook - v_nodes[-1]))
+            f_end, end = np.empty((n, 3)), np.empty(12)
+            end_outputs(0.0, r_g, quat, np.ascontiguousarray(nodes), v_g, w_b,
+                        np.ascontiguousarray(v_nodes), params, root,
+                        np.concatenate([hydro.force, hydro.torque]), slow.m_t_inv, f_end, end)
+        udot = np.empty(self.nu)
+        udot[0:6] = end[0:6]
+        udot[6:] = (f_end / self.boom.mass[:, None]).ravel()
+        tension, length, rate, e = float(end[6]), float(end[7]), float(end[8]), end[9:12]
         slack = not r.hooked or length <= r.payout_at(t)
         sl = SlingForce(tension, length, rate, e.copy(), slack)
         bx = np.empty((n + 1, 3))

@@ -119,8 +119,20 @@ def multirate_step(dt, n_fast, rg, quat, x, vg, wb, v, p, jac, info, ship_a, rot
         p[13 + r] = i_tot[r]
         vg[r] += 0.5 * dt * a[r]
         wb[r] += 0.5 * dt * a[3 + r]
+    return end_outputs(dt, rg, quat, x, vg, wb, v, p, root, hydro, m_t_inv, f_end, end)
+
+
+@njit(cache=True)
+def end_outputs(s, rg, quat, x, vg, wb, v, p, root, hydro, m_t_inv, f_end, end):
+    """
+    Put the outputs at local time s of the step in end: fast forces plus the slow loads.
+
+    hydro: at least force (3, world) and torque (3, boat frame) of the water and air;
+    m_t_inv and p[13:16] (i_tot): the mass data. f_end (N, 3) receives the fast node forces,
+    ``end`` (12) the outputs of the module doc. Returns False on a non-finite result.
+    """
     fb = np.empty(8)
-    fast_forces(dt, rg, quat, x, vg, wb, v, p, root, f_end, fb)
+    fast_forces(s, rg, quat, x, vg, wb, v, p, root, f_end, fb)
     for r in range(3):
         end[r] = m_t_inv[r, 0] * (fb[0] + hydro[0]) + m_t_inv[r, 1] * (fb[1] + hydro[1]) \
             + m_t_inv[r, 2] * (fb[2] + hydro[2])
@@ -186,4 +198,4 @@ class Carry:
                               loads_from_array(self.hydro))
 
 
-__all__ = ['multirate_step', 'slow_loads', 'mass_data', 'Carry']
+__all__ = ['multirate_step', 'slow_loads', 'mass_data', 'end_outputs', 'root_rows', 'Carry']
