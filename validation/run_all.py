@@ -36,6 +36,7 @@ from rescue_sim.model import load_scenario, Simulation, with_overrides  # noqa: 
 from rescue_sim.model import contact as ct  # noqa: E402
 from rescue_sim.model.reference_models import (bisshopp_drucker, isolated,  # noqa: E402
                                                pendulum_on_moving_support)
+from rescue_sim.study import PAPER_SAFE  # noqa: E402
 
 DOCS = ROOT / 'docs'
 FIG = DOCS / 'figures'
@@ -110,10 +111,6 @@ def _deviation(a, b):
             'mean_abs_y': float(np.mean(np.abs(d[:, 0]))),
             'max_z': float(d[np.argmax(np.abs(d[:, 1])), 1]),
             'mean_abs_z': float(np.mean(np.abs(d[:, 1])))}
-
-
-#: The paper's safe initial distances [boat widths] per sea state.
-PAPER_SAFE = {4: 2.0, 5: 2.5}
 
 
 def _paper_comparison(results: list) -> str:

@@ -25,6 +25,8 @@ from .model import (scenario_from_dict, scenario_to_dict, ScenarioError, Simulat
 
 #: Seconds after the release during which a contact still counts as the launch's.
 AFTER_RELEASE = 2.0
+#: The paper's safe initial distances [boat widths] by sea state.
+PAPER_SAFE = {4: 2.0, 5: 2.5}
 
 
 @dataclass(frozen=True)

@@ -8,10 +8,6 @@ import sys
 from ..resources import default_scenario_path
 
 
-#: The paper's safe initial distances [boat widths] by sea state.
-PAPER_SAFE = {4: 2.0, 5: 2.5}
-
-
 def _load(path: str):
     from ..model import load_scenario, ScenarioError
     try:
@@ -117,7 +113,7 @@ def cmd_study(args) -> int:
     from tqdm import tqdm
 
     from ..model import ScenarioError
-    from ..study import dist_key, make_tasks, run_tasks, summarize
+    from ..study import dist_key, make_tasks, PAPER_SAFE, run_tasks, summarize
     distances = [round(float(d), 4) for d in np.arange(args.min_distance,
                                                        args.max_distance + 1e-9, args.step)]
     base = None
