@@ -333,7 +333,8 @@ class Simulation:
             s.q, s.u = q, u
             if use_fast:
                 full = False
-                if s.t >= self._gap_due:
+                # (after the last step of the interval the gaps are refreshed below anyway)
+                if s.t >= self._gap_due and t_end - s.t > 1e-12:
                     self._gap, self._rate = self.system.clearance(s.t, q, u)
                     self._schedule_gap_check(u)
             else:
