@@ -20,8 +20,19 @@ def _load(path: str):
         raise SystemExit(2) from None
 
 
+def _set_up(path: str, sc) -> None:
+    """Build the launch's initial state (boom equilibrium, hanging boat) or exit naming the key."""
+    from ..model import ScenarioError, Simulation
+    try:
+        Simulation(sc)
+    except ScenarioError as exc:
+        print(f'rescue-sim: {path}: {exc}', file=sys.stderr)
+        raise SystemExit(2) from None
+
+
 def cmd_check(args) -> int:
     sc = _load(args.scenario)
+    _set_up(args.scenario, sc)
     h, t = sc.sea_height_period()
     print(f'{args.scenario}: ok ({sc.sea.spectrum}, H {h:.2f} m, T {t:.2f} s, boom '
           f'{sc.boom_length():.2f} m, gap {sc.initial_gap():.2f} m)')
@@ -41,8 +52,15 @@ def cmd_run(args) -> int:
         def progress(out):
             bar.update(round(out.time - last[0], 6))
             last[0] = out.time
-    summary = run_headless(sc, bag=args.bag, duration=args.duration, storage=args.storage,
-                           name=str(args.scenario), progress=progress if bar else None)
+    from ..model import ScenarioError
+    try:
+        summary = run_headless(sc, bag=args.bag, duration=args.duration, storage=args.storage,
+                               name=str(args.scenario), progress=progress if bar else None)
+    except ScenarioError as exc:
+        if bar:
+            bar.close()
+        print(f'rescue-sim: {args.scenario}: {exc}', file=sys.stderr)
+        return 2
     if bar:
         bar.close()
     print(summary.text())

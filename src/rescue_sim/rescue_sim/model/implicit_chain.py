@@ -45,6 +45,8 @@ SLOW_CONTRACTION = 0.02
 #: motion or the wire can take a few full Newton iterations).
 MAX_ITER = 25
 MAX_REBUILDS = 4
+#: Most halvings of a chain step whose Newton iteration fails (h / 64 at the least).
+MAX_HALVINGS = 6
 
 
 @njit(cache=True)
@@ -166,74 +168,119 @@ def _rotation_half(s, h, rg, quat, wb, xtip, vg, vtip, p, rot, ev, tq):
 
 
 @njit(cache=True)
-def chain_steps(n_steps, h, rg, quat, x, vg, wb, v, p, root, m_t, jac, info):
+def _newton_step(s0, h, rg, quat, x, vg, wb, v, p, root, m_t, jac, info, mass, work):
     """
-    Advance the state by n_steps implicit chain steps of h from local time 0 (in place).
+    One implicit-midpoint chain step of h from local time s0 (state in place).
 
-    jac (3(N+1), 3(N+1)): the Jacobian's LU factors, kept between calls; info (4): [0] 1 if
-    jac is valid (set by this function), [1] receives the most Newton iterations a step
-    took, [2] the number of Jacobian builds, [3] the last tension. Returns False when Newton
-    did not converge (the state is then undefined).
+    Returns the Newton iterations it took, or -1 when Newton did not converge (the state is
+    then undefined: the caller restores it). work: scratch arrays (x0, v0, vm, xm, f).
     """
     n = x.shape[0]
     nc = n + 1
-    mass = p[20 + 2 * n:20 + 3 * n]
-    x0 = np.empty((nc, 3))
-    v0 = np.empty((nc, 3))
-    vm = np.empty((nc, 3))
-    xm = np.empty((nc, 3))
-    f = np.empty((nc, 3))
+    x0, v0, vm, xm, f = work[0], work[1], work[2], work[3], work[4]
     res = np.empty(3 * nc)
     rot = np.empty((3, 3))
     ev = np.empty(3)
     tq = np.empty(3)
+    _rotation_half(s0, 0.5 * h, rg, quat, wb, x[n - 1], vg, v[n - 1], p, rot, ev, tq)
+    for i in range(n):
+        for k in range(3):
+            x0[i, k] = x[i, k]
+            v0[i, k] = v[i, k]
+    for k in range(3):
+        x0[n, k] = rg[k]
+        v0[n, k] = vg[k]
+    vm[:, :] = v0             # predictor: no acceleration (the light nodes ring)
+    sm = s0 + 0.5 * h
+    it = 0
+    rebuilds = 0
+    prev = np.inf
+    while True:
+        if info[0] < 0.5:
+            _jacobian(sm, h, x0, v0, vm, rot, wb, p, root, mass, m_t, jac)
+            info[0] = 1.0
+            info[2] += 1
+            rebuilds += 1
+        info[3] = _residual(sm, h, x0, v0, vm, rot, wb, p, root, mass, m_t, xm, f, res)
+        band_solve(jac, BAND, res)
+        big = 0.0
+        for i in range(nc):
+            for k in range(3):
+                d = res[3 * i + k]
+                vm[i, k] -= d
+                big = max(big, abs(d))
+        it += 1
+        if big < NEWTON_TOL:
+            break
+        if not (big == big) or it >= MAX_ITER or (big > prev and rebuilds >= MAX_REBUILDS):
+            info[0] = 0.0
+            return -1
+        if big > SLOW_CONTRACTION * prev and rebuilds < MAX_REBUILDS:
+            info[0] = 0.0
+        prev = big
+    for i in range(n):
+        for k in range(3):
+            x[i, k] = x0[i, k] + h * vm[i, k]
+            v[i, k] = 2 * vm[i, k] - v0[i, k]
+    for k in range(3):
+        rg[k] = x0[n, k] + h * vm[n, k]
+        vg[k] = 2 * vm[n, k] - v0[n, k]
+    _rotation_half(sm, 0.5 * h, rg, quat, wb, x[n - 1], vg, v[n - 1], p, rot, ev, tq)
+    return it
+
+
+@njit(cache=True)
+def chain_steps(n_steps, h, rg, quat, x, vg, wb, v, p, root, m_t, jac, info):
+    """
+    Advance the state by n_steps implicit chain steps of h from local time 0 (in place).
+
+    A step whose Newton iteration fails is retried as two half steps, down to h / 2^MAX_HALVINGS
+    (step halving, the globalisation of the simplified Newton method); the step size grows back
+    by doubling once the trouble is past. jac (3(N+1), 3(N+1)): the Jacobian's LU factors, kept
+    between calls; info (5): [0] 1 if jac is valid (set by this function), [1] receives the most
+    Newton iterations a step took, [2] the number of Jacobian builds, [3] the last tension, [4]
+    the number of halvings. Returns False when even the smallest step failed (the state is then
+    the one at the start of that step).
+    """
+    n = x.shape[0]
+    nc = n + 1
+    mass = p[20 + 2 * n:20 + 3 * n]
+    work = np.empty((5, nc, 3))
+    save_x = np.empty((n, 3))
+    save_v = np.empty((n, 3))
+    save_b = np.empty(13)             # rg, quat, vg, wb
     worst = 0
-    for step in range(n_steps):
-        s0 = step * h
-        _rotation_half(s0, 0.5 * h, rg, quat, wb, x[n - 1], vg, v[n - 1], p, rot, ev, tq)
-        for i in range(n):
-            for k in range(3):
-                x0[i, k] = x[i, k]
-                v0[i, k] = v[i, k]
-        for k in range(3):
-            x0[n, k] = rg[k]
-            v0[n, k] = vg[k]
-        vm[:, :] = v0             # predictor: no acceleration (the light nodes ring)
-        sm = s0 + 0.5 * h
-        it = 0
-        rebuilds = 0
-        prev = np.inf
-        while True:
-            if info[0] < 0.5:
-                _jacobian(sm, h, x0, v0, vm, rot, wb, p, root, mass, m_t, jac)
-                info[0] = 1.0
-                info[2] += 1
-                rebuilds += 1
-            info[3] = _residual(sm, h, x0, v0, vm, rot, wb, p, root, mass, m_t, xm, f, res)
-            band_solve(jac, BAND, res)
-            big = 0.0
-            for i in range(nc):
-                for k in range(3):
-                    d = res[3 * i + k]
-                    vm[i, k] -= d
-                    big = max(big, abs(d))
-            it += 1
-            if big < NEWTON_TOL:
-                break
-            if not (big == big) or it >= MAX_ITER:
+    full = 1 << MAX_HALVINGS          # one step of h in units of h / 2^MAX_HALVINGS
+    total = n_steps * full
+    pos = 0
+    size = full
+    while pos < total:
+        save_x[:, :] = x
+        save_v[:, :] = v
+        save_b[0:3] = rg
+        save_b[3:7] = quat
+        save_b[7:10] = vg
+        save_b[10:13] = wb
+        it = _newton_step(pos * h / full, size * h / full, rg, quat, x, vg, wb, v, p, root,
+                          m_t, jac, info, mass, work)
+        if it < 0:
+            x[:, :] = save_x
+            v[:, :] = save_v
+            rg[:] = save_b[0:3]
+            quat[:] = save_b[3:7]
+            vg[:] = save_b[7:10]
+            wb[:] = save_b[10:13]
+            if size == 1:
                 return False
-            if big > SLOW_CONTRACTION * prev and rebuilds < MAX_REBUILDS:
-                info[0] = 0.0
-            prev = big
+            size //= 2
+            info[0] = 0.0             # the Jacobian depends on the step
+            info[4] += 1
+            continue
         worst = max(worst, it)
-        for i in range(n):
-            for k in range(3):
-                x[i, k] = x0[i, k] + h * vm[i, k]
-                v[i, k] = 2 * vm[i, k] - v0[i, k]
-        for k in range(3):
-            rg[k] = x0[n, k] + h * vm[n, k]
-            vg[k] = 2 * vm[n, k] - v0[n, k]
-        _rotation_half(sm, 0.5 * h, rg, quat, wb, x[n - 1], vg, v[n - 1], p, rot, ev, tq)
+        pos += size
+        if size < full and pos % (2 * size) == 0 and pos + 2 * size <= total:
+            size *= 2
+            info[0] = 0.0
     info[1] = worst
     return True
 

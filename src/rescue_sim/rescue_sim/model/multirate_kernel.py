@@ -163,7 +163,8 @@ class Carry:
     def __init__(self, n_nodes: int):
         nc = n_nodes + 1
         self.jac = np.zeros((3 * nc, 3 * nc))
-        self.info = np.zeros(4)     # [valid, worst Newton iterations, Jacobian builds, tension]
+        # [valid, worst Newton iterations, Jacobian builds, tension, step halvings]
+        self.info = np.zeros(5)
         self.a = np.zeros(6)
         self.m_t = np.eye(3)
         self.m_t_inv = np.eye(3)

@@ -30,6 +30,7 @@ import dataclasses
 from dataclasses import dataclass, field
 import math
 from pathlib import Path
+import re
 import types
 import typing
 from typing import Any, get_args, get_origin, get_type_hints, Optional, Union
@@ -508,11 +509,34 @@ def scenario_from_dict(data: dict | None) -> Scenario:
     return sc
 
 
+class _Yaml12Loader(yaml.SafeLoader):
+    """PyYAML's safe loader with the YAML 1.2 core schema's floats (2.1e11, 1e-6, .5)."""
+
+
+_Yaml12Loader.yaml_implicit_resolvers = {
+    k: [(tag, rx) for tag, rx in v if tag != 'tag:yaml.org,2002:float']
+    for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()}
+# YAML 1.2 core schema float (spec 10.3.2), plus YAML 1.1's 1_000.5 underscores.
+_Yaml12Loader.add_implicit_resolver(
+    'tag:yaml.org,2002:float',
+    re.compile(r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+                  |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
+                  |[-+]?\.[0-9_]+(?:[eE][-+]?[0-9]+)?
+                  |[-+]?\.(?:inf|Inf|INF)
+                  |\.(?:nan|NaN|NAN))$""", re.X),
+    list('-+0123456789.'))
+
+
+def yaml_load(text: str):
+    """Parse YAML text with YAML 1.2 numbers (exponent forms without a dot are floats)."""
+    return yaml.load(text, Loader=_Yaml12Loader)   # noqa: S506 - a SafeLoader subclass
+
+
 def load_scenario(path: str | Path) -> Scenario:
     """Load a scenario YAML file; raise ScenarioError naming the key on bad content."""
     text = Path(path).read_text()
     try:
-        data = yaml.safe_load(text)
+        data = yaml_load(text)
     except yaml.YAMLError as exc:
         raise ScenarioError('<file>', str(path), f'not valid YAML: {exc}') from None
     return scenario_from_dict(data)
@@ -539,7 +563,7 @@ def with_overrides(sc: Scenario, overrides: dict) -> Scenario:
 
 __all__ = ['Scenario', 'SeaConfig', 'ShipConfig', 'BoatConfig', 'InitialConfig', 'BoomConfig',
            'SlingConfig', 'WinchConfig', 'ContactConfig', 'SafetyConfig', 'ScenarioError',
-           'load_scenario',
+           'load_scenario', 'yaml_load',
            'scenario_from_dict', 'scenario_to_dict', 'with_overrides', 'SEA_STATE_TABLE', 'G']
 
 

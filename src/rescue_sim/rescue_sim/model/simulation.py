@@ -137,6 +137,9 @@ class Simulation:
         c = scenario.contact
         self.dt_contact = c.substep if c.substep is not None else contact_substep(
             scenario.boat.mass, self.system.e_star, c.radius)
+        # The contact phase runs the explicit single-rate scheme: its step must also keep
+        # the boom's stiffest mode stable (a short or stiff boom can need less than Hertz).
+        self.dt_contact = min(self.dt_contact, self.stable_step())
         self._names = [f'p{i}' for i in range(len(self.system.contact_points))]
         self._target_sea: tuple[Sea, float] | None = None
         self._near_key: tuple | None = None
@@ -163,7 +166,6 @@ class Simulation:
     def reset(self) -> None:
         """Put the launch back at its initial state (t = 0, boat hanging in equilibrium)."""
         sc = self.sc
-        self.winch = Winch(sc.winch, 0.0, sc.lowering_speed())
         self.hook = Hook(sc.winch)
         self.tracker = ContactTracker(len(self.system.contact_points), sc.contact.restitution,
                                       self._names)
@@ -174,7 +176,8 @@ class Simulation:
             self.fast.reset()
         self._active = None
         self.s = _State()
-        self.s.q, self.s.u, self.winch.payout = self._initial_state()
+        self.s.q, self.s.u, payout = self._initial_state()
+        self.winch = Winch(sc.winch, payout, sc.lowering_speed())
         self.last: Evaluation = self.system.evaluate(0.0, self.s.q, self.s.u, self._inputs(0.0))
         self._gap, self._rate = self._contact_gaps(self.last)
         self._gap_due = 0.0
@@ -191,7 +194,11 @@ class Simulation:
         p0, _, _, t0, _ = sysm.root_kinematics(ship)
         weight = sysm.mass * sysm.g
         if sysm.boom is not None:
-            nodes = sysm.boom.static_shape(p0, t0, np.array([0.0, 0.0, -weight]), g=sysm.g)
+            try:
+                nodes = sysm.boom.static_shape(p0, t0, np.array([0.0, 0.0, -weight]), g=sysm.g)
+            except RuntimeError as exc:
+                raise ScenarioError('boom.second_moment', sc.boom.second_moment,
+                                    f'no static equilibrium of the loaded boom ({exc})') from None
             tip = nodes[-1]
         else:
             nodes = np.zeros((1, 3))
@@ -208,6 +215,12 @@ class Simulation:
             hook_z = sc.initial.height_above_water + kg + sc.boat.hook_offset
             stretched = (tip[2] - hook_z) / math.cos(a)
             payout = stretched / (1 + weight / sysm.sling.ea)
+            if payout < 0.05:
+                raise ScenarioError(
+                    'initial.height_above_water', sc.initial.height_above_water,
+                    f'the loaded boom tip is {tip[2]:.2f} m above still water, so the hook '
+                    f'cannot hang the keel that high (a wire of {payout:.2f} m); lower the '
+                    'start or raise the davit')
         hook = tip + stretched * down
         quat = quat_from_euler(side * a, 0.0, 0.0)
         rot = quat_to_matrix(quat)

@@ -27,6 +27,8 @@ class Winch:
     def __init__(self, cfg, payout: float, lowering_speed: float):
         self.cfg = cfg
         self.payout = float(payout)
+        # The winch hoists no shorter than MIN_PAYOUT, but a launch may start shorter.
+        self.min_payout = min(MIN_PAYOUT, self.payout) if self.payout > 0 else MIN_PAYOUT
         self.speed = 0.0
         self.target = 0.0
         self.mode = HOLD
@@ -59,11 +61,11 @@ class Winch:
         acc = self.cfg.acceleration
         v0 = self.speed
         v1 = v0 + max(-acc * dt, min(acc * dt, self.target - v0))
-        if self.payout <= MIN_PAYOUT and v1 < 0:
+        if self.payout <= self.min_payout and v1 < 0:
             v1 = 0.0
         mean = 0.5 * (v0 + v1)
         self.speed = v1
-        self.payout = max(MIN_PAYOUT, self.payout + mean * dt)
+        self.payout = max(self.min_payout, self.payout + mean * dt)
         return mean
 
 

@@ -1,0 +1,23 @@
+"""Today's outputs held to the saved golden ones (golden_cases.py) while the code is reworked."""
+from pathlib import Path
+
+from golden_cases import arrays, CASES
+import numpy as np
+import pytest
+
+GOLDEN = Path(__file__).parent / 'data' / 'golden.npz'
+#: Relative tolerance of the comparison; absolute floor for fields that pass through zero.
+RTOL, ATOL = 1e-9, 1e-9
+
+
+@pytest.mark.parametrize('name', sorted(CASES))
+def test_outputs_match_the_golden_run(name):
+    golden = np.load(GOLDEN)
+    got = arrays(CASES[name]())
+    for field, a in got.items():
+        ref = golden[f'{name}/{field}']
+        assert a.shape == ref.shape, field
+        scale = np.maximum(np.abs(ref), 1.0) if field != 'clearance' else 1.0
+        err = np.max(np.abs(np.where(np.isfinite(ref), a - ref, 0.0)) / scale)
+        assert err <= RTOL + ATOL, f'{name}/{field}: relative difference {err:.3g}'
+        assert np.array_equal(np.isfinite(a), np.isfinite(ref)), field

@@ -1,0 +1,97 @@
+"""The valid scenarios that used to end in a fault or a traceback, as fixed tests."""
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from rescue_sim.model import load_scenario, ScenarioError, scenario_from_dict, Simulation
+
+CALM_HOLD = {'sea': {'spectrum': 'calm'}, 'ship': {'motion': 'fixed'},
+             'winch': {'mode': 'hold'}}
+
+
+def _scenario(**blocks):
+    data = {k: dict(v) for k, v in CALM_HOLD.items()}
+    for k, v in blocks.items():
+        data.setdefault(k, {}).update(v)
+    return scenario_from_dict(data)
+
+
+def test_large_deflection_boom_hangs_still_from_its_static_equilibrium():
+    # W = P L^2 / EI ~ 1.9: the wire to the keel at 3 m is shorter than the winch's hoist
+    # limit; it used to be lengthened to that limit at the first step (slack, then a snatch
+    # that Newton could not follow).
+    sc = _scenario(boom={'length': 5.0, 'elevation': 0.0, 'nodes': 16,
+                         'second_moment': 1.3e-6, 'area': 2.0e-3},
+                   initial={'distance_boat_widths': None, 'height_above_water': 3.0})
+    sim = Simulation(sc)
+    start = sim.output()
+    outs = sim.run(3.0)
+    assert all(o.phase == 'hanging' for o in outs)
+    weight = sim.system.mass * sim.system.g
+    tension = np.array([o.tension for o in outs])
+    assert np.max(np.abs(tension - weight)) < 1e-3 * weight
+    drift = np.max(np.abs(outs[-1].boom_nodes - start.boom_nodes))
+    assert drift < 1e-5
+
+
+def test_close_in_swing_with_the_default_boom_strikes_and_keeps_stepping():
+    # At 0.2 boat widths the boom is short and stiff: its explicit stability bound is below
+    # the Hertz contact sub-step, which used to blow the boom up at the switch to contact.
+    sc = _scenario(initial={'distance_boat_widths': 0.2, 'height_above_water': 2.0,
+                            'swing_angle': 0.3})
+    sim = Simulation(sc)
+    assert sim.dt_contact <= sim.stable_step()
+    outs = sim.run(4.0)
+    assert sim.tracker.count > 0
+    speeds = np.array([np.linalg.norm(o.boat_velocity) for o in outs])
+    assert np.all(np.isfinite(speeds)) and speeds.max() < 3.0
+    assert all(o.phase == 'hanging' for o in outs)
+
+
+def test_a_start_inside_the_ship_is_refused_naming_the_key():
+    sc = _scenario(initial={'distance_boat_widths': 0.2, 'swing_angle': -0.5})
+    with pytest.raises(ScenarioError, match='initial.swing_angle'):
+        Simulation(sc)
+
+
+def test_a_keel_above_the_loaded_boom_tip_is_refused_naming_the_key():
+    sc = _scenario(boom={'length': 5.0, 'elevation': 0.0, 'second_moment': 1.3e-6,
+                         'area': 2.0e-3},
+                   initial={'distance_boat_widths': None, 'height_above_water': 5.0})
+    with pytest.raises(ScenarioError, match='initial.height_above_water'):
+        Simulation(sc)
+
+
+def test_run_and_check_report_a_set_up_error_in_one_line(tmp_path):
+    path = tmp_path / 'inside.yaml'
+    path.write_text('initial: {distance_boat_widths: 0.2, swing_angle: -0.5}\n'
+                    'sea: {spectrum: calm}\nship: {motion: fixed}\nduration: 1\n')
+    for cmd in ('check', 'run'):
+        out = subprocess.run([sys.executable, '-m', 'rescue_sim.cli.main', cmd, str(path)],
+                             capture_output=True, text=True, timeout=120)
+        assert out.returncode == 2, out.stderr
+        lines = out.stderr.strip().splitlines()
+        assert len(lines) == 1 and 'initial.swing_angle' in lines[0], out.stderr
+        assert 'Traceback' not in out.stderr
+
+
+def test_numbers_in_exponent_form_are_numbers(tmp_path):
+    path = tmp_path / 'exp.yaml'
+    path.write_text('boom: {youngs_modulus: 2.1e11, second_moment: 2e-4}\n'
+                    'sling: {youngs_modulus: 1E+11}\ncontact: {substep: .5e-5}\n')
+    sc = load_scenario(path)
+    assert sc.boom.youngs_modulus == 2.1e11 and sc.boom.second_moment == 2e-4
+    assert sc.sling.youngs_modulus == 1e11 and sc.contact.substep == 5e-6
+    assert isinstance(sc.seed, int)
+
+
+@pytest.mark.parametrize('text, key', [('boat: {mass: 1e99}\n', 'boat.mass'),
+                                       ('boat: {mass: .nan}\n', 'boat.mass'),
+                                       ('boom: {nodes: 1e3}\n', 'boom.nodes')])
+def test_out_of_range_exponent_numbers_are_refused_naming_the_key(tmp_path, text, key):
+    path = tmp_path / 'bad.yaml'
+    path.write_text(text)
+    with pytest.raises(ScenarioError, match=key):
+        load_scenario(path)
