@@ -5,7 +5,7 @@ import sys
 import numpy as np
 import pytest
 
-from rescue_sim.model import load_scenario, ScenarioError, scenario_from_dict, Simulation
+from rescue_sim.model import load_scenario, scenario_from_dict, ScenarioError, Simulation
 
 CALM_HOLD = {'sea': {'spectrum': 'calm'}, 'ship': {'motion': 'fixed'},
              'winch': {'mode': 'hold'}}

@@ -2,10 +2,14 @@ r"""
 Boat against the ship's side: Hertz compression, permanent-indentation restitution, friction.
 
 The boat's hull is a set of spheres (``contact.points``, radius ``contact.radius``) in the boat
-frame; the ship's side is its plating plane y_ship = +-B/2 (port/starboard), moving and rolling
-with the ship, bounded by the keel, the deck and the waterline length. Penetration
-delta = R - (signed distance of the sphere centre from the plane); its rate uses the relative
-velocity of the two material points at the contact, the ship's own velocity included.
+frame. The ship, seen by the boat, is its section at the launching side: the side plating
+y_ship = +-B/2 (port/starboard) from the keel up to the deck, the deck edge, and the deck
+inboard of it (:func:`section_distance`), moving and rolling with the ship, bounded by the keel
+and the waterline length. Penetration delta = R - (signed distance of the sphere centre from
+that section), so a boat swung in above the deck meets the deck edge instead of appearing
+inside the plating; its rate uses the relative velocity of the two material points at the
+contact, the ship's own velocity included. Against the edge the sphere-on-plate Hertz law is
+kept (the edge's own rounding is not modelled).
 
 Normal force (Lankarani & Nikravesh 1994; Machado et al. 2012, eqs. 10 and 22):
 
@@ -30,6 +34,7 @@ import math
 
 import numpy as np
 
+from ._jit import njit
 from .rotations import cross
 
 #: Velocity scale of the friction regularization [m/s].
@@ -101,6 +106,30 @@ class ContactGeometry:
     arm_body: np.ndarray
 
 
+@njit(cache=True)
+def section_distance(out_y: float, up_z: float, normal: np.ndarray) -> float:
+    """
+    Signed distance [m] of a point from the ship's section: side plating, deck edge, deck.
+
+    out_y: distance outboard of the side plane, up_z: height above the deck (ship frame);
+    normal (2,) receives the unit outward normal as (outboard, up) components. Outside the
+    hull the distance is to the nearest of plating, edge and deck; inside, to the nearest face
+    (negative).
+    """
+    if up_z <= 0.0:
+        if out_y >= 0.0 or out_y >= up_z:
+            normal[0], normal[1] = 1.0, 0.0
+            return out_y
+        normal[0], normal[1] = 0.0, 1.0
+        return up_z
+    if out_y <= 0.0:
+        normal[0], normal[1] = 0.0, 1.0
+        return up_z
+    d = math.sqrt(out_y * out_y + up_z * up_z)
+    normal[0], normal[1] = out_y / d, up_z / d
+    return d
+
+
 class ShipSide:
     """The ship's side plating as a bounded plane in the ship frame."""
 
@@ -122,18 +151,24 @@ class ShipSide:
         """Contact geometry of spheres with centres (P, 3) and velocities (P, 3), world."""
         rot = ship_state.rotation
         local = (centres - ship_state.position) @ rot
-        dist = self.outboard * local[:, 1] - self.half_beam
-        inside = ((local[:, 2] > self.z_min) & (local[:, 2] < self.z_max)
-                  & (np.abs(local[:, 0]) < self.x_half))
-        delta = np.where(inside, radius - dist, -np.inf)
-        n = rot @ self.normal_ship
+        p = len(centres)
+        delta = np.full(p, -np.inf)
+        n_ship = np.zeros((p, 3))
+        nrm = np.empty(2)
+        for i in range(p):
+            dist = section_distance(self.outboard * local[i, 1] - self.half_beam,
+                                    local[i, 2] - self.z_max, nrm)
+            n_ship[i, 1] = self.outboard * nrm[0]
+            n_ship[i, 2] = nrm[1]
+            if local[i, 2] > self.z_min and abs(local[i, 0]) < self.x_half:
+                delta[i] = radius - dist
+        n = n_ship @ rot.T
         point = centres - radius * n
         _, v_ship, _ = ship_state.points((point - ship_state.position) @ rot)
         v_boat = v_centres + cross(omega_boat_world, point - centres)
         v_rel = v_boat - v_ship
-        rate = -(v_rel @ n)
-        return ContactGeometry(delta, rate, point, np.broadcast_to(n, point.shape).copy(), v_rel,
-                               point - r_g)
+        rate = -np.einsum('ij,ij->i', v_rel, n)
+        return ContactGeometry(delta, rate, point, n, v_rel, point - r_g)
 
 
 def contact_forces(geo: ContactGeometry, delta_max: np.ndarray, k: float, e: float,

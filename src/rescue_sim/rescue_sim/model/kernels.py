@@ -20,46 +20,12 @@ State layout (as in kane_assembly): rg (3), quat (4), x (N, 3); vg (3), wb (3), 
 """
 from __future__ import annotations
 
-import hashlib
 import math
-import os
-from pathlib import Path
 
 import numpy as np
 
-#: The files whose compiled functions call one another (their caches must move together).
-COMPILED_SOURCES = ('kernels.py', 'implicit_chain.py', 'multirate_kernel.py')
-
-
-def cache_dir() -> Path:
-    """
-    Return numba's cache folder for this version of the compiled sources.
-
-    numba recompiles a cached function when its own file changes, not when a jitted function
-    it calls from another file does (multirate_step carries compiled copies of chain_steps and
-    hydro_kernel), so a stale cache would run old code. One folder per hash of all the
-    compiled sources makes every change start from a clean cache.
-    """
-    here = Path(__file__).resolve().parent
-    digest = hashlib.sha1()
-    for name in COMPILED_SOURCES:
-        digest.update((here / name).read_bytes())
-    return here / '__pycache__' / f'numba-{digest.hexdigest()[:16]}'
-
-
-try:
-    import numba
-    from numba import njit
-    if not os.environ.get('NUMBA_CACHE_DIR'):     # an explicit choice of the user wins
-        numba.config.CACHE_DIR = str(cache_dir())
-    HAVE_NUMBA = True
-except ImportError:  # pragma: no cover - numba is in requirements.txt
-    HAVE_NUMBA = False
-
-    def njit(*args, **kwargs):
-        if args and callable(args[0]):
-            return args[0]
-        return lambda f: f
+from ._jit import cache_dir, COMPILED_SOURCES, HAVE_NUMBA, njit  # noqa: F401
+from .contact import section_distance
 
 
 @njit(cache=True)
@@ -355,8 +321,9 @@ def ship_state_kernel(t, amp_re, amp_im, omega, r, r1, r2, rows, rot):
     amp_re, amp_im (6, M): complex response amplitudes; r, r1, r2: ramp and its rates.
     rows (7, 3) receives position, velocity, acceleration, angular velocity, angular
     acceleration, Euler angles (roll, pitch, yaw); rot (3, 3) the rotation ship -> world.
+    A ship without response (motion ``fixed``) has M = 0 columns whatever the sea.
     """
-    m = omega.shape[0]
+    m = amp_re.shape[1]
     x0 = np.zeros(6)
     x1 = np.zeros(6)
     x2 = np.zeros(6)
@@ -410,18 +377,20 @@ def sphere_gaps(points_b, radius, r_g, rot, v_g, w_b, ship_pos, ship_rot, ship_v
     Compiled ShipSide.geometry reduced to what scheduling needs: gap = -delta and its rate.
 
     points_b (P, 3): sphere centres in the boat frame; side: half beam, outboard sign,
-    z_min, z_max, x_half of the side plate (ship frame). gap (P,) [m] is +inf where a sphere
-    is beyond the plate's ends; rate (P,) [m/s] is the closing speed along the side's normal.
+    z_min (keel), z_max (deck), x_half of the side (ship frame). gap (P,) [m] from
+    contact.section_distance, +inf where a sphere is below the keel or beyond the ship's
+    ends; rate (P,) [m/s] is the closing speed along the section's normal.
     """
     half_beam, outboard, z_min, z_max, x_half = side[0], side[1], side[2], side[3], side[4]
     nw = np.empty(3)
     ww = np.empty(3)
+    nrm = np.empty(2)
     for r in range(3):
-        nw[r] = outboard * ship_rot[r, 1]
         ww[r] = rot[r, 0] * w_b[0] + rot[r, 1] * w_b[1] + rot[r, 2] * w_b[2]
     c = np.empty(3)
     rel = np.empty(3)
     tmp = np.empty(3)
+    vb = np.empty(3)
     for i in range(points_b.shape[0]):
         for r in range(3):
             c[r] = r_g[r] + rot[r, 0] * points_b[i, 0] + rot[r, 1] * points_b[i, 1] \
@@ -432,14 +401,16 @@ def sphere_gaps(points_b, radius, r_g, rot, v_g, w_b, ship_pos, ship_rot, ship_v
             lx += ship_rot[r, 0] * d
             ly += ship_rot[r, 1] * d
             lz += ship_rot[r, 2] * d
-        inside = z_min < lz < z_max and abs(lx) < x_half
-        gap[i] = (outboard * ly - half_beam - radius) if inside else np.inf
-        # Relative velocity of the boat's surface point nearest the side, along -normal.
+        dist = section_distance(outboard * ly - half_beam, lz - z_max, nrm)
+        for r in range(3):
+            nw[r] = outboard * nrm[0] * ship_rot[r, 1] + nrm[1] * ship_rot[r, 2]
+        inside = z_min < lz and abs(lx) < x_half
+        gap[i] = (dist - radius) if inside else np.inf
+        # Relative velocity of the boat's surface point nearest the ship, along -normal.
         closing = 0.0
         for r in range(3):
             rel[r] = c[r] - radius * nw[r] - r_g[r]
         _cross(ww, rel, tmp)
-        vb = np.empty(3)
         for r in range(3):
             vb[r] = v_g[r] + tmp[r]
             rel[r] = c[r] - radius * nw[r] - ship_pos[r]
