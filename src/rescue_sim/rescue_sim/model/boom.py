@@ -197,24 +197,39 @@ class Boom:
         return out
 
 
-def _newton(fun, x0: np.ndarray, *, h: float, tol: float, max_iter: int = 50) -> np.ndarray:
-    """Solve fun(x) = 0 by Newton's method with a central-difference Jacobian."""
+def _newton(fun, x0: np.ndarray, *, h: float, tol: float, max_iter: int = 50,
+            colours: int = 5) -> np.ndarray:
+    """
+    Solve fun(x) = 0 by Newton's method with a coloured central-difference Jacobian.
+
+    x holds 3 coordinates a node; a node's residual depends on nodes within two of it (a
+    bending joint spans three nodes), so nodes ``colours`` apart are perturbed together
+    (Curtis, Powell & Reid 1974): 15 residual pairs a Jacobian whatever the length.
+    """
     x = x0.copy()
     r = fun(x)
+    n_nodes = x.size // 3
+    norm = float(np.linalg.norm(r))
     for _ in range(max_iter):
-        norm = float(np.linalg.norm(r))
         if norm < tol:
             break
-        jac = np.empty((r.size, x.size))
-        for i in range(x.size):
-            xp = x.copy()
-            xm = x.copy()
-            xp[i] += h
-            xm[i] -= h
-            jac[:, i] = (fun(xp) - fun(xm)) / (2 * h)
+        jac = np.zeros((r.size, x.size))
+        for c in range(min(colours, n_nodes)):
+            for k in range(3):
+                cols = np.arange(c, n_nodes, colours) * 3 + k
+                xp = x.copy()
+                xm = x.copy()
+                xp[cols] += h
+                xm[cols] -= h
+                d = (fun(xp) - fun(xm)) / (2 * h)
+                for col in cols:
+                    node = col // 3
+                    lo, hi = 3 * max(0, node - 2), 3 * min(n_nodes, node + 3)
+                    jac[lo:hi, col] = d[lo:hi]
         dx = np.linalg.solve(jac, -r)
         x = x + dx
         r = fun(x)
+        norm = float(np.linalg.norm(r))
         if np.max(np.abs(dx)) < 1e-13 * h / 1e-7:
             return x
     else:
