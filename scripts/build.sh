@@ -29,4 +29,4 @@ set +u
 # shellcheck disable=SC1091
 source "$here/ros2_ws/install/setup.bash"
 set -u
-python -c "from rescue_sim.model.kernels import warm_up; warm_up()"
+python -m rescue_sim.warmup

@@ -3,7 +3,7 @@ import math
 
 import numpy as np
 import pytest
-from rescue_sim.model.boom import Boom, CANTILEVER_BETA_L
+from rescue_sim.model.boom import Boom, CANTILEVER_BETA_L, root_kinematics
 from rescue_sim.model.reference_models import bisshopp_drucker
 from rescue_sim.model.scenario import BoomConfig
 from scipy import linalg
@@ -41,19 +41,24 @@ def test_tip_deflection_small_limit():
     assert -x[-1, 2] == pytest.approx(p / (3 * boom.ei), rel=0.005)
 
 
+def _kin(t0, t0_rate=(0.0, 0.0, 0.0), omega=(0.0, 0.0, 0.0)):
+    return root_kinematics(np.zeros(3), np.zeros(3), np.asarray(t0, float),
+                           np.asarray(t0_rate, float), omega=omega)
+
+
 def _stiffness(boom, x0):
-    """Finite-difference stiffness matrix of the free nodes around x0."""
-    zero = np.zeros_like(x0)
-    t0 = np.array([1.0, 0.0, 0.0])
+    """Finite-difference stiffness matrix of the free nodes around x0 (root row first)."""
+    zero = np.zeros((boom.n, 3))
+    kin = _kin([1.0, 0.0, 0.0])
     n = 3 * boom.n
     k = np.zeros((n, n))
     h = 1e-7
     for j in range(n):
-        xp, xm = x0.copy(), x0.copy()
-        xp[1 + j // 3, j % 3] += h
-        xm[1 + j // 3, j % 3] -= h
-        fp = boom.internal_forces(xp, zero, t0, np.zeros(3), damping=False)[1:].ravel()
-        fm = boom.internal_forces(xm, zero, t0, np.zeros(3), damping=False)[1:].ravel()
+        xp, xm = x0[1:].copy(), x0[1:].copy()
+        xp[j // 3, j % 3] += h
+        xm[j // 3, j % 3] -= h
+        fp = boom.forces(xp, zero, kin, g=0.0, damping=False).ravel()
+        fm = boom.forces(xm, zero, kin, g=0.0, damping=False).ravel()
         k[:, j] = -(fp - fm) / (2 * h)
     return k
 
@@ -71,36 +76,63 @@ def test_first_bending_frequency(n, tol):
     assert omega[1] == pytest.approx(exact, rel=tol)
 
 
-def test_internal_forces_are_the_energy_gradient():
+def test_boom_forces_are_the_energy_gradient():
+    # boom_forces (the one compiled law) against -dU/dr of the strain energy U.
     boom = _beam(6)
     rng = np.random.default_rng(1)
     t0 = np.array([0.0, 0.9, 0.3]) / math.hypot(0.9, 0.3)
     x = boom.straight(np.zeros(3), t0) + np.vstack([np.zeros(3), rng.normal(0, 0.01, (6, 3))])
-    f = boom.internal_forces(x, np.zeros_like(x), t0, np.zeros(3), damping=False)
-    num = np.zeros_like(x)
+    f = boom.forces(x[1:], np.zeros((6, 3)), _kin(t0), g=0.0, damping=False)
+    num = np.zeros((6, 3))
     h = 1e-7
     for i in range(1, 7):
         for j in range(3):
             xp, xm = x.copy(), x.copy()
             xp[i, j] += h
             xm[i, j] -= h
-            num[i, j] = -(boom.strain_energy(xp, t0) - boom.strain_energy(xm, t0)) / (2 * h)
-    assert np.allclose(f[1:], num[1:], rtol=1e-5, atol=1e-3 * np.abs(f).max() * 1e-3)
+            num[i - 1, j] = -(boom.strain_energy(xp, t0) - boom.strain_energy(xm, t0)) / (2 * h)
+    assert np.allclose(f, num, rtol=1e-5, atol=1e-6 * np.abs(f).max())
+    # Gravity is -m g on each free node.
+    fg = boom.forces(x[1:], np.zeros((6, 3)), _kin(t0), g=9.81, damping=False)
+    assert np.allclose(fg - f, np.column_stack([np.zeros(6), np.zeros(6), -9.81 * boom.mass]))
+
+
+def test_damping_forces_are_the_dissipation_gradient():
+    # -dD/dv of the Rayleigh dissipation function D, with a turning ship (alpha term relative
+    # to the ship-carried velocity) and a turning root tangent.
+    boom = _beam(6, zeta=0.05)
+    rng = np.random.default_rng(3)
+    t0 = np.array([0.0, 0.9, 0.3]) / math.hypot(0.9, 0.3)
+    w = np.array([0.02, -0.01, 0.03])
+    kin = root_kinematics(np.zeros(3), np.zeros(3), t0, np.cross(w, t0), origin=np.zeros(3),
+                          v_origin=np.array([0.1, 0.0, 0.0]), omega=w)
+    x = boom.straight(np.zeros(3), t0)[1:] + rng.normal(0, 0.01, (6, 3))
+    v = rng.normal(0, 0.2, (6, 3))
+    f_d = boom.forces(x, v, kin, g=0.0) - boom.forces(x, v, kin, g=0.0, damping=False)
+    num = np.zeros_like(v)
+    h = 1e-6
+    for i in range(6):
+        for j in range(3):
+            vp, vm = v.copy(), v.copy()
+            vp[i, j] += h
+            vm[i, j] -= h
+            num[i, j] = -(boom.dissipation(x, vp, kin) - boom.dissipation(x, vm, kin)) / (2 * h)
+    assert np.abs(f_d).max() > 1.0
+    assert np.allclose(f_d, num, rtol=1e-5, atol=1e-6 * np.abs(f_d).max())
 
 
 def test_damping_dissipates_and_ignores_rigid_motion():
     boom = _beam(6, zeta=0.05)
     t0 = np.array([1.0, 0.0, 0.0])
-    x = boom.straight(np.zeros(3), t0)
+    x = boom.straight(np.zeros(3), t0)[1:]
     rng = np.random.default_rng(2)
     v = rng.normal(0, 0.1, x.shape)
-    v[0] = 0
-    f_d = (boom.internal_forces(x, v, t0, np.zeros(3), v_carried=np.zeros_like(x))
-           - boom.internal_forces(x, np.zeros_like(v), t0, np.zeros(3)))
-    assert np.sum(f_d[1:] * v[1:]) < 0                       # power of damping < 0
+    kin = _kin(t0)
+    f_d = boom.forces(x, v, kin, g=0.0) - boom.forces(x, np.zeros_like(v), kin, g=0.0)
+    assert np.sum(f_d * v) < 0                       # power of damping < 0
     # Rigid rotation about z with the root (carried by a ship turning at w): no damping.
     w = np.array([0.0, 0.0, 0.3])
     v_rigid = np.cross(w, x)
-    f_r = boom.internal_forces(x, v_rigid, t0, np.cross(w, t0), v_carried=v_rigid)
-    f_0 = boom.internal_forces(x, np.zeros_like(x), t0, np.zeros(3))
+    f_r = boom.forces(x, v_rigid, _kin(t0, np.cross(w, t0), omega=w), g=0.0)
+    f_0 = boom.forces(x, np.zeros_like(x), kin, g=0.0)
     assert np.allclose(f_r, f_0, atol=1e-6 * np.abs(f_0).max() + 1e-9)

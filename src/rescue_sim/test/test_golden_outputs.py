@@ -8,6 +8,10 @@ import pytest
 GOLDEN = Path(__file__).parent / 'data' / 'golden.npz'
 #: Relative tolerance of the comparison; absolute floor for fields that pass through zero.
 RTOL, ATOL = 1e-9, 1e-9
+#: The impact runs the single-rate scheme through a stiff Hertz contact, which amplifies the
+#: last-digit differences of the compiled force laws (summation order) from the numpy code
+#: the golden run used: 1e-16 grows to 6e-7 over one impact. Everything else holds 1e-9.
+RTOL_CASE = {'impact': 2e-6}
 
 
 @pytest.mark.parametrize('name', sorted(CASES))
@@ -19,5 +23,6 @@ def test_outputs_match_the_golden_run(name):
         assert a.shape == ref.shape, field
         scale = np.maximum(np.abs(ref), 1.0) if field != 'clearance' else 1.0
         err = np.max(np.abs(np.where(np.isfinite(ref), a - ref, 0.0)) / scale)
-        assert err <= RTOL + ATOL, f'{name}/{field}: relative difference {err:.3g}'
+        tol = RTOL_CASE.get(name, RTOL) + ATOL
+        assert err <= tol, f'{name}/{field}: relative difference {err:.3g}'
         assert np.array_equal(np.isfinite(a), np.isfinite(ref)), field

@@ -1,4 +1,4 @@
-"""A new sea blended in mid-run: continuous ship motion, no fault, the compiled path after."""
+"""A new sea blended in mid-run: continuous ship motion, no fault, the old sea dropped after."""
 import math
 
 import numpy as np
@@ -12,7 +12,7 @@ def _scenario(**sea):
     return with_overrides(sc, {'winch': {'mode': 'hold'}, **({'sea': sea} if sea else {})})
 
 
-def test_blended_sea_is_continuous_and_hands_back_to_the_compiled_step():
+def test_blended_sea_is_continuous_and_drops_the_old_sea_after_the_ramp():
     sc = _scenario()
     sim = Simulation(sc)
     sim.run(4.0)
@@ -20,10 +20,11 @@ def test_blended_sea_is_continuous_and_hands_back_to_the_compiled_step():
                                       sea_state=None, direction=-math.pi / 2))
     t0 = sim.time
     sim.set_sea(new, ramp_time=2.0)
-    assert not sim.system.outer_step_compiles()          # the blend runs the Python path
+    assert len(sim.system.waves.components) == len(sim.sea.waves.components)
+    blend_size = len(sim.system.waves.components)         # both seas' components, weighted
     outs = sim.run(6.0)
     assert sim.system.waves is new.waves and sim.system.ship is new.ship
-    assert sim.system.outer_step_compiles()
+    assert len(sim.system.waves.components) < blend_size   # the old sea's components dropped
     pos = np.array([o.ship_position for o in outs])
     vel = np.array([o.ship_velocity for o in outs])
     dt = sim.output_interval

@@ -11,8 +11,9 @@ import os
 from pathlib import Path
 
 #: The files whose compiled functions call one another (their caches must move together).
-COMPILED_SOURCES = ('kernels.py', 'implicit_chain.py', 'multirate_kernel.py',
-                    'contact.py')
+COMPILED_SOURCES = ('boat.py', 'boom.py', 'contact.py', 'forces.py', 'implicit_chain.py',
+                    'multirate_kernel.py', 'rotations.py', 'ship_motion.py', 'sling.py',
+                    'waves.py')
 
 
 def cache_dir() -> Path:

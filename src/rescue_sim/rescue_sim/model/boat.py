@@ -8,7 +8,7 @@ on the local surface, shared/reference/physics.md section 5). Gauss points make 
 area and its second moment exact, so the restoring stiffness of the box (GM = KB + BM - KG)
 emerges from the geometry instead of being a constant.
 
-Loads on the boat, all in this module (:func:`hydro_loads`):
+Loads on the boat, all in this module, written once in :func:`hydro_kernel` (compiled):
 
 - buoyancy: per column, rho g A s ez_world at the wet centroid;
 - drag: per column and body axis, -1/2 rho C_D A_k f |v_k| v_k, water on the wet fraction,
@@ -27,12 +27,14 @@ from heave and sway with L^2 / 12.
 from __future__ import annotations
 
 from dataclasses import dataclass
+import math
 
 import numpy as np
 
+from ._jit import njit
 from .constants import G, RHO_AIR, RHO_WATER
-from .rotations import cross
-from .waves import WaveField
+from .rotations import cross_into
+from .waves import grid_phases, wave_eta, wave_point, WaveField
 
 #: Dry-to-wet smoothing depth of the plan area [m].
 PLAN_WET_DEPTH = 0.05
@@ -104,143 +106,26 @@ class HydroLoads:
     wet_fraction: float
 
 
-#: Use the compiled twin of hydro_loads (kernels.hydro_kernel) where it applies.
-USE_COMPILED = True
-
-
 def hydro_loads(hull: Hull, boat, r_g: np.ndarray, rot: np.ndarray, v_g: np.ndarray,
                 omega_b: np.ndarray, waves: WaveField, t: float, *, rho_w: float = RHO_WATER,
-                rho_a: float = RHO_AIR, g: float = G, compiled: bool | None = None
-                ) -> HydroLoads:
+                rho_a: float = RHO_AIR, g: float = G) -> HydroLoads:
     """
-    Return the loads of air and water on the boat at one instant.
+    Return the loads of air and water on the boat at one instant (:func:`hydro_kernel`).
 
-    The numpy code below is the reference; with ``compiled`` (default USE_COMPILED) a plain
-    WaveField is handed to the compiled twin kernels.hydro_kernel, which the tests hold to
-    this code.
-
-    Parameters
-    ----------
-    hull : Hull
-        Hull discretization.
-    boat : BoatConfig
-        Coefficients (Table 1).
-    r_g, v_g : ndarray, shape (3,)
-        CG position [m] and velocity [m/s], world.
-    rot : ndarray, shape (3, 3)
-        Boat -> world rotation.
-    omega_b : ndarray, shape (3,)
-        Angular velocity [rad/s], boat frame.
-    waves : WaveField
-        The sea.
-    t : float
-        Time [s].
-    rho_w, rho_a : float
-        Water and air densities [kg/m^3].
-    g : float
-        Gravitational acceleration [m/s^2].
-    compiled : bool, optional
-        Use the compiled twin (default: USE_COMPILED).
-
+    r_g, v_g: CG position [m] and velocity [m/s], world; rot: boat -> world rotation;
+    omega_b: body angular velocity [rad/s], boat frame; waves: the sea; t: time [s].
     """
-    if (USE_COMPILED if compiled is None else compiled) and isinstance(waves, WaveField):
-        return _hydro_compiled(hull, boat, r_g, rot, v_g, omega_b, waves, t, rho_w, rho_a, g)
-    ncol = hull.area.size
-    ez = rot[:, 2]
-    cosz = max(float(ez[2]), 0.1)
-    bottom_b = np.column_stack([hull.columns, np.full(ncol, hull.keel_z)])
-    bottom_w = r_g + bottom_b @ rot.T
-    # Surface over each column; kinematics at the wet centroids are taken below. Above the
-    # highest possible crest the water is skipped altogether (exact, and cheap in the air).
-    low = int(np.argmin(bottom_w[:, 2]))
-    if bottom_w[low, 2] > waves.max_elevation() + 1e-3:
-        eta = np.full(ncol, -np.inf)
-        keel_eta = float(waves.elevation(bottom_w[low:low + 1, 0], bottom_w[low:low + 1, 1],
-                                         t)[0])
-        keel_clearance = float(bottom_w[low, 2]) - keel_eta
-    else:
-        eta = waves.elevation(bottom_w[:, 0], bottom_w[:, 1], t)
-        keel_clearance = float(np.min(bottom_w[:, 2] - eta))
-    s = np.clip((eta - bottom_w[:, 2]) / cosz, 0.0, hull.height)
-    vol = hull.area * s
-    volume = float(vol.sum())
-
-    force = np.zeros(3)
-    torque_w = np.zeros(3)     # about the CG, world axes
-    frac = hull.area / (hull.length * hull.beam)
-    wet = s / hull.height
-    # Wet centroid of each column (body frame), and the dry one.
-    wet_c = bottom_b.copy()
-    wet_c[:, 2] += s / 2
-    dry_c = bottom_b.copy()
-    dry_c[:, 2] += (s + hull.height) / 2
-
-    # Buoyancy.
-    fb = rho_w * g * vol
-    buoy = fb.sum()
-    force[2] += buoy
-    arm_wet = wet_c @ rot.T
-    torque_w += cross(arm_wet, np.outer(fb, [0.0, 0.0, 1.0])).sum(axis=0)
-
-    # Water velocity at the wet centroids.
-    wet_pts = r_g + arm_wet
-    v_wet = v_g + cross(omega_b, wet_c) @ rot.T                      # relative, world
-    if volume > 0:
-        kin = waves.kinematics(wet_pts, t)
-        v_wet = v_wet - kin.velocity
-    vb = v_wet @ rot                                                      # boat axes
-    a_x, a_y, a_z = hull.cross_section_areas
-    plan_wet = np.clip(s / PLAN_WET_DEPTH, 0.0, 1.0)
-    cdw = 0.5 * rho_w * boat.drag_coefficient_water
-    fd_b = -cdw * np.column_stack([a_x * frac * wet, a_y * frac * wet, a_z * frac * plan_wet]) \
-        * np.abs(vb) * vb
-    # Lift on the wet bottom, perpendicular to the flow in the plane of the flow and boat z.
-    vh = np.hypot(vb[:, 0], vb[:, 1])
-    speed2 = np.einsum('ij,ij->i', vb, vb)
-    lift_mag = -rho_w * boat.lift_coefficient * a_z * frac * plan_wet * vb[:, 2] * vh
-    n_perp = np.zeros_like(vb)
-    n_perp[:, 2] = 1.0
-    moving = speed2 > 1e-12
-    n_perp[moving] -= (vb[moving, 2] / speed2[moving])[:, None] * vb[moving]
-    nn = np.linalg.norm(n_perp, axis=1)
-    n_perp /= np.where(nn > 1e-12, nn, 1.0)[:, None]
-    fd_b += lift_mag[:, None] * n_perp
-
-    # Air drag on the dry parts (still air; wind is not modelled).
-    v_dry = (v_g + cross(omega_b, dry_c) @ rot.T) @ rot
-    cda = 0.5 * rho_a * boat.drag_coefficient_air
-    fa_b = -cda * np.column_stack([a_x * frac * (1 - wet), a_y * frac * (1 - wet),
-                                   a_z * frac * (1 - plan_wet)]) * np.abs(v_dry) * v_dry
-
-    force += (fd_b.sum(axis=0) + fa_b.sum(axis=0)) @ rot.T
-    torque_b = cross(wet_c, fd_b).sum(axis=0) + cross(dry_c, fa_b).sum(axis=0)
-
-    # Added mass, wave inertia and water entry.
-    mean_s = volume / (hull.length * hull.beam)
-    f_w = float(np.clip(mean_s / (0.5 * hull.design_draft), 0.0, 1.0))
-    added = hull.added_mass * f_w
-    if volume > 0:
-        wts = vol / volume
-        a_fluid = wts @ kin.acceleration
-        v_rel_mean = wts @ v_wet
-        a_fb = rot.T @ a_fluid
-        f_inertia_b = added[:3] * a_fb
-        force += rot @ f_inertia_b
-        force[:2] += rho_w * volume * a_fluid[:2]
-        if 0.0 < f_w < 1.0:
-            v_bottom = v_g + cross(omega_b, bottom_b) @ rot.T
-            ds = (kin.eta_rate - v_bottom[:, 2]) / cosz
-            ds = np.where((s > 0) & (s < hull.height), ds, 0.0)
-            df_w = float(hull.area @ ds) / (hull.length * hull.beam) / (0.5 * hull.design_draft)
-            if df_w > 0:
-                force -= rot @ (hull.added_mass[:3] * df_w * (rot.T @ v_rel_mean))
-    torque_b = torque_b + rot.T @ torque_w
-    return HydroLoads(force, torque_b, added, float(buoy), volume, keel_clearance, f_w)
+    out = np.empty(16)
+    hydro_kernel(np.ascontiguousarray(r_g, dtype=float), np.ascontiguousarray(rot, dtype=float),
+                 np.ascontiguousarray(v_g, dtype=float),
+                 np.ascontiguousarray(omega_b, dtype=float),
+                 *kernel_inputs(hull, boat, waves, t, rho_w, rho_a, g), out)
+    return loads_from_array(out)
 
 
 def kernel_inputs(hull, boat, waves, t, rho_w: float = RHO_WATER, rho_a: float = RHO_AIR,
                   g: float = G) -> tuple:
-    """Hull and wave arguments of kernels.hydro_kernel after (r_g, rot, v_g, omega_b)."""
+    """Hull and wave arguments of :func:`hydro_kernel` after (r_g, rot, v_g, omega_b)."""
     key = (id(boat), rho_w, rho_a, g)
     if getattr(hull, '_kernel_key', None) != key:
         hull._geo = np.concatenate([[hull.keel_z, hull.height, hull.length, hull.beam,
@@ -254,20 +139,197 @@ def kernel_inputs(hull, boat, waves, t, rho_w: float = RHO_WATER, rho_a: float =
             waves.depth, t, waves.max_elevation())
 
 
-def _hydro_compiled(hull, boat, r_g, rot, v_g, omega_b, waves, t, rho_w, rho_a, g):
-    from .kernels import hydro_kernel
-    out = np.empty(16)
-    hydro_kernel(np.ascontiguousarray(r_g, dtype=float), np.ascontiguousarray(rot),
-                 np.ascontiguousarray(v_g, dtype=float),
-                 np.ascontiguousarray(omega_b, dtype=float),
-                 *kernel_inputs(hull, boat, waves, t, rho_w, rho_a, g), out)
-    return loads_from_array(out)
-
-
 def loads_from_array(out: np.ndarray) -> HydroLoads:
-    """Return the HydroLoads held in the 16 outputs of kernels.hydro_kernel."""
+    """Return the HydroLoads held in the 16 outputs of :func:`hydro_kernel`."""
     return HydroLoads(out[0:3].copy(), out[3:6].copy(), out[6:12].copy(), float(out[12]),
                       float(out[13]), float(out[14]), float(out[15]))
 
 
-__all__ = ['Hull', 'HydroLoads', 'hydro_loads', 'USE_COMPILED']
+@njit(cache=True)
+def hydro_kernel(r_g, rot, v_g, w_b, cols, area, geo, coef, amp, omega, kx, ky, k, cb, sb,
+                 phase, depth, t, max_eta, out):
+    """
+    Compute the loads of the module doc on the boat at (r_g, rot, v_g, w_b) and time t.
+
+    geo: keel_z, height, length, beam, design_draft, A_x, A_y, A_z, added (6), and the
+    number of columns across the beam (the columns are a tensor grid, x-major);
+    coef: 1/2 rho_w C_Dw, 1/2 rho_a C_Da, rho_w C_L, rho_w, g, plan_wet_depth.
+    out (16): force (3, world), torque (3, boat), added mass (6), buoyancy, volume,
+    keel clearance, wetted fraction. ``amp`` already carries the ramp.
+    """
+    nc = area.shape[0]
+    keel_z, height, length, beam, draft = geo[0], geo[1], geo[2], geo[3], geo[4]
+    a_x, a_y, a_z = geo[5], geo[6], geo[7]
+    cdw, cda, clr, rho_w, g, pwd = coef[0], coef[1], coef[2], coef[3], coef[4], coef[5]
+    cosz = max(rot[2, 2], 0.1)
+    lb = length * beam
+    bottom = np.empty((nc, 3))
+    bw = np.empty((nc, 3))
+    for i in range(nc):
+        bottom[i, 0], bottom[i, 1], bottom[i, 2] = cols[i, 0], cols[i, 1], keel_z
+        for r in range(3):
+            bw[i, r] = r_g[r] + rot[r, 0] * bottom[i, 0] + rot[r, 1] * bottom[i, 1] \
+                + rot[r, 2] * bottom[i, 2]
+    low = 0
+    for i in range(nc):
+        if bw[i, 2] < bw[low, 2]:
+            low = i
+    wp = np.empty(8)
+    cs = np.empty((2, amp.shape[0]))
+    eta = np.empty(nc)
+    ec = np.empty((0, 0))
+    es = np.empty((0, 0))
+    gamma = np.empty(0)
+    if bw[low, 2] > max_eta + 1e-3:
+        skip = True
+        keel_clear = bw[low, 2] - wave_eta(bw[low, 0], bw[low, 1], t, amp, omega, kx, ky, phase)
+        for i in range(nc):
+            eta[i] = -np.inf
+    else:
+        skip = False
+        keel_clear = np.inf
+        m = amp.shape[0]
+        ec = np.empty((nc, m))
+        es = np.empty((nc, m))
+        gamma = np.empty(m)
+        grid_phases(r_g, rot, cols, int(geo[14]), keel_z, t, omega, kx, ky, phase, ec, es,
+                    gamma)
+        for i in range(nc):
+            e = 0.0
+            for j in range(m):
+                e += amp[j] * ec[i, j]
+            eta[i] = e
+            keel_clear = min(keel_clear, bw[i, 2] - eta[i])
+    s = np.empty(nc)
+    volume = 0.0
+    for i in range(nc):
+        si = (eta[i] - bw[i, 2]) / cosz if not skip else 0.0
+        s[i] = min(max(si, 0.0), height)
+        volume += area[i] * s[i]
+    force = np.zeros(3)
+    torque_w = np.zeros(3)
+    torque_b = np.zeros(3)
+    buoy = 0.0
+    wet_c = np.empty(3)
+    dry_c = np.empty(3)
+    arm = np.empty(3)
+    v_wet_all = np.empty((nc, 3))
+    acc_all = np.empty((nc, 3))
+    rate_all = np.empty(nc)
+    wxc = np.empty(3)
+    fd = np.empty(3)
+    fa = np.empty(3)
+    tq = np.empty(3)
+    for i in range(nc):
+        frac = area[i] / lb
+        wet = s[i] / height
+        wet_c[0], wet_c[1], wet_c[2] = bottom[i, 0], bottom[i, 1], bottom[i, 2] + s[i] / 2
+        dry_c[0], dry_c[1], dry_c[2] = bottom[i, 0], bottom[i, 1], \
+            bottom[i, 2] + (s[i] + height) / 2
+        for r in range(3):
+            arm[r] = rot[r, 0] * wet_c[0] + rot[r, 1] * wet_c[1] + rot[r, 2] * wet_c[2]
+        fb = rho_w * g * area[i] * s[i]
+        buoy += fb
+        torque_w[0] += arm[1] * fb
+        torque_w[1] -= arm[0] * fb
+        # Relative water velocity at the wet centroid (world), then boat axes.
+        cross_into(w_b, wet_c, wxc)
+        vw = np.empty(3)
+        for r in range(3):
+            vw[r] = v_g[r] + rot[r, 0] * wxc[0] + rot[r, 1] * wxc[1] + rot[r, 2] * wxc[2]
+        if volume > 0:
+            wave_point(r_g[2] + arm[2], ec[i], es[i], s[i] / 2, gamma, amp, omega, k, cb, sb,
+                       depth, cs, wp)
+            vw[0] -= wp[2]
+            vw[1] -= wp[3]
+            vw[2] -= wp[4]
+            acc_all[i, 0], acc_all[i, 1], acc_all[i, 2] = wp[5], wp[6], wp[7]
+            rate_all[i] = wp[1]
+        v_wet_all[i] = vw
+        vb0 = rot[0, 0] * vw[0] + rot[1, 0] * vw[1] + rot[2, 0] * vw[2]
+        vb1 = rot[0, 1] * vw[0] + rot[1, 1] * vw[1] + rot[2, 1] * vw[2]
+        vb2 = rot[0, 2] * vw[0] + rot[1, 2] * vw[1] + rot[2, 2] * vw[2]
+        plan = min(max(s[i] / pwd, 0.0), 1.0)
+        fd[0] = -cdw * a_x * frac * wet * abs(vb0) * vb0
+        fd[1] = -cdw * a_y * frac * wet * abs(vb1) * vb1
+        fd[2] = -cdw * a_z * frac * plan * abs(vb2) * vb2
+        vh = math.hypot(vb0, vb1)
+        sp2 = vb0 * vb0 + vb1 * vb1 + vb2 * vb2
+        lift = -clr * a_z * frac * plan * vb2 * vh
+        n0, n1, n2 = 0.0, 0.0, 1.0
+        if sp2 > 1e-12:
+            n0 -= vb2 / sp2 * vb0
+            n1 -= vb2 / sp2 * vb1
+            n2 -= vb2 / sp2 * vb2
+        nn = math.sqrt(n0 * n0 + n1 * n1 + n2 * n2)
+        if nn <= 1e-12:
+            nn = 1.0
+        fd[0] += lift * n0 / nn
+        fd[1] += lift * n1 / nn
+        fd[2] += lift * n2 / nn
+        # Air on the dry part.
+        cross_into(w_b, dry_c, wxc)
+        vd = np.empty(3)
+        for r in range(3):
+            vd[r] = v_g[r] + rot[r, 0] * wxc[0] + rot[r, 1] * wxc[1] + rot[r, 2] * wxc[2]
+        vd0 = rot[0, 0] * vd[0] + rot[1, 0] * vd[1] + rot[2, 0] * vd[2]
+        vd1 = rot[0, 1] * vd[0] + rot[1, 1] * vd[1] + rot[2, 1] * vd[2]
+        vd2 = rot[0, 2] * vd[0] + rot[1, 2] * vd[1] + rot[2, 2] * vd[2]
+        fa[0] = -cda * a_x * frac * (1 - wet) * abs(vd0) * vd0
+        fa[1] = -cda * a_y * frac * (1 - wet) * abs(vd1) * vd1
+        fa[2] = -cda * a_z * frac * (1 - plan) * abs(vd2) * vd2
+        for r in range(3):
+            force[r] += rot[r, 0] * (fd[0] + fa[0]) + rot[r, 1] * (fd[1] + fa[1]) \
+                + rot[r, 2] * (fd[2] + fa[2])
+        cross_into(wet_c, fd, tq)
+        for r in range(3):
+            torque_b[r] += tq[r]
+        cross_into(dry_c, fa, tq)
+        for r in range(3):
+            torque_b[r] += tq[r]
+    force[2] += buoy
+    mean_s = volume / lb
+    f_w = min(max(mean_s / (0.5 * draft), 0.0), 1.0)
+    for r in range(6):
+        out[6 + r] = geo[8 + r] * f_w
+    if volume > 0:
+        af = np.zeros(3)
+        vr = np.zeros(3)
+        for i in range(nc):
+            w = area[i] * s[i] / volume
+            for r in range(3):
+                af[r] += w * acc_all[i, r]
+                vr[r] += w * v_wet_all[i, r]
+        afb = rot.T @ af
+        fib = np.empty(3)
+        for r in range(3):
+            fib[r] = out[6 + r] * afb[r]
+        force += rot @ fib
+        force[0] += rho_w * volume * af[0]
+        force[1] += rho_w * volume * af[1]
+        if 0.0 < f_w < 1.0:
+            acc_ds = 0.0
+            for i in range(nc):
+                if s[i] > 0 and s[i] < height:
+                    cross_into(w_b, bottom[i], wxc)
+                    vbz = v_g[2] + rot[2, 0] * wxc[0] + rot[2, 1] * wxc[1] + rot[2, 2] * wxc[2]
+                    acc_ds += area[i] * (rate_all[i] - vbz) / cosz
+            df_w = acc_ds / lb / (0.5 * draft)
+            if df_w > 0:
+                vrb = rot.T @ vr
+                ent = np.empty(3)
+                for r in range(3):
+                    ent[r] = geo[8 + r] * df_w * vrb[r]
+                force -= rot @ ent
+    tw = rot.T @ torque_w
+    for r in range(3):
+        out[r] = force[r]
+        out[3 + r] = torque_b[r] + tw[r]
+    out[12] = buoy
+    out[13] = volume
+    out[14] = keel_clear
+    out[15] = f_w
+
+
+__all__ = ['Hull', 'HydroLoads', 'hydro_loads', 'hydro_kernel', 'kernel_inputs',
+           'loads_from_array']

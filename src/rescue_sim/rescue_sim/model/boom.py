@@ -20,7 +20,9 @@ c_a = 2 zeta sqrt(EA mu / 2) per segment; c_b = beta k_j with beta = 2 zeta / om
 (ratio zeta in the first bending mode) capped at 1 / omega_b,max so no mode is over-damped
 (an over-damped mode would set the explicit step); alpha makes up the first mode's ratio
 with damping relative to the ship-carried velocity.
-Generalized forces: -dU/dr and -dD/dv, both formed in :meth:`Boom.internal_forces`.
+Generalized forces: -dU/dr and -dD/dv, both formed in :func:`boom_forces` (compiled), the
+one law every scheme calls; :meth:`Boom.strain_energy` and :meth:`Boom.dissipation` state U
+and D themselves, for the tests that hold the forces to their gradients.
 
 Stability of an explicit step (MoorDyn Line.hpp): the highest axial mode is
 omega_a = (2 / l0) sqrt(EA / mu) and the highest bending mode omega_b ~ (4 / l0^2) sqrt(EI / mu);
@@ -32,7 +34,11 @@ import math
 
 import numpy as np
 
+from . import params
+from ._jit import njit
 from .constants import G
+from .params import ALPHA, C_AXIAL, DAMPING, G as G_, K_AXIAL, L0, NODES
+from .rotations import cross_into
 
 #: First three cantilever eigenvalues beta_n L (Euler-Bernoulli, clamped-free).
 CANTILEVER_BETA_L = (1.8751040687, 4.6940911330, 7.8547574382)
@@ -94,59 +100,29 @@ class Boom:
         return root + np.outer(s, tangent)
 
     # ------------------------------------------------------------------------------
-    def internal_forces(self, x: np.ndarray, v: np.ndarray, t0: np.ndarray,
-                        t0_rate: np.ndarray, *, damping: bool = True,
-                        v_carried: np.ndarray | None = None) -> np.ndarray:
-        """
-        Elastic and dissipative forces (N+1, 3) on all nodes: -dU/dr - dD/dv.
+    def params(self, g: float = G, *, damping: bool = True) -> np.ndarray:
+        """Return the boom's entries of the compiled laws' parameter vector (params module)."""
+        p = np.zeros(params.size(self.n))
+        p[K_AXIAL], p[C_AXIAL], p[ALPHA] = self.k_axial, self.c_axial, self.alpha
+        p[G_], p[L0] = g, self.l0
+        p[DAMPING] = 1.0 if damping else 0.0
+        n, k = self.n, NODES
+        p[k:k + n] = self.k_bend
+        p[k + n:k + 2 * n] = self.c_bend
+        p[k + 2 * n:k + 3 * n] = self.mass
+        return p
 
-        x, v: node positions and velocities (N+1, 3), world, node 0 the root;
-        t0, t0_rate: root tangent (unit) and its time derivative, world; v_carried: the
-        velocity (N+1, 3) the ship would give each node rigidly (for the alpha damping).
-        The row of node 0 is the reaction the root takes from the boom.
+    def forces(self, x: np.ndarray, v: np.ndarray, kin: np.ndarray, *, g: float = G,
+               damping: bool = True) -> np.ndarray:
         """
-        d = np.diff(x, axis=0)                           # (N, 3)
-        seg = np.sqrt(np.einsum('ij,ij->i', d, d))
-        e = d / seg[:, None]
-        dv = np.diff(v, axis=0)
-        f = np.zeros_like(x)
-        # Axial: T_i along e_i.
-        tension = self.k_axial * (seg - self.l0)
-        if damping and self.c_axial > 0:
-            tension = tension + self.c_axial * np.einsum('ij,ij->i', e, dv)
-        fe = tension[:, None] * e
-        f[:-1] += fe
-        f[1:] -= fe
-        # Bending: joints j = 0..N-1 between e_{j-1} (t0 for j = 0) and e_j.
-        ea = np.vstack([t0[None, :], e[:-1]])
-        eb = e
-        la = np.concatenate([[1.0], seg[:-1]])
-        c = np.einsum('ij,ij->i', ea, eb)
-        # dc/d(d_b) = (e_a - c e_b) / l_b ; dc/d(d_a) = (e_b - c e_a) / l_a (not for j = 0).
-        gb = (ea - c[:, None] * eb) / seg[:, None]
-        ga = (eb - c[:, None] * ea) / la[:, None]
-        kb = self.k_bend
-        # F = -dU/dr = k dc/dr; segment b of joint j spans nodes j..j+1, segment a nodes j-1..j.
-        fb = kb[:, None] * gb
-        fa = kb[:, None] * ga
-        f[1:] += fb
-        f[:-1] -= fb
-        f[1:-1] += fa[1:]
-        f[:-2] -= fa[1:]
-        if damping and np.any(self.c_bend > 0):
-            # w_j = de_b/dt - de_a/dt ; de/dt = (I - e e^T) dv / seg.
-            edot = (dv - np.einsum('ij,ij->i', e, dv)[:, None] * e) / seg[:, None]
-            ea_dot = np.vstack([t0_rate[None, :], edot[:-1]])
-            w = self.c_bend[:, None] * (edot - ea_dot)
-            # -dD/d(dv_b) = -P_b w / l_b ; -dD/d(dv_a) = +P_a w / l_a.
-            pb = (w - np.einsum('ij,ij->i', eb, w)[:, None] * eb) / seg[:, None]
-            pa = (w - np.einsum('ij,ij->i', ea, w)[:, None] * ea) / la[:, None]
-            f[1:] -= pb
-            f[:-1] += pb
-            f[1:-1] += pa[1:]
-            f[:-2] -= pa[1:]
-        if damping and self.alpha > 0 and v_carried is not None:
-            f[1:] -= (self.alpha * self.mass)[:, None] * (v[1:] - v_carried[1:])
+        Return the force on each free node at positions x, velocities v (N, 3): -dU/dr - dD/dv.
+
+        kin (7, 3): the imposed root (:func:`root_kinematics`). The compiled :func:`boom_forces`.
+        """
+        f = np.empty((self.n, 3))
+        boom_forces(self.n, np.ascontiguousarray(x, dtype=float),
+                    np.ascontiguousarray(v, dtype=float), self.params(g, damping=damping),
+                    np.ascontiguousarray(kin, dtype=float), f)
         return f
 
     def strain_energy(self, x: np.ndarray, t0: np.ndarray) -> float:
@@ -159,6 +135,27 @@ class Boom:
         return float(0.5 * self.k_axial * np.sum((seg - self.l0) ** 2)
                      + np.sum(self.k_bend * (1 - c)))
 
+    def dissipation(self, x: np.ndarray, v: np.ndarray, kin: np.ndarray) -> float:
+        """
+        Return the Rayleigh dissipation function D [W] of free nodes x, v (N, 3).
+
+        D as in the module doc, kin as in :meth:`forces`: the damping forces are -dD/dv.
+        """
+        xa = np.vstack([kin[0], x])
+        va = np.vstack([kin[1], v])
+        d = np.diff(xa, axis=0)
+        seg = np.linalg.norm(d, axis=1)
+        e = d / seg[:, None]
+        dv = np.diff(va, axis=0)
+        rate = np.einsum('ij,ij->i', e, dv)
+        edot = (dv - rate[:, None] * e) / seg[:, None]
+        ea_dot = np.vstack([kin[3][None, :], edot[:-1]])
+        v_carried = kin[5] + np.cross(kin[6], x - kin[4])
+        return float(0.5 * self.c_axial * np.sum(rate ** 2)
+                     + 0.5 * np.sum(self.c_bend * np.sum((edot - ea_dot) ** 2, axis=1))
+                     + 0.5 * self.alpha * np.sum(self.mass * np.sum((v - v_carried) ** 2,
+                                                                    axis=1)))
+
     # ------------------------------------------------------------------------------
     def static_shape(self, root: np.ndarray, tangent: np.ndarray, tip_force: np.ndarray, *,
                      gravity: bool = True, g: float = G, load_steps: int | None = None
@@ -170,31 +167,41 @@ class Boom:
         Jacobian), loading in steps (continuation) so large deflections converge.
         """
         x = self.straight(root, tangent)
-        zero = np.zeros_like(x)
-        weight = np.zeros_like(x)
-        if gravity:
-            weight[1:, 2] = -self.mass * g
+        kin = root_kinematics(root, np.zeros(3), tangent, np.zeros(3))
         tip_force = np.asarray(tip_force, dtype=float)
         scale = self.length ** 2 / self.ei * (np.linalg.norm(tip_force)
                                               + self.mass.sum() * g * gravity)
         steps = load_steps or max(1, int(math.ceil(scale * 4)))
         free = x[1:].ravel()
         fscale = self.ei / self.length ** 2
+        zero = np.zeros((self.n, 3))
+        p = self.params(g if gravity else 0.0, damping=False)
+        f = np.empty((self.n, 3))
         for k in range(1, steps + 1):
             lam = k / steps
-            ext = lam * weight
-            ext[-1] += lam * tip_force
+            p[G_] = lam * g if gravity else 0.0
 
-            def residual(z: np.ndarray) -> np.ndarray:
-                xx = x.copy()
-                xx[1:] = z.reshape(-1, 3)
-                fi = self.internal_forces(xx, zero, tangent, np.zeros(3), damping=False)
-                return (fi[1:] + ext[1:]).ravel() / fscale
+            def residual(z: np.ndarray, lam=lam) -> np.ndarray:
+                boom_forces(self.n, z.reshape(-1, 3), zero, p, kin, f)
+                f[-1] += lam * tip_force
+                return f.ravel() / fscale
 
             free = _newton(residual, free, h=1e-7 * self.length, tol=1e-9)
         out = x.copy()
         out[1:] = free.reshape(-1, 3)
         return out
+
+
+def root_kinematics(p0, v0, t0, t0_rate, origin=(0.0, 0.0, 0.0), v_origin=(0.0, 0.0, 0.0),
+                    omega=(0.0, 0.0, 0.0)) -> np.ndarray:
+    """
+    Return the imposed root rows (7, 3) of :func:`boom_forces`.
+
+    Root position and velocity, unit root tangent and its rate, and the ship's origin, its
+    velocity and angular velocity (the boom's mass-proportional damping acts relative to the
+    ship-carried velocity).
+    """
+    return np.array([p0, v0, t0, t0_rate, origin, v_origin, omega], dtype=float)
 
 
 def _newton(fun, x0: np.ndarray, *, h: float, tol: float, max_iter: int = 50,
@@ -237,4 +244,103 @@ def _newton(fun, x0: np.ndarray, *, h: float, tol: float, max_iter: int = 50,
     return x
 
 
-__all__ = ['Boom', 'CANTILEVER_BETA_L']
+@njit(cache=True)
+def boom_forces(n, x, v, p, kin, f_nodes):
+    """
+    Boom strain, dissipation and node gravity on the free nodes 0..n-1 of x (boom.py).
+
+    x, v: node positions and velocities (at least n rows, world); kin (7, 3): the imposed
+    root (:func:`root_kinematics`, or forces.root_at within a step).
+    f_nodes (at least n rows) is overwritten.
+    """
+    k_axial, c_axial, alpha, g = p[K_AXIAL], p[C_AXIAL], p[ALPHA], p[G_]
+    damping = p[DAMPING] > 0.5
+    l0 = p[L0]
+    p0, v0, t0, t0r = kin[0], kin[1], kin[2], kin[3]
+    o_pos, o_vel, w_ship = kin[4], kin[5], kin[6]
+    for i in range(n):
+        for k in range(3):
+            f_nodes[i, k] = 0.0
+    # Segment vectors: segment j from node j-1 to j (node -1 = root).
+    e = np.empty((n, 3))
+    ln = np.empty(n)
+    edot = np.empty((n, 3))
+    for j in range(n):
+        d0 = x[j, 0] - (p0[0] if j == 0 else x[j - 1, 0])
+        d1 = x[j, 1] - (p0[1] if j == 0 else x[j - 1, 1])
+        d2 = x[j, 2] - (p0[2] if j == 0 else x[j - 1, 2])
+        lj = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+        ln[j] = lj
+        e[j, 0], e[j, 1], e[j, 2] = d0 / lj, d1 / lj, d2 / lj
+        dv0 = v[j, 0] - (v0[0] if j == 0 else v[j - 1, 0])
+        dv1 = v[j, 1] - (v0[1] if j == 0 else v[j - 1, 1])
+        dv2 = v[j, 2] - (v0[2] if j == 0 else v[j - 1, 2])
+        rate = e[j, 0] * dv0 + e[j, 1] * dv1 + e[j, 2] * dv2
+        ten = k_axial * (lj - l0)
+        if damping:
+            ten += c_axial * rate
+        for k in range(3):
+            fk = ten * e[j, k]
+            f_nodes[j, k] -= fk
+            if j > 0:
+                f_nodes[j - 1, k] += fk
+        edot[j, 0] = (dv0 - rate * e[j, 0]) / lj
+        edot[j, 1] = (dv1 - rate * e[j, 1]) / lj
+        edot[j, 2] = (dv2 - rate * e[j, 2]) / lj
+    # Bending joints j = 0..n-1 between e_{j-1} (t0 for j = 0) and e_j.
+    k_bend = p[NODES:NODES + n]
+    c_bend = p[NODES + n:NODES + 2 * n]
+    mass = p[NODES + 2 * n:NODES + 3 * n]
+    ea_ = np.empty(3)
+    ead = np.empty(3)
+    for j in range(n):
+        if j == 0:
+            ea_[:] = t0
+            ead[:] = t0r
+            la = 1.0
+        else:
+            ea_[:] = e[j - 1]
+            ead[:] = edot[j - 1]
+            la = ln[j - 1]
+        lb = ln[j]
+        c = ea_[0] * e[j, 0] + ea_[1] * e[j, 1] + ea_[2] * e[j, 2]
+        kb = k_bend[j]
+        for k in range(3):
+            gb = kb * (ea_[k] - c * e[j, k]) / lb
+            f_nodes[j, k] += gb
+            if j > 0:
+                f_nodes[j - 1, k] -= gb
+                ga = kb * (e[j, k] - c * ea_[k]) / la
+                f_nodes[j - 1, k] += ga
+                if j > 1:
+                    f_nodes[j - 2, k] -= ga
+        if damping and c_bend[j] > 0:
+            w0 = c_bend[j] * (edot[j, 0] - ead[0])
+            w1 = c_bend[j] * (edot[j, 1] - ead[1])
+            w2 = c_bend[j] * (edot[j, 2] - ead[2])
+            eb_w = e[j, 0] * w0 + e[j, 1] * w1 + e[j, 2] * w2
+            ea_w = ea_[0] * w0 + ea_[1] * w1 + ea_[2] * w2
+            wv = (w0, w1, w2)
+            for k in range(3):
+                pb = (wv[k] - eb_w * e[j, k]) / lb
+                f_nodes[j, k] -= pb
+                if j > 0:
+                    f_nodes[j - 1, k] += pb
+                    pa = (wv[k] - ea_w * ea_[k]) / la
+                    f_nodes[j - 1, k] += pa
+                    if j > 1:
+                        f_nodes[j - 2, k] -= pa
+    # Gravity and damping relative to the ship-carried velocity.
+    wr = np.empty(3)
+    rel = np.empty(3)
+    for i in range(n):
+        f_nodes[i, 2] -= mass[i] * g
+        if damping and alpha > 0:
+            for k in range(3):
+                rel[k] = x[i, k] - o_pos[k]
+            cross_into(w_ship, rel, wr)
+            for k in range(3):
+                f_nodes[i, k] -= alpha * mass[i] * (v[i, k] - o_vel[k] - wr[k])
+
+
+__all__ = ['Boom', 'CANTILEVER_BETA_L', 'boom_forces', 'root_kinematics']

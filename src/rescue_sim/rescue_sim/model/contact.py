@@ -35,7 +35,7 @@ import math
 import numpy as np
 
 from ._jit import njit
-from .rotations import cross
+from .rotations import cross_into
 
 #: Velocity scale of the friction regularization [m/s].
 V_STICK = 0.01
@@ -139,36 +139,19 @@ class ShipSide:
         self.z_min = -ship.draft
         self.z_max = ship.depth - ship.draft
         self.x_half = ship.length_waterline / 2
-        self.normal_ship = np.array([0.0, outboard, 0.0])
+        #: The layout sphere_contacts reads: half beam, outboard sign, z_min, z_max, x_half.
+        self.params = np.array([self.half_beam, float(outboard), self.z_min, self.z_max,
+                                self.x_half])
 
-    def clearance(self, points_world: np.ndarray, ship_state) -> np.ndarray:
-        """Signed distance [m] of world points from the side plane (+ outboard)."""
-        local = (points_world - ship_state.position) @ ship_state.rotation
-        return self.outboard * local[:, 1] - self.half_beam
-
-    def geometry(self, centres: np.ndarray, radius: float, v_centres: np.ndarray,
-                 omega_boat_world: np.ndarray, r_g: np.ndarray, ship_state) -> ContactGeometry:
-        """Contact geometry of spheres with centres (P, 3) and velocities (P, 3), world."""
-        rot = ship_state.rotation
-        local = (centres - ship_state.position) @ rot
-        p = len(centres)
-        delta = np.full(p, -np.inf)
-        n_ship = np.zeros((p, 3))
-        nrm = np.empty(2)
-        for i in range(p):
-            dist = section_distance(self.outboard * local[i, 1] - self.half_beam,
-                                    local[i, 2] - self.z_max, nrm)
-            n_ship[i, 1] = self.outboard * nrm[0]
-            n_ship[i, 2] = nrm[1]
-            if local[i, 2] > self.z_min and abs(local[i, 0]) < self.x_half:
-                delta[i] = radius - dist
-        n = n_ship @ rot.T
-        point = centres - radius * n
-        _, v_ship, _ = ship_state.points((point - ship_state.position) @ rot)
-        v_boat = v_centres + cross(omega_boat_world, point - centres)
-        v_rel = v_boat - v_ship
-        rate = -np.einsum('ij,ij->i', v_rel, n)
-        return ContactGeometry(delta, rate, point, n, v_rel, point - r_g)
+    def geometry(self, points_b: np.ndarray, radius: float, r_g: np.ndarray, rot: np.ndarray,
+                 v_g: np.ndarray, w_b: np.ndarray, ship_state) -> ContactGeometry:
+        """Contact geometry of spheres at points_b (P, 3, boat frame) (:func:`sphere_contacts`)."""
+        p = len(points_b)
+        gap, rate = np.empty(p), np.empty(p)
+        point, normal, v_rel = np.empty((p, 3)), np.empty((p, 3)), np.empty((p, 3))
+        sphere_contacts(points_b, radius, r_g, rot, v_g, w_b, ship_state.rows(),
+                        ship_state.rotation, self.params, gap, rate, point, normal, v_rel)
+        return ContactGeometry(-gap, rate, point, normal, v_rel, point - r_g)
 
 
 def contact_forces(geo: ContactGeometry, delta_max: np.ndarray, k: float, e: float,
@@ -274,6 +257,60 @@ class ContactTracker:
                             geo.normal[i].copy(), self.names[i])
 
 
+@njit(cache=True)
+def sphere_contacts(points_b, radius, r_g, rot, v_g, w_b, ship_rows, ship_rot, side, gap, rate,
+                    point, normal, v_rel):
+    """
+    Each contact sphere against the ship's section: gap, closing rate, contact point, normal.
+
+    points_b (P, 3): sphere centres in the boat frame; r_g, rot, v_g, w_b: the boat's CG,
+    attitude, CG velocity, body rates; ship_rows (7, 3), ship_rot: the ship's state
+    (ShipState.rows); side: half beam, outboard sign, z_min (keel), z_max (deck), x_half of the
+    side (ship frame). Out, per sphere: gap (P,) [m] = -penetration, +inf below the keel or
+    beyond the ship's ends; rate (P,) [m/s] the closing speed along the normal; point (P, 3)
+    the boat's surface point nearest the ship; normal (P, 3) unit, ship -> boat; v_rel (P, 3)
+    the velocity of that boat point relative to the ship's material point there.
+    """
+    half_beam, outboard, z_min, z_max, x_half = side[0], side[1], side[2], side[3], side[4]
+    nrm = np.empty(2)
+    ww = np.empty(3)
+    for r in range(3):
+        ww[r] = rot[r, 0] * w_b[0] + rot[r, 1] * w_b[1] + rot[r, 2] * w_b[2]
+    c = np.empty(3)
+    rel = np.empty(3)
+    tmp = np.empty(3)
+    for i in range(points_b.shape[0]):
+        for r in range(3):
+            c[r] = r_g[r] + rot[r, 0] * points_b[i, 0] + rot[r, 1] * points_b[i, 1] \
+                + rot[r, 2] * points_b[i, 2]
+        lx = ly = lz = 0.0
+        for r in range(3):
+            d = c[r] - ship_rows[0, r]
+            lx += ship_rot[r, 0] * d
+            ly += ship_rot[r, 1] * d
+            lz += ship_rot[r, 2] * d
+        dist = section_distance(outboard * ly - half_beam, lz - z_max, nrm)
+        for r in range(3):
+            normal[i, r] = outboard * nrm[0] * ship_rot[r, 1] + nrm[1] * ship_rot[r, 2]
+            point[i, r] = c[r] - radius * normal[i, r]
+        inside = z_min < lz and abs(lx) < x_half
+        gap[i] = (dist - radius) if inside else np.inf
+        # Boat point: v_G + w x (p - r_G); ship point: v_O + w_ship x (p - O).
+        for r in range(3):
+            rel[r] = point[i, r] - r_g[r]
+        cross_into(ww, rel, tmp)
+        closing = 0.0
+        for r in range(3):
+            v_rel[i, r] = v_g[r] + tmp[r]
+            rel[r] = point[i, r] - ship_rows[0, r]
+        cross_into(ship_rows[3], rel, tmp)
+        for r in range(3):
+            v_rel[i, r] -= ship_rows[1, r] + tmp[r]
+            closing -= v_rel[i, r] * normal[i, r]
+        rate[i] = closing
+
+
 __all__ = ['effective_modulus', 'hertz_stiffness', 'hertz_max_penetration', 'hertz_contact_time',
            'contact_substep', 'normal_force', 'ShipSide', 'ContactGeometry', 'contact_forces',
+           'section_distance', 'sphere_contacts',
            'ContactTracker', 'ContactEvent', 'COMPRESSION', 'RESTITUTION', 'SEPARATED']

@@ -27,8 +27,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from .kernels import _quat_matrix, _quat_step, boat_torque, boom_forces, njit, root_at, \
-    wire_force
+from ._jit import njit
+from .boom import boom_forces
+from .forces import boat_torque, root_at
+from .params import I_TOT, NODES, WEIGHT
+from .rotations import quat_advance, quat_matrix_into
+from .sling import wire_force
 
 #: Half-bandwidth of the chain Jacobian (two nodes of three coordinates, plus two).
 BAND = 8
@@ -62,11 +66,11 @@ def chain_forces(s, xc, vc, rot, wb, p, root, f):
     root_at(s, root, kin)
     boom_forces(n, xc, vc, p, kin, f)
     ev = np.empty(3)
-    tension, _ = wire_force(s, xc[n], rot, xc[n - 1], vc[n], wb, vc[n - 1], p, ev)
+    tension, _, _ = wire_force(s, xc[n], rot, xc[n - 1], vc[n], wb, vc[n - 1], p, ev)
     for k in range(3):
         f[n - 1, k] += tension * ev[k]
         f[n, k] = -tension * ev[k]
-    f[n, 2] -= p[17]
+    f[n, 2] -= p[WEIGHT]
     return tension
 
 
@@ -151,16 +155,16 @@ def _jacobian(s, h, x0, v0, vm, rot, wb, p, root, mass, m_t, jac):
 @njit(cache=True)
 def _rotation_half(s, h, rg, quat, wb, xtip, vg, vtip, p, rot, ev, tq):
     """Velocity Verlet over h for the boat's attitude under the wire torque (chain held)."""
-    i0, i1, i2 = p[13], p[14], p[15]
-    _quat_matrix(quat, rot)
-    tension, _ = wire_force(s, rg, rot, xtip, vg, wb, vtip, p, ev)
+    i0, i1, i2 = p[I_TOT], p[I_TOT + 1], p[I_TOT + 2]
+    quat_matrix_into(quat, rot)
+    tension, _, _ = wire_force(s, rg, rot, xtip, vg, wb, vtip, p, ev)
     boat_torque(rot, wb, tension, ev, p, tq)
     wb[0] += 0.5 * h * tq[0] / i0
     wb[1] += 0.5 * h * tq[1] / i1
     wb[2] += 0.5 * h * tq[2] / i2
-    _quat_step(quat, wb, h)
-    _quat_matrix(quat, rot)
-    tension, _ = wire_force(s + h, rg, rot, xtip, vg, wb, vtip, p, ev)
+    quat_advance(quat, wb, h)
+    quat_matrix_into(quat, rot)
+    tension, _, _ = wire_force(s + h, rg, rot, xtip, vg, wb, vtip, p, ev)
     boat_torque(rot, wb, tension, ev, p, tq)
     wb[0] += 0.5 * h * tq[0] / i0
     wb[1] += 0.5 * h * tq[1] / i1
@@ -244,7 +248,7 @@ def chain_steps(n_steps, h, rg, quat, x, vg, wb, v, p, root, m_t, jac, info):
     """
     n = x.shape[0]
     nc = n + 1
-    mass = p[20 + 2 * n:20 + 3 * n]
+    mass = p[NODES + 2 * n:NODES + 3 * n]
     work = np.empty((5, nc, 3))
     save_x = np.empty((n, 3))
     save_v = np.empty((n, 3))

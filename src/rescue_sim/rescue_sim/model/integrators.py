@@ -16,9 +16,9 @@ The physics never knows which scheme runs: a scheme sees a system with ``evaluat
 """
 from __future__ import annotations
 
-import math
-
 import numpy as np
+
+from .multirate_kernel import Carry
 
 
 class _CachedScheme:
@@ -88,7 +88,8 @@ class MultiRate(_CachedScheme):
     damping, the wire, gravity, the boat's gyroscopic term). Symplectic like Verlet; the
     costly water loads are evaluated once per outer step, and the boom's stiff modes do not
     limit the step. Speed-dependent loads (drag) take the predicted end-of-step speeds, as in
-    :class:`Leapfrog`, which keeps a floating boat's drift second-order accurate. Needs a
+    :class:`Leapfrog`, which keeps a floating boat's drift second-order accurate. The whole
+    outer step is one compiled call (:func:`.multirate_kernel.multirate_step`). Needs a
     flexible boom; contact is stepped by the single-rate Verlet scheme.
     """
 
@@ -96,40 +97,20 @@ class MultiRate(_CachedScheme):
     evaluations_per_step = 1
 
     def __init__(self, system, substep: float):
-        from .multirate_kernel import Carry
-        super().__init__(system)   # self.last: the SlowEvaluation at the current state
+        super().__init__(system)
         self.substep = substep
         self.carry = Carry(system.n_nodes)
 
     def reset(self) -> None:
-        """Forget the cached evaluation, the carried slow loads and the chain's Jacobian."""
+        """Forget the carried slow loads and the chain's Jacobian."""
         super().reset()
         self.carry.invalidate()
 
     def step(self, t: float, q: np.ndarray, u: np.ndarray, dt: float, r):
-        """
-        Advance (q, u) over the outer step dt; return (q, u, slow loads at t + dt).
-
-        The slow loads are a SlowEvaluation, or the compiled path's Carry (the same
-        attributes through Carry.slow_evaluation(); ``buoyancy`` directly).
-        """
-        sys, c = self.system, self.carry
+        """Advance (q, u) over the outer step dt; return (q, u, the carry of the step)."""
         n_sub = max(1, int(np.ceil(dt / self.substep - 1e-9)))
-        if sys.outer_step_compiles():
-            q, u = sys.multirate_step(t, q, u, dt, n_sub, r, c)
-            self.last = None           # the carry holds the slow loads (c.slow_evaluation())
-            return q, u, c
-        # The same step with the pieces called from Python (a blended sea has no compiled
-        # twin of its water loads).
-        if self.last is None:
-            self.last = c.slow_evaluation() if c.slow_valid else sys.slow_accelerations(t, q, u)
-        c.slow_valid = False
-        c.end_t = math.nan
-        u = u + 0.5 * dt * self.last.a
-        q, u = sys.fast_steps(t, q, u, dt, n_sub, r, self.last, c)
-        self.last = sys.slow_accelerations(t + dt, q, u + 0.5 * dt * self.last.a)
-        u = u + 0.5 * dt * self.last.a
-        return q, u, self.last
+        q, u = self.system.multirate_step(t, q, u, dt, n_sub, r, self.carry)
+        return q, u, self.carry
 
 
 SCHEMES = {'verlet': Leapfrog, 'rk4': RungeKutta4}

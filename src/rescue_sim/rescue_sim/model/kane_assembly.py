@@ -26,10 +26,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .boat import Hull, hydro_loads, HydroLoads
+from .boat import Hull, HydroLoads, kernel_inputs, loads_from_array
 from .boom import Boom
 from .constants import G
-from .contact import contact_forces, ContactGeometry, effective_modulus, hertz_stiffness, ShipSide
+from .contact import (contact_forces, ContactGeometry, effective_modulus, hertz_stiffness,
+                      ShipSide, sphere_contacts)
+from .forces import end_outputs, slow_loads
+from .multirate_kernel import multirate_step, root_rows
+from .params import pack_params, set_inputs
 from .rotations import cross, quat_rate, quat_step, quat_to_matrix
 from .ship_motion import ShipMotion, ShipState
 from .sling import Sling, SlingForce
@@ -67,22 +71,6 @@ class Evaluation:
     contact_normal_force: np.ndarray
     boom_x: np.ndarray
     boom_v: np.ndarray
-
-    @property
-    def buoyancy(self) -> float:
-        """Vertical buoyancy [N]."""
-        return self.hydro.buoyancy
-
-
-@dataclass
-class SlowEvaluation:
-    """Slow part of the boat's accelerations (nu,), with the mass data held over a step."""
-
-    a: np.ndarray
-    m_t: np.ndarray
-    m_t_inv: np.ndarray
-    i_tot: np.ndarray
-    hydro: HydroLoads
 
     @property
     def buoyancy(self) -> float:
@@ -153,8 +141,6 @@ class LaunchSystem:
         self.contact_enabled = c.enabled
         self.side = ShipSide(scenario.ship, side)
         self.contact_points = np.ascontiguousarray(np.reshape(c.points, (-1, 3)), dtype=float)
-        sd = self.side
-        self._side_params = np.array([sd.half_beam, sd.outboard, sd.z_min, sd.z_max, sd.x_half])
         self.e_star = effective_modulus(c.youngs_modulus_boat, c.poisson_boat,
                                         c.youngs_modulus_ship, c.poisson_ship)
         self.k_hertz = hertz_stiffness(self.e_star, c.radius)
@@ -162,6 +148,7 @@ class LaunchSystem:
         self.nu = 6 + 3 * self.n_nodes
         self.damping = True      # structural and wire damping (tests switch it off)
         self._params: np.ndarray | None = None
+        self._params_damping = True
 
     # -- layout ------------------------------------------------------------------------
     def split(self, q: np.ndarray, u: np.ndarray):
@@ -197,124 +184,69 @@ class LaunchSystem:
         return m
 
     def evaluate(self, t: float, q: np.ndarray, u: np.ndarray, r: Inputs) -> Evaluation:
-        """Form F_r and F*_r at (t, q, u) and solve M u' = f for u'."""
+        """
+        Form F_r and F*_r at (t, q, u) and solve M u' = f for u'.
+
+        Away from contact everything comes from the compiled laws (forces.end_outputs: boom,
+        wire, gravity, gyroscopic term, air and water), which the multi-rate scheme calls
+        too; contact with the ship's side adds its forces at the contact points.
+        """
         r_g, quat, nodes, v_g, w_b, v_nodes = self.split(q, u)
         rot = quat_to_matrix(quat)
         ship = self.ship.state(t)
-        g_vec = np.array([0.0, 0.0, -self.g])
-
-        # Boom: imposed root, free nodes.
-        p0, v0, _, t0, t0_rate = self.root_kinematics(ship)
-        if self.n_nodes:
-            bx = np.vstack([p0, nodes])
-            bv = np.vstack([v0, v_nodes])
-            v_carried = ship.velocity + cross(ship.omega, bx - ship.position)
-            node_f = self.boom.internal_forces(bx, bv, t0, t0_rate, damping=self.damping,
-                                               v_carried=v_carried)[1:]
-            node_f[:, 2] -= self.boom.mass * self.g
-            tip_x, tip_v = nodes[-1], v_nodes[-1]
-        else:
-            tip_x, tip_v = self.tip(q, u, ship)
-            bx = np.vstack([p0, tip_x])
-            bv = np.zeros_like(bx)
-            node_f = np.zeros((0, 3))
-
-        # Sling between tip and hook.
-        hook_arm = rot @ self.hook_b
-        hook = r_g + hook_arm
-        v_hook = v_g + rot @ cross(w_b, self.hook_b)
-        if r.hooked:
-            sl = self.sling.force(tip_x, hook, tip_v, v_hook, r.payout_at(t), r.payout_rate,
-                                  damping=self.damping)
-        else:
-            sl = SlingForce(0.0, float(np.linalg.norm(hook - tip_x)), 0.0,
-                            np.array([0.0, 0.0, -1.0]), True)
-        f_wire = sl.tension * sl.direction          # on the tip; -f_wire on the hook
-        if self.n_nodes:
-            node_f[-1] += f_wire
-
-        # Air and water.
-        hydro = hydro_loads(self.hull, self.boat_cfg, r_g, rot, v_g, w_b, self.waves, t,
-                            g=self.g)
-
-        # Contact with the ship's side.
-        forces = [self.mass * g_vec, hydro.force, -f_wire]
-        arms = [np.zeros(3), np.zeros(3), self.hook_b]
+        hydro_out = np.empty(16)
+        m_t, m_t_inv, i_tot = np.empty((3, 3)), np.empty((3, 3)), np.empty(3)
+        a_slow = np.empty(6)
+        nodes, v_nodes = np.ascontiguousarray(nodes), np.ascontiguousarray(v_nodes)
+        slow_loads(r_g, quat, v_g, w_b, *kernel_inputs(self.hull, self.boat_cfg, self.waves, t,
+                                                       g=self.g),
+                   self.mass, self.inertia, hydro_out, a_slow, m_t, m_t_inv, i_tot)
+        root = self._root_rows(ship)
+        p = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, i_tot)
+        f_nodes, end = np.empty((self.n_nodes, 3)), np.empty(12)
+        end_outputs(0.0, r_g, quat, nodes, v_g, w_b, v_nodes, p, root, hydro_out, m_t_inv,
+                    f_nodes, end)
+        udot = np.empty(self.nu)
+        udot[0:6] = end[0:6]
+        hydro = loads_from_array(hydro_out)
         geo = None
         fn = np.zeros(len(self.contact_points))
         if len(self.contact_points):
             # Geometry always (it gives the clearance); forces only with contact enabled.
-            centres_arm = self.contact_points @ rot.T
-            centres = r_g + centres_arm
-            w_world = rot @ w_b
-            v_c = v_g + cross(w_world, centres_arm)
-            geo = self.side.geometry(centres, self.sc.contact.radius, v_c, w_world, r_g, ship)
+            geo = self.side.geometry(self.contact_points, self.sc.contact.radius, r_g, rot,
+                                     v_g, w_b, ship)
             if self.contact_enabled and np.any(geo.delta > 0):
                 fc, fn = contact_forces(geo, r.delta_max, self.k_hertz,
                                         self.sc.contact.restitution, self.sc.contact.friction)
-                forces.extend(fc)
-                arms.extend(geo.arm_body @ rot)
-
-        # Generalized active forces F_r.
-        fr = generalized_active_forces(rot, np.vstack(forces), np.vstack(arms), hydro.torque,
-                                       node_f)
-        # Generalized inertia forces F*_r = -M u' - gyro; solve M u' = F_r - gyro.
-        added = hydro.added_mass
-        udot = np.empty(self.nu)
-        m_t = self.mass * np.eye(3) + (rot * added[:3]) @ rot.T
-        udot[0:3] = np.linalg.solve(m_t, fr[0:3])
-        i_tot = self.inertia + added[3:]
-        udot[3:6] = (fr[3:6] - gyroscopic(w_b, i_tot)) / i_tot
+                fr = generalized_active_forces(rot, fc, geo.arm_body @ rot, np.zeros(3),
+                                               np.zeros((0, 3)))
+                udot[0:3] += m_t_inv @ fr[0:3]
+                udot[3:6] += fr[3:6] / i_tot
         if self.n_nodes:
-            udot[6:] = (fr[6:].reshape(-1, 3) / self.boom.mass[:, None]).ravel()
+            udot[6:] = (f_nodes / self.boom.mass[:, None]).ravel()
+        sl = self._sling_output(end, r, t)
+        bx, bv = self._boom_rows(root, nodes, v_nodes, r_g)
         return Evaluation(udot, ship, sl, hydro, geo, fn, bx, bv)
 
-    # -- multi-rate split (integrators.MultiRate) ---------------------------------------
-    def slow_accelerations(self, t: float, q: np.ndarray, u: np.ndarray) -> SlowEvaluation:
-        """
-        Boat accelerations from the slow loads (air and water) at (t, q, u).
+    def _sling_output(self, end: np.ndarray, r: Inputs, t: float) -> SlingForce:
+        """Return the wire's outputs held in forces.end_outputs' ``end`` (T, l, dl/dt, e)."""
+        length = float(end[7])
+        slack = not r.hooked or length <= r.payout_at(t)
+        return SlingForce(float(end[6]), length, float(end[8]), end[9:12].copy(), slack)
 
-        The mass data (translational mass with added mass, rotational inertia) are returned
-        too: the implicit chain steps hold them over the outer step.
-        """
-        r_g, quat, _, v_g, w_b, _ = self.split(q, u)
-        rot = quat_to_matrix(quat)
-        hydro = hydro_loads(self.hull, self.boat_cfg, r_g, rot, v_g, w_b, self.waves, t,
-                            g=self.g)
-        added = hydro.added_mass
-        m_t = self.mass * np.eye(3) + (rot * added[:3]) @ rot.T
-        m_t_inv = (rot / (self.mass + added[:3])) @ rot.T     # m I = R (m I) R^T
-        i_tot = self.inertia + added[3:]
-        a = np.zeros(self.nu)
-        a[0:3] = m_t_inv @ hydro.force
-        a[3:6] = hydro.torque / i_tot
-        return SlowEvaluation(a, m_t, m_t_inv, i_tot, hydro)
-
-    def fast_steps(self, t: float, q: np.ndarray, u: np.ndarray, dt: float, n_steps: int,
-                   r: Inputs, slow: SlowEvaluation, chain) -> tuple[np.ndarray, np.ndarray]:
-        """Advance (q, u) over dt under the fast forces with n_steps implicit chain steps."""
-        from .implicit_chain import chain_steps
-        root = self._root_rows(self.ship.state(t), self.ship.state(t + dt), dt)
-        params = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, slow.i_tot)
-        q1, u1 = q.copy(), u.copy()
-        rg, quat, x, vg, wb, v = self.split(q1, u1)
-        ok = chain_steps(n_steps, dt / n_steps, rg, quat, x, vg, wb, v, params, root, slow.m_t,
-                         chain.jac, chain.info)
-        if not ok:
-            raise FloatingPointError('implicit boom step: Newton did not converge')
-        return q1, u1
-
-    def outer_step_compiles(self) -> bool:
-        """Return True when the whole outer step can run compiled (a plain sea, no blend)."""
-        from .boat import USE_COMPILED
-        return USE_COMPILED and isinstance(self.waves, WaveField) and isinstance(
-            self.ship, ShipMotion)
+    def _boom_rows(self, root: np.ndarray, nodes: np.ndarray, v_nodes: np.ndarray,
+                   r_g: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Boom positions and velocities (N+1, 3), root first (rigid boom: root and tip)."""
+        if self.n_nodes:
+            return np.vstack([root[0], nodes]), np.vstack([root[1], v_nodes])
+        ship_root = root[0]
+        tip = ship_root + self.boom_length * root[4]
+        v_tip = root[1] + self.boom_length * root[5]
+        return np.vstack([ship_root, tip]), np.vstack([root[1], v_tip])
 
     def multirate_step(self, t: float, q: np.ndarray, u: np.ndarray, dt: float, n_steps: int,
                        r: Inputs, carry) -> tuple[np.ndarray, np.ndarray]:
         """Advance (q, u) over the outer step dt in one compiled call (multirate_kernel)."""
-        from .boat import kernel_inputs
-        from .multirate_kernel import multirate_step, slow_loads
         q1, u1 = q.copy(), u.copy()
         rg, quat, x, vg, wb, v = self.split(q1, u1)
         c = carry
@@ -344,18 +276,17 @@ class LaunchSystem:
 
     def kernel_params(self, payout: float, payout_rate: float, hooked: bool,
                       i_tot: np.ndarray) -> np.ndarray:
-        """Parameter vector of the compiled kernels (kernels.pack_params), reused."""
-        from .kernels import pack_params, set_inputs
-        if self._params is None or self._params[9] != float(self.damping):
+        """Parameter vector of the compiled laws (params.pack_params), reused."""
+        if self._params is None or self._params_damping != self.damping:
             self._params = pack_params(self, payout, payout_rate, hooked, i_tot)
+            self._params_damping = self.damping
         else:
             set_inputs(self._params, payout, payout_rate, hooked, i_tot)
         return self._params
 
     def _root_rows(self, start: ShipState, end: ShipState | None = None,
                    dt: float = 1.0) -> np.ndarray:
-        """Imposed kinematics (15, 3) over [t, t + dt] for the compiled kernels (root_at)."""
-        from .multirate_kernel import root_rows
+        """Imposed kinematics (15, 3) over [t, t + dt] for the compiled laws (forces.root_at)."""
         end = end if end is not None else start
         rows = np.empty((15, 3))
         root_rows(start.rows(), start.rotation, end.rows(), end.rotation, self.root_ship,
@@ -363,66 +294,41 @@ class LaunchSystem:
         return rows
 
     def evaluate_fast(self, t: float, q: np.ndarray, u: np.ndarray, r: Inputs,
-                      slow: SlowEvaluation | None, carry=None) -> Evaluation:
+                      carry) -> Evaluation:
         """
-        Return what :meth:`evaluate` gives away from contact, from compiled parts (outputs).
+        Return what :meth:`evaluate` gives away from contact, from the outer step's outputs.
 
-        The fast forces come from multirate_kernel.end_outputs (at the end of the compiled
-        outer step, or here), the air and water loads from ``slow`` or the carry (found at
-        this q and the predicted end-of-step speeds). No
-        contact geometry (``contact`` is None): away from contact :meth:`clearance` has it.
+        The compiled outer step's end-of-step outputs (carry) when they belong to (t, q, u);
+        else :meth:`evaluate`.
+
+        No contact geometry (``contact`` is None): away from contact :meth:`clearance` has it.
         """
+        if carry is None or carry.end_t != t:
+            ev = self.evaluate(t, q, u, r)
+            ev.contact = None
+            return ev
         ship = self.ship.state(t)
         r_g, quat, nodes, v_g, w_b, v_nodes = self.split(q, u)
-        n = self.n_nodes
-        if carry is not None and carry.end_t == t:
-            from .boat import loads_from_array
-            hydro = loads_from_array(carry.hydro)
-            root = carry.root[2:4]     # the root at the end of the compiled outer step
-            end, f_end = carry.end, carry.f_end    # found by that step at this state
-        else:
-            from .multirate_kernel import end_outputs
-            slow = slow if slow is not None else carry.slow_evaluation()
-            hydro = slow.hydro
-            root = self._root_rows(ship)
-            params = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, slow.i_tot)
-            f_end, end = np.empty((n, 3)), np.empty(12)
-            end_outputs(0.0, r_g, quat, np.ascontiguousarray(nodes), v_g, w_b,
-                        np.ascontiguousarray(v_nodes), params, root,
-                        np.concatenate([hydro.force, hydro.torque]), slow.m_t_inv, f_end, end)
+        hydro = loads_from_array(carry.hydro)
+        root = carry.root[2:4]     # the root at the end of the compiled outer step
+        end, f_end = carry.end, carry.f_end
         udot = np.empty(self.nu)
         udot[0:6] = end[0:6]
         udot[6:] = (f_end / self.boom.mass[:, None]).ravel()
-        tension, length, rate, e = float(end[6]), float(end[7]), float(end[8]), end[9:12]
-        slack = not r.hooked or length <= r.payout_at(t)
-        sl = SlingForce(tension, length, rate, e.copy(), slack)
-        bx = np.empty((n + 1, 3))
-        bx[0], bx[1:] = root[0], nodes
-        bv = np.empty((n + 1, 3))
-        bv[0], bv[1:] = root[1], v_nodes
+        sl = self._sling_output(end, r, t)
+        bx = np.vstack([root[0], nodes])
+        bv = np.vstack([root[1], v_nodes])
         return Evaluation(udot, ship, sl, hydro, None, np.zeros(len(self.contact_points)), bx, bv)
 
-    def _sphere_geometry(self, q: np.ndarray, u: np.ndarray, ship: ShipState) -> ContactGeometry:
-        rot = quat_to_matrix(q[3:7])
-        arm = self.contact_points @ rot.T
-        w_world = rot @ u[3:6]
-        v_c = u[0:3] + cross(w_world, arm)
-        return self.side.geometry(q[0:3] + arm, self.sc.contact.radius, v_c, w_world, q[0:3],
-                                  ship)
-
-    def clearance(self, t: float, q: np.ndarray, u: np.ndarray, *, compiled: bool = True
-                  ) -> tuple[np.ndarray, np.ndarray]:
+    def clearance(self, t: float, q: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Gap [m] of each contact sphere to the ship's side and its closing rate [m/s]."""
         ship = self.ship.state(t)
-        if not compiled:
-            geo = self._sphere_geometry(q, u, ship)
-            return -geo.delta, geo.rate
-        from .kernels import sphere_gaps
-        gap = np.empty(len(self.contact_points))
-        rate = np.empty_like(gap)
-        sphere_gaps(self.contact_points, self.sc.contact.radius, q[0:3], quat_to_matrix(q[3:7]),
-                    u[0:3], u[3:6], ship.position, ship.rotation, ship.velocity, ship.omega,
-                    self._side_params, gap, rate)
+        p = len(self.contact_points)
+        gap, rate = np.empty(p), np.empty(p)
+        scratch = np.empty((3, p, 3))
+        sphere_contacts(self.contact_points, self.sc.contact.radius, q[0:3],
+                        quat_to_matrix(q[3:7]), u[0:3], u[3:6], ship.rows(), ship.rotation,
+                        self.side.params, gap, rate, scratch[0], scratch[1], scratch[2])
         return gap, rate
 
     # -- kinematics --------------------------------------------------------------------

@@ -5,15 +5,14 @@ import math
 
 import numpy as np
 
+from ._jit import njit
+
 
 def quat_to_matrix(q: np.ndarray) -> np.ndarray:
     """Rotation matrix (3, 3) of unit quaternion q = [w, x, y, z] (body -> world)."""
-    w, x, y, z = q
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-    ])
+    out = np.empty((3, 3))
+    quat_matrix_into(np.asarray(q, dtype=float), out)
+    return out
 
 
 def quat_multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -33,14 +32,9 @@ def quat_rate(q: np.ndarray, omega_body: np.ndarray) -> np.ndarray:
 
 def quat_step(q: np.ndarray, omega_body: np.ndarray, dt: float) -> np.ndarray:
     """Rotate q by a constant body rate over dt (exact exponential map), renormalized."""
-    ang = float(np.linalg.norm(omega_body)) * dt
-    if ang < 1e-12:
-        dq = np.array([1.0, *(0.5 * dt * omega_body)])
-    else:
-        axis = omega_body / np.linalg.norm(omega_body)
-        dq = np.array([math.cos(ang / 2), *(math.sin(ang / 2) * axis)])
-    out = quat_multiply(q, dq)
-    return out / np.linalg.norm(out)
+    out = np.array(q, dtype=float)
+    quat_advance(out, np.asarray(omega_body, dtype=float), dt)
+    return out
 
 
 def quat_from_euler(roll: float, pitch: float, yaw: float) -> np.ndarray:
@@ -79,11 +73,6 @@ def euler_from_matrix(r: np.ndarray) -> tuple[float, float, float]:
     return math.atan2(r[2, 1], r[2, 2]), pitch, math.atan2(r[1, 0], r[0, 0])
 
 
-def skew(v: np.ndarray) -> np.ndarray:
-    """Cross-product matrix [v]x."""
-    return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
-
-
 def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """
     Cross product a x b over the last axis; much cheaper than np.cross for small arrays.
@@ -101,3 +90,50 @@ def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     out[..., 1] = az * bx - ax * bz
     out[..., 2] = ax * by - ay * bx
     return out
+
+
+@njit(cache=True)
+def cross_into(a, b, out):
+    """Put the cross product a x b of 3-vectors into out (compiled)."""
+    out[0] = a[1] * b[2] - a[2] * b[1]
+    out[1] = a[2] * b[0] - a[0] * b[2]
+    out[2] = a[0] * b[1] - a[1] * b[0]
+
+
+@njit(cache=True)
+def quat_matrix_into(q, r):
+    """Rotation matrix of unit quaternion q = [w, x, y, z] (body -> world) into r (3, 3)."""
+    w, x, y, z = q[0], q[1], q[2], q[3]
+    r[0, 0] = 1 - 2 * (y * y + z * z)
+    r[0, 1] = 2 * (x * y - w * z)
+    r[0, 2] = 2 * (x * z + w * y)
+    r[1, 0] = 2 * (x * y + w * z)
+    r[1, 1] = 1 - 2 * (x * x + z * z)
+    r[1, 2] = 2 * (y * z - w * x)
+    r[2, 0] = 2 * (x * z - w * y)
+    r[2, 1] = 2 * (y * z + w * x)
+    r[2, 2] = 1 - 2 * (x * x + y * y)
+
+
+@njit(cache=True)
+def quat_advance(q, w, dt):
+    """Rotate q in place by the constant body rate w over dt (exact exponential map)."""
+    ang = math.sqrt(w[0] ** 2 + w[1] ** 2 + w[2] ** 2) * dt
+    if ang < 1e-12:
+        dw, dx, dy, dz = 1.0, 0.5 * dt * w[0], 0.5 * dt * w[1], 0.5 * dt * w[2]
+    else:
+        s = math.sin(ang / 2) / (ang / dt)
+        dw, dx, dy, dz = math.cos(ang / 2), s * w[0], s * w[1], s * w[2]
+    a0, a1, a2, a3 = q[0], q[1], q[2], q[3]
+    q[0] = a0 * dw - a1 * dx - a2 * dy - a3 * dz
+    q[1] = a0 * dx + a1 * dw + a2 * dz - a3 * dy
+    q[2] = a0 * dy - a1 * dz + a2 * dw + a3 * dx
+    q[3] = a0 * dz + a1 * dy - a2 * dx + a3 * dw
+    n = math.sqrt(q[0] ** 2 + q[1] ** 2 + q[2] ** 2 + q[3] ** 2)
+    for i in range(4):
+        q[i] /= n
+
+
+__all__ = ['quat_to_matrix', 'quat_multiply', 'quat_rate', 'quat_step', 'quat_from_euler',
+           'quat_from_matrix', 'euler_from_matrix', 'cross', 'cross_into', 'quat_matrix_into',
+           'quat_advance']

@@ -31,14 +31,10 @@ import math
 
 import numpy as np
 
+from ._jit import njit
 from .constants import G, RHO_WATER
-from .rotations import cross
+from .rotations import cross, cross_into
 from .waves import WaveField
-
-
-#: Use the compiled twin of the RAO sums (kernels.ship_state_kernel); the numpy code is the
-#: reference the tests hold it to.
-USE_COMPILED = True
 
 
 def imo_roll_period(beam: float, draft: float, length_waterline: float, gm: float) -> float:
@@ -93,11 +89,11 @@ class ShipState:
 
     @classmethod
     def from_rows(cls, rows: np.ndarray, rotation: np.ndarray) -> 'ShipState':
-        """Build the state held in kernels.ship_state_kernel's rows (7, 3), as views of them."""
+        """Build the state held in :func:`ship_state_kernel`'s rows (7, 3), as views of them."""
         return cls(rows[0], rotation, rows[1], rows[3], rows[2], rows[4], rows[5])
 
     def rows(self) -> np.ndarray:
-        """Return the state laid out as kernels.ship_state_kernel's 7 x 3 (last one unused)."""
+        """Return the state laid out as :func:`ship_state_kernel`'s 7 x 3 (last one unused)."""
         return np.array([self.position, self.velocity, self.acceleration, self.omega,
                          self.alpha, self.euler, np.zeros(3)])
 
@@ -177,21 +173,48 @@ class ShipMotion:
     def _response_amplitudes(self) -> np.ndarray:
         c = self.waves.components
         if self.fixed or len(c) == 0:
+            self._columns = np.zeros(0, dtype=np.int64)
             return np.zeros((6, 0), dtype=complex)
+        self._columns = np.arange(len(c))
         return self.raos(c.omega, c.k, c.direction) * (c.amplitude * np.exp(1j * c.phase))
+
+    @classmethod
+    def blend(cls, old: 'ShipMotion', new: 'ShipMotion', field: WaveField) -> 'ShipMotion':
+        """
+        Return the motion in the blended sea ``field`` (WaveField.blend of old's and new's seas).
+
+        Each ship's response to its own components, weighted as the field weights them: the
+        RAO sum is linear, so this is the blend of the two motions, and its rates carry the
+        blend's (the boom root is stiff and feels any mismatch).
+        """
+        ship = cls.__new__(cls)
+        ship.__dict__.update(new.__dict__)
+        ship.waves = field
+        n_old = len(old.waves.components)
+        ship._amplitudes = np.concatenate([old._amplitudes, new._amplitudes], axis=1)
+        ship._columns = np.concatenate([old._columns, n_old + new._columns])
+        ship._amp_re = np.ascontiguousarray(ship._amplitudes.real)
+        ship._amp_im = np.ascontiguousarray(ship._amplitudes.imag)
+        ship._cache = None
+        return ship
 
     def state(self, t: float) -> ShipState:
         """Return the ship's pose and motion at time t [s] (the last one is cached)."""
         if self._cache is not None and self._cache[0] == t:
             return self._cache[1]
-        st = self._state(t)
+        rows = np.empty((7, 3))
+        rot = np.empty((3, 3))
+        ship_state_kernel(t, *self.kernel_arrays(t), rows, rot)
+        st = ShipState.from_rows(rows, rot)
         self._cache = (t, st)
         return st
 
     def kernel_arrays(self, t: float) -> tuple:
-        """(amp_re, amp_im, omega, r, r', r'') of kernels.ship_state_kernel at time t."""
-        return (self._amp_re, self._amp_im, self.waves.components.omega,
-                *self.waves.ramp_rates(t))
+        """(amp_re, amp_im, omega, r, r', r'') of :func:`ship_state_kernel` at time t."""
+        cols = self._columns
+        w, w1, w2 = self.waves.weights(t)
+        return (self._amp_re, self._amp_im, self.waves.components.omega[cols], w[cols],
+                w1[cols], w2[cols])
 
     def remember(self, t: float, rows: np.ndarray, rot: np.ndarray) -> ShipState:
         """Cache (and return) the state at t that compiled code found with ship_state_kernel."""
@@ -199,40 +222,57 @@ class ShipMotion:
         self._cache = (t, st)
         return st
 
-    def _state(self, t: float, compiled: bool | None = None) -> ShipState:
-        amp = self._amplitudes
-        if amp.shape[1] == 0:
-            z3 = np.zeros(3)
-            return ShipState(z3, np.eye(3), z3.copy(), z3.copy(), z3.copy(), z3.copy(),
-                             z3.copy())
-        if USE_COMPILED if compiled is None else compiled:
-            from .kernels import ship_state_kernel
-            rows = np.empty((7, 3))
-            rot = np.empty((3, 3))
-            ship_state_kernel(t, *self.kernel_arrays(t), rows, rot)
-            return ShipState.from_rows(rows, rot)
-        r, r1, r2 = self.waves.ramp_rates(t)
-        w = self.waves.components.omega
-        e = np.exp(-1j * w * t)
-        x0, x1, x2 = (amp @ e).real, (amp @ (-1j * w * e)).real, (amp @ (-(w ** 2) * e)).real
-        # Ramped sea: x = r x0, so x' = r x0' + r' x0 and x'' = r x0'' + 2 r' x0' + r'' x0.
-        x = r * x0
-        xd = r * x1 + r1 * x0
-        xdd = r * x2 + 2 * r1 * x1 + r2 * x0
-        roll, pitch, yaw = x[3:]
-        rd, pd, yd = xd[3:]
-        rdd, pdd, ydd = xdd[3:]
-        rz = rotation_zyx(0.0, 0.0, yaw)
-        rzy = rotation_zyx(0.0, pitch, yaw)
-        ez = np.array([0.0, 0.0, 1.0])
-        ey_z = rz[:, 1]
-        ex_zy = rzy[:, 0]
-        w_zy = yd * ez + pd * ey_z
-        omega = w_zy + rd * ex_zy
-        alpha = (ydd * ez + pdd * ey_z + pd * cross(yd * ez, ey_z)
-                 + rdd * ex_zy + rd * cross(w_zy, ex_zy))
-        return ShipState(x[:3].copy(), rotation_zyx(roll, pitch, yaw), xd[:3].copy(), omega,
-                         xdd[:3].copy(), alpha, np.array([roll, pitch, yaw]))
+
+@njit(cache=True)
+def ship_state_kernel(t, amp_re, amp_im, omega, r, r1, r2, rows, rot):
+    """
+    Put the ship's pose and motion at t from its RAO sums (module doc) into rows, rot.
+
+    amp_re, amp_im (6, M): complex response amplitudes; r, r1, r2 (M,): each component's
+    weight (start-up ramp, sea blend) and its rates: x = sum r_j x_j, so x' = sum r_j x_j' +
+    r_j' x_j and x'' = sum r_j x_j'' + 2 r_j' x_j' + r_j'' x_j. rows (7, 3) receives position,
+    velocity, acceleration, angular velocity, angular acceleration, Euler angles (roll, pitch,
+    yaw); rot (3, 3) the rotation ship -> world. A ship without response (motion ``fixed``)
+    has M = 0 columns.
+    """
+    m = amp_re.shape[1]
+    x = np.zeros(6)
+    xd = np.zeros(6)
+    xdd = np.zeros(6)
+    for j in range(m):
+        c, s = math.cos(omega[j] * t), math.sin(omega[j] * t)
+        w = omega[j]
+        for d in range(6):
+            # Re(A e^{-i w t}), Re(-i w A e^{-i w t}), Re(-w^2 A e^{-i w t}).
+            re = amp_re[d, j] * c + amp_im[d, j] * s
+            im = amp_im[d, j] * c - amp_re[d, j] * s
+            x[d] += r[j] * re
+            xd[d] += r[j] * w * im + r1[j] * re
+            xdd[d] += -r[j] * w * w * re + 2 * r1[j] * w * im + r2[j] * re
+    roll, pitch, yaw = x[3], x[4], x[5]
+    rd, pd, yd = xd[3], xd[4], xd[5]
+    rdd, pdd, ydd = xdd[3], xdd[4], xdd[5]
+    cr, sr = math.cos(roll), math.sin(roll)
+    cp, sp = math.cos(pitch), math.sin(pitch)
+    cy, sy = math.cos(yaw), math.sin(yaw)
+    rot[0, 0], rot[0, 1], rot[0, 2] = cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr
+    rot[1, 0], rot[1, 1], rot[1, 2] = sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr
+    rot[2, 0], rot[2, 1], rot[2, 2] = -sp, cp * sr, cp * cr
+    # omega = yd e_z + pd e_y' + rd e_x'' (e_y' = Rz e_y, e_x'' = Rz Ry e_x).
+    eyz = np.array([-sy, cy, 0.0])
+    exzy = np.array([cy * cp, sy * cp, -sp])
+    wzy = np.array([pd * eyz[0], pd * eyz[1], yd])
+    ez_x_ey = np.array([-cy, -sy, 0.0])            # e_z x e_y'
+    tmp = np.empty(3)
+    cross_into(wzy, exzy, tmp)
+    for k in range(3):
+        rows[0, k] = x[k]
+        rows[1, k] = xd[k]
+        rows[2, k] = xdd[k]
+        rows[3, k] = wzy[k] + rd * exzy[k]
+        rows[4, k] = pdd * eyz[k] + pd * yd * ez_x_ey[k] + rdd * exzy[k] + rd * tmp[k]
+        rows[5, k] = x[3 + k]
+    rows[4, 2] += ydd
 
 
-__all__ = ['ShipMotion', 'ShipState', 'imo_roll_period', 'rotation_zyx']
+__all__ = ['ShipMotion', 'ShipState', 'imo_roll_period', 'rotation_zyx', 'ship_state_kernel']

@@ -364,7 +364,7 @@ class Simulation:
             self._update_phase(ev.buoyancy)
         if not full:
             self.last = self.system.evaluate_fast(s.t, s.q, s.u, self._inputs(s.t),
-                                                  self.fast.last, self.fast.carry)
+                                                  self.fast.carry)
             if self._gap.size:
                 self._gap, self._rate = self.system.clearance(s.t, s.q, s.u)
                 self._schedule_gap_check(s.u)

@@ -18,6 +18,9 @@ import math
 
 import numpy as np
 
+from ._jit import njit
+from .params import DAMPING, EA_WIRE, HOOK_B, HOOKED, PAYOUT, PAYOUT_RATE, ZC_WIRE
+
 
 @dataclass
 class SlingForce:
@@ -43,22 +46,6 @@ class Sling:
         """Axial stiffness EA / l0 [N/m]."""
         return self.ea / max(l0, 1e-3)
 
-    def force(self, tip: np.ndarray, hook: np.ndarray, v_tip: np.ndarray, v_hook: np.ndarray,
-              l0: float, l0_rate: float = 0.0, *, damping: bool = True) -> SlingForce:
-        """Wire force between tip and hook (world); l0_rate is the payout speed [m/s]."""
-        d = hook - tip
-        length = float(math.sqrt(d @ d))
-        e = d / length if length > 0 else np.array([0.0, 0.0, -1.0])
-        rate = float(e @ (v_hook - v_tip))
-        if length <= l0:
-            return SlingForce(0.0, length, rate, e, True)
-        k = self.stiffness(l0)
-        tension = k * (length - l0)
-        if damping and self.zeta > 0:
-            # The damper acts on the strain rate: d/dt (l - l0).
-            tension += 2 * self.zeta * math.sqrt(k * self.boat_mass) * (rate - l0_rate)
-        return SlingForce(max(tension, 0.0), length, rate, e, False)
-
     def energy(self, length: float, l0: float) -> float:
         """Elastic energy [J] stored in the wire."""
         if length <= l0:
@@ -70,4 +57,40 @@ class Sling:
         return load / self.stiffness(l0)
 
 
-__all__ = ['Sling', 'SlingForce']
+@njit(cache=True)
+def wire_force(s, rg, rot, x_tip, vg, wb, v_tip, p, ev):
+    """
+    Return the wire's (tension, length, rate) between the boom tip and the hook (module doc).
+
+    s: local time in the step (the payout is p[PAYOUT] + p[PAYOUT_RATE] s); rg, rot, vg, wb:
+    the boat's CG, attitude, CG velocity and body rates; x_tip, v_tip: the tip (world).
+    ev (3) receives the unit vector tip -> hook. The hook's velocity is v_G + R (w_B x b).
+    """
+    ea, zc, payout, payout_rate = p[EA_WIRE], p[ZC_WIRE], p[PAYOUT], p[PAYOUT_RATE]
+    hooked, damping = p[HOOKED] > 0.5, p[DAMPING] > 0.5
+    hb0, hb1, hb2 = p[HOOK_B], p[HOOK_B + 1], p[HOOK_B + 2]
+    d = np.empty(3)
+    for r in range(3):
+        d[r] = rg[r] + rot[r, 0] * hb0 + rot[r, 1] * hb1 + rot[r, 2] * hb2 - x_tip[r]
+    length = math.sqrt(d[0] ** 2 + d[1] ** 2 + d[2] ** 2)
+    for r in range(3):
+        ev[r] = d[r] / length
+    w0 = wb[1] * hb2 - wb[2] * hb1
+    w1 = wb[2] * hb0 - wb[0] * hb2
+    w2 = wb[0] * hb1 - wb[1] * hb0
+    rate = 0.0
+    for r in range(3):
+        vh = vg[r] + rot[r, 0] * w0 + rot[r, 1] * w1 + rot[r, 2] * w2
+        rate += ev[r] * (vh - v_tip[r])
+    lp = payout + payout_rate * s
+    if not hooked or length <= lp:
+        return 0.0, length, rate
+    kw = ea / lp
+    tension = kw * (length - lp)
+    if damping and zc > 0:
+        # The damper acts on the strain rate d/dt (l - l0).
+        tension += zc * math.sqrt(kw) * (rate - payout_rate)
+    return max(tension, 0.0), length, rate
+
+
+__all__ = ['Sling', 'SlingForce', 'wire_force']

@@ -21,6 +21,7 @@ import math
 
 import numpy as np
 
+from ._jit import njit
 from .constants import G, RHO_WATER
 
 #: Range of synthesized frequencies around the peak, as multiples of omega_p.
@@ -56,15 +57,6 @@ def dispersion_omega(k: float | np.ndarray, depth: float, *, g: float = G) -> np
     if depth <= 0:
         return np.sqrt(g * k)
     return np.sqrt(g * k * np.tanh(k * depth))
-
-
-def group_velocity(omega: float, depth: float, *, g: float = G) -> float:
-    """Group velocity [m/s]: c_g = (c/2)(1 + 2kh/sinh 2kh)."""
-    k = float(dispersion_k(omega, depth, g=g))
-    c = omega / k
-    if depth <= 0 or k * depth > 20:
-        return c / 2
-    return c / 2 * (1 + 2 * k * depth / math.sinh(2 * k * depth))
 
 
 def pierson_moskowitz(omega: np.ndarray, hs: float, tp: float) -> np.ndarray:
@@ -186,7 +178,12 @@ def half_cosine_ramp(t: float, t0: float, duration: float) -> tuple[float, float
 
 class WaveField:
     """
-    A linear sea: a component list, a depth and an optional start-up ramp.
+    A linear sea: a component list, a depth and each component's weight in time.
+
+    The weight of every component is the start-up ramp (1 - cos(pi t / T_r)) / 2 over
+    ``ramp_time``; a field made by :meth:`blend` fades one sea's components out and another's
+    in. Everything downstream sees only amplitude x weight (and the weight's rates), so a
+    blended sea runs through the same compiled code as any other.
 
     Parameters
     ----------
@@ -212,24 +209,49 @@ class WaveField:
         self._max_eta = float(np.sum(np.abs(c.amplitude)))
         self._cos = np.cos(c.direction)
         self._sin = np.sin(c.direction)
+        self._blend: tuple | None = None      # (old field, new field, t0, duration)
+
+    @classmethod
+    def blend(cls, old: 'WaveField', new: 'WaveField', t0: float,
+              duration: float) -> 'WaveField':
+        """
+        Return (1 - r) old + r new, r the half-cosine ramp from t0 over ``duration`` [s].
+
+        The components of both seas, in that order, each weighted by its own sea's weight
+        times (1 - r) or r: a blend is linear in its components. The depth is the new sea's.
+        """
+        a, b = old.components, new.components
+        comps = WaveComponents(*(np.concatenate([getattr(a, f), getattr(b, f)])
+                                 for f in ('amplitude', 'omega', 'k', 'phase', 'direction')))
+        field = cls(comps, new.depth, 0.0, rho=new.rho, g=new.g)
+        field._blend = (old, new, float(t0), float(duration))
+        return field
+
+    def weights(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Return each component's weight at t and its first two time derivatives, (M,) each."""
+        if self._blend is None:
+            r, r1, r2 = half_cosine_ramp(t, 0.0, self.ramp_time)
+            m = len(self.components)
+            return np.full(m, r), np.full(m, r1), np.full(m, r2)
+        old, new, t0, duration = self._blend
+        r, r1, r2 = half_cosine_ramp(t, t0, duration)
+        wa, wa1, wa2 = old.weights(t)
+        wb, wb1, wb2 = new.weights(t)
+        # Product rule for (1 - r) w_old and r w_new.
+        return (np.concatenate([(1 - r) * wa, r * wb]),
+                np.concatenate([(1 - r) * wa1 - r1 * wa, r * wb1 + r1 * wb]),
+                np.concatenate([(1 - r) * wa2 - 2 * r1 * wa1 - r2 * wa,
+                                r * wb2 + 2 * r1 * wb1 + r2 * wb]))
 
     def kernel_arrays(self, t: float) -> tuple:
-        """(amplitude * ramp, omega, kx, ky, k, cos dir, sin dir, phase) for compiled code."""
+        """(amplitude * weight, omega, kx, ky, k, cos dir, sin dir, phase) for compiled code."""
         c = self.components
-        return (c.amplitude * self.ramp(t), c.omega, self._kx, self._ky, c.k, self._cos,
+        return (c.amplitude * self.weights(t)[0], c.omega, self._kx, self._ky, c.k, self._cos,
                 self._sin, c.phase)
 
     def max_elevation(self) -> float:
         """Upper bound of the surface elevation [m]: the sum of the amplitudes."""
         return self._max_eta
-
-    def ramp(self, t: float) -> float:
-        """Return the ramp factor in [0, 1] at time t [s]."""
-        return half_cosine_ramp(t, 0.0, self.ramp_time)[0]
-
-    def ramp_rates(self, t: float) -> tuple[float, float, float]:
-        """Return the ramp factor and its first two time derivatives [1/s, 1/s^2]."""
-        return half_cosine_ramp(t, 0.0, self.ramp_time)
 
     def _theta(self, x: np.ndarray, y: np.ndarray, t: float) -> np.ndarray:
         c = self.components
@@ -242,7 +264,7 @@ class WaveField:
         if len(self.components) == 0:
             return np.zeros_like(x)
         th = self._theta(x, np.asarray(y, dtype=float), t)
-        return self.ramp(t) * (np.cos(th) @ self.components.amplitude)
+        return np.cos(th) @ (self.components.amplitude * self.weights(t)[0])
 
     def _depth_factors(self, zs: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """
@@ -272,8 +294,7 @@ class WaveField:
         if len(c) == 0:
             z = np.zeros(n)
             return WaveKinematics(z, np.zeros((n, 3)), np.zeros((n, 3)), z.copy(), z.copy())
-        r = self.ramp(t)
-        a = c.amplitude * r
+        a = c.amplitude * self.weights(t)[0]
         th = self._theta(pts[:, 0], pts[:, 1], t)
         cos_t, sin_t = np.cos(th), np.sin(th)
         eta = cos_t @ a
@@ -299,6 +320,111 @@ class WaveField:
         return WaveKinematics(eta, vel, acc, pressure, eta_rate)
 
 
-__all__ = ['dispersion_k', 'dispersion_omega', 'group_velocity', 'pierson_moskowitz', 'jonswap',
+@njit(cache=True)
+def wave_eta(x, y, t, amp, omega, kx, ky, phase):
+    """Surface elevation at one point (waves.py): sum a cos(k . x - w t + phase)."""
+    eta = 0.0
+    for j in range(amp.shape[0]):
+        eta += amp[j] * math.cos(kx[j] * x + ky[j] * y - omega[j] * t + phase[j])
+    return eta
+
+
+@njit(cache=True)
+def small_sincos(d):
+    """Return (cos d, sin d): a Taylor series below |d| = 0.05 (error < 1e-16), else libm."""
+    if abs(d) >= 0.05:
+        return math.cos(d), math.sin(d)
+    d2 = d * d
+    c = 1 - d2 / 2 * (1 - d2 / 12 * (1 - d2 / 30 * (1 - d2 / 56)))
+    sn = d * (1 - d2 / 6 * (1 - d2 / 20 * (1 - d2 / 42 * (1 - d2 / 72))))
+    return c, sn
+
+
+@njit(cache=True)
+def wave_point(z, ec, es, shift, gamma, amp, omega, k, cb, sb, depth, cs, out):
+    """
+    Elevation, its rate and Wheeler-stretched kinematics at one point (see waves.py).
+
+    The phase of component j at the point is that of a nearby point, cos/sin in ec, es,
+    advanced by shift * gamma[j] (small: the wet centroid above its column's bottom point).
+    cs (2, M): scratch for the cosines and sines. out: eta, eta_rate, vx, vy, vz, ax, ay, az.
+    """
+    m = amp.shape[0]
+    eta = 0.0
+    rate = 0.0
+    for j in range(m):
+        cd, sd = small_sincos(shift * gamma[j])
+        c = ec[j] * cd - es[j] * sd
+        s = es[j] * cd + ec[j] * sd
+        cs[0, j] = c
+        cs[1, j] = s
+        eta += amp[j] * c
+        rate += amp[j] * omega[j] * s
+    out[0] = eta
+    out[1] = rate
+    if depth > 0:
+        zs = (z - eta) * depth / max(depth + eta, 1e-6)
+    else:
+        zs = z - eta
+    if zs > 0.0:
+        zs = 0.0
+    vx = vy = vz = ax = ay = az = 0.0
+    for j in range(m):
+        c, s = cs[0, j], cs[1, j]
+        ekz = math.exp(k[j] * zs)
+        if depth > 0:
+            ebot = math.exp(-k[j] * (zs + 2 * depth))
+            e2 = math.exp(-2 * k[j] * depth)
+            fc = (ekz + ebot) / (1 - e2)
+            fs = (ekz - ebot) / (1 - e2)
+        else:
+            fc = fs = ekz
+        aw = amp[j] * omega[j]
+        aw2 = aw * omega[j]
+        vx += fc * c * aw * cb[j]
+        vy += fc * c * aw * sb[j]
+        vz += fs * s * aw
+        ax += fc * s * aw2 * cb[j]
+        ay += fc * s * aw2 * sb[j]
+        az -= fs * c * aw2
+    out[2], out[3], out[4], out[5], out[6], out[7] = vx, vy, vz, ax, ay, az
+
+
+@njit(cache=True)
+def grid_phases(r_g, rot, cols, ny, keel_z, t, omega, kx, ky, phase, ec, es, gamma):
+    """
+    Put the cosine and sine of each component's phase at each column's bottom point in ec, es.
+
+    The bottom points r_G + R (a_m, b_n, keel_z) form a tensor grid in the boat frame, so
+    exp(i theta) = exp(i theta_0) exp(i a_m alpha) exp(i b_n beta) with alpha = k . R e_x,
+    beta = k . R e_y (horizontal parts): 1 + nx + ny sines and cosines per component instead
+    of nx ny. gamma (M) receives k . R e_z, the phase per metre along the boat's z axis.
+    """
+    nc = cols.shape[0]
+    nx = nc // ny
+    m = omega.shape[0]
+    cy = np.empty(ny)
+    sy = np.empty(ny)
+    for j in range(m):
+        th0 = kx[j] * (r_g[0] + rot[0, 2] * keel_z) + ky[j] * (r_g[1] + rot[1, 2] * keel_z) \
+            - omega[j] * t + phase[j]
+        c0, s0 = math.cos(th0), math.sin(th0)
+        al = kx[j] * rot[0, 0] + ky[j] * rot[1, 0]
+        be = kx[j] * rot[0, 1] + ky[j] * rot[1, 1]
+        gamma[j] = kx[j] * rot[0, 2] + ky[j] * rot[1, 2]
+        for n in range(ny):
+            cy[n] = math.cos(cols[n, 1] * be)
+            sy[n] = math.sin(cols[n, 1] * be)
+        for mx in range(nx):
+            ca, sa = math.cos(cols[mx * ny, 0] * al), math.sin(cols[mx * ny, 0] * al)
+            c1, s1 = c0 * ca - s0 * sa, s0 * ca + c0 * sa
+            for n in range(ny):
+                i = mx * ny + n
+                ec[i, j] = c1 * cy[n] - s1 * sy[n]
+                es[i, j] = s1 * cy[n] + c1 * sy[n]
+
+
+__all__ = ['dispersion_k', 'dispersion_omega', 'pierson_moskowitz', 'jonswap', 'wave_eta',
+           'wave_point', 'grid_phases',
            'WaveComponents', 'WaveField', 'WaveKinematics', 'calm', 'regular', 'irregular',
            'components_from_sea', 'half_cosine_ramp']

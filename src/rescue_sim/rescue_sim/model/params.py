@@ -1,0 +1,82 @@
+"""
+The float parameter vector of the compiled force laws: its layout, written once, and packing.
+
+One contiguous float64 vector ``p`` carries what boom.boom_forces, sling.wire_force, the
+forces module and the implicit chain need (numba passes one array cheaply):
+
+========  ===========  =========  ====================================================
+index     name         unit       meaning
+========  ===========  =========  ====================================================
+0         K_AXIAL      N/m        axial stiffness EA / l0 of a boom segment
+1         C_AXIAL      N s/m      axial damping of a boom segment
+2         ALPHA        1/s        mass-proportional boom damping (relative to the ship)
+3         G            m/s^2      gravity
+4         EA_WIRE      N          wire axial stiffness on its metallic area
+5         ZC_WIRE      kg^0.5     2 zeta sqrt(m): the wire damper is ZC sqrt(EA / l0)
+6         PAYOUT       m          unstretched wire length at the start of the step *
+7         PAYOUT_RATE  m/s        winch speed over the step *
+8         HOOKED       1 / 0      the boat hangs on the hook *
+9         DAMPING      1 / 0      structural and wire damping on
+10-12     HOOK_B       m          hook point, boat frame (from the CG)
+13-15     I_TOT        kg m^2     boat's principal inertia plus added inertia *
+16        L0           m          boom segment length (a rigid boom: its whole length)
+17        WEIGHT       N          boat weight
+18        (N values)   N m        bending stiffness of joints 0..N-1 (k_0 = 2 EI / l0)
+18 + N    (N values)   N m s      bending damping of joints 0..N-1
+18 + 2N   (N values)   kg         masses of free nodes 1..N
+========  ===========  =========  ====================================================
+
+Entries marked * change from step to step (:func:`set_inputs`).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+K_AXIAL, C_AXIAL, ALPHA, G = 0, 1, 2, 3
+EA_WIRE, ZC_WIRE, PAYOUT, PAYOUT_RATE, HOOKED, DAMPING = 4, 5, 6, 7, 8, 9
+HOOK_B = 10
+I_TOT = 13
+L0, WEIGHT = 16, 17
+#: First of the per-node blocks (bending stiffness, bending damping, node mass).
+NODES = 18
+
+
+def size(n: int) -> int:
+    """Length of the vector for a boom of n free nodes."""
+    return NODES + 3 * n
+
+
+def pack_params(system, payout: float, payout_rate: float, hooked: bool,
+                i_tot: np.ndarray) -> np.ndarray:
+    """Return the vector of a LaunchSystem (flexible or rigid boom) with these inputs."""
+    b, s = system.boom, system.sling
+    n = system.n_nodes
+    p = np.zeros(size(n))
+    if b is not None:
+        p[K_AXIAL], p[C_AXIAL], p[ALPHA] = b.k_axial, b.c_axial, b.alpha
+        p[L0] = b.l0
+        p[NODES:NODES + n] = b.k_bend
+        p[NODES + n:NODES + 2 * n] = b.c_bend
+        p[NODES + 2 * n:NODES + 3 * n] = b.mass
+    else:
+        p[L0] = system.boom_length
+    p[G] = system.g
+    p[EA_WIRE] = s.ea
+    p[ZC_WIRE] = 2 * s.zeta * np.sqrt(s.boat_mass)
+    p[DAMPING] = 1.0 if system.damping else 0.0
+    p[HOOK_B:HOOK_B + 3] = system.hook_b
+    p[WEIGHT] = system.mass * system.g
+    set_inputs(p, payout, payout_rate, hooked, i_tot)
+    return p
+
+
+def set_inputs(p: np.ndarray, payout: float, payout_rate: float, hooked: bool,
+               i_tot: np.ndarray) -> None:
+    """Update the per-step entries of a :func:`pack_params` vector in place."""
+    p[PAYOUT], p[PAYOUT_RATE], p[HOOKED] = payout, payout_rate, 1.0 if hooked else 0.0
+    p[I_TOT:I_TOT + 3] = i_tot
+
+
+__all__ = ['pack_params', 'set_inputs', 'size', 'K_AXIAL', 'C_AXIAL', 'ALPHA', 'G', 'EA_WIRE',
+           'ZC_WIRE', 'PAYOUT', 'PAYOUT_RATE', 'HOOKED', 'DAMPING', 'HOOK_B', 'I_TOT', 'L0',
+           'WEIGHT', 'NODES']

@@ -1,0 +1,144 @@
+"""The compiled force laws against closed forms, and the two paths that share them."""
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from rescue_sim.model import _jit, scenario_from_dict, Sea, Simulation
+from rescue_sim.model.boat import Hull, hydro_loads
+from rescue_sim.model.constants import G, RHO_WATER
+from rescue_sim.model.contact import section_distance, ShipSide
+from rescue_sim.model.implicit_chain import BAND, band_lu, band_solve
+from rescue_sim.model.reference_models import isolated
+from rescue_sim.model.rotations import quat_from_euler, quat_to_matrix
+
+
+@pytest.mark.parametrize('pitch', [0.0, 0.03])
+@pytest.mark.parametrize('draft', [0.1, 0.3, 0.6])
+def test_buoyancy_is_rho_g_v_of_the_box_in_calm_water(draft, pitch):
+    # A box of L x B, keel at depth d under its CG's column, pitched by theta about y: each
+    # column is cut along the boat's z, so V = L B d / cos(theta) (level waterline, the
+    # Gauss columns integrate the linear depth exactly), buoyancy rho g V upward, and no
+    # roll torque.
+    sc = scenario_from_dict({'sea': {'spectrum': 'calm'}})
+    waves = Sea.from_scenario(sc).waves
+    hull = Hull.from_config(sc.boat, sc.boat_kg())
+    rot = quat_to_matrix(quat_from_euler(0.0, pitch, 0.0))
+    z_g = -draft - hull.keel_z * math.cos(pitch)          # keel at -draft under the CG
+    h = hydro_loads(hull, sc.boat, np.array([0.0, 20.0, z_g]), rot, np.zeros(3), np.zeros(3),
+                    waves, 0.0)
+    volume = sc.boat.length * sc.boat.beam * draft / math.cos(pitch)
+    assert h.volume == pytest.approx(volume, rel=1e-9)
+    assert h.buoyancy == pytest.approx(RHO_WATER * G * volume, rel=1e-9)
+    assert h.force[2] == pytest.approx(RHO_WATER * G * volume, rel=1e-9)
+    assert abs(h.force[0]) < 1e-9 * h.buoyancy and abs(h.force[1]) < 1e-9 * h.buoyancy
+    assert abs(h.torque[0]) < 1e-9 * h.buoyancy
+    assert h.keel_clearance == pytest.approx(-draft, abs=1e-9 + 2.5 * math.sin(pitch))
+
+
+def test_a_boat_in_air_has_no_buoyancy_and_feels_air_drag_only():
+    sc = scenario_from_dict({'sea': {'spectrum': 'calm'}})
+    waves = Sea.from_scenario(sc).waves
+    hull = Hull.from_config(sc.boat, sc.boat_kg())
+    v = np.array([0.0, -2.0, 0.0])
+    h = hydro_loads(hull, sc.boat, np.array([0.0, 20.0, 5.0]), np.eye(3), v, np.zeros(3),
+                    waves, 0.0)
+    assert h.volume == 0 and h.buoyancy == 0 and h.keel_clearance > 4
+    # 1/2 rho_a C_D A_y v^2 on the side area, against the motion.
+    drag = 0.5 * 1.225 * sc.boat.drag_coefficient_air * sc.boat.cross_section_areas[1] * 4.0
+    assert h.force[1] == pytest.approx(drag, rel=1e-3)
+
+
+def test_banded_lu_solves_like_numpy():
+    rng = np.random.default_rng(3)
+    n = 33
+    a = np.zeros((n, n))
+    for i in range(n):
+        for j in range(max(0, i - BAND), min(n, i + BAND + 1)):
+            a[i, j] = rng.normal()
+        a[i, i] += 4 * BAND           # diagonally dominant, as 2M + h^2 K/2 + h C is
+    rhs = rng.normal(size=n)
+    lu = a.copy()
+    band_lu(lu, BAND)
+    z = rhs.copy()
+    band_solve(lu, BAND, z)
+    assert np.allclose(z, np.linalg.solve(a, rhs), rtol=1e-12, atol=1e-12)
+
+
+def test_single_rate_evaluation_and_the_outer_steps_outputs_agree():
+    # The single-rate right-hand side and the end-of-step outputs of the compiled outer step
+    # call the same laws; at the same state they differ only by the air drag at speeds 10 ms
+    # of slow acceleration apart (the outer step's loads use the predicted end speeds).
+    sim = Simulation(isolated({'boom': {'model': 'flexible', 'nodes': 6},
+                               'initial': {'swing_angle': 0.1}}))
+    sim.run(0.5)                       # swinging, boom vibrating
+    sysm, s = sim.system, sim.s
+    r = sim._inputs(s.t)
+    a = sysm.evaluate(s.t, s.q, s.u, r)
+    c = sim.last
+    assert sim.fast.carry.end_t == s.t
+    assert np.allclose(a.udot, c.udot, rtol=1e-7, atol=1e-7 * np.abs(a.udot).max())
+    assert c.sling.tension == pytest.approx(a.sling.tension, rel=1e-12)
+    assert c.sling.rate == pytest.approx(a.sling.rate, rel=1e-9, abs=1e-12)
+    assert np.allclose(a.sling.direction, c.sling.direction, rtol=0, atol=1e-14)
+    assert np.allclose(a.boom_x, c.boom_x, rtol=0, atol=1e-12)
+    assert a.sling.tension > 1e4 and np.abs(a.udot[6:]).max() > 1e-3
+
+
+def test_ship_velocity_is_the_rate_of_its_position_under_the_ramp():
+    sc = scenario_from_dict({'sea': {'spectrum': 'jonswap', 'sea_state': 5, 'ramp_time': 10.0}})
+    ship = Sea.from_scenario(sc).ship
+    h = 1e-4
+    for t in (2.0, 5.0, 9.0):
+        a, b, c = ship.state(t - h), ship.state(t), ship.state(t + h)
+        assert np.allclose((c.position - a.position) / (2 * h), b.velocity, atol=1e-7)
+        assert np.allclose((c.velocity - a.velocity) / (2 * h), b.acceleration, atol=1e-6)
+        assert np.allclose((c.euler - a.euler) / (2 * h), b.omega, atol=2e-3 * np.abs(
+            b.omega).max() + 1e-8)
+        assert np.allclose((c.omega - a.omega) / (2 * h), b.alpha, atol=2e-3 * np.abs(
+            b.alpha).max() + 1e-8)
+    rolls = [ship.state(t).euler[0] for t in np.linspace(30.0, 90.0, 121)]
+    assert np.max(np.abs(rolls)) > 5e-3                        # the ship does roll
+
+
+def test_section_distance_of_plating_deck_edge_and_deck():
+    n = np.empty(2)
+    assert section_distance(0.7, -2.0, n) == pytest.approx(0.7) and tuple(n) == (1.0, 0.0)
+    assert section_distance(0.3, 0.4, n) == pytest.approx(0.5)
+    assert n == pytest.approx([0.6, 0.8])                      # the deck edge
+    assert section_distance(-1.0, 0.25, n) == pytest.approx(0.25) and tuple(n) == (0.0, 1.0)
+    assert section_distance(-0.2, -1.0, n) == pytest.approx(-0.2) and tuple(n) == (1.0, 0.0)
+    assert section_distance(-1.0, -0.1, n) == pytest.approx(-0.1) and tuple(n) == (0.0, 1.0)
+
+
+@pytest.mark.parametrize('side', [1.0, -1.0])
+def test_sphere_gaps_against_the_side_and_the_deck_edge(side):
+    sc = scenario_from_dict({'sea': {'spectrum': 'calm'}, 'ship': {'motion': 'fixed'}})
+    ship_side = ShipSide(sc.ship, side)
+    state = Sea.from_scenario(sc).ship.state(0.0)
+    half, deck = sc.ship.beam / 2, sc.ship.depth - sc.ship.draft
+    r = 1.1
+    pts = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 1.0]])          # boat frame
+    # Centre 0.5 m outboard of the plating, 2 m below the deck: gap 0.5 - R against +-y.
+    r_g = np.array([-20.0, side * (half + 0.5), deck - 2.0])
+    v_g = np.array([0.0, -side * 1.5, 0.0])
+    geo = ship_side.geometry(pts[:1], r, r_g, np.eye(3), v_g, np.zeros(3), state)
+    assert -geo.delta[0] == pytest.approx(0.5 - r)
+    assert geo.normal[0] == pytest.approx([0.0, side, 0.0])
+    assert geo.rate[0] == pytest.approx(1.5)                    # closing at 1.5 m/s
+    assert geo.point[0] == pytest.approx(r_g - r * np.array([0.0, side, 0.0]))
+    # A centre 0.3 m outboard and 0.4 m above the deck meets the deck edge at 0.5 m.
+    r_g = np.array([-20.0, side * (half + 0.3), deck + 0.4])
+    geo = ship_side.geometry(pts[:1], r, r_g, np.eye(3), np.zeros(3), np.zeros(3), state)
+    assert -geo.delta[0] == pytest.approx(0.5 - r)
+    assert geo.normal[0] == pytest.approx([0.0, side * 0.6, 0.8])
+
+
+def test_numba_cache_follows_every_compiled_source():
+    # numba does not recompile a cached caller when a jitted callee in another file changes;
+    # the cache folder is keyed on all compiled sources, so each must be listed.
+    model = Path(_jit.__file__).resolve().parent
+    jitted = {p.name for p in model.glob('*.py') if '@njit' in p.read_text()}
+    assert jitted == set(_jit.COMPILED_SOURCES)
+    folder = _jit.cache_dir()
+    assert folder.parent.name == '__pycache__' and folder.name.startswith('numba-')
