@@ -28,6 +28,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 import math
+from typing import NamedTuple
 
 import numpy as np
 
@@ -119,13 +120,40 @@ def hydro_loads(hull: Hull, boat, r_g: np.ndarray, rot: np.ndarray, v_g: np.ndar
     hydro_kernel(np.ascontiguousarray(r_g, dtype=float), np.ascontiguousarray(rot, dtype=float),
                  np.ascontiguousarray(v_g, dtype=float),
                  np.ascontiguousarray(omega_b, dtype=float),
-                 *kernel_inputs(hull, boat, waves, t, rho_w, rho_a, g), out)
+                 kernel_inputs(hull, boat, waves, t, rho_w, rho_a, g), out)
     return loads_from_array(out)
 
 
+class Water(NamedTuple):
+    """
+    What :func:`hydro_kernel` reads besides the boat's state: hull, coefficients, the sea at t.
+
+    cols (C, 2), area (C,): Gauss columns (x, y, boat frame) and their plan areas; geo, coef:
+    the layouts of :func:`hydro_kernel`'s doc; amp ... phase (M,): the components (amplitude
+    already weighted, omega, kx, ky, k, cos and sin of the direction, phase); depth [m]; t [s];
+    max_eta: a bound of the surface elevation [m].
+    """
+
+    cols: np.ndarray
+    area: np.ndarray
+    geo: np.ndarray
+    coef: np.ndarray
+    amp: np.ndarray
+    omega: np.ndarray
+    kx: np.ndarray
+    ky: np.ndarray
+    k: np.ndarray
+    cb: np.ndarray
+    sb: np.ndarray
+    phase: np.ndarray
+    depth: float
+    t: float
+    max_eta: float
+
+
 def kernel_inputs(hull, boat, waves, t, rho_w: float = RHO_WATER, rho_a: float = RHO_AIR,
-                  g: float = G) -> tuple:
-    """Hull and wave arguments of :func:`hydro_kernel` after (r_g, rot, v_g, omega_b)."""
+                  g: float = G) -> Water:
+    """Return the :class:`Water` of :func:`hydro_kernel` for this hull and sea at time t."""
     key = (id(boat), rho_w, rho_a, g)
     if getattr(hull, '_kernel_key', None) != key:
         hull._geo = np.concatenate([[hull.keel_z, hull.height, hull.length, hull.beam,
@@ -135,8 +163,8 @@ def kernel_inputs(hull, boat, waves, t, rho_w: float = RHO_WATER, rho_a: float =
                                0.5 * rho_a * boat.drag_coefficient_air,
                                rho_w * boat.lift_coefficient, rho_w, g, PLAN_WET_DEPTH])
         hull._kernel_key = key
-    return (hull.columns, hull.area, hull._geo, hull._coef, *waves.kernel_arrays(t),
-            waves.depth, t, waves.max_elevation())
+    return Water(hull.columns, hull.area, hull._geo, hull._coef, *waves.kernel_arrays(t),
+                 float(waves.depth), float(t), float(waves.max_elevation()))
 
 
 def loads_from_array(out: np.ndarray) -> HydroLoads:
@@ -146,17 +174,18 @@ def loads_from_array(out: np.ndarray) -> HydroLoads:
 
 
 @njit(cache=True)
-def hydro_kernel(r_g, rot, v_g, w_b, cols, area, geo, coef, amp, omega, kx, ky, k, cb, sb,
-                 phase, depth, t, max_eta, out):
+def hydro_kernel(r_g, rot, v_g, w_b, water, out):
     """
-    Compute the loads of the module doc on the boat at (r_g, rot, v_g, w_b) and time t.
+    Compute the loads of the module doc on the boat at (r_g, rot, v_g, w_b) in ``water``.
 
+    water: a :class:`Water` (its time is the instant of the loads).
     geo: keel_z, height, length, beam, design_draft, A_x, A_y, A_z, added (6), and the
     number of columns across the beam (the columns are a tensor grid, x-major);
     coef: 1/2 rho_w C_Dw, 1/2 rho_a C_Da, rho_w C_L, rho_w, g, plan_wet_depth.
     out (16): force (3, world), torque (3, boat), added mass (6), buoyancy, volume,
     keel clearance, wetted fraction. ``amp`` already carries the ramp.
     """
+    cols, area, geo, coef, amp, omega, kx, ky, k, cb, sb, phase, depth, t, max_eta = water
     nc = area.shape[0]
     keel_z, height, length, beam, draft = geo[0], geo[1], geo[2], geo[3], geo[4]
     a_x, a_y, a_z = geo[5], geo[6], geo[7]
@@ -332,4 +361,4 @@ def hydro_kernel(r_g, rot, v_g, w_b, cols, area, geo, coef, amp, omega, kx, ky, 
 
 
 __all__ = ['Hull', 'HydroLoads', 'hydro_loads', 'hydro_kernel', 'kernel_inputs',
-           'loads_from_array']
+           'loads_from_array', 'Water']

@@ -153,13 +153,16 @@ def mass_data(rot, added, mass, inertia, m_t, m_t_inv, i_tot):
 
 
 @njit(cache=True)
-def slow_loads(rg, quat, vg, wb, cols, area, geo, coef, amp, omega, kx, ky, k, cb, sb, phase,
-               depth, t, max_eta, mass, inertia, hydro, a, m_t, m_t_inv, i_tot):
-    """Water loads at (t, q, u) into hydro, the mass data, and the slow accelerations a."""
+def slow_loads(rg, quat, vg, wb, water, mass, inertia, hydro, a, m_t, m_t_inv, i_tot):
+    """
+    Put the air and water loads into hydro, the mass data, and the slow accelerations into a.
+
+    water: a boat.Water at the instant; mass, inertia: the boat's; the rest as in
+    :func:`mass_data`; a (6): CG acceleration (world) and body angular acceleration.
+    """
     rot = np.empty((3, 3))
     quat_matrix_into(quat, rot)
-    hydro_kernel(rg, rot, vg, wb, cols, area, geo, coef, amp, omega, kx, ky, k, cb, sb, phase,
-                 depth, t, max_eta, hydro)
+    hydro_kernel(rg, rot, vg, wb, water, hydro)
     mass_data(rot, hydro[6:12], mass, inertia, m_t, m_t_inv, i_tot)
     for r in range(3):
         a[r] = m_t_inv[r, 0] * hydro[0] + m_t_inv[r, 1] * hydro[1] + m_t_inv[r, 2] * hydro[2]

@@ -32,7 +32,7 @@ from .constants import G
 from .contact import (contact_forces, ContactGeometry, effective_modulus, hertz_stiffness,
                       ShipSide, sphere_contacts)
 from .forces import end_outputs, slow_loads
-from .multirate_kernel import multirate_step, root_rows
+from .multirate_kernel import ChainState, multirate_step, root_rows
 from .params import pack_params, set_inputs
 from .rotations import cross, quat_rate, quat_step, quat_to_matrix
 from .ship_motion import ShipMotion, ShipState
@@ -198,8 +198,8 @@ class LaunchSystem:
         m_t, m_t_inv, i_tot = np.empty((3, 3)), np.empty((3, 3)), np.empty(3)
         a_slow = np.empty(6)
         nodes, v_nodes = np.ascontiguousarray(nodes), np.ascontiguousarray(v_nodes)
-        slow_loads(r_g, quat, v_g, w_b, *kernel_inputs(self.hull, self.boat_cfg, self.waves, t,
-                                                       g=self.g),
+        slow_loads(r_g, quat, v_g, w_b, kernel_inputs(self.hull, self.boat_cfg, self.waves, t,
+                                                      g=self.g),
                    self.mass, self.inertia, hydro_out, a_slow, m_t, m_t_inv, i_tot)
         root = self._root_rows(ship)
         p = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, i_tot)
@@ -252,19 +252,16 @@ class LaunchSystem:
         c = carry
         if not c.slow_valid:
             water = kernel_inputs(self.hull, self.boat_cfg, self.waves, t, g=self.g)
-            slow_loads(rg, quat, vg, wb, *water, self.mass, self.inertia, c.hydro, c.a, c.m_t,
+            slow_loads(rg, quat, vg, wb, water, self.mass, self.inertia, c.hydro, c.a, c.m_t,
                        c.m_t_inv, c.i_tot)
             st = self.ship.state(t)
             c.ship[0], c.ship_rot[0] = st.rows(), st.rotation
             c.slow_valid = True
         params = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, c.i_tot)
-        ok = multirate_step(dt, n_steps, rg, quat, x, vg, wb, v, params, c.jac, c.info,
-                            c.ship[0], c.ship_rot[0], *self.ship.kernel_arrays(t + dt),
-                            self.root_ship, self.tangent_ship,
-                            *kernel_inputs(self.hull, self.boat_cfg, self.waves, t + dt,
-                                           g=self.g),
-                            self.mass, self.inertia, c.hydro, c.a, c.m_t, c.m_t_inv, c.i_tot,
-                            c.ship[1], c.ship_rot[1], c.root, c.f_end, c.end)
+        water = kernel_inputs(self.hull, self.boat_cfg, self.waves, t + dt, g=self.g)
+        ok = multirate_step(dt, n_steps, ChainState(rg, quat, x, vg, wb, v), params,
+                            self.ship.kernel_arrays(t + dt), self.root_ship, self.tangent_ship,
+                            water, self.mass, self.inertia, c.arrays)
         if not ok:
             c.invalidate()
             raise FloatingPointError('implicit boom step: Newton did not converge')

@@ -15,6 +15,7 @@ acceleration (3, boat frame), wire tension, length, length rate, unit vector tip
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 
@@ -58,28 +59,55 @@ def root_rows(ship_a, rot_a, ship_b, rot_b, root_ship, tangent_ship, dt, out):
     out[14, 2] = 0.0
 
 
+class ChainState(NamedTuple):
+    """The state the outer step advances in place (views of q and u; kane_assembly layout)."""
+
+    rg: np.ndarray       # (3,) boat CG, world [m]
+    quat: np.ndarray     # (4,) boat attitude
+    x: np.ndarray        # (N, 3) free boom nodes, world [m]
+    vg: np.ndarray       # (3,) CG velocity [m/s]
+    wb: np.ndarray       # (3,) body angular velocity, boat frame [rad/s]
+    v: np.ndarray        # (N, 3) node velocities [m/s]
+
+
+class CarryArrays(NamedTuple):
+    """The arrays one outer step hands to the next (:class:`Carry` holds them by name)."""
+
+    jac: np.ndarray      # (3(N+1), 3(N+1)) LU factors of the chain Jacobian
+    info: np.ndarray     # (5,) valid, worst Newton iterations, Jacobian builds, tension, halvings
+    hydro: np.ndarray    # (16,) boat.hydro_kernel outputs
+    a: np.ndarray        # (6,) slow accelerations: CG (world), body rates
+    m_t: np.ndarray      # (3, 3) translational mass with added mass
+    m_t_inv: np.ndarray  # (3, 3) its inverse
+    i_tot: np.ndarray    # (3,) rotational inertia with added inertia
+    ship: np.ndarray     # (2, 7, 3) ship rows at the start and (out) the end of the step
+    ship_rot: np.ndarray  # (2, 3, 3) ship rotations at the start and the end
+    root: np.ndarray     # (15, 3) forces.root_at rows of the step
+    f_end: np.ndarray    # (N, 3) fast node forces at the end
+    end: np.ndarray      # (12,) forces.end_outputs at the end
+
+
 @njit(cache=True)
-def multirate_step(dt, n_fast, rg, quat, x, vg, wb, v, p, jac, info, ship_a, rot_a, amp_re,
-                   amp_im, omega_s, r0, r1, r2, root_ship, tangent_ship, cols, area, geo, coef,
-                   amp, omega, kx, ky, k, cb, sb, phase, depth, t1, max_eta, mass, inertia,
-                   hydro, a, m_t, m_t_inv, i_tot, ship_b, rot_b, root, f_end, end):
+def multirate_step(dt, n_fast, state, p, rao, root_ship, tangent_ship, water, mass, inertia, c):
     """
     One outer step of dt (state in place); False when the chain's Newton failed.
 
-    p: kernel parameters; i_tot (3), and p[I_TOT:I_TOT + 3] with it, receive the new added inertia;
-    ship_a, rot_a: the ship at the start (ship_motion.ship_state_kernel rows); amp_re ... r2:
-    its RAO arrays and the ramp at t1, the end of the step; root_ship, tangent_ship: the boom
-    root and its tangent in the ship frame; the wave arrays are for t1; the rest as in
-    :func:`slow_loads` and implicit_chain.chain_steps. Out: ship_b, rot_b (the ship at t1),
-    root (15, 3) (forces.root_at), f_end (N, 3) the fast node forces at the end, ``end`` (12)
-    the end-of-step outputs (module doc).
+    state: a :class:`ChainState`; p: the params vector (its I_TOT receives the new added
+    inertia); rao: ship_motion.ShipRao at t1, the end of the step; root_ship, tangent_ship:
+    the boom root and its tangent in the ship frame; water: boat.Water at t1; mass, inertia:
+    the boat's; c: :class:`CarryArrays` (c.ship[0], c.ship_rot[0]: the ship at the start; out:
+    the ship at t1, the step's root rows, the end-of-step outputs).
     """
-    ship_state_kernel(t1, amp_re, amp_im, omega_s, r0, r1, r2, ship_b, rot_b)
-    root_rows(ship_a, rot_a, ship_b, rot_b, root_ship, tangent_ship, dt, root)
+    rg, quat, x, vg, wb, v = state
+    a, i_tot = c.a, c.i_tot
+    ship_state_kernel(water.t, rao, c.ship[1], c.ship_rot[1])
+    root_rows(c.ship[0], c.ship_rot[0], c.ship[1], c.ship_rot[1], root_ship, tangent_ship, dt,
+              c.root)
     for r in range(3):
         vg[r] += 0.5 * dt * a[r]
         wb[r] += 0.5 * dt * a[3 + r]
-    if not chain_steps(n_fast, dt / n_fast, rg, quat, x, vg, wb, v, p, root, m_t, jac, info):
+    if not chain_steps(n_fast, dt / n_fast, rg, quat, x, vg, wb, v, p, c.root, c.m_t, c.jac,
+                       c.info):
         return False
     # Speed-dependent loads (drag) at the predicted end-of-step speeds, as in Leapfrog.
     vp = np.empty(3)
@@ -87,13 +115,13 @@ def multirate_step(dt, n_fast, rg, quat, x, vg, wb, v, p, jac, info, ship_a, rot
     for r in range(3):
         vp[r] = vg[r] + 0.5 * dt * a[r]
         wp[r] = wb[r] + 0.5 * dt * a[3 + r]
-    slow_loads(rg, quat, vp, wp, cols, area, geo, coef, amp, omega, kx, ky, k, cb, sb, phase,
-               depth, t1, max_eta, mass, inertia, hydro, a, m_t, m_t_inv, i_tot)
+    slow_loads(rg, quat, vp, wp, water, mass, inertia, c.hydro, a, c.m_t, c.m_t_inv, i_tot)
     for r in range(3):
         p[I_TOT + r] = i_tot[r]
         vg[r] += 0.5 * dt * a[r]
         wb[r] += 0.5 * dt * a[3 + r]
-    return end_outputs(dt, rg, quat, x, vg, wb, v, p, root, hydro, m_t_inv, f_end, end)
+    return end_outputs(dt, rg, quat, x, vg, wb, v, p, c.root, c.hydro, c.m_t_inv, c.f_end,
+                       c.end)
 
 
 class Carry:
@@ -116,6 +144,9 @@ class Carry:
         self.ship = np.zeros((2, 7, 3))     # ship rows at the start and (out) the end
         self.ship_rot = np.zeros((2, 3, 3))
         self.root = np.zeros((15, 3))
+        self.arrays = CarryArrays(self.jac, self.info, self.hydro, self.a, self.m_t,
+                                  self.m_t_inv, self.i_tot, self.ship, self.ship_rot, self.root,
+                                  self.f_end, self.end)
 
     def invalidate(self) -> None:
         """Forget the Jacobian and the slow loads (after a jump in the state or the inputs)."""
@@ -129,4 +160,4 @@ class Carry:
         return float(self.hydro[12])
 
 
-__all__ = ['multirate_step', 'root_rows', 'Carry']
+__all__ = ['multirate_step', 'root_rows', 'Carry', 'CarryArrays', 'ChainState']

@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
+import difflib
 import math
 from pathlib import Path
 import re
@@ -39,6 +40,7 @@ import yaml
 
 from ._checks import ScenarioError
 from .constants import G, RHO_WATER
+from .waves import dispersion_k, dispersion_omega
 
 
 def _p(default: Any, doc: str, *, lo: float | None = None, hi: float | None = None,
@@ -337,7 +339,6 @@ class Scenario:
 
     def sea_height_period(self) -> tuple[float, float]:
         """Return (H or Hs [m], T or Tp [s]) with the table and dispersion filled in."""
-        from .waves import dispersion_omega  # local: waves imports nothing from here
         sea = self.sea
         if sea.spectrum == 'calm':
             return 0.0, 0.0
@@ -363,7 +364,6 @@ class Scenario:
                                         'wavelength')
                 if sea.period is not None and sea.wavelength is not None:
                     h, t = self.sea_height_period()
-                    from .waves import dispersion_omega
                     t_l = 2 * math.pi / dispersion_omega(2 * math.pi / sea.wavelength,
                                                          sea.depth)
                     if abs(t_l - sea.period) > 0.01 * sea.period:
@@ -378,7 +378,6 @@ class Scenario:
                 raise ScenarioError('sea.period', sea.period, 'must be > 0 for a sea with '
                                     'waves')
             if h > 0 and t > 0:
-                from .waves import dispersion_k
                 k = dispersion_k(2 * math.pi / t, sea.depth)
                 if h * k / (2 * math.pi) > 1 / 7:
                     raise ScenarioError('sea.height', h, f'steepness H/L = '
@@ -497,7 +496,6 @@ def _build(cls: type, data: Any, prefix: str = '') -> Any:
 
 
 def _closest(key: str, names: typing.Iterable[str]) -> str | None:
-    import difflib
     m = difflib.get_close_matches(key, list(names), n=1, cutoff=0.6)
     return m[0] if m else None
 

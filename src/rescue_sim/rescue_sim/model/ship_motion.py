@@ -28,6 +28,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 import math
+from typing import NamedTuple
 
 import numpy as np
 
@@ -108,6 +109,22 @@ class ShipState:
         v = self.velocity + cross(w, r)
         a = self.acceleration + cross(self.alpha, r) + cross(w, cross(w, r))
         return self.position + r, v, a
+
+
+class ShipRao(NamedTuple):
+    """
+    What :func:`ship_state_kernel` reads: response amplitudes and component weights at t.
+
+    amp_re, amp_im (6, M): complex response amplitudes (surge, sway, heave [m], roll, pitch,
+    yaw [rad]); omega (M,) [rad/s]; r, r1, r2 (M,): each component's weight and its rates.
+    """
+
+    amp_re: np.ndarray
+    amp_im: np.ndarray
+    omega: np.ndarray
+    r: np.ndarray
+    r1: np.ndarray
+    r2: np.ndarray
 
 
 class ShipMotion:
@@ -204,17 +221,17 @@ class ShipMotion:
             return self._cache[1]
         rows = np.empty((7, 3))
         rot = np.empty((3, 3))
-        ship_state_kernel(t, *self.kernel_arrays(t), rows, rot)
+        ship_state_kernel(t, self.kernel_arrays(t), rows, rot)
         st = ShipState.from_rows(rows, rot)
         self._cache = (t, st)
         return st
 
-    def kernel_arrays(self, t: float) -> tuple:
-        """(amp_re, amp_im, omega, r, r', r'') of :func:`ship_state_kernel` at time t."""
+    def kernel_arrays(self, t: float) -> ShipRao:
+        """Return the :class:`ShipRao` of :func:`ship_state_kernel` at time t."""
         cols = self._columns
         w, w1, w2 = self.waves.weights(t)
-        return (self._amp_re, self._amp_im, self.waves.components.omega[cols], w[cols],
-                w1[cols], w2[cols])
+        return ShipRao(self._amp_re, self._amp_im, self.waves.components.omega[cols], w[cols],
+                       w1[cols], w2[cols])
 
     def remember(self, t: float, rows: np.ndarray, rot: np.ndarray) -> ShipState:
         """Cache (and return) the state at t that compiled code found with ship_state_kernel."""
@@ -224,17 +241,18 @@ class ShipMotion:
 
 
 @njit(cache=True)
-def ship_state_kernel(t, amp_re, amp_im, omega, r, r1, r2, rows, rot):
+def ship_state_kernel(t, rao, rows, rot):
     """
     Put the ship's pose and motion at t from its RAO sums (module doc) into rows, rot.
 
-    amp_re, amp_im (6, M): complex response amplitudes; r, r1, r2 (M,): each component's
-    weight (start-up ramp, sea blend) and its rates: x = sum r_j x_j, so x' = sum r_j x_j' +
+    rao: a :class:`ShipRao`: response amplitudes and each component's weight (start-up ramp,
+    sea blend) with its rates: x = sum r_j x_j, so x' = sum r_j x_j' +
     r_j' x_j and x'' = sum r_j x_j'' + 2 r_j' x_j' + r_j'' x_j. rows (7, 3) receives position,
     velocity, acceleration, angular velocity, angular acceleration, Euler angles (roll, pitch,
     yaw); rot (3, 3) the rotation ship -> world. A ship without response (motion ``fixed``)
     has M = 0 columns.
     """
+    amp_re, amp_im, omega, r, r1, r2 = rao
     m = amp_re.shape[1]
     x = np.zeros(6)
     xd = np.zeros(6)
@@ -275,4 +293,5 @@ def ship_state_kernel(t, amp_re, amp_im, omega, r, r1, r2, rows, rot):
     rows[4, 2] += ydd
 
 
-__all__ = ['ShipMotion', 'ShipState', 'imo_roll_period', 'rotation_zyx', 'ship_state_kernel']
+__all__ = ['ShipMotion', 'ShipState', 'imo_roll_period', 'rotation_zyx', 'ship_state_kernel',
+           'ShipRao']
