@@ -25,7 +25,7 @@ CONFIG = HERE.parent / 'src' / 'rescue_sim' / 'config'
 def _case(args) -> dict:
     """Run one headless case in this process and return its figures."""
     import numpy as np
-    import rescue_sim.model.simulation as simmod
+    import rescue_sim.model.schemes as simmod
     from rescue_sim.model import load_scenario, Simulation, with_overrides
     from rescue_sim.model.kane_assembly import Inputs
     sc = load_scenario(args.scenario)
@@ -35,7 +35,7 @@ def _case(args) -> dict:
     sc = with_overrides(sc, over)
     if args.fine:
         # The same model with the outer step 5x and the implicit boom step 4x smaller.
-        chain = Simulation(sc).fast.substep
+        chain = Simulation(sc).free.substep
         sc = with_overrides(sc, {'step': chain / 4})
         simmod.OUTER_STEP /= 5
     sim = Simulation(sc)
@@ -54,21 +54,21 @@ def _case(args) -> dict:
         sim.system.evaluate(sim.time, sim.s.q, sim.s.u, r)
     rhs_us = (time.perf_counter() - t1) / k * 1e6
     chain_steps = jac = fast_rhs_us = None
-    if sim.fast is not None:
+    if sim.free.name == 'multirate':
         # Cost of one compiled fast-force evaluation (what each Newton iteration pays).
         from rescue_sim.model.forces import fast_forces
         sysm, n = sim.system, sim.system.n_nodes
         q, u = sim.s.q, sim.s.u
         x, v = np.ascontiguousarray(q[7:].reshape(n, 3)), np.ascontiguousarray(u[6:].reshape(n, 3))
-        p = sysm.kernel_params(sim.winch.payout, 0.0, not sim.hook.released, sim.fast.carry.i_tot)
+        p = sysm.kernel_params(sim.winch.payout, 0.0, not sim.hook.released, sim.free.carry.i_tot)
         root = sysm._root_rows(sysm.ship.state(sim.time))
         f, fb = np.empty((n, 3)), np.empty(12)
         t1 = time.perf_counter()
         for _ in range(20 * k):
             fast_forces(0.0, q[0:3], q[3:7], x, u[0:3], u[3:6], v, p, root, f, fb)
         fast_rhs_us = (time.perf_counter() - t1) / (20 * k) * 1e6
-        chain_steps = steps * int(np.ceil(sim.dt_outer / sim.fast.substep - 1e-9)) / sim_time
-        jac = sim.fast.carry.info[2] / (sim_time + sim.output_interval)
+        chain_steps = steps * int(np.ceil(sim.free.step_size / sim.free.substep - 1e-9)) / sim_time
+        jac = sim.free.carry.info[2] / (sim_time + sim.output_interval)
     traj = np.array([o.boat_position for o in outs])
     np.save(args.save, traj) if args.save else None
     return {'real_time_factor': sim_time / wall, 'wall_s': wall, 'sim_s': sim_time,

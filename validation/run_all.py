@@ -134,8 +134,9 @@ def experiment(name: str, duration: float = 14.0, *, fine_run: bool = True) -> d
     sim, t, rel, phases, out = _trajectory(sc, duration)
     if not fine_run:
         return _against_pendulum(name, sc, sim, t, rel, phases, out, None, None)
-    fine_sc = with_overrides(sc, {'step': (sim.fast.substep if sim.fast else sim.dt) / 4})
-    import rescue_sim.model.simulation as simmod
+    fine_sc = with_overrides(sc, {'step': (sim.free.substep if sim.free.name == 'multirate'
+                                           else sim.free.step_size) / 4})
+    import rescue_sim.model.schemes as simmod
     saved = simmod.OUTER_STEP
     simmod.OUTER_STEP = saved / 5
     try:

@@ -76,7 +76,7 @@ def test_single_rate_evaluation_and_the_outer_steps_outputs_agree():
     r = sim._inputs(s.t)
     a = sysm.evaluate(s.t, s.q, s.u, r)
     c = sim.last
-    assert sim.fast.carry.end_t == s.t
+    assert sim.free.carry.end_t == s.t
     assert np.allclose(a.udot, c.udot, rtol=1e-7, atol=1e-7 * np.abs(a.udot).max())
     assert c.sling.tension == pytest.approx(a.sling.tension, rel=1e-12)
     assert c.sling.rate == pytest.approx(a.sling.rate, rel=1e-9, abs=1e-12)

@@ -52,7 +52,7 @@ def test_stiff_boom_takes_a_large_step_and_keeps_its_energy():
     # N = 20: an explicit scheme would need steps below the boom's stability bound (62 us
     # here); the implicit chain steps take 5 ms, 80 times more, and still conserve the energy.
     sim, e_rest = _swinging('multirate', nodes=20)
-    assert sim.fast.substep >= 50 * sim.system.boom.stable_step()
+    assert sim.free.substep >= 50 * sim.system.boom.stable_step()
     e0 = _energy(sim)
     swing = e0 - e_rest
     assert swing > 50.0

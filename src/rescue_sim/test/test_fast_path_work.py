@@ -11,11 +11,11 @@ def test_outer_steps_chain_steps_and_jacobians_stay_few(nodes):
     sim = Simulation(sc)
     outs = sim.run(14.0)                       # hanging, lowering, water entry, release
     assert outs[-1].phase == 'released'
-    carry = sim.fast.carry
+    carry = sim.free.carry
     # One outer step per 20 ms output interval, four 5 ms implicit boom steps in each,
     # whatever N is: the boom's stiffness no longer sets the step.
-    assert outs[-1].steps == round(14.0 * sc.output_rate) and sim.dt_outer == 0.02
-    assert sim.fast.substep == pytest.approx(0.005)
+    assert outs[-1].steps == round(14.0 * sc.output_rate) and sim.free.step_size == 0.02
+    assert sim.free.substep == pytest.approx(0.005)
     # The simplified Newton method keeps its Jacobian for many steps and converges fast.
     assert carry.info[2] / 14.0 < 20            # Jacobian builds per simulated second
     assert carry.info[1] <= 8                   # Newton iterations in the last call's worst step

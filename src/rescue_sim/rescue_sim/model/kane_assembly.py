@@ -32,7 +32,7 @@ from .constants import G
 from .contact import (contact_forces, ContactGeometry, effective_modulus, hertz_stiffness,
                       ShipSide, sphere_contacts)
 from .forces import end_outputs, slow_loads
-from .multirate_kernel import ChainState, multirate_step, root_rows
+from .multirate_kernel import root_rows
 from .params import pack_params, set_inputs
 from .rotations import cross, quat_rate, quat_step, quat_to_matrix
 from .ship_motion import ShipMotion, ShipState
@@ -224,11 +224,11 @@ class LaunchSystem:
                 udot[3:6] += fr[3:6] / i_tot
         if self.n_nodes:
             udot[6:] = (f_nodes / self.boom.mass[:, None]).ravel()
-        sl = self._sling_output(end, r, t)
+        sl = self.sling_output(end, r, t)
         bx, bv = self._boom_rows(root, nodes, v_nodes, r_g)
         return Evaluation(udot, ship, sl, hydro, geo, fn, bx, bv)
 
-    def _sling_output(self, end: np.ndarray, r: Inputs, t: float) -> SlingForce:
+    def sling_output(self, end: np.ndarray, r: Inputs, t: float) -> SlingForce:
         """Return the wire's outputs held in forces.end_outputs' ``end`` (T, l, dl/dt, e)."""
         length = float(end[7])
         slack = not r.hooked or length <= r.payout_at(t)
@@ -243,33 +243,6 @@ class LaunchSystem:
         tip = ship_root + self.boom_length * root[4]
         v_tip = root[1] + self.boom_length * root[5]
         return np.vstack([ship_root, tip]), np.vstack([root[1], v_tip])
-
-    def multirate_step(self, t: float, q: np.ndarray, u: np.ndarray, dt: float, n_steps: int,
-                       r: Inputs, carry) -> tuple[np.ndarray, np.ndarray]:
-        """Advance (q, u) over the outer step dt in one compiled call (multirate_kernel)."""
-        q1, u1 = q.copy(), u.copy()
-        rg, quat, x, vg, wb, v = self.split(q1, u1)
-        c = carry
-        if not c.slow_valid:
-            water = kernel_inputs(self.hull, self.boat_cfg, self.waves, t, g=self.g)
-            slow_loads(rg, quat, vg, wb, water, self.mass, self.inertia, c.hydro, c.a, c.m_t,
-                       c.m_t_inv, c.i_tot)
-            st = self.ship.state(t)
-            c.ship[0], c.ship_rot[0] = st.rows(), st.rotation
-            c.slow_valid = True
-        params = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, c.i_tot)
-        water = kernel_inputs(self.hull, self.boat_cfg, self.waves, t + dt, g=self.g)
-        ok = multirate_step(dt, n_steps, ChainState(rg, quat, x, vg, wb, v), params,
-                            self.ship.kernel_arrays(t + dt), self.root_ship, self.tangent_ship,
-                            water, self.mass, self.inertia, c.arrays)
-        if not ok:
-            c.invalidate()
-            raise FloatingPointError('implicit boom step: Newton did not converge')
-        self.ship.remember(t + dt, c.ship[1], c.ship_rot[1])
-        c.ship[0] = c.ship[1]
-        c.ship_rot[0] = c.ship_rot[1]
-        c.end_t = t + dt
-        return q1, u1
 
     def kernel_params(self, payout: float, payout_rate: float, hooked: bool,
                       i_tot: np.ndarray) -> np.ndarray:
@@ -289,33 +262,6 @@ class LaunchSystem:
         root_rows(start.rows(), start.rotation, end.rows(), end.rotation, self.root_ship,
                   self.tangent_ship, dt, rows)
         return rows
-
-    def evaluate_fast(self, t: float, q: np.ndarray, u: np.ndarray, r: Inputs,
-                      carry) -> Evaluation:
-        """
-        Return what :meth:`evaluate` gives away from contact, from the outer step's outputs.
-
-        The compiled outer step's end-of-step outputs (carry) when they belong to (t, q, u);
-        else :meth:`evaluate`.
-
-        No contact geometry (``contact`` is None): away from contact :meth:`clearance` has it.
-        """
-        if carry is None or carry.end_t != t:
-            ev = self.evaluate(t, q, u, r)
-            ev.contact = None
-            return ev
-        ship = self.ship.state(t)
-        r_g, quat, nodes, v_g, w_b, v_nodes = self.split(q, u)
-        hydro = loads_from_array(carry.hydro)
-        root = carry.root[2:4]     # the root at the end of the compiled outer step
-        end, f_end = carry.end, carry.f_end
-        udot = np.empty(self.nu)
-        udot[0:6] = end[0:6]
-        udot[6:] = (f_end / self.boom.mass[:, None]).ravel()
-        sl = self._sling_output(end, r, t)
-        bx = np.vstack([root[0], nodes])
-        bv = np.vstack([root[1], v_nodes])
-        return Evaluation(udot, ship, sl, hydro, None, np.zeros(len(self.contact_points)), bx, bv)
 
     def clearance(self, t: float, q: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Gap [m] of each contact sphere to the ship's side and its closing rate [m/s]."""

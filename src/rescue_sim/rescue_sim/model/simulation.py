@@ -20,22 +20,14 @@ import numpy as np
 
 from ._checks import check_finite_state, ScenarioError, SimulationFault
 from .contact import contact_substep, ContactEvent, ContactTracker
-from .integrators import create_scheme, MultiRate
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
 from .rotations import quat_from_euler, quat_to_matrix
+from .schemes import create_schemes, stable_step
 from .sea import Sea
 from .winch import CommandError, HOIST, HOLD, Hook, LOWER, RELEASE, Winch
 
 LOG = logging.getLogger(__name__)
 
-#: Fraction of the stability bound used as the free-flight step.
-STEP_SAFETY = 0.8
-#: Largest free-flight step [s] (the boat's own dynamics, the wire bounce).
-MAX_STEP = 2.0e-3
-#: Outer step of the multi-rate scheme [s] (water loads; the implicit chain steps inside).
-OUTER_STEP = 2.0e-2
-#: Largest implicit chain step [s] (the boat's bounce on the wire sets the rest).
-FAST_STEP = 5.0e-3
 #: Speeds [m/s] and depths [m] beyond which the state counts as diverged.
 DIVERGED_SPEED = 200.0
 DIVERGED_DEPTH = 100.0
@@ -122,18 +114,8 @@ class Simulation:
         self.output_interval = 1.0 / scenario.output_rate
         self.sea = sea if sea is not None else Sea.from_scenario(scenario)
         self.system = LaunchSystem(scenario, self.sea.waves, self.sea.ship)
-        single = 'verlet' if scenario.integrator == 'multirate' else scenario.integrator
-        self.scheme = create_scheme(single, self.system)
-        multirate = scenario.integrator == 'multirate' and self.system.boom is not None
-        self.dt = scenario.step if scenario.step is not None and not multirate \
-            else self.stable_step()
-        self.fast: MultiRate | None = None
-        self.dt_outer = self.dt
-        if multirate:
-            chain_step = scenario.step if scenario.step is not None else min(
-                FAST_STEP, 2 * self._wire_bound())
-            self.fast = MultiRate(self.system, chain_step)
-            self.dt_outer = min(OUTER_STEP, self.output_interval)
+        self.free, self.contact_scheme = create_schemes(scenario, self.system,
+                                                        self.output_interval)
         c = scenario.contact
         self.dt_contact = c.substep if c.substep is not None else contact_substep(
             scenario.boat.mass, self.system.e_star, c.radius)
@@ -147,21 +129,8 @@ class Simulation:
 
     # -- set-up --------------------------------------------------------------------------
     def stable_step(self) -> float:
-        """Free-flight step [s]: a safe fraction of the stiffest mode's bound."""
-        bounds = [MAX_STEP, self.output_interval]
-        sysm = self.system
-        if sysm.boom is not None:
-            bounds.append(STEP_SAFETY * sysm.boom.stable_step())
-            k_wire = sysm.sling.stiffness(0.3)
-            bounds.append(STEP_SAFETY * 2.0 / math.sqrt(k_wire / sysm.boom.mass[-1]))
-        bounds.append(self._wire_bound())
-        return min(bounds)
-
-    def _wire_bound(self) -> float:
-        """Return a twentieth of the boat's bounce period on the wire at 1 m payout or less."""
-        sysm = self.system
-        k_wire = sysm.sling.stiffness(max(0.3, min(self.sc.sling_length(), 1.0)))
-        return 0.05 * 2 * math.pi / math.sqrt(k_wire / sysm.mass)
+        """Explicit step [s]: a safe fraction of the stiffest mode's bound (schemes module)."""
+        return stable_step(self.system, self.sc, self.output_interval)
 
     def reset(self) -> None:
         """Put the launch back at its initial state (t = 0, boat hanging in equilibrium)."""
@@ -171,9 +140,7 @@ class Simulation:
                                       self._names)
         self.events: list[ContactEvent] = []
         self.accel_samples: list[AccelSample] = []
-        self.scheme.reset()
-        if self.fast is not None:
-            self.fast.reset()
+        self._reset_schemes()
         self._active = None
         self.s = _State()
         self.s.q, self.s.u, payout = self._initial_state()
@@ -318,13 +285,12 @@ class Simulation:
             if self._target_sea is not None and s.t >= self._target_sea[1]:
                 self._install_sea(self._target_sea[0])
                 self._target_sea = None
-            fine = self._near_contact(self.dt_outer if self.fast else self.dt)
-            use_fast = self.fast is not None and not fine
-            scheme = self.fast if use_fast else self.scheme
+            fine = self._near_contact(self.free.step_size)
+            scheme = self.contact_scheme if fine else self.free
             if scheme is not self._active:
                 scheme.reset()
                 self._active = scheme
-            base = self.dt_outer if use_fast else (self.dt_contact if fine else self.dt)
+            base = self.dt_contact if fine else scheme.step_size
             remaining = t_end - s.t
             n = max(1, math.ceil(remaining / base - 1e-9))
             dt = remaining / n
@@ -344,7 +310,7 @@ class Simulation:
             s.t += dt
             s.steps += 1
             s.q, s.u = q, u
-            if use_fast:
+            if not scheme.resolves_contact:
                 full = False
                 # (after the last step of the interval the gaps are refreshed below anyway)
                 if s.t >= self._gap_due and t_end - s.t > 1e-12:
@@ -363,8 +329,7 @@ class Simulation:
             s.min_clearance = min(s.min_clearance, self._clearance_of(self._gap))
             self._update_phase(ev.buoyancy)
         if not full:
-            self.last = self.system.evaluate_fast(s.t, s.q, s.u, self._inputs(s.t),
-                                                  self.fast.carry)
+            self.last = self.free.outputs(s.t, s.q, s.u, self._inputs(s.t))
             if self._gap.size:
                 self._gap, self._rate = self.system.clearance(s.t, s.q, s.u)
                 self._schedule_gap_check(s.u)
@@ -390,9 +355,8 @@ class Simulation:
             raise SimulationFault(f'diverged: boat {-q[2]:.3g} m below the surface')
 
     def _reset_schemes(self) -> None:
-        self.scheme.reset()
-        if self.fast is not None:
-            self.fast.reset()
+        self.free.reset()
+        self.contact_scheme.reset()
 
     # -- control -------------------------------------------------------------------------
     def _autopilot(self) -> None:

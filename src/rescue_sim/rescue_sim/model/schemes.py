@@ -1,0 +1,233 @@
+"""
+Time-stepping schemes, one class each, built by one factory (:func:`create_schemes`).
+
+A scheme advances (q, u) with ``step(t, q, u, dt, r)`` and tells the stepping loop only what it
+can do: its own free-flight step (``step_size``), whether its steps resolve contact with the
+ship's side (``resolves_contact``: each step's Evaluation carries the contact geometry), and
+the outputs at the end of its last step (:meth:`outputs`). The Simulation never asks which
+scheme runs.
+
+- ``verlet`` (:class:`Leapfrog`): kick-drift-kick leapfrog (velocity Verlet), symplectic and
+  second order, one evaluation per step; velocity-dependent forces at the predicted
+  end-of-step velocity. Steps contact.
+- ``rk4`` (:class:`RungeKutta4`): classical Runge-Kutta, the reference for accuracy checks.
+- ``multirate`` (:class:`MultiRate`, the default with a flexible boom): the water loads at the
+  outer step, compiled implicit boom-wire-boat steps inside, the whole outer step one compiled
+  call. Its contact phase is stepped by Leapfrog at the contact sub-step.
+
+Step sizes: an explicit scheme takes STEP_SAFETY of the stiffest mode's bound
+(:func:`stable_step`); the implicit chain takes the wire-bounce accuracy bound
+(:func:`wire_bound`), at most FAST_STEP.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .boat import kernel_inputs, loads_from_array
+from .forces import slow_loads
+from .kane_assembly import Evaluation, Inputs, LaunchSystem
+from .multirate_kernel import Carry, ChainState, multirate_step
+
+#: Fraction of the stability bound used as the explicit free-flight step.
+STEP_SAFETY = 0.8
+#: Largest explicit free-flight step [s] (the boat's own dynamics, the wire bounce).
+MAX_STEP = 2.0e-3
+#: Outer step of the multi-rate scheme [s] (water loads; the implicit chain steps inside).
+OUTER_STEP = 2.0e-2
+#: Largest implicit chain step [s] (the boat's bounce on the wire sets the rest).
+FAST_STEP = 5.0e-3
+
+
+def wire_bound(system: LaunchSystem, scenario) -> float:
+    """Return a twentieth of the boat's bounce period on the wire at 1 m payout or less [s]."""
+    k_wire = system.sling.stiffness(max(0.3, min(scenario.sling_length(), 1.0)))
+    return 0.05 * 2 * math.pi / math.sqrt(k_wire / system.mass)
+
+
+def stable_step(system: LaunchSystem, scenario, output_interval: float) -> float:
+    """Explicit step [s]: a safe fraction of the stiffest mode's bound (boom, tip on the wire)."""
+    bounds = [MAX_STEP, output_interval, wire_bound(system, scenario)]
+    if system.boom is not None:
+        bounds.append(STEP_SAFETY * system.boom.stable_step())
+        k_wire = system.sling.stiffness(0.3)
+        bounds.append(STEP_SAFETY * 2.0 / math.sqrt(k_wire / system.boom.mass[-1]))
+    return min(bounds)
+
+
+class Scheme:
+    """What every scheme has: its system, its free-flight step, and a cached evaluation."""
+
+    name = ''
+    resolves_contact = True
+
+    def __init__(self, system: LaunchSystem, step_size: float):
+        self.system = system
+        self.step_size = step_size
+        self.last: Evaluation | None = None
+
+    def reset(self) -> None:
+        """Forget what was cached (after the state or the inputs changed)."""
+        self.last = None
+
+    def outputs(self, t: float, q: np.ndarray, u: np.ndarray, r: Inputs) -> Evaluation:
+        """Return the evaluation at the end of the last step (or a new one at (t, q, u))."""
+        return self.last if self.last is not None else self.system.evaluate(t, q, u, r)
+
+
+class Leapfrog(Scheme):
+    """Velocity Verlet with a cached end-of-step acceleration."""
+
+    name = 'verlet'
+
+    def step(self, t: float, q: np.ndarray, u: np.ndarray, dt: float, r: Inputs):
+        """Advance (q, u) from t to t + dt; return (q, u, evaluation at t + dt)."""
+        sys = self.system
+        if self.last is None:
+            self.last = sys.evaluate(t, q, u, r)
+        a0 = self.last.udot
+        u_half = u + 0.5 * dt * a0
+        q1 = sys.drift(q, u_half, dt)
+        ev = sys.evaluate(t + dt, q1, u_half + 0.5 * dt * a0, r)
+        u1 = u_half + 0.5 * dt * ev.udot
+        self.last = ev
+        return q1, u1, ev
+
+
+class RungeKutta4(Scheme):
+    """Classical RK4 on x = [q, u]; the quaternion is renormalized after each step."""
+
+    name = 'rk4'
+
+    def step(self, t: float, q: np.ndarray, u: np.ndarray, dt: float, r: Inputs):
+        """Advance (q, u) from t to t + dt; return (q, u, evaluation at t + dt)."""
+        sys = self.system
+        if self.last is None:
+            self.last = sys.evaluate(t, q, u, r)
+        k1q, k1u = sys.qdot(q, u), self.last.udot
+        h = 0.5 * dt
+        q2, u2 = q + h * k1q, u + h * k1u
+        k2q, k2u = sys.qdot(q2, u2), sys.evaluate(t + h, q2, u2, r).udot
+        q3, u3 = q + h * k2q, u + h * k2u
+        k3q, k3u = sys.qdot(q3, u3), sys.evaluate(t + h, q3, u3, r).udot
+        q4, u4 = q + dt * k3q, u + dt * k3u
+        k4q, k4u = sys.qdot(q4, u4), sys.evaluate(t + dt, q4, u4, r).udot
+        q1 = sys.normalize(q + dt / 6 * (k1q + 2 * k2q + 2 * k3q + k4q))
+        u1 = u + dt / 6 * (k1u + 2 * k2u + 2 * k3u + k4u)
+        self.last = sys.evaluate(t + dt, q1, u1, r)
+        return q1, u1, self.last
+
+
+class MultiRate(Scheme):
+    """
+    Impulse multiple time stepping (r-RESPA; Tuckerman, Berne & Martyna 1992).
+
+    Slow forces (air and water on the boat) kick the boat over half an outer step at each
+    end; in between, compiled implicit-midpoint steps of the boom-wire-boat chain
+    (:mod:`.implicit_chain`) integrate everything under the fast forces (boom strain and
+    damping, the wire, gravity, the boat's gyroscopic term). Symplectic like Verlet; the
+    costly water loads are evaluated once per outer step, and the boom's stiff modes do not
+    limit the step. Speed-dependent loads (drag) take the predicted end-of-step speeds, as in
+    :class:`Leapfrog`, which keeps a floating boat's drift second-order accurate. The whole
+    outer step is one compiled call (:func:`.multirate_kernel.multirate_step`). Needs a
+    flexible boom; it does not resolve contact.
+    """
+
+    name = 'multirate'
+    resolves_contact = False
+
+    def __init__(self, system: LaunchSystem, step_size: float, substep: float):
+        super().__init__(system, step_size)
+        self.substep = substep
+        self.carry = Carry(system.n_nodes)
+
+    def reset(self) -> None:
+        """Forget the carried slow loads and the chain's Jacobian."""
+        super().reset()
+        self.carry.invalidate()
+
+    def step(self, t: float, q: np.ndarray, u: np.ndarray, dt: float, r: Inputs):
+        """Advance (q, u) over the outer step dt in one compiled call; return (q, u, carry)."""
+        sys, c = self.system, self.carry
+        n_sub = max(1, int(np.ceil(dt / self.substep - 1e-9)))
+        q1, u1 = q.copy(), u.copy()
+        rg, quat, x, vg, wb, v = sys.split(q1, u1)
+        if not c.slow_valid:
+            water = kernel_inputs(sys.hull, sys.boat_cfg, sys.waves, t, g=sys.g)
+            slow_loads(rg, quat, vg, wb, water, sys.mass, sys.inertia, c.hydro, c.a, c.m_t,
+                       c.m_t_inv, c.i_tot)
+            st = sys.ship.state(t)
+            c.ship[0], c.ship_rot[0] = st.rows(), st.rotation
+            c.slow_valid = True
+        params = sys.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, c.i_tot)
+        water = kernel_inputs(sys.hull, sys.boat_cfg, sys.waves, t + dt, g=sys.g)
+        ok = multirate_step(dt, n_sub, ChainState(rg, quat, x, vg, wb, v), params,
+                            sys.ship.kernel_arrays(t + dt), sys.root_ship, sys.tangent_ship,
+                            water, sys.mass, sys.inertia, c.arrays)
+        if not ok:
+            c.invalidate()
+            raise FloatingPointError('implicit boom step: Newton did not converge')
+        sys.ship.remember(t + dt, c.ship[1], c.ship_rot[1])
+        c.ship[0] = c.ship[1]
+        c.ship_rot[0] = c.ship_rot[1]
+        c.end_t = t + dt
+        return q1, u1, c
+
+    def outputs(self, t: float, q: np.ndarray, u: np.ndarray, r: Inputs) -> Evaluation:
+        """
+        Return what the single-rate evaluation gives away from contact, from the carry.
+
+        The compiled outer step's end-of-step outputs when they belong to (t, q, u), else a
+        full evaluation. No contact geometry (``contact`` is None): away from contact the
+        system's clearance has it.
+        """
+        sys, c = self.system, self.carry
+        if c.end_t != t:
+            ev = sys.evaluate(t, q, u, r)
+            ev.contact = None
+            return ev
+        _, _, nodes, _, _, v_nodes = sys.split(q, u)
+        root = c.root[2:4]     # the root at the end of the compiled outer step
+        udot = np.empty(sys.nu)
+        udot[0:6] = c.end[0:6]
+        udot[6:] = (c.f_end / sys.boom.mass[:, None]).ravel()
+        bx = np.vstack([root[0], nodes])
+        bv = np.vstack([root[1], v_nodes])
+        return Evaluation(udot, sys.ship.state(t), sys.sling_output(c.end, r, t),
+                          loads_from_array(c.hydro), None, np.zeros(len(sys.contact_points)),
+                          bx, bv)
+
+
+SINGLE_RATE = {'verlet': Leapfrog, 'rk4': RungeKutta4}
+
+
+def create_schemes(scenario, system: LaunchSystem, output_interval: float
+                   ) -> tuple[Scheme, Scheme]:
+    """
+    Return (free-flight scheme, contact scheme) for ``scenario.integrator``.
+
+    ``verlet`` and ``rk4`` step everything themselves (both entries are the same scheme);
+    ``multirate`` needs a flexible boom (with a rigid one Leapfrog runs) and hands contact to
+    Leapfrog. ``scenario.step`` sets the explicit step, or the implicit chain step.
+    """
+    name = scenario.integrator
+    explicit = stable_step(system, scenario, output_interval)
+    if name == 'multirate' and system.boom is not None:
+        sub = scenario.step if scenario.step is not None else min(
+            FAST_STEP, 2 * wire_bound(system, scenario))
+        return (MultiRate(system, min(OUTER_STEP, output_interval), sub),
+                Leapfrog(system, explicit))
+    if name == 'multirate':
+        name = 'verlet'
+    try:
+        cls = SINGLE_RATE[name]
+    except KeyError:
+        raise ValueError(f'integrator: unknown scheme {name!r} (choose from multirate, '
+                         f'{", ".join(SINGLE_RATE)})') from None
+    scheme = cls(system, scenario.step if scenario.step is not None else explicit)
+    return scheme, scheme
+
+
+__all__ = ['Leapfrog', 'RungeKutta4', 'MultiRate', 'Scheme', 'create_schemes', 'stable_step',
+           'wire_bound']
