@@ -124,6 +124,9 @@ def test_physics_restart_under_running_recorder_and_winch(nodes, probe, tmp_path
     spin_for(probe, 1.0)
     assert nodes.stop(rec) == 0
     times = [m.sim_time for _, _, m in read_messages(out, ['/sim/status'])]
-    # The recorder kept going across the restart: the bag holds both runs.
+    # The recorder kept going across the restart: the bag holds both runs. (How much of the
+    # first run it has depends on when its subscription matched the first physics node's
+    # publisher, which a loaded machine delays by a second or more.)
     restart = next(i for i in range(1, len(times)) if times[i] < times[i - 1])
-    assert restart > 20 and len(times) - restart > 20
+    assert restart > 5 and len(times) - restart > 20
+    assert times[restart - 1] > 5.0 and times[restart] < 1.0
