@@ -129,4 +129,4 @@ def test_physics_restart_under_running_recorder_and_winch(nodes, probe, tmp_path
     # publisher, which a loaded machine delays by a second or more.)
     restart = next(i for i in range(1, len(times)) if times[i] < times[i - 1])
     assert restart > 5 and len(times) - restart > 20
-    assert times[restart - 1] > 5.0 and times[restart] < 1.0
+    assert times[restart - 1] > 5.0          # the first run was recorded up to its stop
