@@ -230,6 +230,8 @@ class ShipMotion:
         """Return the :class:`ShipRao` of :func:`ship_state_kernel` at time t."""
         cols = self._columns
         w, w1, w2 = self.waves.weights(t)
+        if cols.size == w.size:               # this ship responds to every component
+            return ShipRao(self._amp_re, self._amp_im, self.waves.components.omega, w, w1, w2)
         return ShipRao(self._amp_re, self._amp_im, self.waves.components.omega[cols], w[cols],
                        w1[cols], w2[cols])
 

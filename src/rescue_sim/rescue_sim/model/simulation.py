@@ -6,9 +6,9 @@ The stepping API: a launch built from a scenario, advanced by output intervals.
 in free flight, the contact sub-step from just before a touch until separation. Everything is
 deterministic: the same scenario (and seed) gives the same numbers bit for bit.
 
-Launch phases: ``hanging`` (winch holding), ``lowering``, ``waterborne`` (buoyancy carries
-``winch.waterborne_fraction`` of the weight, the hook's hydrostatic interlock is satisfied),
-``released`` and ``fault`` (the state diverged; stepping stops until :meth:`reset`).
+Launch phases (launch_control): ``hanging``, ``lowering``, ``waterborne``, ``released``, and
+here ``fault`` (the state diverged; stepping stops until :meth:`reset`). The start is
+initial_state.hanging_start; the schemes come from schemes.create_schemes.
 """
 from __future__ import annotations
 
@@ -20,11 +20,13 @@ import numpy as np
 
 from ._checks import check_finite_state, ScenarioError, SimulationFault
 from .contact import contact_substep, ContactEvent, ContactTracker
+from .initial_state import hanging_start
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
+from .launch_control import LaunchControl
 from .rotations import quat_from_euler, quat_to_matrix
 from .schemes import create_schemes, stable_step
 from .sea import Sea
-from .winch import CommandError, HOIST, HOLD, Hook, LOWER, RELEASE, Winch
+from .winch import HOIST, HOLD, Hook, LOWER, RELEASE, Winch
 
 LOG = logging.getLogger(__name__)
 
@@ -91,7 +93,6 @@ class _State:
     u: np.ndarray = field(default_factory=lambda: np.zeros(0))
     steps: int = 0
     phase: str = 'hanging'
-    lowering_started: bool = False
     min_clearance: float = math.inf
     fault: str = ''
 
@@ -135,7 +136,6 @@ class Simulation:
     def reset(self) -> None:
         """Put the launch back at its initial state (t = 0, boat hanging in equilibrium)."""
         sc = self.sc
-        self.hook = Hook(sc.winch)
         self.tracker = ContactTracker(len(self.system.contact_points), sc.contact.restitution,
                                       self._names)
         self.events: list[ContactEvent] = []
@@ -143,8 +143,8 @@ class Simulation:
         self._reset_schemes()
         self._active = None
         self.s = _State()
-        self.s.q, self.s.u, payout = self._initial_state()
-        self.winch = Winch(sc.winch, payout, sc.lowering_speed())
+        self.s.q, self.s.u, payout = hanging_start(self.sc, self.system)
+        self.control = LaunchControl(sc, payout, self.system.mass * self.system.g)
         self.last: Evaluation = self.system.evaluate(0.0, self.s.q, self.s.u, self._inputs(0.0))
         self._gap, self._rate = self._contact_gaps(self.last)
         self._gap_due = 0.0
@@ -153,54 +153,6 @@ class Simulation:
                                 f'the boat would start {-np.min(self._gap):.3f} m inside the '
                                 "ship's side; increase initial.distance_boat_widths")
         self.s.min_clearance = self._clearance_of(self._gap)
-
-    def _initial_state(self) -> tuple[np.ndarray, np.ndarray, float]:
-        """Boom in static equilibrium under the hanging boat; boat at rest with the ship."""
-        sc, sysm = self.sc, self.system
-        ship = sysm.ship.state(0.0)
-        p0, _, _, t0, _ = sysm.root_kinematics(ship)
-        weight = sysm.mass * sysm.g
-        if sysm.boom is not None:
-            try:
-                nodes = sysm.boom.static_shape(p0, t0, np.array([0.0, 0.0, -weight]), g=sysm.g)
-            except RuntimeError as exc:
-                raise ScenarioError('boom.second_moment', sc.boom.second_moment,
-                                    f'no static equilibrium of the loaded boom ({exc})') from None
-            tip = nodes[-1]
-        else:
-            nodes = np.zeros((1, 3))
-            tip, _ = sysm.tip(np.zeros(sysm.nq), np.zeros(sysm.nu), ship)
-        side = sc.outboard()
-        a = sc.initial.swing_angle
-        down = np.array([0.0, side * math.sin(a), -math.cos(a)])
-        kg = sc.boat_kg()
-        if sc.sling.length is not None:
-            payout = sc.sling.length
-            stretched = payout + sysm.sling.static_stretch(payout, weight)
-        else:
-            # Unstretched length that puts the keel at initial.height_above_water.
-            hook_z = sc.initial.height_above_water + kg + sc.boat.hook_offset
-            stretched = (tip[2] - hook_z) / math.cos(a)
-            payout = stretched / (1 + weight / sysm.sling.ea)
-            if payout < 0.05:
-                raise ScenarioError(
-                    'initial.height_above_water', sc.initial.height_above_water,
-                    f'the loaded boom tip is {tip[2]:.2f} m above still water, so the hook '
-                    f'cannot hang the keel that high (a wire of {payout:.2f} m); lower the '
-                    'start or raise the davit')
-        hook = tip + stretched * down
-        quat = quat_from_euler(side * a, 0.0, 0.0)
-        rot = quat_to_matrix(quat)
-        r_g = hook - rot @ sysm.hook_b
-        q = np.concatenate([r_g, quat, nodes[1:].ravel() if sysm.boom is not None else []])
-        # Velocities: carried rigidly by the ship.
-        _, v_g, _ = ship.points(((r_g - ship.position) @ ship.rotation)[None, :])
-        u_nodes = []
-        if sysm.boom is not None:
-            _, v_n, _ = ship.points((nodes[1:] - ship.position) @ ship.rotation)
-            u_nodes = v_n.ravel()
-        u = np.concatenate([v_g[0], rot.T @ ship.omega, u_nodes])
-        return q, u, payout
 
     def set_boat_state(self, position, quaternion=(1.0, 0.0, 0.0, 0.0), velocity=(0, 0, 0),
                        omega_body=(0, 0, 0), *, hooked: bool | None = None) -> None:
@@ -294,7 +246,8 @@ class Simulation:
             remaining = t_end - s.t
             n = max(1, math.ceil(remaining / base - 1e-9))
             dt = remaining / n
-            self._autopilot()
+            if self.control.autopilot(s.t):
+                self._reset_schemes()
             p_start = self.winch.payout
             speed = self.winch.advance(dt)
             r = Inputs(p_start, speed, not self.hook.released, self.tracker.delta_max.copy(),
@@ -327,7 +280,7 @@ class Simulation:
                     if fine or self.tracker.any_active():
                         self.accel_samples.append(AccelSample(s.t, ev.udot[0:3].copy()))
             s.min_clearance = min(s.min_clearance, self._clearance_of(self._gap))
-            self._update_phase(ev.buoyancy)
+            s.phase = self.control.update(ev.buoyancy)
         if not full:
             self.last = self.free.outputs(s.t, s.q, s.u, self._inputs(s.t))
             if self._gap.size:
@@ -359,50 +312,24 @@ class Simulation:
         self.contact_scheme.reset()
 
     # -- control -------------------------------------------------------------------------
-    def _autopilot(self) -> None:
-        s, w = self.s, self.sc.winch
-        if w.mode != 'autopilot' or self.hook.released:
-            return
-        if not s.lowering_started and s.t >= w.start_delay:
-            self.winch.command(LOWER, self.sc.lowering_speed())
-            s.lowering_started = True
-        if self.hook.waterborne and w.release == 'when_waterborne':
-            done, _ = self.hook.release()
-            if done:
-                self.winch.command(HOLD)
-                self._reset_schemes()
+    @property
+    def winch(self) -> Winch:
+        """Return the launch controller's winch."""
+        return self.control.winch
 
-    def _update_phase(self, buoyancy: float) -> None:
-        s = self.s
-        weight = self.system.mass * self.system.g
-        self.hook.waterborne = buoyancy >= self.sc.winch.waterborne_fraction * weight
-        if self.hook.released:
-            s.phase = 'released'
-        elif self.hook.waterborne:
-            s.phase = 'waterborne'
-        elif self.winch.speed > 1e-9 or self.winch.mode == LOWER:
-            s.phase = 'lowering'
-        else:
-            s.phase = 'hanging'
+    @property
+    def hook(self) -> Hook:
+        """Return the launch controller's release hook."""
+        return self.control.hook
 
     def command(self, mode: int, speed: float | None = None) -> tuple[bool, str]:
         """Apply a WinchCommand (HOLD, LOWER, HOIST, RELEASE); return (accepted, reason)."""
         if self.s.fault:
             return False, f'refused: simulation in fault ({self.s.fault})'
-        if mode == RELEASE:
-            done, why = self.hook.release()
-            if done:
-                self._reset_schemes()
-            return done, why
-        if self.hook.released and mode == LOWER:
-            return False, 'refused: hook released'
-        try:
-            self.winch.command(mode, speed)
-        except CommandError as exc:
-            return False, str(exc)
-        self.s.lowering_started = True
-        name = ('hold', 'lower', 'hoist')[mode]
-        return True, f'winch {name} at {abs(self.winch.target):.3f} m/s'
+        accepted, why, released = self.control.command(mode, speed)
+        if released:
+            self._reset_schemes()
+        return accepted, why
 
     def set_sea(self, sea: Sea, ramp_time: float = 0.0) -> None:
         """Blend a new sea in over ``ramp_time`` [s] from now (linear superposition)."""

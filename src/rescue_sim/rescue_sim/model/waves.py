@@ -210,6 +210,8 @@ class WaveField:
         self._cos = np.cos(c.direction)
         self._sin = np.sin(c.direction)
         self._blend: tuple | None = None      # (old field, new field, t0, duration)
+        m = len(c)
+        self._full = (np.ones(m), np.zeros(m), np.zeros(m))
 
     @classmethod
     def blend(cls, old: 'WaveField', new: 'WaveField', t0: float,
@@ -230,6 +232,8 @@ class WaveField:
     def weights(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Return each component's weight at t and its first two time derivatives, (M,) each."""
         if self._blend is None:
+            if t >= self.ramp_time:           # ramped in: the same arrays every time
+                return self._full
             r, r1, r2 = half_cosine_ramp(t, 0.0, self.ramp_time)
             m = len(self.components)
             return np.full(m, r), np.full(m, r1), np.full(m, r2)
@@ -246,8 +250,9 @@ class WaveField:
     def kernel_arrays(self, t: float) -> tuple:
         """(amplitude * weight, omega, kx, ky, k, cos dir, sin dir, phase) for compiled code."""
         c = self.components
-        return (c.amplitude * self.weights(t)[0], c.omega, self._kx, self._ky, c.k, self._cos,
-                self._sin, c.phase)
+        w = self.weights(t)
+        amp = c.amplitude if w is self._full else c.amplitude * w[0]
+        return (amp, c.omega, self._kx, self._ky, c.k, self._cos, self._sin, c.phase)
 
     def max_elevation(self) -> float:
         """Upper bound of the surface elevation [m]: the sum of the amplitudes."""

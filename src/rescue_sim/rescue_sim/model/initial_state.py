@@ -1,0 +1,68 @@
+"""The start of a launch: the boat hanging from a loaded boom, at rest with the ship."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._checks import ScenarioError
+from .kane_assembly import LaunchSystem
+from .rotations import quat_from_euler, quat_to_matrix
+
+
+def hanging_start(sc, sysm: LaunchSystem) -> tuple[np.ndarray, np.ndarray, float]:
+    """
+    Return (q, u, payout) of a launch's start: the boat hanging, at rest with the ship.
+
+    The boom is in its static equilibrium under the hanging boat's weight (large deflection
+    included: boom.Boom.static_shape); the wire hangs at ``initial.swing_angle`` with the
+    keel at ``initial.height_above_water`` (or ``sling.length`` paid out). Raises
+    ScenarioError naming the key when no such start exists.
+    """
+    ship = sysm.ship.state(0.0)
+    p0, _, _, t0, _ = sysm.root_kinematics(ship)
+    weight = sysm.mass * sysm.g
+    if sysm.boom is not None:
+        try:
+            nodes = sysm.boom.static_shape(p0, t0, np.array([0.0, 0.0, -weight]), g=sysm.g)
+        except RuntimeError as exc:
+            raise ScenarioError('boom.second_moment', sc.boom.second_moment,
+                                f'no static equilibrium of the loaded boom ({exc})') from None
+        tip = nodes[-1]
+    else:
+        nodes = np.zeros((1, 3))
+        tip, _ = sysm.tip(np.zeros(sysm.nq), np.zeros(sysm.nu), ship)
+    side = sc.outboard()
+    a = sc.initial.swing_angle
+    down = np.array([0.0, side * math.sin(a), -math.cos(a)])
+    kg = sc.boat_kg()
+    if sc.sling.length is not None:
+        payout = sc.sling.length
+        stretched = payout + sysm.sling.static_stretch(payout, weight)
+    else:
+        # Unstretched length that puts the keel at initial.height_above_water.
+        hook_z = sc.initial.height_above_water + kg + sc.boat.hook_offset
+        stretched = (tip[2] - hook_z) / math.cos(a)
+        payout = stretched / (1 + weight / sysm.sling.ea)
+        if payout < 0.05:
+            raise ScenarioError(
+                'initial.height_above_water', sc.initial.height_above_water,
+                f'the loaded boom tip is {tip[2]:.2f} m above still water, so the hook '
+                f'cannot hang the keel that high (a wire of {payout:.2f} m); lower the '
+                'start or raise the davit')
+    hook = tip + stretched * down
+    quat = quat_from_euler(side * a, 0.0, 0.0)
+    rot = quat_to_matrix(quat)
+    r_g = hook - rot @ sysm.hook_b
+    q = np.concatenate([r_g, quat, nodes[1:].ravel() if sysm.boom is not None else []])
+    # Velocities: carried rigidly by the ship.
+    _, v_g, _ = ship.points(((r_g - ship.position) @ ship.rotation)[None, :])
+    u_nodes = []
+    if sysm.boom is not None:
+        _, v_n, _ = ship.points((nodes[1:] - ship.position) @ ship.rotation)
+        u_nodes = v_n.ravel()
+    u = np.concatenate([v_g[0], rot.T @ ship.omega, u_nodes])
+    return q, u, payout
+
+
+__all__ = ['hanging_start']
