@@ -149,12 +149,11 @@ def components_from_sea(sea, height: float, period: float, seed: int) -> WaveCom
 
 @dataclass
 class WaveKinematics:
-    """Water kinematics at N points: eta (N,), velocity (N,3), acceleration (N,3), p_dyn (N,)."""
+    """Water kinematics at N points: eta (N,), velocity (N, 3), acceleration (N, 3), eta' (N,)."""
 
     eta: np.ndarray
     velocity: np.ndarray
     acceleration: np.ndarray
-    pressure: np.ndarray
     eta_rate: np.ndarray
 
 
@@ -258,71 +257,39 @@ class WaveField:
         """Upper bound of the surface elevation [m]: the sum of the amplitudes."""
         return self._max_eta
 
-    def _theta(self, x: np.ndarray, y: np.ndarray, t: float) -> np.ndarray:
-        c = self.components
-        return (np.multiply.outer(x, self._kx) + np.multiply.outer(y, self._ky)
-                - c.omega * t + c.phase)
-
     def elevation(self, x: np.ndarray, y: np.ndarray, t: float) -> np.ndarray:
-        """Surface elevation eta [m] at world (x, y) arrays, shape of x."""
+        """Surface elevation eta [m] at world (x, y) arrays, shape of x (:func:`wave_eta`)."""
         x = np.asarray(x, dtype=float)
-        if len(self.components) == 0:
-            return np.zeros_like(x)
-        th = self._theta(x, np.asarray(y, dtype=float), t)
-        return np.cos(th) @ (self.components.amplitude * self.weights(t)[0])
-
-    def _depth_factors(self, zs: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """
-        Return cosh k(z+h)/sinh kh, sinh k(z+h)/sinh kh, cosh k(z+h)/cosh kh, shape (N, M).
-
-        Written with exponentials so they neither overflow nor lose precision at large kh.
-        """
-        k = self.components.k
-        ekz = np.exp(np.multiply.outer(zs, k))
-        if self.depth <= 0:
-            return ekz, ekz, ekz
-        h = self.depth
-        ebot = np.exp(-np.multiply.outer(zs + 2 * h, k))
-        e2 = np.exp(-2 * k * h)
-        return (ekz + ebot) / (1 - e2), (ekz - ebot) / (1 - e2), (ekz + ebot) / (1 + e2)
+        yb = np.broadcast_to(np.asarray(y, dtype=float), x.shape)
+        amp, omega, kx, ky, _, _, _, phase = self.kernel_arrays(t)
+        out = np.empty(x.shape)
+        for i in np.ndindex(x.shape):
+            out[i] = wave_eta(float(x[i]), float(yb[i]), t, amp, omega, kx, ky, phase)
+        return out
 
     def kinematics(self, points: np.ndarray, t: float) -> WaveKinematics:
         """
-        Water velocity, acceleration and dynamic pressure at world points (N, 3).
+        Water velocity and acceleration, elevation and its rate at world points (N, 3).
 
-        Points above the local surface get the surface values (Wheeler stretching maps the
-        instantaneous surface to z = 0: z' = (z - eta) h / (h + eta), deep: z' = z - eta).
+        The compiled law the boat's loads use (:func:`wave_point`): points above the local
+        surface get the surface values (Wheeler stretching maps the instantaneous surface to
+        z = 0: z' = (z - eta) h / (h + eta), deep: z' = z - eta).
         """
         pts = np.atleast_2d(np.asarray(points, dtype=float))
         n = pts.shape[0]
-        c = self.components
-        if len(c) == 0:
-            z = np.zeros(n)
-            return WaveKinematics(z, np.zeros((n, 3)), np.zeros((n, 3)), z.copy(), z.copy())
-        a = c.amplitude * self.weights(t)[0]
-        th = self._theta(pts[:, 0], pts[:, 1], t)
-        cos_t, sin_t = np.cos(th), np.sin(th)
-        eta = cos_t @ a
-        eta_rate = sin_t @ (a * c.omega)
-        if self.depth > 0:
-            zs = (pts[:, 2] - eta) * self.depth / np.maximum(self.depth + eta, 1e-6)
-        else:
-            zs = pts[:, 2] - eta
-        zs = np.minimum(zs, 0.0)
-        fc, fs, fp = self._depth_factors(zs)
-        aw = a * c.omega
-        aw2 = aw * c.omega
-        vel = np.empty((n, 3))
-        acc = np.empty((n, 3))
-        cb, sb = np.cos(c.direction), np.sin(c.direction)
-        vel[:, 0] = (fc * cos_t) @ (aw * cb)
-        vel[:, 1] = (fc * cos_t) @ (aw * sb)
-        vel[:, 2] = (fs * sin_t) @ aw
-        acc[:, 0] = (fc * sin_t) @ (aw2 * cb)
-        acc[:, 1] = (fc * sin_t) @ (aw2 * sb)
-        acc[:, 2] = -(fs * cos_t) @ aw2
-        pressure = self.rho * self.g * ((fp * cos_t) @ a)
-        return WaveKinematics(eta, vel, acc, pressure, eta_rate)
+        amp, omega, kx, ky, k, cb, sb, phase = self.kernel_arrays(t)
+        m = amp.size
+        out = np.empty(8)
+        res = np.empty((n, 8))
+        ec, es, cs, gamma = np.empty(m), np.empty(m), np.empty((2, m)), np.zeros(m)
+        for i in range(n):
+            theta = kx * pts[i, 0] + ky * pts[i, 1] - omega * t + phase
+            ec[:], es[:] = np.cos(theta), np.sin(theta)
+            wave_point(pts[i, 2], ec, es, 0.0, gamma, amp, omega, k, cb, sb, self.depth, cs,
+                       out)
+            res[i] = out
+        return WaveKinematics(res[:, 0].copy(), res[:, 2:5].copy(), res[:, 5:8].copy(),
+                              res[:, 1].copy())
 
 
 @njit(cache=True)
