@@ -6,7 +6,8 @@
 Studies (the paper's checks, against references we can build honestly):
 1. Boom profile under the hanging boat: the lumped-mass boom (static and after settling
    dynamically) against the Euler-Bernoulli cantilever with tip load and self weight, and
-   the tip against Bisshopp-Drucker's large-deflection solution.
+   the tip against Bisshopp-Drucker's large-deflection solution; then the whole launch model
+   with the boat hanging from booms of W = 0.1-10 against the elastica with self-weight.
 2. The paper's experiments 1 and 2 (regular beam waves H 3 m / 245 m, H 2 m / 60 m): boat
    trajectories in y and z relative to the ship, with the maximum and mean absolute
    deviation (the quantities of the paper's Tables 3 and 4) against (a) a much finer run of
@@ -34,13 +35,60 @@ sys.path.insert(0, str(ROOT / 'src' / 'rescue_sim'))
 
 from rescue_sim.model import load_scenario, Simulation, with_overrides  # noqa: E402
 from rescue_sim.model import contact as ct  # noqa: E402
-from rescue_sim.model.reference_models import (bisshopp_drucker, isolated,  # noqa: E402
-                                               pendulum_on_moving_support)
+from rescue_sim.model.reference_models import (bisshopp_drucker,  # noqa: E402
+                                               elastica_with_self_weight, hanging_cantilever,
+                                               isolated, pendulum_on_moving_support)
 from rescue_sim.study import PAPER_SAFE  # noqa: E402
 
 DOCS = ROOT / 'docs'
 FIG = DOCS / 'figures'
 CONFIG = ROOT / 'src' / 'rescue_sim' / 'config'
+
+
+# -- 1b. large deflection -------------------------------------------------------------------
+def large_deflection(loads=(0.1, 0.5, 1.0, 2.0, 5.0, 10.0), length: float = 5.0,
+                     nodes: int = 30) -> dict:
+    """The hanging launch on a horizontal boom of W = 0.1-10 against the elastica."""
+    rows = []
+    for w in loads:
+        sc = hanging_cantilever(w, length, nodes)
+        sim = Simulation(sc)
+        sysm, boom = sim.system, sim.system.boom
+        root = sim.output().boom_nodes[0]
+        tips = np.array([sim.advance().boom_nodes[-1] - root
+                         for _ in range(int(3.0 * sc.output_rate))])
+        p = sysm.mass * sysm.g + (boom.mass[-1] - boom.mu * boom.l0 / 2) * sysm.g
+        w_tip = p * length ** 2 / boom.ei
+        drop_ref, reach_ref = elastica_with_self_weight(w_tip, boom.mu * sysm.g * length ** 3
+                                                        / boom.ei)
+        drop = float(np.mean(-tips[:, 2])) / length
+        reach = float(np.mean(sc.outboard() * tips[:, 1])) / length
+        rows.append({'W_boat': w, 'W_tip_total': w_tip, 'drop': drop, 'drop_elastica': drop_ref,
+                     'reach': reach, 'reach_elastica': reach_ref,
+                     'drop_error_rel': abs(drop - drop_ref) / drop_ref,
+                     'reach_error_rel': abs(reach - reach_ref) / reach_ref,
+                     'bisshopp_drucker_drop': bisshopp_drucker(w_tip)[1]})
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    ws = np.geomspace(0.05, 12.0, 40)
+    bd = [bisshopp_drucker(w) for w in ws]
+    ax.plot(ws, [b[1] for b in bd], 'k--', lw=1, label='Bisshopp-Drucker (tip load only)')
+    ax.plot(ws, [b[2] for b in bd], 'k:', lw=1)
+    ax.plot([r['W_boat'] for r in rows], [r['drop_elastica'] for r in rows], 'C0-',
+            label='elastica with self-weight: drop / L')
+    ax.plot([r['W_boat'] for r in rows], [r['reach_elastica'] for r in rows], 'C1-',
+            label='reach / L')
+    ax.plot([r['W_boat'] for r in rows], [r['drop'] for r in rows], 'C0o',
+            label='launch model, settled')
+    ax.plot([r['W_boat'] for r in rows], [r['reach'] for r in rows], 'C1o')
+    ax.set_xscale('log')
+    ax.set_xlabel('W = P L^2 / EI (boat weight)')
+    ax.set_ylabel('tip position / L')
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(FIG / 'boom_large_deflection.png')
+    plt.close(fig)
+    return {'nodes': nodes, 'length_m': length, 'rows': rows}
 
 
 # -- 1. boom profile ------------------------------------------------------------------------
@@ -264,7 +312,7 @@ def write_markdown(res: dict) -> None:
              f'Load parameter W = PL^2/EI = {b["load_parameter_W"]:.3f}: a small deflection, so '
              'the Euler-Bernoulli cantilever is the reference (Bisshopp-Drucker\'s tip deflection '
              f'is {b["bisshopp_drucker_tip_over_linear"]:.4f} times the linear one at this W; the '
-             'large-deflection range W = 0.1-10 is checked in test_boom_cantilever.py).', '',
+             'large-deflection range follows).', '',
              '| quantity | value |', '|---|---|',
              f'| tip deflection, lumped masses (static) | {b["tip_deflection_mm"]:.2f} mm |',
              f'| tip deflection, Euler-Bernoulli | {b["tip_deflection_eb_mm"]:.2f} mm |',
@@ -272,7 +320,25 @@ def write_markdown(res: dict) -> None:
              f'{100 * b["max_profile_error_static_rel"]:.2f} % |',
              f'| max profile error, settled dynamically / tip deflection | '
              f'{100 * b["max_profile_error_settled_rel"]:.2f} % |', '',
-             '![boom profile](figures/boom_profile.png)', '',
+             '![boom profile](figures/boom_profile.png)', '']
+    ld = res.get('large_deflection')
+    if ld:
+        lines += ['### Large deflection, the whole model', '',
+                  f'The boat hanging from the tip of a horizontal {ld["length_m"]:.0f} m boom '
+                  f'(N = {ld["nodes"]}) of bending stiffness set for W = PL^2/EI = 0.1 to 10 with '
+                  'the boat\'s weight P, stepped by the default multi-rate scheme for 3 s from '
+                  'its static start, against the inextensible elastica with the boom\'s own '
+                  'weight and the lumped wire (solve_bvp; without self-weight it reproduces '
+                  'Bisshopp and Drucker, the paper\'s comparison). Tip drop and reach over L, '
+                  'mean of the 3 s:', '',
+                  '| W | drop (model) | drop (elastica) | error | reach (model) | '
+                  'reach (elastica) | error |', '|---|---|---|---|---|---|---|']
+        for r in ld['rows']:
+            lines.append(f'| {r["W_boat"]:g} | {r["drop"]:.4f} | {r["drop_elastica"]:.4f} | '
+                         f'{100 * r["drop_error_rel"]:.3f} % | {r["reach"]:.4f} | '
+                         f'{r["reach_elastica"]:.4f} | {100 * r["reach_error_rel"]:.3f} % |')
+        lines += ['', '![large deflection](figures/boom_large_deflection.png)', '']
+    lines += [
              '## 2. The paper\'s experiments 1 and 2', '',
              'Boat CG relative to the ship in y (horizontal, port +) and z. Deviations are '
              'ours minus the reference [m]: "max" is the signed largest, "mean abs" the mean '
@@ -347,6 +413,8 @@ def main() -> int:
     FIG.mkdir(parents=True, exist_ok=True)
     res = {'boom_profile': boom_profile()}
     print('boom profile', res['boom_profile'], flush=True)
+    res['large_deflection'] = large_deflection()
+    print('large deflection', res['large_deflection'], flush=True)
     for name in ('paper_exp1', 'paper_exp2'):
         res[name] = experiment(name)
         print(name, res[name], flush=True)

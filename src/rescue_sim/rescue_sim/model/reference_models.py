@@ -9,7 +9,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy import special
+from scipy import integrate, special
+from scipy.optimize import brentq
 
 from .constants import G
 from .scenario import Scenario, scenario_from_dict, with_overrides
@@ -29,6 +30,23 @@ def isolated(overrides: dict | None = None) -> Scenario:
     }
     sc = scenario_from_dict(base)
     return with_overrides(sc, overrides or {})
+
+
+def hanging_cantilever(w: float, length: float = 5.0, nodes: int = 30) -> Scenario:
+    """
+    A horizontal flexible boom with the boat hanging from its tip, at W = P L^2 / EI = w.
+
+    Calm sea, still ship, winch holding, no contact; EI is set from the boat's weight P, so
+    the boom's own weight and the lumped wire add to the load (the elastica takes them too).
+    """
+    base = {'sea': {'spectrum': 'calm'}, 'ship': {'motion': 'fixed'},
+            'winch': {'mode': 'hold'}, 'contact': {'enabled': False}, 'duration': 5.0,
+            'boom': {'length': length, 'elevation': 0.0, 'nodes': nodes, 'area': 4.0e-3,
+                     'damping_ratio': 0.05},
+            'initial': {'distance_boat_widths': None, 'height_above_water': 0.5}}
+    sc = scenario_from_dict(base)
+    base['boom']['second_moment'] = sc.boat.mass * G * length ** 2 / (w * sc.boom.youngs_modulus)
+    return scenario_from_dict(base)
 
 
 def compound_pendulum(length: float, hook_offset: float, mass: float, inertia: float, *,
@@ -55,7 +73,6 @@ def bisshopp_drucker(w: float) -> tuple[float, float, float]:
     p^2 = (1 + sin theta0) / 2, sin phi1 = 1 / (p sqrt 2),
     delta / L = 1 - (2 / alpha) (E(p) - E(phi1, p)), x / L = sqrt(2 sin theta0) / alpha.
     """
-    from scipy.optimize import brentq
     alpha = math.sqrt(w)
 
     def parts(theta0: float):
@@ -73,6 +90,36 @@ def bisshopp_drucker(w: float) -> tuple[float, float, float]:
     delta = 1 - 2 / alpha * (special.ellipe(m) - special.ellipeinc(phi1, m))
     x = math.sqrt(2 * math.sin(theta0)) / alpha
     return theta0, delta, x
+
+
+def elastica_with_self_weight(w_tip: float, w_self: float) -> tuple[float, float]:
+    """
+    Return (tip drop, reach) / L of a large-deflection cantilever under a tip and its own weight.
+
+    Inextensible Bernoulli-Euler elastica, arc length s / L from the clamped root, slope theta
+    below the horizontal: theta'' = -(W + Ws (1 - s)) cos theta, theta(0) = 0, theta'(1) = 0,
+    with W = P L^2 / EI (dead tip load) and Ws = w L^3 / EI (weight per length); solved by
+    scipy's solve_bvp with continuation in the load. Ws = 0 is Bisshopp and Drucker's case.
+    """
+    s = np.linspace(0.0, 1.0, 201)
+    y = np.zeros((3, s.size))              # theta, theta', drop
+    sol = None
+    for lam in np.linspace(0.0, 1.0, 21)[1:]:
+        a, b = lam * w_tip, lam * w_self
+
+        def rhs(s, y, a=a, b=b):
+            return np.vstack([y[1], -(a + b * (1 - s)) * np.cos(y[0]), np.sin(y[0])])
+
+        def bc(ya, yb):
+            return np.array([ya[0], yb[1], ya[2]])
+
+        sol = integrate.solve_bvp(rhs, bc, s, y, tol=1e-9, max_nodes=100000)
+        if not sol.success:
+            raise RuntimeError(f'elastica: {sol.message}')
+        s, y = sol.x, sol.y
+    fine = np.linspace(0.0, 1.0, 4001)
+    reach = float(np.trapezoid(np.cos(sol.sol(fine)[0]), fine))
+    return float(sol.y[2, -1]), reach
 
 
 def zero_crossing_periods(t: np.ndarray, signal: np.ndarray) -> np.ndarray:
@@ -113,5 +160,6 @@ def pendulum_on_moving_support(tip_yz, tip_acc_yz, length, length_rate, t_span, 
     return sol.t, p[:, 0] + lv * np.sin(sol.y[0]), p[:, 1] - lv * np.cos(sol.y[0])
 
 
-__all__ = ['isolated', 'compound_pendulum', 'bisshopp_drucker', 'zero_crossing_periods',
+__all__ = ['isolated', 'hanging_cantilever', 'compound_pendulum', 'bisshopp_drucker',
+           'elastica_with_self_weight', 'zero_crossing_periods',
            'pendulum_on_moving_support']
