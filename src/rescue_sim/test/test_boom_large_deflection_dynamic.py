@@ -34,7 +34,7 @@ def tip_errors(w: float) -> dict:
     wire = (boom.mass[-1] - boom.mu * boom.l0 / 2) * sysm.g
     p = sysm.mass * sysm.g + wire
     drop_ref, reach_ref = elastica_with_self_weight(p * LENGTH ** 2 / boom.ei,
-                                       boom.mu * sysm.g * LENGTH ** 3 / boom.ei)
+                                                    boom.mu * sysm.g * LENGTH ** 3 / boom.ei)
     root = sim.output().boom_nodes[0]
     tips, tension = [], []
     for _ in range(int(3.0 * sc.output_rate)):

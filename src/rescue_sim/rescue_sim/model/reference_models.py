@@ -34,7 +34,7 @@ def isolated(overrides: dict | None = None) -> Scenario:
 
 def hanging_cantilever(w: float, length: float = 5.0, nodes: int = 30) -> Scenario:
     """
-    A horizontal flexible boom with the boat hanging from its tip, at W = P L^2 / EI = w.
+    Return a horizontal flexible boom with the boat hanging from its tip, at W = P L^2 / EI.
 
     Calm sea, still ship, winch holding, no contact; EI is set from the boat's weight P, so
     the boom's own weight and the lumped wire add to the load (the elastica takes them too).
