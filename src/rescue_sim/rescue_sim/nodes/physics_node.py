@@ -69,10 +69,10 @@ class PhysicsNode(Node):
             overrides['winch'] = {'mode': winch_mode}
         try:
             self.scenario = with_overrides(load_scenario(self.scenario_path), overrides)
+            self.sim = Simulation(self.scenario)
         except (ScenarioError, OSError) as exc:
             self.get_logger().fatal(f'cannot load scenario {self.scenario_path}: {exc}')
             raise SystemExit(2) from None
-        self.sim = Simulation(self.scenario)
         self.paused = not self.declare_parameter(
             'autostart', True, describe('step from the start (false: wait for ~/pause false)',
                                         read_only=True)).value
