@@ -4,13 +4,14 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from rescue_sim.model import _jit, scenario_from_dict, Sea, Simulation
+from rescue_sim.model import _jit, params, scenario_from_dict, Sea, Simulation
 from rescue_sim.model.boat import Hull, hydro_loads
 from rescue_sim.model.constants import G, RHO_WATER
 from rescue_sim.model.contact import section_distance, ShipSide
 from rescue_sim.model.implicit_chain import BAND, band_lu, band_solve
 from rescue_sim.model.reference_models import isolated
 from rescue_sim.model.rotations import quat_from_euler, quat_to_matrix
+from rescue_sim.model.sling import wire_force
 
 
 @pytest.mark.parametrize('pitch', [0.0, 0.03])
@@ -142,3 +143,31 @@ def test_numba_cache_follows_every_compiled_source():
     assert jitted == set(_jit.COMPILED_SOURCES)
     folder = _jit.cache_dir()
     assert folder.parent.name == '__pycache__' and folder.name.startswith('numba-')
+
+
+def test_wire_tension_is_the_energy_gradient_and_its_damper_the_strain_rate():
+    # wire_force (the one compiled law) against dE/dl of the wire's elastic energy, and its
+    # damping against c (dl/dt - dl0/dt), c = 2 zeta sqrt(EA / l0 m).
+    sim = Simulation(isolated({'winch': {'mode': 'hold'}}))
+    sysm = sim.system
+    l0 = 3.0
+    p = sysm.kernel_params(l0, 0.0, True, sysm.inertia.copy())
+    p_still = p.copy()
+    p_still[params.DAMPING] = 0.0
+    tip = np.zeros(3)
+    rot = np.eye(3)
+    ev = np.empty(3)
+    for stretch in (0.002, 0.01, 0.05):
+        rg = np.array([0.0, 0.0, -(l0 + stretch)]) - sysm.hook_b
+        tension, length, rate = wire_force(0.0, rg, rot, tip, np.zeros(3), np.zeros(3),
+                                           np.zeros(3), p_still, ev)
+        h = 1e-7
+        de = (sysm.sling.energy(length + h, l0) - sysm.sling.energy(length - h, l0)) / (2 * h)
+        assert tension == pytest.approx(de, rel=1e-6)
+        assert ev == pytest.approx([0.0, 0.0, -1.0]) and rate == 0.0
+        vg = np.array([0.0, 0.0, -0.3])                    # stretching at 0.3 m/s
+        t_d, _, rate = wire_force(0.0, rg, rot, tip, vg, np.zeros(3), np.zeros(3), p, ev)
+        c = 2 * sysm.sling.zeta * math.sqrt(sysm.sling.ea / l0 * sysm.mass)
+        assert rate == pytest.approx(0.3) and t_d - tension == pytest.approx(c * 0.3, rel=1e-9)
+    slack = np.array([0.0, 0.0, -(l0 - 0.1)]) - sysm.hook_b
+    assert wire_force(0.0, slack, rot, tip, np.zeros(3), np.zeros(3), np.zeros(3), p, ev)[0] == 0
