@@ -156,3 +156,49 @@ def test_live_topics_match_the_headless_bag(nodes, probe, tmp_path):
         worst = max(worst, float(np.max(np.abs(np.subtract(a, b)))))
     assert worst <= 1e-9
     assert len(ref) == 100
+
+
+def test_lower_boat_is_strict_and_answers_while_a_goal_runs(nodes, probe):
+    import time
+
+    from action_msgs.msg import GoalStatus
+    from rclpy.action import ActionClient
+    from rescue_msgs.action import LowerBoat
+    nodes.start('physics', winch_mode='manual', real_time_factor=1.0)
+    nodes.start('winch')
+    client = ActionClient(probe, LowerBoat, '/lower_boat')
+    assert client.wait_for_server(timeout_sec=20.0)
+    # NaN, infinite and negative speeds are refused (only exactly 0 means "default").
+    for bad in (math.nan, math.inf, -1.0):
+        goal = client.send_goal_async(LowerBoat.Goal(speed=bad, release_when_waterborne=False))
+        assert spin_until(probe, goal.done, 10.0)
+        assert not goal.result().accepted, bad
+    assert spin_until(probe, lambda: nodes.log('winch').count('LowerBoat goal rejected: speed')
+                      >= 3, 15.0), nodes.log('winch')
+    assert 'must be finite' in nodes.log('winch') and 'must be >= 0' in nodes.log('winch')
+
+    def send(speed):
+        t0 = time.monotonic()
+        fut = client.send_goal_async(LowerBoat.Goal(speed=speed, release_when_waterborne=False))
+        assert spin_until(probe, fut.done, 10.0)
+        return fut.result(), time.monotonic() - t0
+
+    first, _ = send(0.3)
+    assert first.accepted
+    first_result = first.get_result_async()
+    spin_for(probe, 1.0)                          # the first goal is lowering now
+    second, latency = send(0.4)
+    assert second.accepted and latency < 0.5, latency
+    assert spin_until(probe, first_result.done, 5.0)
+    res = first_result.result()
+    assert res.status == GoalStatus.STATUS_ABORTED
+    assert 'preempted' in res.result.message
+    t0 = time.monotonic()
+    cancel = second.cancel_goal_async()
+    assert spin_until(probe, cancel.done, 5.0)
+    cancel_latency = time.monotonic() - t0
+    assert len(cancel.result().goals_canceling) == 1 and cancel_latency < 0.5, cancel_latency
+    second_result = second.get_result_async()
+    assert spin_until(probe, second_result.done, 5.0)
+    assert second_result.result().status == GoalStatus.STATUS_CANCELED
+    print(f'goal answered in {1e3 * latency:.0f} ms, cancel in {1e3 * cancel_latency:.0f} ms')

@@ -5,7 +5,10 @@
 - /winch/release (std_srvs/Trigger): open the hook (refused unless waterborne or on-load
   release is allowed by the scenario);
 - /lower_boat (rescue_msgs/action/LowerBoat): autopilot scripts; lowers to the water and
-  optionally releases, with feedback and cancel;
+  optionally releases, with feedback and cancel. A goal whose speed is NaN, infinite,
+  negative or over winch.max_speed is rejected (the log names the field; exactly 0 means the
+  scenario's speed). A new goal preempts the running one, which ends aborted with a message;
+  goals and cancels are answered at once while a goal runs (its own executor threads);
 - publishes /winch/command for the physics node; reads /sim/status, /sling/state, /contact.
 """
 from __future__ import annotations
@@ -64,7 +67,9 @@ class WinchNode(Node):
         self.create_service(Trigger, '/winch/release', self.on_release, callback_group=group)
         self.action = ActionServer(self, LowerBoat, '/lower_boat', self.execute,
                                    goal_callback=self.on_goal, cancel_callback=self.on_cancel,
+                                   handle_accepted_callback=self.on_accepted,
                                    callback_group=group)
+        self.active_goal = None      # the LowerBoat goal that owns the winch
         self.lock = threading.Lock()
         self.setpoint: tuple[int, float] | None = None
         self.create_timer(REPEAT, self.repeat, callback_group=group)
@@ -166,20 +171,32 @@ class WinchNode(Node):
         return response
 
     # -- action ------------------------------------------------------------------------
+    def goal_speed(self, goal) -> tuple[float, str]:
+        """Return the goal's lowering speed (0 = the scenario's) and '' or the refusal."""
+        speed = goal.speed
+        if speed == 0.0:
+            speed = self.scenario.lowering_speed()
+        return speed, self.check(WinchCommand.LOWER, speed)
+
     def on_goal(self, goal) -> GoalResponse:
-        speed = goal.speed if goal.speed > 0 else self.scenario.lowering_speed()
-        why = self.check(WinchCommand.LOWER, speed)
+        _, why = self.goal_speed(goal)
         if why:
             self.get_logger().warning(f'LowerBoat goal rejected: {why}')
             return GoalResponse.REJECT
         return GoalResponse.ACCEPT
+
+    def on_accepted(self, goal_handle) -> None:
+        """Make the new goal the winch's owner (a running one sees it and aborts), run it."""
+        with self.lock:
+            self.active_goal = goal_handle
+        goal_handle.execute()
 
     def on_cancel(self, goal_handle) -> CancelResponse:
         return CancelResponse.ACCEPT
 
     def execute(self, goal_handle):
         goal = goal_handle.request
-        speed = goal.speed if goal.speed > 0 else self.scenario.lowering_speed()
+        speed, _ = self.goal_speed(goal)
         with self.lock:
             contacts0, self.max_force = self.contacts, 0.0
             t0 = self.status.sim_time if self.status else 0.0
@@ -190,6 +207,11 @@ class WinchNode(Node):
             with self.lock:
                 status, sling = self.status, self.sling
                 contacts, max_force = self.contacts - contacts0, self.max_force
+                preempted = self.active_goal is not goal_handle
+            if preempted:
+                goal_handle.abort()
+                result.success, result.message = False, 'preempted by a newer LowerBoat goal'
+                break
             if goal_handle.is_cancel_requested:
                 self.send(WinchCommand.HOLD)
                 goal_handle.canceled()
@@ -225,13 +247,18 @@ class WinchNode(Node):
         return result
 
 
+#: Executor threads: a running goal and a preempted one each wait in a thread, the release
+#: service waits up to RELEASE_WAIT; goals, cancels and the topics need threads of their own.
+THREADS = 8
+
+
 def main(args=None) -> int:
     """Run the winch node on a multi-threaded executor (the action waits in its own thread)."""
     rclpy.init(args=args)
     node = None
     try:
         node = WinchNode()
-        executor = MultiThreadedExecutor()
+        executor = MultiThreadedExecutor(num_threads=THREADS)
         executor.add_node(node)
         executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
