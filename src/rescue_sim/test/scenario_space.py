@@ -92,6 +92,9 @@ def launch(data: dict) -> tuple[str, dict]:
                                         f't = {sim.time:.3f} s', 'phase': out.phase}
     except SimulationFault as exc:
         return 'fault', {'why': str(exc)}
+    except Exception as exc:                     # noqa: B902 - any other error is a defect
+        import traceback
+        return 'error', {'why': repr(exc), 'trace': traceback.format_exc()[-1500:]}
     return 'ok', {'speed': top, 'node_speed': nodes, 'phase': sim.phase,
                   'contacts': sim.tracker.count}
 
@@ -106,6 +109,6 @@ if __name__ == '__main__':
         kind, info = launch(data)
         counts[kind] = counts.get(kind, 0) + 1
         print(f'{i:3d} {kind:8s} {time.perf_counter() - t0:6.1f} s  {info}', flush=True)
-        if kind == 'fault':
+        if kind in ('fault', 'error'):
             print('    ', data, flush=True)
     print(counts)

@@ -12,29 +12,46 @@ from collections import Counter
 import datetime
 import os
 from pathlib import Path
+import signal
 import sys
 import time
 
 
 def run_launch(scenario: str, bag: str | None, rtf: float, after: float,
                timeout: float) -> int:
-    import rclpy
-    from rclpy.action import ActionClient
-    from rclpy.node import Node
-    from rescue_msgs.action import LowerBoat
-    from rescue_msgs.msg import ContactEvent, SimStatus
-
-    from ..nodes.bringup import start_processes, stop_processes
-    from ..nodes.common import QOS
+    """Run the default launch over DDS; SIGINT or SIGTERM stops every node cleanly."""
+    from ..nodes.bringup import interrupt_on_sigterm, start_processes, stop_processes
 
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     stamp = datetime.datetime.now().strftime('%Y%m%d-%H%M%S')
     bag = bag or f'bags/launch_{stamp}'
     common = ['-p', f'scenario:={scenario}']
     sim_time = ['-p', 'use_sim_time:=true']
+    interrupt_on_sigterm()
     procs = start_processes(['physics', 'wave', 'winch', 'recorder'], common, {
         'physics': ['-p', 'winch_mode:=manual', '-p', f'real_time_factor:={rtf}'],
         'wave': sim_time, 'winch': sim_time, 'recorder': sim_time + ['-p', f'output:={bag}']})
+    try:
+        return _drive(scenario, bag, rtf, after, timeout, procs)
+    except KeyboardInterrupt:
+        print('launch: interrupted; stopping the nodes (the recorder closes its bag)',
+              file=sys.stderr)
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        stop_processes(procs)
+        return 130
+
+
+def _drive(scenario: str, bag: str, rtf: float, after: float, timeout: float, procs) -> int:
+    """Send the LowerBoat goal, follow it, stop the nodes and print the summary."""
+    import rclpy
+    from rclpy.action import ActionClient
+    from rclpy.node import Node
+    from rescue_msgs.action import LowerBoat
+    from rescue_msgs.msg import ContactEvent, SimStatus
+
+    from ..nodes.bringup import stop_processes
+    from ..nodes.common import QOS
     rclpy.init()
     node = Node('launch_autopilot')
     status = {}

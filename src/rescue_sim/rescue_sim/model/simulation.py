@@ -255,7 +255,7 @@ class Simulation:
             try:
                 q, u, ev = scheme.step(s.t, s.q, s.u, dt, r)
                 self._check(q, u)
-            except (SimulationFault, FloatingPointError, np.linalg.LinAlgError) as exc:
+            except (SimulationFault, ArithmeticError, np.linalg.LinAlgError) as exc:
                 s.fault = f'{exc} at t = {s.t:.4f} s'
                 s.phase = 'fault'
                 LOG.error('simulation fault: %s', s.fault)

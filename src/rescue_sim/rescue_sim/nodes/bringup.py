@@ -2,7 +2,8 @@
 ``bringup``: physics, wave and winch (and the recorder) together.
 
 In one process on a MultiThreadedExecutor by default, or as separate processes with
-``--processes`` (each one `lib/rescue_sim/<node>`, as ``ros2 run`` would start it).
+``--processes`` (each one `lib/rescue_sim/<node>`, as ``ros2 run`` would start it); then
+SIGINT or SIGTERM to bringup is passed on to every child, and bringup waits for them.
 ROS arguments after ``--ros-args`` go to every node (e.g. ``-p scenario:=my.yaml``).
 DDS stays on loopback: ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST is set when missing.
 """
@@ -44,6 +45,13 @@ def start_processes(names: list[str], ros_args: list[str], extra: dict | None = 
     return procs
 
 
+def interrupt_on_sigterm() -> None:
+    """Turn SIGTERM into KeyboardInterrupt, so the SIGINT path stops the children too."""
+    def handler(signum, frame):
+        raise KeyboardInterrupt
+    signal.signal(signal.SIGTERM, handler)
+
+
 def stop_processes(procs: list[subprocess.Popen], timeout: float = 10.0) -> list[int]:
     """SIGINT each process, wait, and kill what is left; return the exit codes."""
     for p in procs:
@@ -74,13 +82,18 @@ def main(argv=None) -> int:
     names = NODES + (['recorder'] if args.record else [])
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     if args.processes:
-        procs = start_processes(names, ros_args)
+        interrupt_on_sigterm()
+        procs = []
         try:
+            procs = start_processes(names, ros_args)
             while all(p.poll() is None for p in procs):
                 time.sleep(0.2)
         except KeyboardInterrupt:
             pass
-        codes = stop_processes(procs)
+        finally:
+            signal.signal(signal.SIGTERM, signal.SIG_IGN)    # stopping: no second interrupt
+            signal.signal(signal.SIGINT, signal.SIG_IGN)
+            codes = stop_processes(procs)
         return max(codes) if codes else 0
     import rclpy
     from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor

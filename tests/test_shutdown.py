@@ -1,0 +1,81 @@
+"""SIGTERM or SIGINT to bringup --processes or rescue-sim launch: no child outlives its parent."""
+import os
+from pathlib import Path
+import signal
+import subprocess
+import sys
+
+import pytest
+
+from conftest import executable, spin_until
+
+
+def _children(pid: int) -> list[int]:
+    """Return the pids whose parent is pid (from /proc)."""
+    out = []
+    for entry in Path('/proc').iterdir():
+        if entry.name.isdigit():
+            try:
+                fields = (entry / 'stat').read_text().rsplit(')', 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[1]) == pid:
+                out.append(int(entry.name))
+    return out
+
+
+def _alive(pid: int) -> bool:
+    try:
+        state = Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != 'Z'
+
+
+def _start(args, tmp_path, name):
+    env = dict(os.environ)
+    assert env['ROS_AUTOMATIC_DISCOVERY_RANGE'] == 'LOCALHOST'
+    log = open(tmp_path / f'{name}.log', 'w')
+    return subprocess.Popen(args, env=env, stdout=log, stderr=subprocess.STDOUT)
+
+
+@pytest.mark.parametrize('sig', [signal.SIGTERM, signal.SIGINT])
+def test_bringup_processes_passes_the_signal_on(ros_domain, probe, tmp_path, sig):
+    from rescue_msgs.msg import SimStatus
+    from rescue_sim.nodes.common import QOS
+    status = []
+    probe.create_subscription(SimStatus, '/sim/status', status.append, QOS['reliable'])
+    parent = _start([executable('bringup'), '--processes'], tmp_path, 'bringup')
+    try:
+        assert spin_until(probe, lambda: len(status) > 5, 60.0), \
+            (tmp_path / 'bringup.log').read_text()
+        kids = _children(parent.pid)
+        assert len(kids) == 3, kids                    # physics, wave, winch
+        parent.send_signal(sig)
+        assert parent.wait(timeout=20.0) == 0
+        assert not [k for k in kids if _alive(k)]
+    finally:
+        if parent.poll() is None:
+            parent.kill()
+
+
+def test_launch_stops_its_nodes_on_sigterm(ros_domain, probe, tmp_path):
+    from rescue_msgs.msg import SimStatus
+    from rescue_sim.nodes.common import QOS
+    status = []
+    probe.create_subscription(SimStatus, '/sim/status', status.append, QOS['reliable'])
+    bag = tmp_path / 'bag'
+    parent = _start([sys.executable, '-m', 'rescue_sim.cli.main', 'launch', '--bag', str(bag)],
+                    tmp_path, 'launch')
+    try:
+        assert spin_until(probe, lambda: len(status) > 5, 60.0), \
+            (tmp_path / 'launch.log').read_text()
+        kids = _children(parent.pid)
+        assert len(kids) == 4, kids                    # physics, wave, winch, recorder
+        parent.send_signal(signal.SIGTERM)
+        assert parent.wait(timeout=30.0) == 130
+        assert not [k for k in kids if _alive(k)]
+        assert (bag / 'metadata.yaml').exists()        # the recorder closed its bag
+    finally:
+        if parent.poll() is None:
+            parent.kill()
