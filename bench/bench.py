@@ -102,8 +102,20 @@ def run_case(scenario: Path, integrator: str, nodes: int | None, duration: float
     return med
 
 
-def live_rate(rate: float, seconds: float) -> dict:
-    """Achieved publish rate and period jitter of a live physics node (real-time factor 1)."""
+def _cpu_seconds(pid: int) -> float:
+    """User + system CPU time [s] of a process and its children so far (from /proc)."""
+    fields = Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()
+    return sum(int(f) for f in fields[11:15]) / os.sysconf('SC_CLK_TCK')
+
+
+def live_rate(rate: float, seconds: float, exe_name: str = 'physics',
+              extra: tuple = ()) -> dict:
+    """
+    Achieved publish rate, period jitter, simulated over wall time and CPU of a live node.
+
+    exe_name: ``physics`` (the node alone) or ``bringup`` (physics, wave and winch in one
+    process; extra: its own arguments, e.g. ``--executor multi``), at real-time factor 1.
+    """
     import numpy as np
     import rclpy
     from geometry_msgs.msg import PoseStamped
@@ -113,16 +125,19 @@ def live_rate(rate: float, seconds: float) -> dict:
     env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
                ROS_DOMAIN_ID=str(150 + int(rate) % 50))
     os.environ.update(env)
-    exe = os.path.join(get_package_prefix('rescue_sim'), 'lib', 'rescue_sim', 'physics')
-    proc = subprocess.Popen([exe, '--ros-args', '-p', f'rate:={rate}', '-p',
+    exe = os.path.join(get_package_prefix('rescue_sim'), 'lib', 'rescue_sim', exe_name)
+    proc = subprocess.Popen([exe, *extra, '--ros-args', '-p', f'rate:={rate}', '-p',
                              'winch_mode:=hold'], env=env, stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL)
     ctx = rclpy.context.Context()
     rclpy.init(context=ctx)
     node = Node('bench_probe', context=ctx)
-    stamps = []
-    node.create_subscription(PoseStamped, '/boat/pose', lambda m: stamps.append(
-        time.monotonic()), qos_profile_sensor_data)
+    stamps, sims = [], []
+
+    def on_pose(m):
+        stamps.append(time.monotonic())
+        sims.append(m.header.stamp.sec + 1e-9 * m.header.stamp.nanosec)
+    node.create_subscription(PoseStamped, '/boat/pose', on_pose, qos_profile_sensor_data)
     from rclpy.executors import SingleThreadedExecutor
     ex = SingleThreadedExecutor(context=ctx)
     ex.add_node(node)
@@ -131,9 +146,12 @@ def live_rate(rate: float, seconds: float) -> dict:
         while len(stamps) < 10 and time.monotonic() < deadline:
             ex.spin_once(timeout_sec=0.05)
         stamps.clear()
+        sims.clear()
+        cpu0, wall0 = _cpu_seconds(proc.pid), time.monotonic()
         end = time.monotonic() + seconds
         while time.monotonic() < end:
             ex.spin_once(timeout_sec=0.01)
+        cpu = (_cpu_seconds(proc.pid) - cpu0) / (time.monotonic() - wall0)
     finally:
         node.destroy_node()
         rclpy.shutdown(context=ctx)
@@ -141,8 +159,12 @@ def live_rate(rate: float, seconds: float) -> dict:
         proc.wait(timeout=10)
     periods = np.diff(stamps)
     jitter = np.abs(periods - 1.0 / rate) * 1e3
-    return {'rate_hz': rate, 'achieved_hz': len(stamps) / seconds,
+    span = stamps[-1] - stamps[0] if len(stamps) > 1 else float('nan')
+    return {'node': ' '.join([exe_name, *extra]), 'rate_hz': rate,
+            'achieved_hz': len(stamps) / seconds,
             'achieved_ratio': len(stamps) / seconds / rate,
+            'sim_over_wall': (sims[-1] - sims[0]) / span if len(sims) > 1 else None,
+            'cpu_percent': 100 * cpu,
             'jitter_p50_ms': float(np.percentile(jitter, 50)) if jitter.size else None,
             'jitter_p99_ms': float(np.percentile(jitter, 99)) if jitter.size else None}
 
@@ -235,6 +257,9 @@ def main() -> int:
     r40 = results['cases']['default N=40']['wall_s'] / results['cases']['default N=40']['sim_s']
     results['cost_ratio_N40_over_N5'] = r40 / r5
     results['live'] = [live_rate(50.0, args.live_seconds), live_rate(200.0, args.live_seconds)]
+    # One process: physics, wave and winch; the chosen executor layout against the old one.
+    results['bringup'] = [live_rate(r, args.live_seconds, 'bringup', ('--executor', ex))
+                          for r in (50.0, 200.0, 500.0) for ex in ('split', 'multi')]
     print()
     print(f'speed-up of the multi-rate path over the numpy path: '
           f'{results["speedup_multirate_vs_numpy"]:.1f}x')
@@ -247,10 +272,11 @@ def main() -> int:
           f'{results["trajectory_vs_fine_max_diff_m"]:.2e} m, mean '
           f'{results["trajectory_vs_fine_mean_diff_m"]:.2e} m')
     print(f'cost N=40 / N=5: {results["cost_ratio_N40_over_N5"]:.2f} (8x the nodes)')
-    for lv in results['live']:
-        print(f'live physics node at {lv["rate_hz"]:.0f} Hz: achieved {lv["achieved_hz"]:.1f} '
-              f'Hz ({100 * lv["achieved_ratio"]:.1f} %), period jitter p50 '
-              f'{lv["jitter_p50_ms"]:.2f} ms, p99 {lv["jitter_p99_ms"]:.2f} ms')
+    for lv in results['live'] + results['bringup']:
+        print(f'live {lv["node"]:24s} at {lv["rate_hz"]:3.0f} Hz: {lv["achieved_hz"]:6.1f} Hz '
+              f'({100 * lv["achieved_ratio"]:5.1f} %), sim/wall {lv["sim_over_wall"] or 0:.3f}, '
+              f'jitter p50 {lv["jitter_p50_ms"] or 0:.2f} ms, p99 {lv["jitter_p99_ms"] or 0:.2f} '
+              f'ms, CPU {lv["cpu_percent"]:.0f} %')
     targets = {'RTF >= 100 (default, N=10)': fast >= 100,
                'RTF >= 30 (N=40)': results['cases']['default N=40']['real_time_factor'] >= 30,
                '200 Hz held, p99 < 2 ms': results['live'][1]['achieved_ratio'] >= 0.95

@@ -1,7 +1,8 @@
 """
 ``bringup``: physics, wave and winch (and the recorder) together.
 
-In one process on a MultiThreadedExecutor by default, or as separate processes with
+In one process by default (the physics node on an executor thread of its own, the others on a
+MultiThreadedExecutor: see :func:`run_in_process`), or as separate processes with
 ``--processes`` (each one `lib/rescue_sim/<node>`, as ``ros2 run`` would start it); then
 SIGINT or SIGTERM to bringup is passed on to every child, and bringup waits for them.
 ROS arguments after ``--ros-args`` go to every node (e.g. ``-p scenario:=my.yaml``).
@@ -78,6 +79,9 @@ def main(argv=None) -> int:
                                      formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     parser.add_argument('--processes', action='store_true', help='one process per node')
     parser.add_argument('--record', action='store_true', help='also start the recorder')
+    parser.add_argument('--executor', choices=['split', 'multi'], default='split',
+                        help='one process: physics on its own executor thread (split) or '
+                             'all nodes on one MultiThreadedExecutor (multi)')
     args = parser.parse_args(own)
     names = NODES + (['recorder'] if args.record else [])
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
@@ -95,30 +99,63 @@ def main(argv=None) -> int:
             signal.signal(signal.SIGINT, signal.SIG_IGN)
             codes = stop_processes(procs)
         return max(codes) if codes else 0
+    return run_in_process(names, ros_args, args.executor)
+
+
+def run_in_process(names: list[str], ros_args: list[str], executor: str = 'split') -> int:
+    """
+    Spin the nodes in this process.
+
+    ``split`` (default): the physics node on a SingleThreadedExecutor of its own thread, so
+    its timer is served like in a process of its own, and the others on a
+    MultiThreadedExecutor (the winch's action waits in a thread). ``multi``: everything on one
+    MultiThreadedExecutor (measured slower: bench/run compares both).
+    """
+    import threading
+
     import rclpy
-    from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+    from rclpy.executors import (ExternalShutdownException, MultiThreadedExecutor,
+                                 SingleThreadedExecutor)
 
     from .physics_node import PhysicsNode
     from .recorder_node import RecorderNode
     from .wave_node import WaveNode
-    from .winch_node import WinchNode
+    from .winch_node import THREADS, WinchNode
     rclpy.init(args=['bringup', '--ros-args', *ros_args])
-    nodes = []
+    nodes = {}
+    thread = None
     try:
         classes = {'physics': PhysicsNode, 'wave': WaveNode, 'winch': WinchNode,
                    'recorder': RecorderNode}
-        nodes = [classes[n]() for n in names]
-        executor = MultiThreadedExecutor()
-        for n in nodes:
-            executor.add_node(n)
-        executor.spin()
+        nodes = {n: classes[n]() for n in names}
+        rest = MultiThreadedExecutor(num_threads=THREADS)
+        if executor == 'split' and 'physics' in nodes:
+            own = SingleThreadedExecutor()
+            own.add_node(nodes['physics'])
+            thread = threading.Thread(target=_spin_quietly, args=(own,), daemon=True,
+                                      name='physics')
+            thread.start()
+        for name, n in nodes.items():
+            if not (executor == 'split' and name == 'physics'):
+                rest.add_node(n)
+        rest.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
-        for n in nodes:
+        for n in nodes.values():
             n.destroy_node()
         rclpy.try_shutdown()
+        if thread is not None:
+            thread.join(timeout=5.0)
     return 0
+
+
+def _spin_quietly(executor) -> None:
+    from rclpy.executors import ExternalShutdownException
+    try:
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
 
 
 if __name__ == '__main__':
