@@ -6,6 +6,8 @@ Publishes (frame ``world`` throughout, see rescue_sim.topics): /ship/pose, /boat
 (world -> ship, boom_tip, boat) and /markers. Subscribes /winch/command and /sea_state.
 Services ~/reset (std_srvs/Trigger) and ~/pause (std_srvs/SetBool). The timer runs on the
 steady clock; messages are stamped with simulation time, which /clock publishes.
+/diagnostics once a second (wall clock): real-time factor, step cost p50/p99, overruns,
+phase; WARN when real time lags more than 5 %, ERROR on a fault.
 """
 from __future__ import annotations
 
@@ -13,6 +15,7 @@ import math
 import sys
 import time
 
+from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import TransformStamped
 import numpy as np
 from rcl_interfaces.msg import SetParametersResult
@@ -24,6 +27,7 @@ from std_srvs.srv import SetBool, Trigger
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker, MarkerArray
 
+from . import diagnostics as diag
 from .common import describe, msg_class, QOS, run_node
 from ..model import (load_scenario, ScenarioError, Sea, Simulation, SimulationFault,
                      WaveComponents, with_overrides)
@@ -98,6 +102,10 @@ class PhysicsNode(Node):
         self._last_marker = -math.inf
         self.timer = None
         self._make_timer()
+        self.step_timer = diag.StepTimer()
+        self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        self.create_timer(diag.PERIOD, self.publish_diagnostics,
+                          clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.publish(self.sim.output())
         self.get_logger().info(
             f'scenario {self.scenario_path}: {self.scenario.sea.spectrum} sea, boom '
@@ -137,6 +145,12 @@ class PhysicsNode(Node):
     def on_tick(self) -> None:
         if self.paused or self.sim.s.fault:
             return
+        t0 = time.perf_counter()
+        self._step()
+        period = 1.0 / (self.rate * self.rtf) if self.rtf > 0 else 0.0
+        self.step_timer.add(time.perf_counter() - t0, period)
+
+    def _step(self) -> None:
         try:
             out = self.sim.advance()
         except SimulationFault as exc:
@@ -155,6 +169,29 @@ class PhysicsNode(Node):
                     self.msg_types['/boat/accel'],
                     accel_message(smp.time, smp.accel, np.zeros(3))))
         self.publish(out)
+
+    def publish_diagnostics(self) -> None:
+        """Real-time factor, step cost p50/p99, overruns and fault state on /diagnostics."""
+        st = self.step_timer
+        fault = self.sim.s.fault
+        target = self.rtf
+        lag = (target - self._rtf_measured) / target if target > 0 else 0.0
+        if fault:
+            level, text = diag.ERROR, f'fault: {fault}'
+        elif self.paused:
+            level, text = diag.OK, 'paused'
+        elif target > 0 and st.steps > 0 and lag > diag.LAG_WARN:
+            level, text = diag.WARN, (f'behind real time: {self._rtf_measured:.3f} of the '
+                                      f'asked {target:g}')
+        else:
+            level, text = diag.OK, 'stepping'
+        values = {'sim_time_s': float(self.sim.time), 'real_time_factor': self._rtf_measured,
+                  'real_time_factor_target': float(target), 'rate_hz': float(self.rate),
+                  'step_cost_p50_ms': 1e3 * st.percentile(50),
+                  'step_cost_p99_ms': 1e3 * st.percentile(99), 'steps': st.steps,
+                  'overruns': st.overruns, 'phase': self.sim.phase}
+        self.diag_pub.publish(diag.array(self, [diag.status('rescue_sim physics', level, text,
+                                                            values)]))
 
     def publish(self, out) -> None:
         now = time.monotonic()

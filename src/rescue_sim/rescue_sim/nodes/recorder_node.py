@@ -6,7 +6,8 @@ and the scenario and seed in the bag's custom metadata. MCAP by default (``stora
 ``mcap`` | ``sqlite3``). On SIGINT or SIGTERM the bag is closed so that it opens in
 ``ros2 bag info`` and in rosbags. Data reach the disk in closed segments every
 ``segment_period`` seconds; after a crash (SIGKILL, power loss) ``rescue-sim recover OUTPUT``
-rebuilds the bag from them (see rescue_sim.bag.SegmentedBag).
+rebuilds the bag from them (see rescue_sim.bag.SegmentedBag). /diagnostics once a second:
+messages written (per topic) and dropped (arrived but not written).
 """
 from __future__ import annotations
 
@@ -14,8 +15,11 @@ import datetime
 from pathlib import Path
 import sys
 
+from diagnostic_msgs.msg import DiagnosticArray
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 
+from . import diagnostics as diag
 from .common import describe, msg_class, QOS, run_node
 from ..bag import SegmentedBag
 from ..resources import default_scenario_path
@@ -81,14 +85,35 @@ class RecorderNode(Node):
             self.create_subscription(msg_class(msgtype), name, self._writer_for(name),
                                      QOS[kind], raw=True)
         self.closed = False
+        self.dropped = 0
+        self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        self.create_timer(diag.PERIOD, self.publish_diagnostics,
+                          clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.get_logger().info(f'recording {len(self.topics)} topics to {self.output}')
 
     def _writer_for(self, name: str):
         def write(raw: bytes) -> None:
             if self.closed:
+                self.dropped += 1
                 return
-            self.bag.write(name, self.get_clock().now().nanoseconds, raw)
+            try:
+                self.bag.write(name, self.get_clock().now().nanoseconds, raw)
+            except (OSError, ValueError) as exc:
+                self.dropped += 1
+                self.get_logger().error(f'{name}: message not written: {exc}',
+                                        throttle_duration_sec=5.0)
         return write
+
+    def publish_diagnostics(self) -> None:
+        """Messages written (total and per topic) and dropped, on /diagnostics."""
+        counts = dict(self.bag.counts)
+        level = diag.WARN if self.dropped else diag.OK
+        values = {'output': str(self.output), 'written': sum(counts.values()),
+                  'dropped': self.dropped}
+        values.update({f'written {t}': n for t, n in sorted(counts.items())})
+        text = f'{self.dropped} messages not written' if self.dropped else 'recording'
+        self.diag_pub.publish(diag.array(self, [diag.status('rescue_sim recorder', level,
+                                                            text, values)]))
 
     def close(self) -> None:
         """Close the bag once (metadata.yaml is written here)."""

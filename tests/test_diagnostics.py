@@ -1,0 +1,55 @@
+"""/diagnostics from the physics and recorder nodes: figures, levels, a fault as ERROR."""
+from conftest import spin_until
+import yaml
+
+
+def _latest(msgs, name):
+    for m in reversed(msgs):
+        for s in m.status:
+            if s.name == name:
+                return s, {kv.key: kv.value for kv in s.values}
+    return None, {}
+
+
+def test_physics_and_recorder_report_on_diagnostics(nodes, probe, tmp_path):
+    from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+    msgs = []
+    probe.create_subscription(DiagnosticArray, '/diagnostics', msgs.append, 10)
+    nodes.start('recorder', output=str(tmp_path / 'bag'))
+    nodes.start('physics', winch_mode='hold', real_time_factor=1.0, rate=50.0)
+    assert spin_until(probe, lambda: _latest(msgs, 'rescue_sim physics')[1].get('steps', '0')
+                      not in ('0',) and float(_latest(msgs, 'rescue_sim physics')[1].get(
+                          'real_time_factor', '0')) > 0.9, 60.0), nodes.log('physics')
+    st, kv = _latest(msgs, 'rescue_sim physics')
+    assert st.level == DiagnosticStatus.OK, st.message
+    assert abs(float(kv['real_time_factor']) - 1.0) < 0.05
+    assert 0 < float(kv['step_cost_p50_ms']) < 20.0          # a 50 Hz step in under its period
+    assert float(kv['step_cost_p99_ms']) >= float(kv['step_cost_p50_ms'])
+    assert int(kv['overruns']) <= int(kv['steps'])
+    assert spin_until(probe, lambda: int(_latest(msgs, 'rescue_sim recorder')[1].get(
+        'written', '0')) > 50, 30.0), nodes.log('recorder')
+    st, kv = _latest(msgs, 'rescue_sim recorder')
+    assert st.level == DiagnosticStatus.OK and kv['dropped'] == '0'
+    assert int(kv['written /sim/status']) > 10
+
+
+def test_a_lagging_and_a_faulted_physics_are_warn_and_error(nodes, probe, tmp_path):
+    from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+    msgs = []
+    probe.create_subscription(DiagnosticArray, '/diagnostics', msgs.append, 10)
+    # Asked for 1000 times real time, no machine keeps up: WARN with the lag.
+    nodes.start('physics', winch_mode='hold', real_time_factor=1000.0, rate=500.0)
+    assert spin_until(probe, lambda: (_latest(msgs, 'rescue_sim physics')[0] or
+                                      DiagnosticStatus()).level == DiagnosticStatus.WARN,
+                      60.0), nodes.log('physics')
+    assert 'behind real time' in _latest(msgs, 'rescue_sim physics')[0].message
+    nodes.stop_all()
+    msgs.clear()
+    bad = tmp_path / 'diverge.yaml'
+    bad.write_text(yaml.safe_dump({'integrator': 'verlet', 'step': 0.01,
+                                   'sea': {'spectrum': 'calm'}}))
+    nodes.start('physics', scenario=str(bad), real_time_factor=4.0)
+    assert spin_until(probe, lambda: (_latest(msgs, 'rescue_sim physics')[0] or
+                                      DiagnosticStatus()).level == DiagnosticStatus.ERROR,
+                      60.0), nodes.log('physics')
+    assert 'fault' in _latest(msgs, 'rescue_sim physics')[0].message
