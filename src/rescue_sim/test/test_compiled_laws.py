@@ -60,10 +60,14 @@ def test_banded_lu_solves_like_numpy():
         a[i, i] += 4 * BAND           # diagonally dominant, as 2M + h^2 K/2 + h C is
     rhs = rng.normal(size=n)
     lu = a.copy()
-    band_lu(lu, BAND)
+    assert band_lu(lu, BAND)
     z = rhs.copy()
     band_solve(lu, BAND, z)
     assert np.allclose(z, np.linalg.solve(a, rhs), rtol=1e-12, atol=1e-12)
+    # A zero pivot (an indefinite chain Jacobian) is reported, not divided by.
+    a[5, :] = 0.0
+    a[:, 5] = 0.0
+    assert not band_lu(a.copy(), BAND)
 
 
 def test_single_rate_evaluation_and_the_outer_steps_outputs_agree():

@@ -95,3 +95,24 @@ def test_out_of_range_exponent_numbers_are_refused_naming_the_key(tmp_path, text
     path.write_text(text)
     with pytest.raises(ScenarioError, match=key):
         load_scenario(path)
+
+
+def test_a_heavily_bent_boom_whipping_back_after_the_release_keeps_stepping():
+    # Found by the property test: W ~ 5.7, the boat released in a sea-state-6 regular sea;
+    # the unloaded boom springs back, its compression makes the chain Jacobian indefinite at
+    # the 5 ms step and the unpivoted LU met a zero pivot (ZeroDivisionError). Now the step
+    # is halved instead.
+    sc = scenario_from_dict({
+        'duration': 8.0, 'seed': 7140,
+        'sea': {'sea_state': 6, 'spectrum': 'regular', 'direction': -1.466442965341845},
+        'ship': {'motion': 'waves'},
+        'initial': {'distance_boat_widths': 0.3140541196549742, 'swing_angle': 1 / 3,
+                    'height_above_water': 1.3},
+        'boom': {'model': 'flexible', 'side': 'port', 'nodes': 10, 'elevation': 0.15034475,
+                 'second_moment': 1.37272708499756e-07},
+        'winch': {'mode': 'autopilot', 'start_delay': 0.0}})
+    sim = Simulation(sc)
+    outs = sim.run(8.0)
+    assert sim.phase == 'released'
+    assert all(np.isfinite(o.boat_position).all() for o in outs)
+    assert sim.free.carry.info[4] > 0                # the step was halved on the way

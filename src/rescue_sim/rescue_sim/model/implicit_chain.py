@@ -76,10 +76,21 @@ def chain_forces(s, xc, vc, rot, wb, p, root, f):
 
 @njit(cache=True)
 def band_lu(a, b):
-    """In-place LU factorization without pivoting of a (n, n) with half-bandwidth b."""
+    """
+    In-place LU factorization without pivoting of a (n, n) with half-bandwidth b.
+
+    Returns False on a pivot that is not finite or below 1e-12 of the largest diagonal
+    entry: J = 2M - h (h/2 K + C) loses its definiteness when a compressed boom's geometric
+    stiffness outweighs its mass at this step (the caller halves the step).
+    """
     n = a.shape[0]
-    for k in range(n - 1):
+    scale = 0.0
+    for k in range(n):
+        scale = max(scale, abs(a[k, k]))
+    for k in range(n):
         piv = a[k, k]
+        if not (abs(piv) > 1e-12 * scale):
+            return False
         top = min(n, k + b + 1)
         for i in range(k + 1, top):
             lik = a[i, k] / piv
@@ -87,6 +98,7 @@ def band_lu(a, b):
             if lik != 0.0:
                 for j in range(k + 1, top):
                     a[i, j] -= lik * a[k, j]
+    return True
 
 
 @njit(cache=True)
@@ -127,7 +139,7 @@ def _residual(s, h, x0, v0, vm, rot, wb, p, root, mass, m_t, xm, f, res):
 
 @njit(cache=True)
 def _jacobian(s, h, x0, v0, vm, rot, wb, p, root, mass, m_t, jac):
-    """Banded dR/d(vm) by coloured forward differences, then its LU factors in jac."""
+    """Banded dR/d(vm) by coloured forward differences, then its LU factors in jac (bool)."""
     nc = x0.shape[0]
     n3 = 3 * nc
     xm = np.empty((nc, 3))
@@ -149,7 +161,7 @@ def _jacobian(s, h, x0, v0, vm, rot, wb, p, root, mass, m_t, jac):
                 col = 3 * i + k
                 for row in range(max(0, 3 * (i - 2)), min(n3, 3 * (i + 3))):
                     jac[row, col] = (r1[row] - r0[row]) / JAC_DELTA
-    band_lu(jac, BAND)
+    return band_lu(jac, BAND)
 
 
 @njit(cache=True)
@@ -201,7 +213,8 @@ def _newton_step(s0, h, rg, quat, x, vg, wb, v, p, root, m_t, jac, info, mass, w
     prev = np.inf
     while True:
         if info[0] < 0.5:
-            _jacobian(sm, h, x0, v0, vm, rot, wb, p, root, mass, m_t, jac)
+            if not _jacobian(sm, h, x0, v0, vm, rot, wb, p, root, mass, m_t, jac):
+                return -1                 # info[0] stays 0: rebuilt after the halving
             info[0] = 1.0
             info[2] += 1
             rebuilds += 1
