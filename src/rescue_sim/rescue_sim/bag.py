@@ -15,7 +15,8 @@ from rosbags.interfaces import (Qos, QosDurability, QosHistory, QosLiveliness, Q
 from rosbags.rosbag2 import Reader, StoragePlugin, Writer
 from rosbags.typesys import get_types_from_msg, get_typestore, Stores
 
-from .topics import to_rosbags, TOPICS
+from .cdr import Encoder
+from .topics import TOPICS
 
 RESCUE_MSGS = ['WaveComponent', 'SeaState', 'ContactEvent', 'SlingState', 'WinchCommand',
                'SimStatus']
@@ -78,12 +79,12 @@ class BagWriter:
             self.writer.set_custom_data(key, value if isinstance(value, str)
                                         else json.dumps(value))
         self.counts = dict.fromkeys(self.conns, 0)
+        # One CDR encoding plan per topic's layout (cdr.Encoder), built once.
+        self.encoders = {name: Encoder(self.ts, conn.msgtype) for name, conn in self.conns.items()}
 
     def write(self, topic: str, t_ns: int, data: dict) -> None:
         """Serialize and write one message given as a nested dict."""
-        conn = self.conns[topic]
-        msg = to_rosbags(self.ts, conn.msgtype, data)
-        self.writer.write(conn, t_ns, self.ts.serialize_cdr(msg, conn.msgtype))
+        self.writer.write(self.conns[topic], t_ns, self.encoders[topic].encode(data))
         self.counts[topic] += 1
 
     def close(self) -> None:

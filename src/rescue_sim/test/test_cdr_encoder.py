@@ -1,0 +1,48 @@
+"""The bag's CDR encoder gives the bytes rosbags' own serializer gives, for every topic."""
+import numpy as np
+import pytest
+
+rosbags = pytest.importorskip('rosbags')
+
+from rescue_sim.bag import typestore  # noqa: E402
+from rescue_sim.cdr import Encoder  # noqa: E402
+from rescue_sim.model import load_scenario, Simulation, with_overrides  # noqa: E402
+from rescue_sim.resources import default_scenario_path  # noqa: E402
+from rescue_sim.topics import (accel_message, contact_message, sea_state_message,  # noqa: E402
+                               state_messages, to_rosbags, TOPICS)
+
+
+def _same(ts, msgtype, data):
+    ref = ts.serialize_cdr(to_rosbags(ts, msgtype, data), msgtype)
+    assert Encoder(ts, msgtype).encode(data) == ref, msgtype
+    return ref
+
+
+def test_every_recorded_message_encodes_like_rosbags():
+    ts = typestore()
+    sc = with_overrides(load_scenario(default_scenario_path()), {
+        'sea': {'spectrum': 'calm'}, 'ship': {'motion': 'fixed'}, 'winch': {'mode': 'hold'},
+        'initial': {'distance_boat_widths': 0.5, 'height_above_water': 2.0,
+                    'swing_angle': 0.3}})
+    sim = Simulation(sc)
+    seen = set()
+    events = []
+    for _ in range(150):                         # through an impact with the side
+        out = sim.advance()
+        for topic, data in state_messages(out).items():
+            _same(ts, TOPICS[topic].msgtype, data)
+            seen.add(topic)
+        events += sim.take_events()
+    assert events
+    for ev in events:
+        _same(ts, TOPICS['/contact'].msgtype, contact_message(ev))
+    _same(ts, TOPICS['/boat/accel'].msgtype, accel_message(1.25, np.ones(3), -np.ones(3)))
+    sea = with_overrides(sc, {'sea': {'spectrum': 'jonswap', 'sea_state': 5}})
+    sim = Simulation(sea)
+    h, tp = sea.sea_height_period()
+    _same(ts, TOPICS['/sea_state'].msgtype, sea_state_message(
+        0.0, sea.sea, h, tp, sim.sea.waves.components, sea.seed))
+    # A status with odd string lengths (alignment after a string) and a fault message.
+    out.phase, out.message = 'fault', 'diverged: x'
+    _same(ts, TOPICS['/sim/status'].msgtype, state_messages(out)['/sim/status'])
+    assert seen == set(TOPICS) - {'/contact', '/sea_state'}
