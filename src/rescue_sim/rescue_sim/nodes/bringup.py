@@ -2,7 +2,7 @@
 ``bringup``: physics, wave and winch (and the recorder) together.
 
 In one process by default (the physics node on an executor thread of its own, the others on a
-MultiThreadedExecutor: see :func:`run_in_process`), or as separate processes with
+second single-threaded executor: see :func:`run_in_process`), or as separate processes with
 ``--processes`` (each one `lib/rescue_sim/<node>`, as ``ros2 run`` would start it); then
 SIGINT or SIGTERM to bringup is passed on to every child, and bringup waits for them.
 ROS arguments after ``--ros-args`` go to every node (e.g. ``-p scenario:=my.yaml``).
@@ -81,7 +81,7 @@ def main(argv=None) -> int:
     parser.add_argument('--record', action='store_true', help='also start the recorder')
     parser.add_argument('--executor', choices=['split', 'multi'], default='split',
                         help='one process: physics on its own executor thread (split) or '
-                             'all nodes on one MultiThreadedExecutor (multi)')
+                             'all nodes on one MultiThreadedExecutor (multi, for comparison)')
     args = parser.parse_args(own)
     names = NODES + (['recorder'] if args.record else [])
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
@@ -107,9 +107,10 @@ def run_in_process(names: list[str], ros_args: list[str], executor: str = 'split
     Spin the nodes in this process.
 
     ``split`` (default): the physics node on a SingleThreadedExecutor of its own thread, so
-    its timer is served like in a process of its own, and the others on a
-    MultiThreadedExecutor (the winch's action waits in a thread). ``multi``: everything on one
-    MultiThreadedExecutor (measured slower: bench/run compares both).
+    its timer is served like in a process of its own, and the others on a second
+    SingleThreadedExecutor (the winch's action awaits instead of blocking). ``multi``:
+    everything on one MultiThreadedExecutor, the old layout (measured far slower: rclpy's
+    multi-threaded executor holds the GIL from the physics thread; bench/run compares both).
     """
     import threading
 
@@ -120,7 +121,7 @@ def run_in_process(names: list[str], ros_args: list[str], executor: str = 'split
     from .physics_node import PhysicsNode
     from .recorder_node import RecorderNode
     from .wave_node import WaveNode
-    from .winch_node import THREADS, WinchNode
+    from .winch_node import WinchNode
     rclpy.init(args=['bringup', '--ros-args', *ros_args])
     nodes = {}
     thread = None
@@ -128,7 +129,7 @@ def run_in_process(names: list[str], ros_args: list[str], executor: str = 'split
         classes = {'physics': PhysicsNode, 'wave': WaveNode, 'winch': WinchNode,
                    'recorder': RecorderNode}
         nodes = {n: classes[n]() for n in names}
-        rest = MultiThreadedExecutor(num_threads=THREADS)
+        rest = SingleThreadedExecutor() if executor == 'split' else MultiThreadedExecutor()
         if executor == 'split' and 'physics' in nodes:
             own = SingleThreadedExecutor()
             own.add_node(nodes['physics'])

@@ -8,7 +8,8 @@
   optionally releases, with feedback and cancel. A goal whose speed is NaN, infinite,
   negative or over winch.max_speed is rejected (the log names the field; exactly 0 means the
   scenario's speed). A new goal preempts the running one, which ends aborted with a message;
-  goals and cancels are answered at once while a goal runs (its own executor threads);
+  goals and cancels are answered at once while a goal runs (the action awaits, it does not
+  block the executor);
 - publishes /winch/command for the physics node; reads /sim/status, /sling/state, /contact.
 """
 from __future__ import annotations
@@ -21,8 +22,10 @@ import time
 import rclpy
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import ReentrantCallbackGroup
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.clock import Clock, ClockType
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
+from rclpy.task import Future
 from rescue_msgs.action import LowerBoat
 from rescue_msgs.msg import ContactEvent, SimStatus, SlingState, WinchCommand
 from std_srvs.srv import Trigger
@@ -65,6 +68,7 @@ class WinchNode(Node):
         self.create_subscription(ContactEvent, '/contact', self.on_contact, QOS['reliable'],
                                  callback_group=group)
         self.create_service(Trigger, '/winch/release', self.on_release, callback_group=group)
+        self._steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.action = ActionServer(self, LowerBoat, '/lower_boat', self.execute,
                                    goal_callback=self.on_goal, cancel_callback=self.on_cancel,
                                    handle_accepted_callback=self.on_accepted,
@@ -144,7 +148,20 @@ class WinchNode(Node):
             return
         self.send(msg.mode, msg.speed)
 
-    def on_release(self, request, response):
+    async def sleep(self, seconds: float) -> None:
+        """Yield to the executor for ``seconds`` of wall time (a one-shot steady timer)."""
+        fut = Future()
+
+        def wake():
+            if not fut.done():
+                fut.set_result(None)
+        timer = self.create_timer(seconds, wake, clock=self._steady)
+        try:
+            await fut
+        finally:
+            self.destroy_timer(timer)
+
+    async def on_release(self, request, response):
         with self.lock:
             sling, status = self.sling, self.status
         if sling is not None and sling.hook_state == 'released':
@@ -166,7 +183,7 @@ class WinchNode(Node):
                 if self.sling is not None and self.sling.hook_state == 'released':
                     response.success, response.message = True, 'hook released'
                     return response
-            time.sleep(POLL)
+            await self.sleep(POLL)
         response.success, response.message = False, 'physics did not confirm the release'
         return response
 
@@ -194,7 +211,7 @@ class WinchNode(Node):
     def on_cancel(self, goal_handle) -> CancelResponse:
         return CancelResponse.ACCEPT
 
-    def execute(self, goal_handle):
+    async def execute(self, goal_handle):
         goal = goal_handle.request
         speed, _ = self.goal_speed(goal)
         with self.lock:
@@ -242,23 +259,24 @@ class WinchNode(Node):
                     goal_handle.abort()
                     result.success, result.message = False, 'timed out; winch holding'
                     break
-            time.sleep(POLL)
+            await self.sleep(POLL)
         result.contacts, result.max_contact_force = int(contacts), float(max_force)
         return result
 
 
-#: Executor threads: a running goal and a preempted one each wait in a thread, the release
-#: service waits up to RELEASE_WAIT; goals, cancels and the topics need threads of their own.
-THREADS = 8
-
-
 def main(args=None) -> int:
-    """Run the winch node on a multi-threaded executor (the action waits in its own thread)."""
+    """
+    Run the winch node on a SingleThreadedExecutor.
+
+    The action and the release service wait by awaiting timers (coroutine callbacks), so one
+    thread serves goals, cancels and topics while goals run; a MultiThreadedExecutor would
+    cost a Python process's timing dearly (bringup measures it).
+    """
     rclpy.init(args=args)
     node = None
     try:
         node = WinchNode()
-        executor = MultiThreadedExecutor(num_threads=THREADS)
+        executor = SingleThreadedExecutor()
         executor.add_node(node)
         executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
