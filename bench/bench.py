@@ -169,6 +169,53 @@ def live_rate(rate: float, seconds: float, exe_name: str = 'physics',
             'jitter_p99_ms': float(np.percentile(jitter, 99)) if jitter.size else None}
 
 
+def headless_process(duration: float, bag: bool, repeats: int) -> dict:
+    """`rescue-sim run` of the default launch as a whole process, with or without its bag."""
+    import shutil
+    import tempfile
+    walls = []
+    for _ in range(repeats):
+        out = Path(tempfile.mkdtemp(prefix='bench_bag_'))
+        args = [sys.executable, '-m', 'rescue_sim.cli.main', 'run', str(CONFIG / 'default.yaml'),
+                '--duration', str(duration)] + (['--bag', str(out / 'bag')] if bag else [])
+        t0 = time.perf_counter()
+        subprocess.run(args, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        walls.append(time.perf_counter() - t0)
+        shutil.rmtree(out, ignore_errors=True)
+    wall = statistics.median(walls)
+    return {'bag': bag, 'sim_s': duration, 'wall_s': wall, 'real_time_factor': duration / wall}
+
+
+def recorder_throughput(rate: float, seconds: float) -> dict:
+    """Physics at ``rate`` with reliable state QoS and the recorder: bag count against steps."""
+    import tempfile
+
+    from rescue_sim.bag import read_messages
+    from ament_index_python.packages import get_package_prefix
+    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST', ROS_DOMAIN_ID='149')
+    lib = os.path.join(get_package_prefix('rescue_sim'), 'lib', 'rescue_sim')
+    bag = Path(tempfile.mkdtemp(prefix='bench_rec_')) / 'bag'
+    rec = subprocess.Popen([os.path.join(lib, 'recorder'), '--ros-args', '-p',
+                            f'output:={bag}'], env=env, stdout=subprocess.DEVNULL,
+                           stderr=subprocess.DEVNULL)
+    time.sleep(3.0)
+    phys = subprocess.Popen([os.path.join(lib, 'physics'), '--ros-args', '-p', f'rate:={rate}',
+                             '-p', 'winch_mode:=hold', '-p', 'state_qos:=reliable'], env=env,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    time.sleep(seconds)
+    phys.send_signal(2)
+    phys.wait(timeout=20)
+    time.sleep(1.0)
+    rec.send_signal(2)
+    rec.wait(timeout=30)
+    poses = [m.header.stamp for _, _, m in read_messages(bag, ['/boat/pose'])]
+    t = sorted(s.sec + 1e-9 * s.nanosec for s in poses)
+    expected = round((t[-1] - t[0]) * rate) + 1 if t else 0
+    return {'rate_hz': rate, 'recorded': len(t), 'expected_in_span': expected,
+            'kept_ratio': len(t) / expected if expected else 0.0,
+            'first_recorded_s': t[0] if t else None}
+
+
 def plot(results: dict, path: Path) -> Path:
     """PNG: real-time factor and cost per step against the boom's node count."""
     import matplotlib
@@ -260,6 +307,11 @@ def main() -> int:
     # One process: physics, wave and winch; the chosen executor layout against the old one.
     results['bringup'] = [live_rate(r, args.live_seconds, 'bringup', ('--executor', ex))
                           for r in (50.0, 200.0, 500.0) for ex in ('split', 'multi')]
+    # What users run: the headless run as a whole process, its bag against no bag.
+    hd = 5 * args.duration
+    results['headless'] = {'with_bag': headless_process(hd, True, args.repeats),
+                           'without_bag': headless_process(hd, False, args.repeats)}
+    results['recorder'] = recorder_throughput(200.0, args.live_seconds)
     print()
     print(f'speed-up of the multi-rate path over the numpy path: '
           f'{results["speedup_multirate_vs_numpy"]:.1f}x')
@@ -277,6 +329,13 @@ def main() -> int:
               f'({100 * lv["achieved_ratio"]:5.1f} %), sim/wall {lv["sim_over_wall"] or 0:.3f}, '
               f'jitter p50 {lv["jitter_p50_ms"] or 0:.2f} ms, p99 {lv["jitter_p99_ms"] or 0:.2f} '
               f'ms, CPU {lv["cpu_percent"]:.0f} %')
+    hb, hn = results['headless']['with_bag'], results['headless']['without_bag']
+    print(f'headless `rescue-sim run` of {hb["sim_s"]:.0f} s as a process: RTF '
+          f'{hb["real_time_factor"]:.1f} with its bag, {hn["real_time_factor"]:.1f} without '
+          f'(recording costs {100 * (hb["wall_s"] / hn["wall_s"] - 1):.0f} % of the run)')
+    rc = results['recorder']
+    print(f'recorder at {rc["rate_hz"]:.0f} Hz (reliable state QoS): {rc["recorded"]} poses '
+          f'of {rc["expected_in_span"]} published in its span ({100 * rc["kept_ratio"]:.1f} %)')
     targets = {'RTF >= 100 (default, N=10)': fast >= 100,
                'RTF >= 30 (N=40)': results['cases']['default N=40']['real_time_factor'] >= 30,
                '200 Hz held, p99 < 2 ms': results['live'][1]['achieved_ratio'] >= 0.95
