@@ -117,7 +117,7 @@ def section_distance(out_y: float, up_z: float, normal: np.ndarray) -> float:
     (negative).
     """
     if up_z <= 0.0:
-        if out_y >= 0.0 or out_y >= up_z:
+        if out_y >= up_z:                 # outboard, or nearer the plating than the deck
             normal[0], normal[1] = 1.0, 0.0
             return out_y
         normal[0], normal[1] = 0.0, 1.0

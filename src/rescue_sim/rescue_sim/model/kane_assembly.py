@@ -29,11 +29,10 @@ import numpy as np
 from .boat import Hull, HydroLoads, kernel_inputs, loads_from_array
 from .boom import Boom
 from .constants import G
-from .contact import (contact_forces, ContactGeometry, effective_modulus, hertz_stiffness,
-                      ShipSide, sphere_contacts)
+from .contact import contact_forces, ContactGeometry, effective_modulus, hertz_stiffness, ShipSide
 from .forces import end_outputs, slow_loads
 from .multirate_kernel import root_rows
-from .params import pack_params, set_inputs
+from .params import DAMPING, pack_params, set_inputs
 from .rotations import cross, quat_rate, quat_step, quat_to_matrix
 from .ship_motion import ShipMotion, ShipState
 from .sling import Sling, SlingForce
@@ -148,7 +147,6 @@ class LaunchSystem:
         self.nu = 6 + 3 * self.n_nodes
         self.damping = True      # structural and wire damping (tests switch it off)
         self._params: np.ndarray | None = None
-        self._params_damping = True
 
     # -- layout ------------------------------------------------------------------------
     def split(self, q: np.ndarray, u: np.ndarray):
@@ -225,7 +223,7 @@ class LaunchSystem:
         if self.n_nodes:
             udot[6:] = (f_nodes / self.boom.mass[:, None]).ravel()
         sl = self.sling_output(end, r, t)
-        bx, bv = self._boom_rows(root, nodes, v_nodes, r_g)
+        bx, bv = self.boom_rows(root, nodes, v_nodes)
         return Evaluation(udot, ship, sl, hydro, geo, fn, bx, bv)
 
     def sling_output(self, end: np.ndarray, r: Inputs, t: float) -> SlingForce:
@@ -234,8 +232,8 @@ class LaunchSystem:
         slack = not r.hooked or length <= r.payout_at(t)
         return SlingForce(float(end[6]), length, float(end[8]), end[9:12].copy(), slack)
 
-    def _boom_rows(self, root: np.ndarray, nodes: np.ndarray, v_nodes: np.ndarray,
-                   r_g: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def boom_rows(self, root: np.ndarray, nodes: np.ndarray, v_nodes: np.ndarray
+                  ) -> tuple[np.ndarray, np.ndarray]:
         """Boom positions and velocities (N+1, 3), root first (rigid boom: root and tip)."""
         if self.n_nodes:
             return np.vstack([root[0], nodes]), np.vstack([root[1], v_nodes])
@@ -247,9 +245,8 @@ class LaunchSystem:
     def kernel_params(self, payout: float, payout_rate: float, hooked: bool,
                       i_tot: np.ndarray) -> np.ndarray:
         """Parameter vector of the compiled laws (params.pack_params), reused."""
-        if self._params is None or self._params_damping != self.damping:
+        if self._params is None or self._params[DAMPING] != float(self.damping):
             self._params = pack_params(self, payout, payout_rate, hooked, i_tot)
-            self._params_damping = self.damping
         else:
             set_inputs(self._params, payout, payout_rate, hooked, i_tot)
         return self._params
@@ -265,14 +262,9 @@ class LaunchSystem:
 
     def clearance(self, t: float, q: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Gap [m] of each contact sphere to the ship's side and its closing rate [m/s]."""
-        ship = self.ship.state(t)
-        p = len(self.contact_points)
-        gap, rate = np.empty(p), np.empty(p)
-        scratch = np.empty((3, p, 3))
-        sphere_contacts(self.contact_points, self.sc.contact.radius, q[0:3],
-                        quat_to_matrix(q[3:7]), u[0:3], u[3:6], ship.rows(), ship.rotation,
-                        self.side.params, gap, rate, scratch[0], scratch[1], scratch[2])
-        return gap, rate
+        geo = self.side.geometry(self.contact_points, self.sc.contact.radius, q[0:3],
+                                 quat_to_matrix(q[3:7]), u[0:3], u[3:6], self.ship.state(t))
+        return -geo.delta, geo.rate
 
     # -- kinematics --------------------------------------------------------------------
     def qdot(self, q: np.ndarray, u: np.ndarray) -> np.ndarray:

@@ -31,7 +31,6 @@ class LaunchControl:
         self.weight = weight
         self.winch = Winch(scenario.winch, payout, scenario.lowering_speed())
         self.hook = Hook(scenario.winch)
-        self.phase = 'hanging'
         self.lowering_started = False
 
     def autopilot(self, t: float) -> bool:
@@ -53,14 +52,12 @@ class LaunchControl:
         """Set the interlock from the buoyancy [N] and return the phase it gives."""
         self.hook.waterborne = buoyancy >= self.sc.winch.waterborne_fraction * self.weight
         if self.hook.released:
-            self.phase = 'released'
-        elif self.hook.waterborne:
-            self.phase = 'waterborne'
-        elif self.winch.speed > 1e-9 or self.winch.mode == LOWER:
-            self.phase = 'lowering'
-        else:
-            self.phase = 'hanging'
-        return self.phase
+            return 'released'
+        if self.hook.waterborne:
+            return 'waterborne'
+        if self.winch.speed > 1e-9 or self.winch.mode == LOWER:
+            return 'lowering'
+        return 'hanging'
 
     def command(self, mode: int, speed: float | None = None) -> tuple[bool, str, bool]:
         """

@@ -50,20 +50,15 @@ def pack_params(system, payout: float, payout_rate: float, hooked: bool,
                 i_tot: np.ndarray) -> np.ndarray:
     """Return the vector of a LaunchSystem (flexible or rigid boom) with these inputs."""
     b, s = system.boom, system.sling
-    n = system.n_nodes
-    p = np.zeros(size(n))
     if b is not None:
-        p[K_AXIAL], p[C_AXIAL], p[ALPHA] = b.k_axial, b.c_axial, b.alpha
-        p[L0] = b.l0
-        p[NODES:NODES + n] = b.k_bend
-        p[NODES + n:NODES + 2 * n] = b.c_bend
-        p[NODES + 2 * n:NODES + 3 * n] = b.mass
+        p = b.params(system.g, damping=system.damping)     # the boom's entries (boom.Boom)
     else:
+        p = np.zeros(size(0))
         p[L0] = system.boom_length
-    p[G] = system.g
+        p[G] = system.g
+        p[DAMPING] = 1.0 if system.damping else 0.0
     p[EA_WIRE] = s.ea
     p[ZC_WIRE] = 2 * s.zeta * np.sqrt(s.boat_mass)
-    p[DAMPING] = 1.0 if system.damping else 0.0
     p[HOOK_B:HOOK_B + 3] = system.hook_b
     p[WEIGHT] = system.mass * system.g
     set_inputs(p, payout, payout_rate, hooked, i_tot)

@@ -188,12 +188,10 @@ class MultiRate(Scheme):
             ev.contact = None
             return ev
         _, _, nodes, _, _, v_nodes = sys.split(q, u)
-        root = c.root[2:4]     # the root at the end of the compiled outer step
         udot = np.empty(sys.nu)
         udot[0:6] = c.end[0:6]
         udot[6:] = (c.f_end / sys.boom.mass[:, None]).ravel()
-        bx = np.vstack([root[0], nodes])
-        bv = np.vstack([root[1], v_nodes])
+        bx, bv = sys.boom_rows(c.root[2:4], nodes, v_nodes)   # the root at the step's end
         return Evaluation(udot, sys.ship.state(t), sys.sling_output(c.end, r, t),
                           loads_from_array(c.hydro), None, np.zeros(len(sys.contact_points)),
                           bx, bv)

@@ -40,8 +40,8 @@ class StepTimer:
         return float(np.percentile(self.costs, q)) if self.costs else math.nan
 
 
-def status(name: str, level: int, message: str, values: dict, hardware_id: str = 'rescue_sim'
-           ) -> DiagnosticStatus:
+def status(name: str, level: bytes, message: str, values: dict,
+           hardware_id: str = 'rescue_sim') -> DiagnosticStatus:
     """Return a DiagnosticStatus; values are formatted as text (finite numbers only)."""
     kv = []
     for key, value in values.items():
@@ -50,7 +50,7 @@ def status(name: str, level: int, message: str, values: dict, hardware_id: str =
         else:
             text = str(value)
         kv.append(KeyValue(key=key, value=text))
-    return DiagnosticStatus(level=bytes([level]), name=name, message=message,
+    return DiagnosticStatus(level=level, name=name, message=message,
                             hardware_id=hardware_id, values=kv)
 
 
@@ -61,7 +61,6 @@ def array(node, statuses: list[DiagnosticStatus]) -> DiagnosticArray:
     return msg
 
 
-OK, WARN, ERROR = (int.from_bytes(v, 'little') if isinstance(v, bytes) else int(v)
-                   for v in (DiagnosticStatus.OK, DiagnosticStatus.WARN, DiagnosticStatus.ERROR))
+OK, WARN, ERROR = DiagnosticStatus.OK, DiagnosticStatus.WARN, DiagnosticStatus.ERROR
 
 __all__ = ['StepTimer', 'status', 'array', 'OK', 'WARN', 'ERROR', 'LAG_WARN', 'PERIOD']

@@ -116,8 +116,8 @@ class PhysicsNode(Node):
     def _make_timer(self) -> None:
         if self.timer is not None:
             self.destroy_timer(self.timer)
-        period = 1.0 / (self.rate * self.rtf) if self.rtf > 0 else 1e-4
-        self.timer = self.create_timer(period, self.on_tick,
+        self.period = 1.0 / (self.rate * self.rtf) if self.rtf > 0 else 1e-4
+        self.timer = self.create_timer(self.period, self.on_tick,
                                        clock=Clock(clock_type=ClockType.STEADY_TIME))
 
     def on_parameters(self, params) -> SetParametersResult:
@@ -147,8 +147,7 @@ class PhysicsNode(Node):
             return
         t0 = time.perf_counter()
         self._step()
-        period = 1.0 / (self.rate * self.rtf) if self.rtf > 0 else 0.0
-        self.step_timer.add(time.perf_counter() - t0, period)
+        self.step_timer.add(time.perf_counter() - t0, self.period)
 
     def _step(self) -> None:
         try:
