@@ -17,17 +17,24 @@ def test_physics_and_recorder_report_on_diagnostics(nodes, probe, tmp_path):
     probe.create_subscription(DiagnosticArray, '/diagnostics', msgs.append, 10)
     nodes.start('recorder', output=str(tmp_path / 'bag'))
     nodes.start('physics', winch_mode='hold', real_time_factor=1.0, rate=50.0)
-    assert spin_until(probe, lambda: _latest(msgs, 'rescue_sim physics')[1].get('steps', '0')
-                      not in ('0',) and float(_latest(msgs, 'rescue_sim physics')[1].get(
-                          'real_time_factor', '0')) > 0.9, 60.0), nodes.log('physics')
+
+    def settled():
+        # The first one-second windows include the start-up (loading, discovery): wait for a
+        # window at real time, then the report must say OK with its figures.
+        kv = _latest(msgs, 'rescue_sim physics')[1]
+        return int(kv.get('steps', '0')) > 0 and abs(float(kv['real_time_factor']) - 1) < 0.05
+    assert spin_until(probe, settled, 60.0), nodes.log('physics')
     st, kv = _latest(msgs, 'rescue_sim physics')
     assert st.level == DiagnosticStatus.OK, st.message
     assert abs(float(kv['real_time_factor']) - 1.0) < 0.05
     assert 0 < float(kv['step_cost_p50_ms']) < 20.0          # a 50 Hz step in under its period
     assert float(kv['step_cost_p99_ms']) >= float(kv['step_cost_p50_ms'])
     assert int(kv['overruns']) <= int(kv['steps'])
-    assert spin_until(probe, lambda: int(_latest(msgs, 'rescue_sim recorder')[1].get(
-        'written', '0')) > 50, 30.0), nodes.log('recorder')
+
+    def recorded():
+        kv = _latest(msgs, 'rescue_sim recorder')[1]
+        return int(kv.get('written', '0')) > 50 and int(kv.get('written /sim/status', '0')) > 10
+    assert spin_until(probe, recorded, 30.0), nodes.log('recorder')
     st, kv = _latest(msgs, 'rescue_sim recorder')
     assert st.level == DiagnosticStatus.OK and kv['dropped'] == '0'
     assert int(kv['written /sim/status']) > 10

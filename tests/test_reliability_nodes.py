@@ -8,13 +8,20 @@ import yaml
 def test_diverging_state_publishes_fault_stays_up_and_resets(nodes, probe, tmp_path):
     from rescue_msgs.msg import SimStatus
     from rescue_sim.nodes.common import QOS
-    from std_srvs.srv import Trigger
+    from std_srvs.srv import SetBool, Trigger
     bad = tmp_path / 'diverge.yaml'
     bad.write_text(yaml.safe_dump({'integrator': 'verlet', 'step': 0.01,
                                    'sea': {'spectrum': 'calm'}}))
     status = []
-    probe.create_subscription(SimStatus, '/sim/status', status.append, QOS['reliable'])
-    phys = nodes.start('physics', scenario=str(bad), real_time_factor=4.0)
+    sub = probe.create_subscription(SimStatus, '/sim/status', status.append, QOS['reliable'])
+    # The state diverges at the first step and the fault is published once: start paused,
+    # and let it step only once the probe is matched (as wait_matched does for publishers).
+    phys = nodes.start('physics', scenario=str(bad), real_time_factor=4.0, autostart=False)
+    assert spin_until(probe, lambda: sub.get_publisher_count() > 0, 60.0), nodes.log('physics')
+    pause = probe.create_client(SetBool, '/physics/pause')
+    assert pause.wait_for_service(timeout_sec=10.0)
+    fut = pause.call_async(SetBool.Request(data=False))
+    assert spin_until(probe, fut.done, 10.0) and fut.result().success
     assert spin_until(probe, lambda: any(s.phase == 'fault' for s in status), 60.0), \
         nodes.log('physics')
     fault = next(s for s in status if s.phase == 'fault')
@@ -97,17 +104,29 @@ def test_params_file_and_out_of_range_parameter_updates(nodes, probe, tmp_path):
 
 
 def test_physics_restart_under_running_recorder_and_winch(nodes, probe, tmp_path):
+    from diagnostic_msgs.msg import DiagnosticArray
     from rescue_msgs.msg import SimStatus, WinchCommand
     from rescue_sim.bag import read_messages
     from rescue_sim.nodes.common import QOS
     out = tmp_path / 'restart'
     rec = nodes.start('recorder', output=str(out))
     nodes.start('winch')
-    status = []
+    status, diags = [], []
     probe.create_subscription(SimStatus, '/sim/status', status.append, QOS['reliable'])
+    probe.create_subscription(DiagnosticArray, '/diagnostics', diags.append, 10)
     op = probe.create_publisher(WinchCommand, '/winch/operator', QOS['reliable'])
     phys = nodes.start('physics', winch_mode='manual', real_time_factor=2.0)
     assert spin_until(probe, lambda: len(status) > 20, 60.0)
+
+    def recorded_status() -> int:
+        # The recorder's own count (its /diagnostics): it has matched the physics node.
+        for m in reversed(diags):
+            for st in m.status:
+                if st.name == 'rescue_sim recorder':
+                    return int({kv.key: kv.value for kv in st.values}.get(
+                        'written /sim/status', 0))
+        return 0
+    assert spin_until(probe, lambda: recorded_status() > 25, 60.0), nodes.log('recorder')
     assert wait_matched(probe, op)
     op.publish(WinchCommand(mode=WinchCommand.LOWER, speed=0.5))
     # Lowering at 0.5 m/s takes the boat to the water about 11 s after the command.
@@ -116,17 +135,18 @@ def test_physics_restart_under_running_recorder_and_winch(nodes, probe, tmp_path
     assert nodes.stop(phys) == 0
     n_before = len(status)
     spin_for(probe, 1.0)
+    first_run = recorded_status()
     nodes.start('physics', winch_mode='manual', real_time_factor=2.0)
     # The new physics starts at t = 0 and gets the winch's repeated setpoint: it lowers again.
     assert spin_until(probe, lambda: len(status) > n_before + 20
                       and status[-1].phase == 'lowering', 60.0), nodes.log('physics')
     assert min(s.sim_time for s in status[n_before:]) < status[n_before - 1].sim_time
-    spin_for(probe, 1.0)
+    # ... and the recorder has matched the new node too.
+    assert spin_until(probe, lambda: recorded_status() > first_run + 25, 60.0), \
+        nodes.log('recorder')
     assert nodes.stop(rec) == 0
     times = [m.sim_time for _, _, m in read_messages(out, ['/sim/status'])]
-    # The recorder kept going across the restart: the bag holds both runs. (How much of the
-    # first run it has depends on when its subscription matched the first physics node's
-    # publisher, which a loaded machine delays by a second or more.)
+    # The recorder kept going across the restart: the bag holds both runs.
     restart = next(i for i in range(1, len(times)) if times[i] < times[i - 1])
-    assert restart > 5 and len(times) - restart > 20
+    assert restart > 20 and len(times) - restart > 20
     assert times[restart - 1] > 5.0          # the first run was recorded up to its stop

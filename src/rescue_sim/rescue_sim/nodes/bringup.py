@@ -115,8 +115,9 @@ def run_in_process(names: list[str], ros_args: list[str], executor: str = 'split
     import threading
 
     import rclpy
-    from rclpy.executors import (ExternalShutdownException, MultiThreadedExecutor,
-                                 SingleThreadedExecutor)
+    from rclpy.executors import MultiThreadedExecutor, SingleThreadedExecutor
+
+    from .common import spin_until_shutdown
 
     from .physics_node import PhysicsNode
     from .recorder_node import RecorderNode
@@ -133,14 +134,14 @@ def run_in_process(names: list[str], ros_args: list[str], executor: str = 'split
         if executor == 'split' and 'physics' in nodes:
             own = SingleThreadedExecutor()
             own.add_node(nodes['physics'])
-            thread = threading.Thread(target=_spin_quietly, args=(own,), daemon=True,
+            thread = threading.Thread(target=spin_until_shutdown, args=(own,), daemon=True,
                                       name='physics')
             thread.start()
         for name, n in nodes.items():
             if not (executor == 'split' and name == 'physics'):
                 rest.add_node(n)
-        rest.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
+        spin_until_shutdown(rest)
+    except KeyboardInterrupt:
         pass
     finally:
         for n in nodes.values():
@@ -149,14 +150,6 @@ def run_in_process(names: list[str], ros_args: list[str], executor: str = 'split
         if thread is not None:
             thread.join(timeout=5.0)
     return 0
-
-
-def _spin_quietly(executor) -> None:
-    from rclpy.executors import ExternalShutdownException
-    try:
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
 
 
 if __name__ == '__main__':

@@ -5,7 +5,8 @@ import importlib
 
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 import rclpy
-from rclpy.executors import ExternalShutdownException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, qos_profile_sensor_data, QoSProfile,
                        ReliabilityPolicy)
 
@@ -52,14 +53,33 @@ def describe(text: str, *, lo: float | None = None, hi: float | None = None,
     return d
 
 
+def spin_until_shutdown(executor) -> None:
+    """
+    Spin an executor until Ctrl-C or SIGTERM.
+
+    A SIGTERM can shut the context down while the executor builds its next wait set; rclpy
+    then raises RCLError instead of ExternalShutdownException. On a context that is no
+    longer valid that is the same shutdown; on a valid one it is an error and is raised.
+    """
+    try:
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except _rclpy.RCLError:
+        if executor.context.ok():
+            raise
+
+
 def run_node(node_factory, args=None) -> int:
     """Init rclpy, spin one node, and exit 0 on Ctrl-C or SIGTERM."""
     rclpy.init(args=args)
     node = None
     try:
         node = node_factory()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        spin_until_shutdown(executor)
+    except KeyboardInterrupt:
         pass
     finally:
         if node is not None:

@@ -23,14 +23,14 @@ import rclpy
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.clock import Clock, ClockType
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.task import Future
 from rescue_msgs.action import LowerBoat
 from rescue_msgs.msg import ContactEvent, SimStatus, SlingState, WinchCommand
 from std_srvs.srv import Trigger
 
-from .common import describe, QOS
+from .common import describe, QOS, spin_until_shutdown
 from ..model import load_scenario, ScenarioError
 from ..resources import default_scenario_path
 
@@ -278,8 +278,8 @@ def main(args=None) -> int:
         node = WinchNode()
         executor = SingleThreadedExecutor()
         executor.add_node(node)
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
+        spin_until_shutdown(executor)
+    except KeyboardInterrupt:
         pass
     finally:
         if node is not None:
