@@ -39,8 +39,10 @@ def test_large_deflection_boom_hangs_still_from_its_static_equilibrium():
 def test_close_in_swing_with_the_default_boom_strikes_and_keeps_stepping():
     # At 0.2 boat widths the boom is short and stiff: its explicit stability bound is below
     # the Hertz contact sub-step, which used to blow the boom up at the switch to contact.
+    # The strike loads the wire past the brake's 1.5 x working load (it slips a few cm with
+    # the default); a brake three times as strong keeps the winch out of the picture.
     sc = _scenario(initial={'distance_boat_widths': 0.2, 'height_above_water': 2.0,
-                            'swing_angle': 0.3})
+                            'swing_angle': 0.3}, winch={'brake_factor': 3.0})
     sim = Simulation(sc)
     assert sim.dt_contact <= sim.stable_step()
     outs = sim.run(4.0)

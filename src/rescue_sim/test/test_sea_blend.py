@@ -9,7 +9,10 @@ from rescue_sim.resources import default_scenario_path
 
 def _scenario(**sea):
     sc = load_scenario(default_scenario_path())
-    return with_overrides(sc, {'winch': {'mode': 'hold'}, **({'sea': sea} if sea else {})})
+    # The 3 m beam sea swings the hanging boat past the brake's 1.5 x working load (it slips
+    # a few cm with the default); a brake three times as strong keeps the winch still.
+    return with_overrides(sc, {'winch': {'mode': 'hold', 'brake_factor': 3.0},
+                               **({'sea': sea} if sea else {})})
 
 
 def test_blended_sea_is_continuous_and_drops_the_old_sea_after_the_ramp():

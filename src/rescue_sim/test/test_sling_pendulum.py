@@ -86,15 +86,21 @@ def test_tension_never_negative():
     assert min(tensions) >= 0.0
 
 
-def test_hook_release_needs_the_water_unless_on_load_release():
-    from rescue_sim.model.winch import RELEASE
+def test_hook_release_needs_the_water_or_two_deliberate_actions_on_load():
+    from rescue_sim.model.winch import ARM_ON_LOAD, RELEASE
     _, sim = _hanging()
     ok, why = sim.command(RELEASE)
     assert not ok and 'not waterborne' in why
     assert sim.output().hooked and sim.output().hook_state == 'locked'
+    ok, why = sim.command(ARM_ON_LOAD)
+    assert not ok and 'winch.on_load_release is false' in why
     _, sim = _hanging({'winch': {'on_load_release': True}})
+    ok, why = sim.command(RELEASE)                  # the handle alone: refused
+    assert not ok and '/winch/arm_on_load' in why and sim.output().hooked
+    assert sim.command(ARM_ON_LOAD)[0] and sim.output().hook_state == 'override'
+    assert sim.output().safety_pin
     ok, why = sim.command(RELEASE)
-    assert ok and 'on load' in why
+    assert ok and 'on load' in why and not sim.output().safety_pin
     out = sim.advance(0.2)
     assert out.hook_state == 'released' and out.tension == 0.0
     assert out.boat_accel[2] == pytest.approx(-9.81, rel=1e-9)    # free fall in still air

@@ -17,7 +17,9 @@ Loads on the boat, all in this module, written once in :func:`hydro_kernel` (com
   1/2 rho C_L A |v|^2 sin 2 alpha);
 - wave inertia (Morison): (rho V_h + A) a_fluid on the horizontal, A_33 a_z vertically (the
   vertical Froude-Krylov part is already in the local-surface buoyancy);
-- water entry (von Karman): -dA/dt v_rel while the wetted added mass grows.
+- water entry (von Karman): -dA/dt v_rel while the wetted added mass grows;
+- propulsion: thrust T f_w (cos d, -sin d, 0) (boat frame) at the propeller, steering d > 0
+  turning the bow to port; the wetted fraction f_w stands for the propeller's immersion.
 
 Added mass is diagonal in the boat frame and scales with the wetted fraction f_w of the design
 draft (full at half the draft). Defaults (strip theory for a flat box of draft T): surge
@@ -37,6 +39,8 @@ from .constants import G, RHO_AIR, RHO_WATER
 from .rotations import cross_into
 from .waves import grid_phases, wave_eta, wave_point, WaveField
 
+#: The propeller input of a boat without thrust (Water.propeller).
+NO_THRUST = np.zeros(5)
 #: Dry-to-wet smoothing depth of the plan area [m].
 PLAN_WET_DEPTH = 0.05
 
@@ -149,11 +153,17 @@ class Water(NamedTuple):
     depth: float
     t: float
     max_eta: float
+    propeller: np.ndarray = np.zeros(5)   # thrust [N], steering [rad], position (3, boat)
 
 
 def kernel_inputs(hull, boat, waves, t, rho_w: float = RHO_WATER, rho_a: float = RHO_AIR,
-                  g: float = G) -> Water:
-    """Return the :class:`Water` of :func:`hydro_kernel` for this hull and sea at time t."""
+                  g: float = G, propeller: np.ndarray | None = None) -> Water:
+    """
+    Return the :class:`Water` of :func:`hydro_kernel` for this hull and sea at time t.
+
+    propeller (5): thrust [N], steering [rad] and the propeller's position (boat frame, from
+    the CG); None = no thrust.
+    """
     key = (id(boat), rho_w, rho_a, g)
     if getattr(hull, '_kernel_key', None) != key:
         hull._geo = np.concatenate([[hull.keel_z, hull.height, hull.length, hull.beam,
@@ -164,7 +174,8 @@ def kernel_inputs(hull, boat, waves, t, rho_w: float = RHO_WATER, rho_a: float =
                                rho_w * boat.lift_coefficient, rho_w, g, PLAN_WET_DEPTH])
         hull._kernel_key = key
     return Water(hull.columns, hull.area, hull._geo, hull._coef, *waves.kernel_arrays(t),
-                 float(waves.depth), float(t), float(waves.max_elevation()))
+                 float(waves.depth), float(t), float(waves.max_elevation()),
+                 NO_THRUST if propeller is None else propeller)
 
 
 def loads_from_array(out: np.ndarray) -> HydroLoads:
@@ -185,7 +196,7 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
     out (16): force (3, world), torque (3, boat), added mass (6), buoyancy, volume,
     keel clearance, wetted fraction. ``amp`` already carries the ramp.
     """
-    cols, area, geo, coef, amp, omega, kx, ky, k, cb, sb, phase, depth, t, max_eta = water
+    cols, area, geo, coef, amp, omega, kx, ky, k, cb, sb, phase, depth, t, max_eta, prop = water
     nc = area.shape[0]
     keel_z, height, length, beam, draft = geo[0], geo[1], geo[2], geo[3], geo[4]
     a_x, a_y, a_z = geo[5], geo[6], geo[7]
@@ -350,6 +361,16 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
                 for r in range(3):
                     ent[r] = geo[8 + r] * df_w * vrb[r]
                 force -= rot @ ent
+    if prop[0] != 0.0 and f_w > 0.0:
+        fp = np.empty(3)
+        fp[0] = prop[0] * f_w * math.cos(prop[1])
+        fp[1] = -prop[0] * f_w * math.sin(prop[1])
+        fp[2] = 0.0
+        for r in range(3):
+            force[r] += rot[r, 0] * fp[0] + rot[r, 1] * fp[1]
+        cross_into(prop[2:5], fp, wxc)
+        for r in range(3):
+            torque_b[r] += wxc[r]
     tw = rot.T @ torque_w
     for r in range(3):
         out[r] = force[r]

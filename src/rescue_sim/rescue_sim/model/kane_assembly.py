@@ -76,6 +76,26 @@ class Evaluation:
         """Vertical buoyancy [N]."""
         return self.hydro.buoyancy
 
+    @property
+    def keel_clearance(self) -> float:
+        """Keel above the local water surface [m]."""
+        return self.hydro.keel_clearance
+
+    @property
+    def tension(self) -> float:
+        """Wire tension [N]."""
+        return self.sling.tension
+
+    @property
+    def wire_length(self) -> float:
+        """Tip-to-hook distance [m]."""
+        return self.sling.length
+
+    @property
+    def wire_rate(self) -> float:
+        """Rate of the tip-to-hook distance [m/s]."""
+        return self.sling.rate
+
 
 def gyroscopic(omega_b: np.ndarray, inertia: np.ndarray) -> np.ndarray:
     """Velocity-dependent inertia terms of the boat's rotation: w x (I w) (boat frame)."""
@@ -146,6 +166,9 @@ class LaunchSystem:
         self.nq = 7 + 3 * self.n_nodes
         self.nu = 6 + 3 * self.n_nodes
         self.damping = True      # structural and wire damping (tests switch it off)
+        #: The boat's propeller now: thrust [N], steering [rad], position (3, boat frame);
+        #: the launch controller sets it (propulsion module), boat.hydro_kernel applies it.
+        self.propeller = np.zeros(5)
         self._params: np.ndarray | None = None
 
     # -- layout ------------------------------------------------------------------------
@@ -197,7 +220,7 @@ class LaunchSystem:
         a_slow = np.empty(6)
         nodes, v_nodes = np.ascontiguousarray(nodes), np.ascontiguousarray(v_nodes)
         slow_loads(r_g, quat, v_g, w_b, kernel_inputs(self.hull, self.boat_cfg, self.waves, t,
-                                                      g=self.g),
+                                                      g=self.g, propeller=self.propeller),
                    self.mass, self.inertia, hydro_out, a_slow, m_t, m_t_inv, i_tot)
         root = self._root_rows(ship)
         p = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, i_tot)

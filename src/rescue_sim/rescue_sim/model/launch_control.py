@@ -1,74 +1,183 @@
 """
-The launch controller: winch, hook and phases, apart from the stepping.
+The launch controller: winch, release gear, propulsion, faults and phases, apart from the stepping.
 
-Phases: ``hanging`` (winch holding), ``lowering``, ``waterborne`` (buoyancy carries
-``winch.waterborne_fraction`` of the weight, the hook's hydrostatic interlock is satisfied),
-``released``; the Simulation adds ``fault``. The autopilot (``winch.mode: autopilot``) starts
-lowering after ``winch.start_delay`` and releases when waterborne (``winch.release``).
+Phases: ``hanging`` (winch holding), ``lowering``, ``waterborne`` (the hydrostatic interlock
+reads waterborne), ``released``; the Simulation adds ``fault``. The autopilot
+(``winch.mode: autopilot``) starts lowering after ``winch.start_delay`` and releases when the
+interlock reads waterborne (``winch.release``); with ``boat.propulsion.autopilot`` it then
+drives away. The instructor's faults (faults module) act through the machines: the drum's
+DrumFaults, the gear's interlock and jam, a premature opening, the engine; each consequence
+is logged as an instructor event.
 """
 from __future__ import annotations
 
-from .winch import CommandError, HOLD, Hook, LOWER, RELEASE, Winch
+import math
+
+from .faults import check_fault, FaultBook, FaultError
+from .propulsion import Propulsion
+from .release_gear import ReleaseGear
+from .winch import ARM_ON_LOAD, CommandError, HOLD, LEVER, LOWER, RELEASE, Winch
 
 
 class LaunchControl:
     """
-    Winch and hook of one launch, their commands and the phase they put the launch in.
+    Winch, release gear, engine and faults of one launch, their commands and the phase.
 
     Parameters
     ----------
     scenario : Scenario
-        The launch scenario (``winch`` block, lowering speed).
+        The launch scenario (``winch``, ``boat.propulsion`` and ``faults``).
     payout : float
         Wire paid out at the start [m].
     weight : float
         The boat's weight [N] (the interlock's reference).
+    tension : callable
+        The wire law T(length, rate, l0, l0_rate) [N] for the drum (winch.Winch).
 
     """
 
-    def __init__(self, scenario, payout: float, weight: float):
+    def __init__(self, scenario, payout: float, weight: float, tension):
         self.sc = scenario
         self.weight = weight
-        self.winch = Winch(scenario.winch, payout, scenario.lowering_speed())
-        self.hook = Hook(scenario.winch)
+        self.winch = Winch(scenario.winch, payout, scenario.lowering_speed(),
+                           scenario.working_load(), tension)
+        self.gear = ReleaseGear(scenario.winch)
+        self.engine = Propulsion(scenario.boat.propulsion, scenario.outboard())
+        self.faults = FaultBook(check_fault(f.type, f.severity, f.duration, f.at,
+                                            f'faults[{i}].')
+                                for i, f in enumerate(scenario.faults))
         self.lowering_started = False
+        self.keel = math.inf            # keel above the water at the last update [m]
+        self.tension = 0.0
+        self._snag_peak = 0.0
+        self._slip_logged = False
+        self._fall_from: float | None = None
+        self._t = 0.0                   # the time of the step being taken [s]
 
-    def autopilot(self, t: float) -> bool:
-        """Run the autopilot at time t; return True when it released the hook."""
+    @property
+    def hook(self) -> ReleaseGear:
+        """Return the release gear (the hook and its interlock)."""
+        return self.gear
+
+    # -- before each step ----------------------------------------------------------------
+    def before_step(self, t: float) -> bool:
+        """Apply the faults and the autopilot at time t; return True when the hook opened."""
+        self._t = t
+        opened = self._apply_faults(t)
         w = self.sc.winch
-        if w.mode != 'autopilot' or self.hook.released:
-            return False
-        if not self.lowering_started and t >= w.start_delay:
-            self.winch.command(LOWER, self.sc.lowering_speed())
-            self.lowering_started = True
-        if self.hook.waterborne and w.release == 'when_waterborne':
-            done, _ = self.hook.release()
-            if done:
-                self.winch.command(HOLD)
-                return True
-        return False
+        if w.mode == 'autopilot' and not self.gear.released:
+            if not self.lowering_started and t >= w.start_delay:
+                self.winch.command(LOWER, self.sc.lowering_speed())
+                self.lowering_started = True
+            if self.gear.waterborne and w.release == 'when_waterborne':
+                done, why = self._release(t)
+                if done:
+                    self.winch.command(HOLD)
+                    opened = True
+        return opened
 
-    def update(self, buoyancy: float) -> str:
-        """Set the interlock from the buoyancy [N] and return the phase it gives."""
-        self.hook.waterborne = buoyancy >= self.sc.winch.waterborne_fraction * self.weight
-        if self.hook.released:
+    def _apply_faults(self, t: float) -> bool:
+        book = self.faults
+        opened = False
+        for f in book.update(t):
+            if f.type == 'premature_release' and not self.gear.released:
+                self.gear.open_on_load()
+                self._opened_on_load(t, 'premature release')
+                opened = True
+            if f.type == 'wire_snag':
+                self._snag_peak = self.tension
+                book.log(t, 'consequence', f.type, f'drum blocked at {t:.2f} s while paying '
+                         f'out at {self.winch.speed:.2f} m/s')
+        self._set_machines(book.active(t))
+        return opened
+
+    def _set_machines(self, active: dict[str, float]) -> None:
+        d = self.winch.faults
+        was_blocked = d.blocked
+        d.brake_scale = 0.0 if 'brake_failure' in active else 1.0 - active.get('brake_slip', 0.0)
+        d.governor = 'governor_failure' not in active
+        d.motor = 'power_loss' not in active
+        d.blocked = 'wire_snag' in active
+        if was_blocked and not d.blocked:
+            self.faults.log(self._t, 'consequence', 'wire_snag',
+                            f'snag over: peak wire tension {self._snag_peak / 1e3:.1f} kN '
+                            f"({self._snag_peak / self.weight:.2f} x the boat's weight)")
+        self.gear.interlock_fault = 'interlock_failure' in active
+        self.gear.jammed = 'hook_fails_to_open' in active
+        self.engine.failed = 'engine_failure' in active
+
+    def _opened_on_load(self, t: float, why: str) -> None:
+        self._fall_from = self.keel
+        self.faults.log(t, 'consequence', 'premature_release' if why == 'premature release'
+                        else 'interlock_failure',
+                        f'hook opened on load at {t:.2f} s, keel {self.keel:.1f} m above '
+                        f'water ({why})')
+
+    def _release(self, t: float) -> tuple[bool, str]:
+        afloat = self.gear.afloat
+        done, why = self.gear.release()
+        if done and not afloat and not self.gear.override and self.gear.interlock_fault:
+            self._opened_on_load(t, 'the interlock read waterborne')
+        elif not done and self.gear.jammed:
+            self.faults.log(t, 'consequence', 'hook_fails_to_open',
+                            f'release handle operated at {t:.2f} s: the hook did not open')
+        return done, why
+
+    # -- the step ----------------------------------------------------------------------
+    def advance(self, t: float, dt: float, length: float, rate: float) -> float:
+        """Move the drum and the engine over dt; return the mean payout speed [m/s]."""
+        self._t = t
+        speed = self.winch.advance(dt, length, rate, not self.gear.released)
+        self.engine.advance(dt)
+        if self.winch.loads.slipping and not self._slip_logged and self.winch.speed > 0 \
+                and self.winch.faults.brake_scale < 1.0:
+            self._slip_logged = True
+            self.faults.log(t, 'consequence', 'brake_failure' if self.winch.faults.brake_scale
+                            == 0.0 else 'brake_slip',
+                            f'brake not holding at {t:.2f} s: drum running out at '
+                            f'{self.winch.speed:.2f} m/s')
+        return speed
+
+    def update(self, t: float, buoyancy: float, keel: float, tension: float) -> str:
+        """Let the interlock read the buoyancy [N]; note keel [m] and tension [N]; phase."""
+        self.gear.sense(buoyancy, self.weight)
+        self.keel, self.tension = keel, tension
+        if self.winch.faults.blocked:
+            self._snag_peak = max(self._snag_peak, tension)
+        if self._fall_from is not None and keel <= 0.0:
+            self.faults.log(t, 'consequence', '', f'boat struck the water at {t:.2f} s after '
+                            f'a fall of {self._fall_from:.1f} m')
+            self._fall_from = None
+        if self.gear.released:
             return 'released'
-        if self.hook.waterborne:
+        if self.gear.waterborne:
             return 'waterborne'
         if self.winch.speed > 1e-9 or self.winch.mode == LOWER:
             return 'lowering'
         return 'hanging'
 
-    def command(self, mode: int, speed: float | None = None) -> tuple[bool, str, bool]:
+    def drive(self, yaw: float, ship_yaw: float) -> None:
+        """Run the propulsion autopilot once the boat is released (if configured)."""
+        if self.gear.released and self.sc.boat.propulsion.autopilot:
+            self.engine.autopilot(yaw, ship_yaw)
+
+    # -- commands ----------------------------------------------------------------------
+    def command(self, mode: int, speed: float | None = None,
+                t: float = 0.0) -> tuple[bool, str, bool]:
         """
-        Apply a WinchCommand (HOLD, LOWER, HOIST, RELEASE).
+        Apply a WinchCommand (HOLD, LOWER, HOIST, RELEASE, ARM_ON_LOAD).
 
         Return (accepted, reason, released): released is True when the hook opened.
         """
         if mode == RELEASE:
-            done, why = self.hook.release()
+            done, why = self._release(t)
             return done, why, done
-        if self.hook.released and mode == LOWER:
+        if mode == ARM_ON_LOAD:
+            done, why = self.gear.arm_on_load()
+            if done:
+                self.faults.log(t, 'action', '', f'on-load override armed at {t:.2f} s')
+            return done, why, False
+        if self.gear.released and mode == LOWER:
             return False, 'refused: hook released', False
         try:
             self.winch.command(mode, speed)
@@ -77,6 +186,28 @@ class LaunchControl:
         self.lowering_started = True
         name = ('hold', 'lower', 'hoist')[mode]
         return True, f'winch {name} at {abs(self.winch.target):.3f} m/s', False
+
+    def brake_lever(self, lever: float) -> tuple[bool, str]:
+        """Put the brake lever at ``lever`` (0 applied .. 1 lifted); return (accepted, why)."""
+        try:
+            self.winch.set_lever(lever)
+        except CommandError as exc:
+            return False, str(exc)
+        self.lowering_started = True
+        return True, f'brake lever at {lever:.2f}'
+
+    def inject(self, t: float, type_: str, severity: float, duration: float) -> tuple[bool, str]:
+        """Inject a fault now (duration <= 0: until cleared); return (accepted, message)."""
+        try:
+            f = self.faults.inject(t, type_, severity, duration)
+        except FaultError as exc:
+            return False, str(exc)
+        return True, f'{f.type} injected at {t:.2f} s'
+
+    @property
+    def lever_mode(self) -> bool:
+        """Return True while a trainee holds the brake lever."""
+        return self.winch.mode == LEVER
 
 
 __all__ = ['LaunchControl']

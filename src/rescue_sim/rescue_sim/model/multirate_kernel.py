@@ -159,5 +159,25 @@ class Carry:
         """Vertical buoyancy [N] at the end of the last step."""
         return float(self.hydro[12])
 
+    @property
+    def keel_clearance(self) -> float:
+        """Keel above the local water surface [m] at the end of the last step."""
+        return float(self.hydro[14])
+
+    @property
+    def tension(self) -> float:
+        """Wire tension [N] at the end of the last step."""
+        return float(self.end[6])
+
+    @property
+    def wire_length(self) -> float:
+        """Tip-to-hook distance [m] at the end of the last step."""
+        return float(self.end[7])
+
+    @property
+    def wire_rate(self) -> float:
+        """Rate of the tip-to-hook distance [m/s] at the end of the last step."""
+        return float(self.end[8])
+
 
 __all__ = ['multirate_step', 'root_rows', 'Carry', 'CarryArrays', 'ChainState']

@@ -122,6 +122,24 @@ class ShipConfig:
 
 
 @dataclass
+class PropulsionConfig:
+    """The boat's engine after the release: thrust, steering, lag, autopilot."""
+
+    max_thrust: float = _p(4000.0, 'largest propeller thrust [N] (ahead; astern is the same)',
+                           lo=0.0, hi=1.0e6)
+    max_steering: float = _p(0.6, 'largest steering angle [rad], + turns the bow to port',
+                             lo=0.0, hi=1.5)
+    thrust_lag: float = _p(1.0, 'first-order lag of the thrust behind the throttle [s]',
+                           lo=0.0, hi=60.0)
+    position: list[float] = _p([-2.2, 0.0, -0.3], 'propeller position, boat frame from the '
+                               'CG [m]', length=3)
+    autopilot: bool = _p(False, 'after the release, drive away: full throttle, heading '
+                         "away from the ship's side")
+    away_heading: float = _p(0.5, "autopilot: heading off the ship's [rad], turned away "
+                             'from the side', lo=0.0, hi=1.5)
+
+
+@dataclass
 class BoatConfig:
     """The rescue boat (Table 1)."""
 
@@ -146,6 +164,7 @@ class BoatConfig:
                                            'estimates (boat.py)', lo=0.0, length=6)
     hull_columns: list[int] = _p([6, 4], 'Gauss columns along x and y for buoyancy and drag',
                                  lo=1, hi=64, length=2)
+    propulsion: PropulsionConfig = field(default_factory=PropulsionConfig)
 
 
 @dataclass
@@ -216,9 +235,26 @@ class WinchConfig:
                             lo=0.0, hi=600.0)
     release: str = _p('when_waterborne', 'when_waterborne | manual | never',
                       choices=('when_waterborne', 'manual', 'never'))
-    on_load_release: bool = _p(False, 'allow release while not waterborne')
-    waterborne_fraction: float = _p(0.8, 'buoyancy / weight at which the boat counts as '
-                                    'waterborne [-]', lo=0.05, hi=1.5)
+    on_load_release: bool = _p(False, 'the release gear has an on-load override '
+                               '(/winch/arm_on_load, then the release)')
+    waterborne_fraction: float = _p(0.8, 'buoyancy / weight at which the hydrostatic '
+                                    'interlock reads waterborne [-]', lo=0.05, hi=1.5)
+    drum_radius: float = _p(0.25, 'drum radius to the wire [m]', lo=0.02, hi=5.0)
+    drum_inertia: float = _p(12.0, 'drum, gears and motor referred to the drum [kg m^2]',
+                             lo=0.0, hi=1.0e5, lo_open=True)
+    working_load: Optional[float] = _p(None, "working load [N]; null = the boat's weight",
+                                       lo=0.0, hi=1.0e7, lo_open=True)
+    brake_factor: float = _p(1.5, 'brake holding capacity / working load [-] (the static '
+                             'brake test: 1.5)', lo=0.0, hi=5.0)
+    governor_speed: Optional[float] = _p(None, 'lowering speed the centrifugal governor holds '
+                                         'the working load at [m/s]; null = max_speed',
+                                         lo=0.01, hi=5.0)
+    governor_engage: float = _p(0.7, 'speed at which the governor shoes touch / '
+                                'governor_speed [-]', lo=0.0, hi=0.99)
+    motor_torque: Optional[float] = _p(None, 'hoist motor torque at the drum [N m]; null = '
+                                       '1.25 working load x drum_radius', lo=0.0, hi=1.0e7)
+    motor_speed: Optional[float] = _p(None, 'hoist motor top wire speed [m/s]; null = '
+                                      'hoist_speed', lo=0.01, hi=5.0)
 
 
 @dataclass
@@ -253,6 +289,20 @@ class SafetyConfig:
 
 
 @dataclass
+class FaultConfig:
+    """One instructor's fault of a headless run (faults module: the types)."""
+
+    type: str = _p('brake_slip', 'fault type (README table)', choices=(  # noqa: A003
+        'brake_slip', 'brake_failure', 'governor_failure', 'wire_snag', 'power_loss',
+        'hook_fails_to_open', 'premature_release', 'interlock_failure', 'engine_failure'))
+    at: float = _p(0.0, 'start [s]', lo=0.0, hi=1.0e5)
+    duration: Optional[float] = _p(None, 'how long it acts [s]; null = to the end',
+                                   lo=0.0, hi=1.0e5, lo_open=True)
+    severity: float = _p(1.0, 'severity [0..1] (brake_slip: the lost fraction)', lo=0.0,
+                         hi=1.0)
+
+
+@dataclass
 class Scenario:
     """A whole launch scenario."""
 
@@ -276,6 +326,8 @@ class Scenario:
     winch: WinchConfig = field(default_factory=WinchConfig)
     contact: ContactConfig = field(default_factory=ContactConfig)
     safety: SafetyConfig = field(default_factory=SafetyConfig)
+    faults: list[FaultConfig] = _p([], "the instructor's faults of the run: a list of "
+                                   '{type, at, duration, severity}')
 
     # -- derived quantities, one place each ------------------------------------------
     def ship_displacement(self) -> float:
@@ -330,6 +382,11 @@ class Scenario:
             return self.sling.length
         hook_z = self.initial.height_above_water + self.boat_kg() + self.boat.hook_offset
         return self.davit_head_height() - hook_z
+
+    def working_load(self) -> float:
+        """Return the winch's working load [N]: given, or the boat's weight."""
+        w = self.winch.working_load
+        return w if w is not None else self.boat.mass * G
 
     def lowering_speed(self) -> float:
         """Return the lowering speed [m/s]: given, or the LSA Code 6.1.2 minimum."""
@@ -560,7 +617,8 @@ def with_overrides(sc: Scenario, overrides: dict) -> Scenario:
 
 
 __all__ = ['Scenario', 'SeaConfig', 'ShipConfig', 'BoatConfig', 'InitialConfig', 'BoomConfig',
-           'SlingConfig', 'WinchConfig', 'ContactConfig', 'SafetyConfig', 'ScenarioError',
+           'SlingConfig', 'WinchConfig', 'ContactConfig', 'SafetyConfig', 'FaultConfig',
+           'PropulsionConfig', 'ScenarioError',
            'load_scenario', 'yaml_load',
            'scenario_from_dict', 'scenario_to_dict', 'with_overrides', 'SEA_STATE_TABLE', 'G']
 
@@ -585,6 +643,7 @@ def schema_markdown() -> str:
             meta = f.metadata
             default = f.default if f.default is not dataclasses.MISSING else f.default_factory()
             if dataclasses.is_dataclass(default):
+                out += rows(type(default), f'{prefix}{f.name}.')
                 continue
             rng = []
             if meta.get('choices'):
@@ -598,9 +657,5 @@ def schema_markdown() -> str:
         return out
     lines += ['| key | default | meaning | valid |', '|---|---|---|---|']
     lines += rows(Scenario, '')
-    for f in dataclasses.fields(Scenario):
-        if f.default_factory is not dataclasses.MISSING:
-            sub = f.default_factory()
-            if dataclasses.is_dataclass(sub):
-                lines += rows(type(sub), f'{f.name}.')
+    lines += rows(FaultConfig, 'faults[i].')
     return '\n'.join(lines) + '\n'

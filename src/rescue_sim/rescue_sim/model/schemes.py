@@ -154,14 +154,16 @@ class MultiRate(Scheme):
         q1, u1 = q.copy(), u.copy()
         rg, quat, x, vg, wb, v = sys.split(q1, u1)
         if not c.slow_valid:
-            water = kernel_inputs(sys.hull, sys.boat_cfg, sys.waves, t, g=sys.g)
+            water = kernel_inputs(sys.hull, sys.boat_cfg, sys.waves, t, g=sys.g,
+                                  propeller=sys.propeller)
             slow_loads(rg, quat, vg, wb, water, sys.mass, sys.inertia, c.hydro, c.a, c.m_t,
                        c.m_t_inv, c.i_tot)
             st = sys.ship.state(t)
             c.ship[0], c.ship_rot[0] = st.rows(), st.rotation
             c.slow_valid = True
         params = sys.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, c.i_tot)
-        water = kernel_inputs(sys.hull, sys.boat_cfg, sys.waves, t + dt, g=sys.g)
+        water = kernel_inputs(sys.hull, sys.boat_cfg, sys.waves, t + dt, g=sys.g,
+                              propeller=sys.propeller)
         ok = multirate_step(dt, n_sub, ChainState(rg, quat, x, vg, wb, v), params,
                             sys.ship.kernel_arrays(t + dt), sys.root_ship, sys.tangent_ship,
                             water, sys.mass, sys.inertia, c.arrays)

@@ -23,10 +23,12 @@ from .contact import contact_substep, ContactEvent, ContactTracker
 from .initial_state import hanging_start
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
 from .launch_control import LaunchControl
+from .release_gear import ReleaseGear
 from .rotations import quat_from_euler, quat_to_matrix
 from .schemes import create_schemes, stable_step
 from .sea import Sea
-from .winch import HOIST, HOLD, Hook, LOWER, RELEASE, Winch
+from .sling import axial_tension
+from .winch import ARM_ON_LOAD, HOIST, HOLD, LOWER, MODE_NAMES, RELEASE, Winch
 
 LOG = logging.getLogger(__name__)
 
@@ -63,6 +65,20 @@ class Output:
     slack: bool
     hooked: bool
     hook_state: str
+    interlock_waterborne: bool        # what the hydrostatic interlock reads
+    override_armed: bool
+    safety_pin: bool                  # the release handle's pin still in
+    winch_mode: str
+    drum_speed: float                 # [rad/s], + paying out
+    brake_lever: float                # 0 applied .. 1 lifted
+    brake_torque: float               # [N m] friction on the drum, + holding the load
+    governor_torque: float            # [N m]
+    motor_torque: float               # [N m], + hoisting
+    governor_active: bool
+    motor_on: bool
+    active_faults: list
+    thrust: float                     # [N]
+    steering: float                   # [rad]
     buoyancy: float
     keel_clearance: float
     clearance: float                  # boat's side to ship's side [m]
@@ -144,8 +160,11 @@ class Simulation:
         self._active = None
         self.s = _State()
         self.s.q, self.s.u, payout = hanging_start(self.sc, self.system)
-        self.control = LaunchControl(sc, payout, self.system.mass * self.system.g)
+        self.control = LaunchControl(sc, payout, self.system.mass * self.system.g,
+                                     self._tension_law())
+        self.system.propeller = self.control.engine.propeller
         self.last: Evaluation = self.system.evaluate(0.0, self.s.q, self.s.u, self._inputs(0.0))
+        self._wire = (self.last.wire_length, self.last.wire_rate)
         self._gap, self._rate = self._contact_gaps(self.last)
         self._gap_due = 0.0
         if self._gap.size and np.any(self._gap < 0):
@@ -169,6 +188,15 @@ class Simulation:
         self.last = self.system.evaluate(self.s.t, q, u, self._inputs(self.s.t))
         self._gap, self._rate = self._contact_gaps(self.last)
         self._gap_due = self.s.t
+
+    def _tension_law(self):
+        """Return T(length, rate, l0, l0_rate) of this wire (sling.axial_tension)."""
+        sl, damping = self.system.sling, self.system.damping
+        zc = 2 * sl.zeta * math.sqrt(sl.boat_mass)
+
+        def tension(length: float, rate: float, l0: float, l0_rate: float) -> float:
+            return axial_tension(length, rate, l0, l0_rate, sl.ea, zc, damping)
+        return tension
 
     # -- stepping ------------------------------------------------------------------------
     @property
@@ -243,13 +271,18 @@ class Simulation:
                 scheme.reset()
                 self._active = scheme
             base = self.dt_contact if fine else scheme.step_size
+            if self.winch.loads.slipping:         # the drum bounces against the boat
+                base = min(base, self.winch.stable_step(
+                    self.system.sling.stiffness(self.winch.payout), self.system.mass))
             remaining = t_end - s.t
             n = max(1, math.ceil(remaining / base - 1e-9))
             dt = remaining / n
-            if self.control.autopilot(s.t):
+            if self.control.before_step(s.t):
                 self._reset_schemes()
+            if self.hook.released and self.sc.boat.propulsion.autopilot:
+                self.control.drive(self._yaw(s.q), float(self.last.ship.euler[2]))
             p_start = self.winch.payout
-            speed = self.winch.advance(dt)
+            speed = self.control.advance(s.t, dt, *self._wire)
             r = Inputs(p_start, speed, not self.hook.released, self.tracker.delta_max.copy(),
                        t_ref=s.t)
             try:
@@ -263,6 +296,7 @@ class Simulation:
             s.t += dt
             s.steps += 1
             s.q, s.u = q, u
+            self._wire = (ev.wire_length, ev.wire_rate)
             if not scheme.resolves_contact:
                 full = False
                 # (after the last step of the interval the gaps are refreshed below anyway)
@@ -280,7 +314,7 @@ class Simulation:
                     if fine or self.tracker.any_active():
                         self.accel_samples.append(AccelSample(s.t, ev.udot[0:3].copy()))
             s.min_clearance = min(s.min_clearance, self._clearance_of(self._gap))
-            s.phase = self.control.update(ev.buoyancy)
+            s.phase = self.control.update(s.t, ev.buoyancy, ev.keel_clearance, ev.tension)
         if not full:
             self.last = self.free.outputs(s.t, s.q, s.u, self._inputs(s.t))
             if self._gap.size:
@@ -318,18 +352,55 @@ class Simulation:
         return self.control.winch
 
     @property
-    def hook(self) -> Hook:
-        """Return the launch controller's release hook."""
-        return self.control.hook
+    def hook(self) -> ReleaseGear:
+        """Return the launch controller's release gear (hook, interlock, override)."""
+        return self.control.gear
+
+    @staticmethod
+    def _yaw(q: np.ndarray) -> float:
+        w, x, y, z = q[3:7]
+        return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
 
     def command(self, mode: int, speed: float | None = None) -> tuple[bool, str]:
-        """Apply a WinchCommand (HOLD, LOWER, HOIST, RELEASE); return (accepted, reason)."""
+        """
+        Apply a WinchCommand (HOLD, LOWER, HOIST, RELEASE, ARM_ON_LOAD).
+
+        Return (accepted, reason).
+        """
         if self.s.fault:
             return False, f'refused: simulation in fault ({self.s.fault})'
-        accepted, why, released = self.control.command(mode, speed)
+        accepted, why, released = self.control.command(mode, speed, self.s.t)
         if released:
             self._reset_schemes()
         return accepted, why
+
+    def brake_lever(self, lever: float) -> tuple[bool, str]:
+        """Put the winch's brake lever at ``lever`` (0 applied .. 1 lifted)."""
+        if self.s.fault:
+            return False, f'refused: simulation in fault ({self.s.fault})'
+        return self.control.brake_lever(lever)
+
+    def helm(self, throttle: float, steering: float) -> tuple[bool, str]:
+        """Take a helm command: throttle in [-1, 1], steering [rad] (+ bow to port)."""
+        from .propulsion import HelmError
+        try:
+            self.control.engine.helm(throttle, steering)
+        except HelmError as exc:
+            return False, str(exc)
+        return True, f'helm: throttle {throttle:+.2f}, steering {steering:+.2f} rad'
+
+    def inject_fault(self, type_: str, severity: float = 1.0,
+                     duration: float = 0.0) -> tuple[bool, str]:
+        """Inject an instructor's fault now (duration <= 0: until cleared)."""
+        return self.control.inject(self.s.t, type_, severity, duration)
+
+    def clear_faults(self) -> int:
+        """End every fault acting now; return how many there were."""
+        return self.control.faults.clear(self.s.t)
+
+    def take_instructor_events(self) -> list:
+        """Return and clear the instructor events (faults.InstructorEvent) since last call."""
+        return self.control.faults.take_events()
 
     def set_sea(self, sea: Sea, ramp_time: float = 0.0) -> None:
         """Blend a new sea in over ``ramp_time`` [s] from now (linear superposition)."""
@@ -347,7 +418,7 @@ class Simulation:
     # -- outputs -------------------------------------------------------------------------
     def output(self) -> Output:
         """Return the state now, as plain arrays."""
-        s, ev, sysm = self.s, self.last, self.system
+        s, ev, sysm, w = self.s, self.last, self.system, self.winch
         r_g, quat, _, v_g, w_b, _ = sysm.split(s.q, s.u)
         rot = quat_to_matrix(quat)
         ship = ev.ship
@@ -362,6 +433,15 @@ class Simulation:
             payout=self.winch.payout, payout_speed=self.winch.speed,
             sling_length=ev.sling.length, tension=ev.sling.tension, slack=ev.sling.slack,
             hooked=not self.hook.released, hook_state=self.hook.state,
+            interlock_waterborne=self.hook.waterborne, override_armed=self.hook.override,
+            safety_pin=self.hook.pin_in, winch_mode=MODE_NAMES[w.mode],
+            drum_speed=w.speed / w.radius, brake_lever=w.lever if self.control.lever_mode
+            else (1.0 if w.mode == HOIST and w.faults.motor else 0.0),
+            brake_torque=w.loads.brake * w.radius, governor_torque=w.loads.governor * w.radius,
+            motor_torque=-w.loads.motor * w.radius, governor_active=w.governor_active,
+            motor_on=w.mode == HOIST and w.faults.motor,
+            active_faults=sorted(self.control.faults.active(s.t)),
+            thrust=self.control.engine.thrust, steering=self.control.engine.steering,
             buoyancy=ev.hydro.buoyancy, keel_clearance=ev.hydro.keel_clearance,
             clearance=self._clearance_of(self._gap), contacts=self.tracker.count,
             max_contact_force=self.tracker.max_force, min_clearance=s.min_clearance,
@@ -379,4 +459,4 @@ class Simulation:
 
 
 __all__ = ['Simulation', 'Output', 'AccelSample', 'SimulationFault', 'HOLD', 'LOWER', 'HOIST',
-           'RELEASE']
+           'RELEASE', 'ARM_ON_LOAD']

@@ -58,6 +58,24 @@ class Sling:
 
 
 @njit(cache=True)
+def axial_tension(length, rate, l0, l0_rate, ea, zc, damping):
+    """
+    Return the tension [N] of the module doc: T = EA/l0 (l - l0) + c (dl/dt - dl0/dt), >= 0.
+
+    length, rate: tip-to-hook distance [m] and its rate [m/s]; l0, l0_rate: the unstretched
+    length paid out and the payout speed; ea, zc: params EA_WIRE, ZC_WIRE; damping: on/off.
+    """
+    if length <= l0:
+        return 0.0
+    kw = ea / l0
+    tension = kw * (length - l0)
+    if damping and zc > 0:
+        # The damper acts on the strain rate d/dt (l - l0).
+        tension += zc * math.sqrt(kw) * (rate - l0_rate)
+    return max(tension, 0.0)
+
+
+@njit(cache=True)
 def wire_force(s, rg, rot, x_tip, vg, wb, v_tip, p, ev):
     """
     Return the wire's (tension, length, rate) between the boom tip and the hook (module doc).
@@ -82,15 +100,10 @@ def wire_force(s, rg, rot, x_tip, vg, wb, v_tip, p, ev):
     for r in range(3):
         vh = vg[r] + rot[r, 0] * w0 + rot[r, 1] * w1 + rot[r, 2] * w2
         rate += ev[r] * (vh - v_tip[r])
-    lp = payout + payout_rate * s
-    if not hooked or length <= lp:
+    if not hooked:
         return 0.0, length, rate
-    kw = ea / lp
-    tension = kw * (length - lp)
-    if damping and zc > 0:
-        # The damper acts on the strain rate d/dt (l - l0).
-        tension += zc * math.sqrt(kw) * (rate - payout_rate)
-    return max(tension, 0.0), length, rate
+    return axial_tension(length, rate, payout + payout_rate * s, payout_rate, ea, zc,
+                         damping), length, rate
 
 
-__all__ = ['Sling', 'SlingForce', 'wire_force']
+__all__ = ['Sling', 'SlingForce', 'axial_tension', 'wire_force']

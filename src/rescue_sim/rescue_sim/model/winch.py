@@ -1,30 +1,98 @@
-"""
-Davit winch (hold, lower, hoist with speed and acceleration limits) and the release hook.
+r"""
+The davit winch as a machine: drum, spring-applied brake, centrifugal governor, hoist motor.
+
+The wire payout l0 follows the drum: v = r omega, l0' = v (+ paying out). Along the wire, with
+the drum's inertia referred to it, m_d = J / r^2:
+
+.. math:: m_d\,\dot v = T - B + M - G(v)
+
+T the wire tension (sling.axial_tension), B the brake's friction (Coulomb: it holds the drum
+up to its capacity, slides at the capacity beyond), M the hoist motor's pull (+ out),
+G(v) = W (v^2 - v_e^2) / (v_g^2 - v_e^2) for v > v_e the governor's (centrifugal shoes
+touching at v_e = ``governor_engage`` v_g; the working load W is held at exactly v_g). The
+brake is rated to hold ``brake_factor`` = 1.5 times the working load (LSA Code 6.1.2.9 and
+MSC.81(70) 8.1.3, the static brake test). One step of h is implicit in v (T and G linearized
+about the step's start, the payout trapezoidal), so the stiff wire and the light drum take
+the simulation's step:
+
+.. math:: A v_1 = b + M - B,\quad A = m_d/h + \partial_v T + G'(v_0),\quad
+          b = m_d v_0 / h + T(v_0) + \partial_v T\,v_0 - G(v_0) + G'(v_0) v_0
+
+HOLD applies the brake at once (a sudden stop loads the wire, up to the brake's capacity,
+where it slips); LOWER modulates it to ramp to the asked speed under ``acceleration``, never
+above the governor; HOIST drives the motor (torque ``motor_torque``, speed ``motor_speed``)
+with the brake lifted; a trainee's lever (:meth:`Winch.set_lever`, 0 applied .. 1 lifted)
+scales the brake's capacity by (1 - lever) and the boat lowers by gravity. Faults scale the
+capacity (``brake_scale``), remove the governor or the motor, or block the drum.
 
 Lowering speed default: LSA Code 6.1.2, S >= 0.4 + 0.02 H m/s with H the davit head height
-above the waterline; the maximum is left to the Administration (configurable). Hook (LSA
-4.4.7.6 as amended by MSC.320(89)): ``locked`` while not waterborne, ``armed`` once the
-hydrostatic interlock sees the boat waterborne, ``released`` after a release; an on-load
-release (not waterborne) only where the scenario allows it.
+above the waterline; the maximum is left to the Administration (configurable).
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
 import math
+from typing import Callable
 
-HOLD, LOWER, HOIST, RELEASE = 0, 1, 2, 3
-MODE_NAMES = {HOLD: 'hold', LOWER: 'lower', HOIST: 'hoist', RELEASE: 'release'}
+#: WinchCommand modes (rescue_msgs/WinchCommand).
+HOLD, LOWER, HOIST, RELEASE, ARM_ON_LOAD = 0, 1, 2, 3, 4
+#: Internal mode: the brake lever in a trainee's hand (/winch/brake).
+LEVER = 10
+MODE_NAMES = {HOLD: 'hold', LOWER: 'lower', HOIST: 'hoist', RELEASE: 'release',
+              ARM_ON_LOAD: 'arm_on_load', LEVER: 'lever'}
 #: Shortest wire the winch hoists to [m].
 MIN_PAYOUT = 0.3
+#: Speed step [m/s] of the finite difference that linearizes the wire tension in v.
+_DV = 1e-3
 
 
 class CommandError(ValueError):
     """A winch command is refused; the message names the field and the reason."""
 
 
-class Winch:
-    """Wire payout l0(t) = l0(0) + integral of the wire speed (+ lowering)."""
+@dataclass
+class DrumLoads:
+    """The forces on the drum over the last step, referred to the wire [N] (+ paying out)."""
 
-    def __init__(self, cfg, payout: float, lowering_speed: float):
+    wire: float = 0.0
+    brake: float = 0.0          # friction, opposing the motion (reaction when blocked)
+    governor: float = 0.0
+    motor: float = 0.0
+    slipping: bool = False      # the drum moves against what brake or motor asked
+
+
+@dataclass
+class DrumFaults:
+    """What the instructor's faults do to the winch (launch_control sets them each step)."""
+
+    brake_scale: float = 1.0    # fraction of the brake's capacity left
+    governor: bool = True       # the governor works
+    motor: bool = True          # the hoist motor has power
+    blocked: bool = False       # the drum is blocked (wire snag)
+
+
+class Winch:
+    """
+    The drum's state (payout l0 [m], speed v [m/s]) and its machine (module doc).
+
+    Parameters
+    ----------
+    cfg : WinchConfig
+        The scenario's ``winch`` block.
+    payout : float
+        Wire paid out at the start [m].
+    lowering_speed : float
+        The default LOWER speed [m/s].
+    working_load : float
+        The working load W [N] (``winch.working_load`` or the boat's weight).
+    tension : callable
+        The wire law T(length, rate, l0, l0_rate) [N] (sling.axial_tension with the wire's
+        constants).
+
+    """
+
+    def __init__(self, cfg, payout: float, lowering_speed: float, working_load: float,
+                 tension: Callable[[float, float, float, float], float]):
         self.cfg = cfg
         self.payout = float(payout)
         # The winch hoists no shorter than MIN_PAYOUT, but a launch may start shorter.
@@ -32,8 +100,24 @@ class Winch:
         self.speed = 0.0
         self.target = 0.0
         self.mode = HOLD
+        self.lever = 0.0
         self.lowering_speed = float(lowering_speed)
+        self.working_load = float(working_load)
+        self.tension = tension
+        self.radius = cfg.drum_radius
+        self.drum_mass = cfg.drum_inertia / cfg.drum_radius ** 2
+        self.brake_capacity = cfg.brake_factor * self.working_load
+        self.governor_speed = cfg.governor_speed if cfg.governor_speed is not None \
+            else cfg.max_speed
+        self.engage_speed = cfg.governor_engage * self.governor_speed
+        torque = cfg.motor_torque if cfg.motor_torque is not None \
+            else 1.25 * self.working_load * self.radius
+        self.motor_pull = torque / self.radius
+        self.motor_speed = cfg.motor_speed if cfg.motor_speed is not None else cfg.hoist_speed
+        self.faults = DrumFaults()
+        self.loads = DrumLoads()
 
+    # -- commands ----------------------------------------------------------------------
     def command(self, mode: int, speed: float | None = None) -> None:
         """Set HOLD, LOWER or HOIST at ``speed`` [m/s] (None = default); raise CommandError."""
         if mode not in (HOLD, LOWER, HOIST):
@@ -48,53 +132,111 @@ class Winch:
         if speed > self.cfg.max_speed:
             raise CommandError(f'speed: {speed} m/s exceeds winch.max_speed '
                                f'{self.cfg.max_speed} m/s')
+        if mode == HOIST and speed > self.motor_speed + 1e-12:
+            raise CommandError(f'speed: {speed} m/s exceeds the hoist motor speed '
+                               f'{self.motor_speed} m/s (winch.motor_speed)')
         self.mode = mode
+        self.lever = 0.0
         self.target = {HOLD: 0.0, LOWER: float(speed), HOIST: -float(speed)}[mode]
 
-    def advance(self, dt: float) -> float:
-        """
-        Move the wire over dt [s] under the acceleration limit; return the mean speed.
+    def set_lever(self, lever: float) -> None:
+        """Put the brake lever in a trainee's hand: 0 applied .. 1 fully lifted."""
+        if isinstance(lever, bool) or not isinstance(lever, (int, float)) \
+                or not math.isfinite(lever) or not 0.0 <= lever <= 1.0:
+            raise CommandError(f'brake: the lever must be a number in [0, 1] (got {lever!r})')
+        self.mode = LEVER
+        self.lever = float(lever)
+        self.target = 0.0
 
-        The speed changes linearly over the step, so the payout grows by the trapezoid
-        (v_start + v_end) dt / 2 exactly.
+    # -- the machine -------------------------------------------------------------------
+    def governor(self, v: float) -> tuple[float, float]:
+        """Return the governor's force G(v) [N] and its slope dG/dv (module doc)."""
+        if not self.faults.governor or v <= self.engage_speed:
+            return 0.0, 0.0
+        span = self.governor_speed ** 2 - self.engage_speed ** 2
+        return (self.working_load * (v * v - self.engage_speed ** 2) / span,
+                2.0 * self.working_load * v / span)
+
+    @property
+    def governor_active(self) -> bool:
+        """Return True while the governor's shoes touch."""
+        return self.faults.governor and self.speed > self.engage_speed
+
+    @property
+    def capacity(self) -> float:
+        """Return the brake's holding force now [N] at the wire (lever and faults included)."""
+        lever = self.lever if self.mode == LEVER else 0.0
+        return self.brake_capacity * self.faults.brake_scale * (1.0 - lever)
+
+    def advance(self, dt: float, length: float, rate: float, hooked: bool) -> float:
         """
-        acc = self.cfg.acceleration
-        v0 = self.speed
-        v1 = v0 + max(-acc * dt, min(acc * dt, self.target - v0))
+        Move the drum over dt [s] against the wire at (length, rate); return the mean speed.
+
+        length, rate: the tip-to-hook distance [m] and its rate [m/s] at the step's start;
+        the boat is taken to keep that rate over the step. The payout grows by the trapezoid
+        (v_start + v_end) dt / 2 exactly, the speed the step's Inputs carry.
+        """
+        v0, l0 = self.speed, self.payout
+        m_h = self.drum_mass / dt
+        wire, slope = 0.0, 0.0
+        if hooked:
+            ahead = length + dt * rate
+
+            def tension(v1):
+                return self.tension(ahead, rate, l0 + 0.5 * dt * (v0 + v1), 0.5 * (v0 + v1))
+            wire = tension(v0)
+            slope = max(0.0, (wire - tension(v0 + _DV)) / _DV)
+        g0, g1 = self.governor(v0)
+        a = m_h + slope + g1
+        b = m_h * v0 + wire + slope * v0 - g0 + g1 * v0
+        brake, motor, slipping = 0.0, 0.0, False
+        if self.faults.blocked:
+            v1, brake = 0.0, b
+        elif self.mode == HOIST and self.faults.motor:
+            vt = self._ramp(v0, self.target, dt)
+            motor = min(self.motor_pull, max(-self.motor_pull, a * vt - b))
+            v1 = (b + motor) / a
+            slipping = abs(v1 - vt) > 1e-9
+            if v1 > 0.0:                  # the motor cannot hold the load: the brake sets in
+                v1, brake = self._coulomb(a, b + motor, self.capacity)
+        elif self.mode == LOWER:
+            vt = self._ramp(v0, self.target, dt)
+            cap = self.capacity
+            lo = 0.0 if vt > 0 else -cap
+            hi = cap if vt >= 0 else 0.0
+            brake = min(hi, max(lo, b - a * vt))
+            v1 = (b - brake) / a
+            slipping = abs(v1 - vt) > 1e-9
+        else:                             # HOLD, LEVER, or HOIST without power
+            v1, brake = self._coulomb(a, b, self.capacity)
+            slipping = v1 != 0.0
         if self.payout <= self.min_payout and v1 < 0:
             v1 = 0.0
         mean = 0.5 * (v0 + v1)
         self.speed = v1
-        self.payout = max(self.min_payout, self.payout + mean * dt)
+        self.payout = max(self.min_payout, l0 + mean * dt)
+        gov = g0 + g1 * (v1 - v0) if g0 > 0 else 0.0
+        self.loads = DrumLoads(wire + slope * (v0 - v1), brake, gov, motor, slipping)
         return mean
 
+    @staticmethod
+    def _coulomb(a: float, b: float, cap: float) -> tuple[float, float]:
+        """Return (v1, friction) of a brake holding up to cap: stick, or slide at cap."""
+        if abs(b) <= cap:
+            return 0.0, b
+        brake = math.copysign(cap, b)
+        return (b - brake) / a, brake
 
-class Hook:
-    """Release hook with hydrostatic interlock."""
+    def _ramp(self, v0: float, target: float, dt: float) -> float:
+        """Return the speed the controller asks at the step's end (acceleration limit)."""
+        step = self.cfg.acceleration * dt
+        return v0 + max(-step, min(step, target - v0))
 
-    def __init__(self, cfg):
-        self.cfg = cfg
-        self.released = False
-        self.waterborne = False
-
-    @property
-    def state(self) -> str:
-        """``locked``, ``armed`` or ``released``."""
-        if self.released:
-            return 'released'
-        return 'armed' if self.waterborne else 'locked'
-
-    def release(self) -> tuple[bool, str]:
-        """Try to open the hook; return (done, reason)."""
-        if self.released:
-            return True, 'hook already released'
-        if self.cfg.release == 'never':
-            return False, 'refused: winch.release is never'
-        if not self.waterborne and not self.cfg.on_load_release:
-            return False, 'refused: boat not waterborne (hydrostatic interlock) and ' \
-                          'winch.on_load_release is false'
-        self.released = True
-        return True, 'hook released' + ('' if self.waterborne else ' on load')
+    def stable_step(self, stiffness: float, boat_mass: float) -> float:
+        """Step [s] that resolves the drum bouncing against the boat on the wire."""
+        omega = math.sqrt(stiffness * (1.0 / boat_mass + 1.0 / self.drum_mass))
+        return 0.2 / omega
 
 
-__all__ = ['Winch', 'Hook', 'CommandError', 'HOLD', 'LOWER', 'HOIST', 'RELEASE', 'MODE_NAMES']
+__all__ = ['Winch', 'DrumLoads', 'DrumFaults', 'CommandError', 'HOLD', 'LOWER', 'HOIST',
+           'RELEASE', 'ARM_ON_LOAD', 'LEVER', 'MODE_NAMES']

@@ -1,0 +1,159 @@
+"""
+The instructor's faults: their names, what each does, the schedule and the event log.
+
+A fault is a type, a start ``at`` [s], a ``duration`` [s] (None: until cleared) and a
+``severity`` in [0, 1]. Headless runs take them from the scenario's ``faults`` list; a live
+instructor injects them now (:meth:`FaultBook.inject`) and clears them all
+(:meth:`FaultBook.clear`). What a fault does is applied by the launch controller (the winch's
+DrumFaults, the release gear, the propulsion): the consequences are simulated, not scripted.
+Every injection, clearing and consequence is an :class:`InstructorEvent` (for
+/instructor/events and the bag).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+import math
+
+#: Fault type -> (what it does, what the trainee should do).
+FAULT_TYPES: dict[str, tuple[str, str]] = {
+    'brake_slip': ('the brake holds only (1 - severity) of its torque; a heavy boat creeps '
+                   'or runs down to the governor speed',
+                   'stop lowering, warn the crew, lower on the governor with the boat '
+                   'clear of the side; report the brake'),
+    'brake_failure': ('no brake torque: the governor alone limits the descent',
+                      'keep the crew seated and holding on, let the governor take the boat '
+                      'to the water, release when waterborne'),
+    'governor_failure': ('no centrifugal governor: a lifted brake lets the boat accelerate',
+                         'lower on the brake lever only, in short lifts'),
+    'wire_snag': ('the drum is blocked for the duration: a lowering boat is arrested by '
+                  "the wire's stiffness (shock load)",
+                  'stop the winch, check the wire and the boat for damage before going on'),
+    'power_loss': ('no hoist motor (gravity lowering still works)',
+                   'lower by gravity on the brake; do not try to hoist'),
+    'hook_fails_to_open': ('release commands do not open the hook',
+                           'hold the winch, keep the boat off the side, try the release '
+                           'again; never leave the boat hooked in waves'),
+    'premature_release': ('the hook opens on load at the start time: the boat falls',
+                          'crew braced and strapped in before lowering; after the drop, '
+                          'check the crew and the hull'),
+    'interlock_failure': ('the hydrostatic interlock reads waterborne while the boat hangs: '
+                          'the off-load release opens the hook on load',
+                          'never release before the boat is waterborne, whatever the '
+                          'interlock shows'),
+    'engine_failure': ('no thrust after the release', 'fend off, use the painter, call for '
+                       'recovery'),
+}
+
+
+class FaultError(ValueError):
+    """A fault is refused; the message names the field and the reason."""
+
+
+@dataclass(frozen=True)
+class Fault:
+    """One fault: type, start [s], duration [s] (None: until cleared), severity [0, 1]."""
+
+    type: str  # noqa: A003 - the scenario's key
+    at: float
+    duration: float | None = None
+    severity: float = 1.0
+
+    def active(self, t: float) -> bool:
+        """Return True while the fault acts at time t."""
+        return t >= self.at and (self.duration is None or t < self.at + self.duration)
+
+
+def check_fault(type_: str, severity: float, duration: float | None, at: float = 0.0,
+                where: str = '') -> Fault:
+    """Return the Fault or raise FaultError naming ``where`` + the field and the reason."""
+    if type_ not in FAULT_TYPES:
+        raise FaultError(f'{where}type: unknown fault {type_!r} (choose from '
+                         f'{", ".join(FAULT_TYPES)})')
+    for name, value, lo, hi in (('severity', severity, 0.0, 1.0), ('at', at, 0.0, math.inf)):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) \
+                or not math.isfinite(value) or not lo <= value <= hi:
+            raise FaultError(f'{where}{name}: must be a number in [{lo:g}, {hi:g}] '
+                             f'(got {value!r})')
+    if duration is not None and (isinstance(duration, bool)
+                                 or not isinstance(duration, (int, float))
+                                 or not math.isfinite(duration) or duration <= 0):
+        raise FaultError(f'{where}duration: must be a number > 0 s or null (until '
+                         f'cleared) (got {duration!r})')
+    return Fault(type_, float(at), None if duration is None else float(duration),
+                 float(severity))
+
+
+@dataclass(frozen=True)
+class InstructorEvent:
+    """One line of the instructor's log: time [s], kind, fault type ('' if none), detail."""
+
+    time: float
+    kind: str       # injected | cleared | ended | consequence | refused
+    fault: str
+    detail: str
+
+
+class FaultBook:
+    """The faults of one run: scheduled ones, live injections, clearing, and the event log."""
+
+    def __init__(self, scheduled=()):
+        self.faults: list[Fault] = list(scheduled)
+        self.cleared_at = -math.inf
+        self.events: list[InstructorEvent] = []
+        self._was: set[int] = set()
+
+    def inject(self, t: float, type_: str, severity: float, duration: float) -> Fault:
+        """Add a fault from now; duration <= 0 means until cleared. Raise FaultError."""
+        dur = None if isinstance(duration, (int, float)) and not isinstance(duration, bool) \
+            and math.isfinite(duration) and duration <= 0 else duration
+        try:
+            fault = check_fault(type_, severity, dur, t)
+        except FaultError as exc:
+            self.log(t, 'refused', str(type_), str(exc))
+            raise
+        self.faults.append(fault)
+        return fault
+
+    def clear(self, t: float) -> int:
+        """End every fault acting now; return how many there were."""
+        n = len(self.active(t))
+        self.faults = [f for f in self.faults if f.at > t]
+        self.cleared_at = t
+        self._was = set()
+        self.log(t, 'cleared', '', f'{n} fault(s) cleared')
+        return n
+
+    def active(self, t: float) -> dict[str, float]:
+        """Return {type: largest severity} of the faults acting at time t."""
+        out: dict[str, float] = {}
+        for f in self.faults:
+            if f.active(t):
+                out[f.type] = max(out.get(f.type, 0.0), f.severity)
+        return out
+
+    def update(self, t: float) -> list[Fault]:
+        """Log starts and ends up to time t; return the faults that started."""
+        started = []
+        now = {i for i, f in enumerate(self.faults) if f.active(t)}
+        for i in sorted(now - self._was):
+            f = self.faults[i]
+            self.log(t, 'injected', f.type, f'{f.type} (severity {f.severity:g}'
+                     + (f', for {f.duration:g} s)' if f.duration else ', until cleared)'))
+            started.append(f)
+        for i in sorted(self._was - now):
+            if i < len(self.faults):
+                self.log(t, 'ended', self.faults[i].type, f'{self.faults[i].type} ended')
+        self._was = now
+        return started
+
+    def log(self, t: float, kind: str, fault: str, detail: str) -> None:
+        """Append an event."""
+        self.events.append(InstructorEvent(float(t), kind, fault, detail))
+
+    def take_events(self) -> list[InstructorEvent]:
+        """Return and clear the events since the last call."""
+        out, self.events = self.events, []
+        return out
+
+
+__all__ = ['FAULT_TYPES', 'Fault', 'FaultBook', 'FaultError', 'InstructorEvent', 'check_fault']

@@ -1,0 +1,161 @@
+"""
+The winch as a machine and the instructor's faults, against closed forms.
+
+A rigid boom on a still ship in a calm sea, no air drag: the boat hangs on the wire alone
+(k = EA / l0), so each fault's consequence has a closed form (issue "The trainee's equipment
+and the instructor's faults", item 6).
+"""
+import math
+
+import numpy as np
+import pytest
+
+from rescue_sim.model import scenario_from_dict, Simulation
+from rescue_sim.model.winch import HOLD, LOWER, RELEASE
+
+G = 9.81
+
+
+def _sim(faults=(), winch=None, height=7.0, **blocks):
+    data = {'sea': {'spectrum': 'calm'}, 'ship': {'motion': 'fixed'},
+            'boom': {'model': 'rigid'}, 'boat': {'drag_coefficient_air': 0.0},
+            'initial': {'height_above_water': height}, 'output_rate': 200.0,
+            'winch': {'mode': 'hold', **(winch or {})}, 'faults': list(faults)}
+    for k, v in blocks.items():
+        data.setdefault(k, {}).update(v)
+    return Simulation(scenario_from_dict(data))
+
+
+def _series(sim, duration):
+    outs = sim.run(duration)
+    return (np.array([o.time for o in outs]), np.array([o.payout_speed for o in outs]),
+            np.array([o.tension for o in outs]), outs)
+
+
+def test_brake_and_governor_failure_accelerate_the_payout_at_g_m_r2_over_m_r2_plus_j():
+    sim = _sim([{'type': 'brake_failure', 'at': 0.5}, {'type': 'governor_failure', 'at': 0.5}])
+    t, v, _, _ = _series(sim, 1.6)
+    m, r, j = sim.sc.boat.mass, sim.sc.winch.drum_radius, sim.sc.winch.drum_inertia
+    expected = G * m * r ** 2 / (m * r ** 2 + j)
+    window = (t > 0.7) & (t < 1.6)
+    slope = np.polyfit(t[window], v[window], 1)[0]
+    assert slope == pytest.approx(expected, rel=0.01)
+    assert abs(expected - G) > 0.05 * G          # the drum's inertia is visible in the test
+
+
+@pytest.mark.parametrize('load_factor', [1.0, 1.3])
+def test_brake_failure_alone_runs_at_the_governors_steady_speed(load_factor):
+    weight = 2120.0 * G
+    sim = _sim([{'type': 'brake_failure', 'at': 0.2}],
+               winch={'working_load': load_factor * weight})
+    t, v, _, _ = _series(sim, 3.0)
+    w = sim.winch
+    # G(v) = W (v^2 - ve^2) / (vg^2 - ve^2) = m g at the steady speed.
+    steady = math.sqrt(w.engage_speed ** 2 + weight / w.working_load
+                       * (w.governor_speed ** 2 - w.engage_speed ** 2))
+    assert np.mean(v[t > 2.0]) == pytest.approx(steady, rel=0.005)
+    assert np.ptp(v[t > 2.0]) < 0.01 * steady
+    if load_factor == 1.0:
+        assert steady == pytest.approx(sim.sc.winch.max_speed)   # the default governor speed
+
+
+def test_wire_snag_peak_force_is_the_spring_mass_estimate():
+    speed = 1.0
+    sim = _sim([{'type': 'wire_snag', 'at': 3.0, 'duration': 1.0}], winch={'mode': 'manual'},
+               sling={'damping_ratio': 0.0})
+    sim.command(LOWER, speed)
+    sim.run(2.9)
+    assert sim.winch.speed == pytest.approx(speed)
+    l0 = sim.winch.payout + 0.1 * speed             # the payout when the drum is blocked
+    k = sim.system.sling.stiffness(l0)
+    m = sim.sc.boat.mass
+    _, _, tension, outs = _series(sim, 0.6)
+    expected = m * G + speed * math.sqrt(k * m)
+    assert tension.max() == pytest.approx(expected, rel=0.03)
+    assert all(o.payout_speed == 0.0 for o in outs if 3.0 < o.time < 3.5)
+    events = sim.take_instructor_events()
+    assert any(e.kind == 'consequence' and 'drum blocked' in e.detail for e in events)
+
+
+def test_premature_release_falls_for_sqrt_2h_over_g_to_the_water():
+    sim = _sim([{'type': 'premature_release', 'at': 0.5}], height=5.0)
+    keel0 = sim.output().keel_clearance
+    _series(sim, 2.0)
+    events = sim.take_instructor_events()
+    opened = [e for e in events if 'hook opened on load' in e.detail]
+    struck = [e for e in events if 'struck the water' in e.detail]
+    assert len(opened) == 1 and opened[0].time == pytest.approx(0.5, abs=1e-9)
+    assert f'keel {keel0:.1f} m above water' in opened[0].detail
+    fall = struck[0].time - opened[0].time
+    assert fall == pytest.approx(math.sqrt(2 * keel0 / G), rel=0.005)
+
+
+def test_brake_slip_creeps_where_brake_and_governor_balance_the_load():
+    weight = 2120.0 * G
+    sim = _sim([{'type': 'brake_slip', 'at': 0.2, 'severity': 0.5}])
+    t, v, _, _ = _series(sim, 3.0)
+    w = sim.winch
+    brake = 0.5 * w.brake_capacity
+    # m g = B + G(v): the brake's remaining friction plus the governor carry the weight.
+    creep = math.sqrt(w.engage_speed ** 2 + (weight - brake) / w.working_load
+                      * (w.governor_speed ** 2 - w.engage_speed ** 2))
+    assert np.mean(v[t > 2.0]) == pytest.approx(creep, rel=0.005)
+    assert creep < 0.9 * w.governor_speed
+
+
+def test_a_light_brake_slip_still_holds_the_boat():
+    sim = _sim([{'type': 'brake_slip', 'at': 0.2, 'severity': 0.2}])   # 1.2 x the load
+    _, v, _, _ = _series(sim, 2.0)
+    assert np.all(v == 0.0)
+
+
+def test_sudden_hold_shocks_the_wire_and_the_brake_slips_below_a_rigid_arrest():
+    sim = _sim(winch={'mode': 'manual'}, sling={'damping_ratio': 0.0})
+    sim.command(LOWER, 1.0)
+    sim.run(3.0)
+    paid = sim.winch.payout
+    k, m = sim.system.sling.stiffness(paid), sim.sc.boat.mass
+    sim.command(HOLD)
+    _, v, tension, _ = _series(sim, 1.0)
+    assert tension.max() > 1.3 * m * G                         # a shock, not a ramp
+    # The brake slips at its capacity (plus the drum's inertia while it slows), so the peak
+    # stays well below the blocked drum's m g + v sqrt(k m).
+    assert tension.max() < 0.8 * (m * G + 1.0 * math.sqrt(k * m))
+    assert sim.winch.payout > paid + 0.01 and v[-1] == 0.0
+
+
+def test_faults_refused_with_the_field_named_and_the_run_goes_on():
+    from rescue_sim.model import ScenarioError
+    with pytest.raises(ScenarioError, match=r'faults\[0\]\.type'):
+        _sim([{'type': 'gremlins', 'at': 1.0}])
+    with pytest.raises(ScenarioError, match=r'faults\[1\]\.severity'):
+        _sim([{'type': 'brake_slip'}, {'type': 'brake_slip', 'severity': 2.0}])
+    sim = _sim()
+    ok, why = sim.inject_fault('gremlins', 1.0, 0.0)
+    assert not ok and why.startswith('type: unknown fault')
+    ok, why = sim.inject_fault('brake_slip', float('nan'), 0.0)
+    assert not ok and why.startswith('severity:')
+    t0 = sim.time
+    sim.run(0.1)
+    assert sim.time > t0
+    assert sim.inject_fault('hook_fails_to_open', 1.0, 0.0)[0]
+    sim.run(0.1)
+    assert [e.kind for e in sim.take_instructor_events()] == ['refused', 'refused', 'injected']
+
+
+def test_hook_fails_to_open_and_interlock_failure():
+    sim = _sim([{'type': 'interlock_failure', 'at': 0.0}], winch={'mode': 'manual'},
+               height=3.0)
+    sim.run(0.1)
+    assert sim.output().hook_state == 'armed'               # reads waterborne in the air
+    ok, why = sim.command(RELEASE)
+    assert ok and 'on load' in why
+    assert any('interlock read waterborne' in e.detail for e in sim.take_instructor_events())
+    sim = _sim(winch={'mode': 'manual'})
+    sim.inject_fault('hook_fails_to_open', 1.0, 0.0)
+    sim.inject_fault('interlock_failure', 1.0, 0.0)
+    sim.run(0.1)
+    assert not sim.command(RELEASE)[0] and sim.output().hooked
+    assert sim.clear_faults() == 2
+    sim.run(0.1)
+    assert sim.output().hook_state == 'locked'
