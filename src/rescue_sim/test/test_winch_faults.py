@@ -159,3 +159,53 @@ def test_hook_fails_to_open_and_interlock_failure():
     assert sim.clear_faults() == 2
     sim.run(0.1)
     assert sim.output().hook_state == 'locked'
+
+
+def _afloat(**propulsion):
+    sim = _sim(height=0.5, winch={'mode': 'manual'},
+               boat={'propulsion': {'thrust_lag': 0.0, **propulsion}})
+    sim.set_boat_state(sim.s.q[0:3] - [0, 0, 0.8], hooked=False)
+    sim.run(4.0)                                   # settle afloat
+    return sim
+
+
+def test_thrust_accelerates_the_floating_boat_at_t_over_m_plus_added_mass():
+    sim = _afloat()
+    assert sim.output().phase == 'released' and abs(sim.output().keel_clearance) < 1.0
+    v0 = sim.output().boat_velocity.copy()
+    assert sim.helm(1.0, 0.0)[0]
+    out = sim.advance(0.05)
+    t = sim.sc.boat.propulsion.max_thrust
+    a_surge = sim.system.hull.added_mass[0]
+    accel = (out.boat_velocity[0] - v0[0]) / 0.05
+    assert accel == pytest.approx(t / (sim.sc.boat.mass + a_surge), rel=0.02)
+
+
+def test_thrust_lags_the_throttle_by_one_minus_exp():
+    sim = _afloat(thrust_lag=2.0)
+    sim.helm(0.5, 0.0)
+    sim.run(2.0)
+    assert sim.output().thrust == pytest.approx(0.5 * 4000.0 * (1 - math.exp(-1.0)), rel=1e-9)
+    ok, why = sim.helm(1.5, 0.0)
+    assert not ok and why.startswith('throttle:')
+    ok, why = sim.helm(0.0, 2.0)
+    assert not ok and why.startswith('steering:') and 'max_steering' in why
+    before = sim.output().thrust
+    sim.inject_fault('engine_failure', 1.0, 0.0)
+    sim.run(10.0)
+    assert sim.output().thrust == pytest.approx(before * math.exp(-5.0), rel=1e-6)
+
+
+def test_autopilot_drives_away_from_the_side_after_the_release():
+    from rescue_sim.model import load_scenario, with_overrides
+    from rescue_sim.resources import default_scenario_path
+    base = load_scenario(default_scenario_path())
+    ends = {}
+    for auto in (False, True):
+        sim = Simulation(with_overrides(base, {'boat': {'propulsion': {'autopilot': auto}}}))
+        outs = sim.run(25.0)
+        released = [o for o in outs if o.phase == 'released']
+        assert released, 'the default launch releases'
+        ends[auto] = (released[0].clearance, outs[-1].clearance, outs[-1].thrust)
+    assert ends[True][2] == pytest.approx(4000.0, rel=0.01) and ends[False][2] == 0.0
+    assert ends[True][1] > ends[False][1] + 10.0     # ten metres further from the side
