@@ -13,7 +13,11 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/SeaState.msg"
   "msg/WinchCommand.msg"
   "msg/SimStatus.msg"
+  "msg/WinchState.msg"
+  "msg/BoatHelm.msg"
+  "msg/InstructorEvent.msg"
   "srv/SetSeaState.srv"
+  "srv/InjectFault.srv"
   "action/LowerBoat.action"
   DEPENDENCIES std_msgs geometry_msgs action_msgs
 )

@@ -6,4 +6,7 @@ float64 tension                  # [N] wire tension (0 when slack or released)
 float64 payout_speed             # [m/s] winch payout speed, + lowering
 bool slack                       # true when length <= unstretched_length
 bool hooked                      # false once the hook is released
-string hook_state                # "locked", "armed" or "released"
+string hook_state                # "locked", "armed" (interlock reads waterborne), "override" (on-load override armed) or "released"
+bool interlock_waterborne        # what the hydrostatic interlock reads (buoyancy fraction >= winch.waterborne_fraction)
+bool override_armed              # the on-load override is armed (/winch/arm_on_load)
+bool safety_pin                  # the release handle's safety pin is still in

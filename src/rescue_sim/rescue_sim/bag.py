@@ -19,7 +19,7 @@ from .cdr import Encoder
 from .topics import TOPICS
 
 RESCUE_MSGS = ['WaveComponent', 'SeaState', 'ContactEvent', 'SlingState', 'WinchCommand',
-               'SimStatus']
+               'SimStatus', 'WinchState', 'BoatHelm', 'InstructorEvent']
 
 
 def msg_dir() -> Path:
@@ -49,8 +49,9 @@ def typestore():
 def qos_for(kind: str) -> list:
     """Offered QoS profile recorded for a topic of this QoS kind."""
     zero = QosTime(0, 0)
-    if kind == 'latched':
-        return [Qos(QosHistory.KEEP_LAST, 1, QosReliability.RELIABLE,
+    if kind in ('latched', 'events'):
+        return [Qos(QosHistory.KEEP_LAST, 1 if kind == 'latched' else 100,
+                    QosReliability.RELIABLE,
                     QosDurability.TRANSIENT_LOCAL, zero, zero, QosLiveliness.AUTOMATIC, zero,
                     False)]
     if kind == 'sensor' or kind == 'clock':

@@ -131,6 +131,12 @@ class Encoder:
             if isinstance(elem, Encoder):
                 for item in value:
                     elem.write(out, item)
+            elif elem == 'string':
+                for item in value:
+                    raw = item.encode() + b'\x00'
+                    out.extend(b'\x00' * ((-(len(out) - 4)) % 4))
+                    out.extend(_U32.pack(len(raw)))
+                    out.extend(raw)
             elif len(value):
                 code, size = BASE[elem]
                 out.extend(b'\x00' * ((-(len(out) - 4)) % size))

@@ -10,7 +10,8 @@ import numpy as np
 import yaml
 
 from .model import scenario_to_dict, Simulation, SimulationFault
-from .topics import accel_message, contact_message, sea_state_message, state_messages
+from .topics import (accel_message, contact_message, instructor_event_message,
+                     sea_state_message, state_messages)
 
 
 @dataclass
@@ -30,6 +31,7 @@ class RunSummary:
     min_clearance: float = math.inf
     fault: str = ''
     messages: dict = field(default_factory=dict)
+    events: list = field(default_factory=list)     # the instructor's log (faults module)
 
     @property
     def real_time_factor(self) -> float:
@@ -50,6 +52,7 @@ class RunSummary:
             f'max tension   {self.max_tension / 1e3:.1f} kN, max boat acceleration '
             f'{self.max_boat_accel:.2f} m/s^2',
         ]
+        lines += [f'instructor    {e.time:7.2f} s  {e.kind}: {e.detail}' for e in self.events]
         return '\n'.join(lines)
 
 
@@ -90,6 +93,11 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
                 summary.max_contact_force = max(summary.max_contact_force, ev.peak_force)
                 if writer:
                     writer.write('/contact', int(round(ev.time * 1e9)), contact_message(ev))
+            for iev in sim.take_instructor_events():
+                summary.events.append(iev)
+                if writer:
+                    writer.write('/instructor/events', int(round(iev.time * 1e9)),
+                                 instructor_event_message(iev))
             for smp in sim.take_accel_samples():
                 summary.max_boat_accel = max(summary.max_boat_accel,
                                              float(np.linalg.norm(smp.accel)))

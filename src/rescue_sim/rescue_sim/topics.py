@@ -22,7 +22,7 @@ WORLD = 'world'
 
 @dataclass(frozen=True)
 class Topic:
-    """A topic: name, ROS type, QoS kind (sensor | reliable | latched | clock), description."""
+    """A topic: name, ROS type, QoS kind (sensor | reliable | latched | events | clock), doc."""
 
     name: str
     msgtype: str
@@ -44,7 +44,11 @@ TOPICS: dict[str, Topic] = {t.name: t for t in [
     Topic('/sling/state', 'rescue_msgs/msg/SlingState', 'sensor', 'wire and hook state'),
     Topic('/contact', 'rescue_msgs/msg/ContactEvent', 'reliable',
           'boat-ship contact phases, world'),
+    Topic('/winch/state', 'rescue_msgs/msg/WinchState', 'sensor',
+          'drum, brake, governor, motor and the active faults'),
     Topic('/sim/status', 'rescue_msgs/msg/SimStatus', 'reliable', 'phase, time, steps'),
+    Topic('/instructor/events', 'rescue_msgs/msg/InstructorEvent', 'events',
+          "faults injected, cleared, ended and their consequences (the instructor's log)"),
     Topic('/sea_state', 'rescue_msgs/msg/SeaState', 'latched', 'the sea with components'),
     Topic('/clock', 'rosgraph_msgs/msg/Clock', 'clock', 'simulation time'),
 ]}
@@ -102,7 +106,20 @@ def state_messages(out) -> dict[str, dict]:
         '/sling/state': {'header': header(t), 'unstretched_length': _finite(out.payout),
                          'length': _finite(out.sling_length), 'tension': _finite(out.tension),
                          'payout_speed': _finite(out.payout_speed), 'slack': bool(out.slack),
-                         'hooked': bool(out.hooked), 'hook_state': out.hook_state},
+                         'hooked': bool(out.hooked), 'hook_state': out.hook_state,
+                         'interlock_waterborne': bool(out.interlock_waterborne),
+                         'override_armed': bool(out.override_armed),
+                         'safety_pin': bool(out.safety_pin)},
+        '/winch/state': {'header': header(t), 'mode': out.winch_mode,
+                         'payout': _finite(out.payout), 'payout_speed': _finite(out.payout_speed),
+                         'drum_speed': _finite(out.drum_speed),
+                         'brake_lever': _finite(out.brake_lever),
+                         'brake_torque': _finite(out.brake_torque),
+                         'governor_torque': _finite(out.governor_torque),
+                         'motor_torque': _finite(out.motor_torque),
+                         'governor_active': bool(out.governor_active),
+                         'motor_on': bool(out.motor_on), 'slipping': bool(out.winch_slipping),
+                         'active_faults': list(out.active_faults)},
         '/sim/status': status_message(out),
         '/clock': {'clock': stamp(t)},
     }
@@ -134,6 +151,11 @@ def contact_message(ev) -> dict:
             'max_penetration': _finite(ev.max_penetration),
             'permanent_indentation': _finite(ev.permanent_indentation),
             'point': _vec(ev.point), 'normal': _vec(ev.normal), 'boat_point': ev.boat_point}
+
+
+def instructor_event_message(ev) -> dict:
+    """rescue_msgs/InstructorEvent of a core faults.InstructorEvent."""
+    return {'header': header(ev.time), 'kind': ev.kind, 'fault': ev.fault, 'detail': ev.detail}
 
 
 def sea_state_message(t: float, sea_cfg, height: float, period: float, components,

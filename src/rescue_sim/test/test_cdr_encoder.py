@@ -7,9 +7,11 @@ rosbags = pytest.importorskip('rosbags')
 from rescue_sim.bag import typestore  # noqa: E402
 from rescue_sim.cdr import Encoder  # noqa: E402
 from rescue_sim.model import load_scenario, Simulation, with_overrides  # noqa: E402
+from rescue_sim.model.faults import InstructorEvent  # noqa: E402
 from rescue_sim.resources import default_scenario_path  # noqa: E402
-from rescue_sim.topics import (accel_message, contact_message, sea_state_message,  # noqa: E402
-                               state_messages, to_rosbags, TOPICS)
+from rescue_sim.topics import (accel_message, contact_message,  # noqa: E402
+                               instructor_event_message, sea_state_message, state_messages,
+                               to_rosbags, TOPICS)
 
 
 def _same(ts, msgtype, data):
@@ -45,4 +47,10 @@ def test_every_recorded_message_encodes_like_rosbags():
     # A status with odd string lengths (alignment after a string) and a fault message.
     out.phase, out.message = 'fault', 'diverged: x'
     _same(ts, TOPICS['/sim/status'].msgtype, state_messages(out)['/sim/status'])
-    assert seen == set(TOPICS) - {'/contact', '/sea_state'}
+    # A winch with faults (a sequence of strings) and the instructor's log.
+    out.active_faults = ['brake_slip', 'wire_snag', 'x']
+    _same(ts, TOPICS['/winch/state'].msgtype, state_messages(out)['/winch/state'])
+    _same(ts, TOPICS['/instructor/events'].msgtype, instructor_event_message(
+        InstructorEvent(3.02, 'consequence', 'premature_release',
+                        'hook opened on load at 3.02 s, keel 4.1 m above water')))
+    assert seen == set(TOPICS) - {'/contact', '/sea_state', '/instructor/events'}

@@ -53,6 +53,7 @@ class LaunchControl:
         self._slip_logged = False
         self._fall_from: float | None = None
         self._t = 0.0                   # the time of the step being taken [s]
+        self._jam_logged = False        # a jammed hook's refusal is logged once per fault
 
     @property
     def hook(self) -> ReleaseGear:
@@ -104,6 +105,7 @@ class LaunchControl:
                             f"({self._snag_peak / self.weight:.2f} x the boat's weight)")
         self.gear.interlock_fault = 'interlock_failure' in active
         self.gear.jammed = 'hook_fails_to_open' in active
+        self._jam_logged = self._jam_logged and self.gear.jammed
         self.engine.failed = 'engine_failure' in active
 
     def _opened_on_load(self, t: float, why: str) -> None:
@@ -118,7 +120,8 @@ class LaunchControl:
         done, why = self.gear.release()
         if done and not afloat and not self.gear.override and self.gear.interlock_fault:
             self._opened_on_load(t, 'the interlock read waterborne')
-        elif not done and self.gear.jammed:
+        elif not done and self.gear.jammed and not self._jam_logged:
+            self._jam_logged = True
             self.faults.log(t, 'consequence', 'hook_fails_to_open',
                             f'release handle operated at {t:.2f} s: the hook did not open')
         return done, why

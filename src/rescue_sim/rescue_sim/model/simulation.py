@@ -76,6 +76,7 @@ class Output:
     motor_torque: float               # [N m], + hoisting
     governor_active: bool
     motor_on: bool
+    winch_slipping: bool
     active_faults: list
     thrust: float                     # [N]
     steering: float                   # [rad]
@@ -439,7 +440,7 @@ class Simulation:
             else (1.0 if w.mode == HOIST and w.faults.motor else 0.0),
             brake_torque=w.loads.brake * w.radius, governor_torque=w.loads.governor * w.radius,
             motor_torque=-w.loads.motor * w.radius, governor_active=w.governor_active,
-            motor_on=w.mode == HOIST and w.faults.motor,
+            motor_on=w.mode == HOIST and w.faults.motor, winch_slipping=w.loads.slipping,
             active_faults=sorted(self.control.faults.active(s.t)),
             thrust=self.control.engine.thrust, steering=self.control.engine.steering,
             buoyancy=ev.hydro.buoyancy, keel_clearance=ev.hydro.keel_clearance,

@@ -19,6 +19,10 @@ QOS = {
     'latched': QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                           durability=DurabilityPolicy.TRANSIENT_LOCAL,
                           history=HistoryPolicy.KEEP_LAST),
+    # The instructor's log: reliable and kept for late joiners (a station opened mid-run).
+    'events': QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
+                         durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                         history=HistoryPolicy.KEEP_LAST),
     'clock': QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
                         durability=DurabilityPolicy.VOLATILE, history=HistoryPolicy.KEEP_LAST),
     # Best effort like 'sensor' but with a deep queue: the recorder must not drop while it

@@ -2,9 +2,14 @@
 ``physics`` node: steps the coupled model at a fixed rate and publishes the scene.
 
 Publishes (frame ``world`` throughout, see rescue_sim.topics): /ship/pose, /boat/pose,
-/boat/twist, /boat/accel, /boom/nodes, /sling/state, /contact, /sim/status, /clock, /tf
-(world -> ship, boom_tip, boat) and /markers. Subscribes /winch/command and /sea_state.
-Services ~/reset (std_srvs/Trigger) and ~/pause (std_srvs/SetBool). The timer runs on the
+/boat/twist, /boat/accel, /boom/nodes, /sling/state, /winch/state, /contact, /sim/status,
+/instructor/events (reliable, transient local), /clock, /tf (world -> ship, boom_tip, boat)
+and /markers. Subscribes /winch/command, /winch/brake (std_msgs/Float64: the trainee's brake
+lever, 0 applied .. 1 lifted), /boat/helm (rescue_msgs/BoatHelm, boat frame) and /sea_state.
+Services ~/reset (std_srvs/Trigger), ~/pause (std_srvs/SetBool),
+/instructor/inject_fault (rescue_msgs/InjectFault) and /instructor/clear_faults
+(std_srvs/Trigger). A refused input is logged and put on /instructor/events; the simulation
+keeps stepping. The timer runs on the
 steady clock; messages are stamped with simulation time, which /clock publishes.
 /diagnostics once a second (wall clock): real-time factor, step cost p50/p99, overruns,
 phase; WARN when real time lags more than 5 %, ERROR on a fault.
@@ -22,7 +27,9 @@ from rcl_interfaces.msg import SetParametersResult
 import rclpy
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
-from rescue_msgs.msg import SeaState, WinchCommand
+from rescue_msgs.msg import BoatHelm, SeaState, WinchCommand
+from rescue_msgs.srv import InjectFault
+from std_msgs.msg import Float64
 from std_srvs.srv import SetBool, Trigger
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker, MarkerArray
@@ -32,8 +39,8 @@ from .common import describe, msg_class, QOS, run_node
 from ..model import (load_scenario, ScenarioError, Sea, Simulation, SimulationFault,
                      WaveComponents, with_overrides)
 from ..resources import default_scenario_path
-from ..topics import (accel_message, contact_message, header, stamp, state_messages,
-                      status_message, to_rclpy, TOPICS)
+from ..topics import (accel_message, contact_message, header, instructor_event_message, stamp,
+                      state_messages, status_message, to_rclpy, TOPICS)
 
 MARKER_RATE = 10.0  # [Hz]
 
@@ -93,6 +100,13 @@ class PhysicsNode(Node):
         self.create_subscription(WinchCommand, '/winch/command', self.on_winch_command,
                                  QOS['reliable'])
         self.create_subscription(SeaState, '/sea_state', self.on_sea_state, QOS['latched'])
+        self.create_subscription(Float64, '/winch/brake', self.on_brake, QOS['reliable'])
+        self.create_subscription(BoatHelm, '/boat/helm', self.on_helm, QOS['reliable'])
+        # System-clock ns when the trainee took the brake lever: older winch setpoints (sent
+        # before the winch node stopped repeating) do not take the winch back.
+        self._lever_since: int | None = None
+        self.create_service(InjectFault, '/instructor/inject_fault', self.on_inject_fault)
+        self.create_service(Trigger, '/instructor/clear_faults', self.on_clear_faults)
         self.create_service(Trigger, '~/reset', self.on_reset)
         self.create_service(SetBool, '~/pause', self.on_pause)
         self.add_on_set_parameters_callback(self.on_parameters)
@@ -192,7 +206,14 @@ class PhysicsNode(Node):
         self.diag_pub.publish(diag.array(self, [diag.status('rescue_sim physics', level, text,
                                                             values)]))
 
+    def publish_events(self) -> None:
+        """Put the instructor events since the last call on /instructor/events."""
+        for ev in self.sim.take_instructor_events():
+            self.pubs['/instructor/events'].publish(to_rclpy(
+                self.msg_types['/instructor/events'], instructor_event_message(ev)))
+
     def publish(self, out) -> None:
+        self.publish_events()
         now = time.monotonic()
         if now - self._wall_mark >= 1.0:
             self._rtf_measured = (out.time - self._sim_mark) / (now - self._wall_mark)
@@ -269,12 +290,17 @@ class PhysicsNode(Node):
     # -- inputs ------------------------------------------------------------------------
     def on_winch_command(self, msg: WinchCommand) -> None:
         if msg.mode not in (WinchCommand.HOLD, WinchCommand.LOWER, WinchCommand.HOIST,
-                            WinchCommand.RELEASE):
+                            WinchCommand.RELEASE, WinchCommand.ARM_ON_LOAD):
             self.get_logger().warning(f'winch command refused: mode: unknown mode {msg.mode}')
             return
         speed = float(msg.speed)
         key = (int(msg.mode), speed)
-        if key == self._last_command and msg.mode != WinchCommand.RELEASE:
+        if self.sim.control.lever_mode and self._lever_since is not None:
+            sent = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+            if sent < self._lever_since:
+                return                 # a setpoint repeated from before the lever took over
+        if key == self._last_command and msg.mode not in (WinchCommand.RELEASE,
+                                                          WinchCommand.ARM_ON_LOAD):
             return                     # the winch node repeats its setpoint
         ok, why = self.sim.command(int(msg.mode), speed if msg.mode in (1, 2) else None)
         if key != self._last_command:
@@ -306,9 +332,48 @@ class PhysicsNode(Node):
         self.get_logger().info(f'new sea ({msg.spectrum}, H {msg.height:.2f} m, T '
                                f'{msg.period:.2f} s) blended in over {msg.ramp_time:.1f} s')
 
+    def on_brake(self, msg: Float64) -> None:
+        took = not self.sim.control.lever_mode
+        ok, why = self.sim.brake_lever(float(msg.data))
+        if not ok:
+            self._refused('brake lever', why)
+            return
+        if took or self._lever_since is None:
+            self._lever_since = self.get_clock().now().nanoseconds
+            self.get_logger().info(f'trainee on the brake lever: {why}')
+        self._last_command = None      # the next winch command takes the winch back
+
+    def on_helm(self, msg: BoatHelm) -> None:
+        ok, why = self.sim.helm(float(msg.throttle), float(msg.steering))
+        if not ok:
+            self._refused('helm', why)
+
+    def _refused(self, what: str, why: str) -> None:
+        self.get_logger().warning(f'{what} refused: {why}')
+        self.sim.control.faults.log(self.sim.time, 'refused', '', f'{what}: {why}')
+        self.publish_events()
+
+    def on_inject_fault(self, request, response):
+        ok, why = self.sim.inject_fault(request.type, float(request.severity),
+                                        float(request.duration))
+        response.accepted, response.message = ok, why
+        if ok:
+            self.get_logger().info(f'inject_fault: {why}')
+        else:
+            self.get_logger().warning(f'inject_fault refused: {why}')
+        self.publish_events()
+        return response
+
+    def on_clear_faults(self, request, response):
+        n = self.sim.clear_faults()
+        response.success, response.message = True, f'{n} fault(s) cleared'
+        self.publish_events()
+        return response
+
     def on_reset(self, request, response):
         self.sim.reset()
         self._last_command = None
+        self._lever_since = None
         self.publish(self.sim.output())
         response.success, response.message = True, 'simulation reset to t = 0'
         return response

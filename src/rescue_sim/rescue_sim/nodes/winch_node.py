@@ -2,8 +2,12 @@
 ``winch`` node: the single point of control of the davit winch and the release hook.
 
 - /winch/operator (rescue_msgs/WinchCommand): operator tools; checked, then forwarded;
-- /winch/release (std_srvs/Trigger): open the hook (refused unless waterborne or on-load
-  release is allowed by the scenario);
+- /winch/release (std_srvs/Trigger): operate the release handle (refused unless the hook
+  reads ``armed``, the hydrostatic interlock seeing the boat waterborne, or ``override``);
+- /winch/arm_on_load (std_srvs/Trigger): arm the on-load override, the first of the two
+  deliberate actions of an on-load release (refused unless ``winch.on_load_release``);
+- /winch/brake (std_msgs/Float64): a trainee on the brake lever; the node stops repeating its
+  setpoint until the next command (the physics node reads the lever itself);
 - /lower_boat (rescue_msgs/action/LowerBoat): autopilot scripts; lowers to the water and
   optionally releases, with feedback and cancel. A goal whose speed is NaN, infinite,
   negative or over winch.max_speed is rejected (the log names the field; exactly 0 means the
@@ -28,6 +32,7 @@ from rclpy.node import Node
 from rclpy.task import Future
 from rescue_msgs.action import LowerBoat
 from rescue_msgs.msg import ContactEvent, SimStatus, SlingState, WinchCommand
+from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
 
 from .common import describe, QOS, spin_until_shutdown
@@ -68,6 +73,10 @@ class WinchNode(Node):
         self.create_subscription(ContactEvent, '/contact', self.on_contact, QOS['reliable'],
                                  callback_group=group)
         self.create_service(Trigger, '/winch/release', self.on_release, callback_group=group)
+        self.create_service(Trigger, '/winch/arm_on_load', self.on_arm_on_load,
+                            callback_group=group)
+        self.create_subscription(Float64, '/winch/brake', self.on_brake, QOS['reliable'],
+                                 callback_group=group)
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.action = ActionServer(self, LowerBoat, '/lower_boat', self.execute,
                                    goal_callback=self.on_goal, cancel_callback=self.on_cancel,
@@ -105,8 +114,9 @@ class WinchNode(Node):
     def check(self, mode: int, speed: float) -> str:
         """Return '' when the command is within limits, else the reason (naming the field)."""
         if mode not in (WinchCommand.HOLD, WinchCommand.LOWER, WinchCommand.HOIST,
-                        WinchCommand.RELEASE):
-            return f'mode: unknown mode {mode} (HOLD=0, LOWER=1, HOIST=2, RELEASE=3)'
+                        WinchCommand.RELEASE, WinchCommand.ARM_ON_LOAD):
+            return (f'mode: unknown mode {mode} (HOLD=0, LOWER=1, HOIST=2, RELEASE=3, '
+                    'ARM_ON_LOAD=4)')
         if not math.isfinite(speed):
             return f'speed: must be finite (got {speed})'
         if speed < 0:
@@ -141,6 +151,11 @@ class WinchNode(Node):
         if sp is not None:
             self._publish(*sp)
 
+    def on_brake(self, msg: Float64) -> None:
+        """A trainee took the brake lever: stop repeating the setpoint until the next command."""
+        with self.lock:
+            self.setpoint = None
+
     def on_operator(self, msg: WinchCommand) -> None:
         why = self.check(msg.mode, msg.speed)
         if why:
@@ -163,29 +178,49 @@ class WinchNode(Node):
 
     async def on_release(self, request, response):
         with self.lock:
-            sling, status = self.sling, self.status
+            sling = self.sling
         if sling is not None and sling.hook_state == 'released':
             response.success, response.message = True, 'hook already released'
             return response
         if self.cfg.release == 'never':
             response.success, response.message = False, 'refused: winch.release is never'
             return response
-        waterborne = status is not None and status.phase == 'waterborne'
-        if not waterborne and not self.cfg.on_load_release:
+        if sling is None or sling.hook_state not in ('armed', 'override'):
+            extra = 'arm the on-load override first (/winch/arm_on_load)' \
+                if self.cfg.on_load_release else 'winch.on_load_release is false'
             response.success = False
-            response.message = ('refused: boat not waterborne (hydrostatic interlock) and '
-                                'winch.on_load_release is false')
+            response.message = f'refused: boat not waterborne (hydrostatic interlock); {extra}'
             return response
         self.send(WinchCommand.RELEASE)
+        ok = await self._wait_hook('released')
+        if not ok:
+            self.send(WinchCommand.HOLD)      # stop operating the handle; the trainee retries
+        response.success = ok
+        response.message = 'hook released' if ok else \
+            'release handle operated but the hook did not open (see /instructor/events)'
+        return response
+
+    async def on_arm_on_load(self, request, response):
+        if not self.cfg.on_load_release:
+            response.success = False
+            response.message = 'refused: winch.on_load_release is false (off-load release only)'
+            return response
+        self._publish(WinchCommand.ARM_ON_LOAD, 0.0)
+        ok = await self._wait_hook('override', 'armed', 'released')
+        response.success = ok
+        response.message = 'on-load override armed: /winch/release now opens the hook on ' \
+            'load' if ok else 'physics did not confirm the override'
+        return response
+
+    async def _wait_hook(self, *states: str) -> bool:
+        """Wait up to RELEASE_WAIT wall seconds for the hook to report one of ``states``."""
         deadline = time.monotonic() + RELEASE_WAIT
         while time.monotonic() < deadline:
             with self.lock:
-                if self.sling is not None and self.sling.hook_state == 'released':
-                    response.success, response.message = True, 'hook released'
-                    return response
+                if self.sling is not None and self.sling.hook_state in states:
+                    return True
             await self.sleep(POLL)
-        response.success, response.message = False, 'physics did not confirm the release'
-        return response
+        return False
 
     # -- action ------------------------------------------------------------------------
     def goal_speed(self, goal) -> tuple[float, str]:

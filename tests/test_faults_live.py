@@ -1,0 +1,104 @@
+"""The instructor's faults and the trainee's equipment live, over DDS (loopback)."""
+import math
+
+from conftest import spin_for, spin_until, wait_matched
+
+
+def _call(probe, client, request, timeout=20.0, nodes=None):
+    assert client.wait_for_service(timeout_sec=timeout)
+    fut = client.call_async(request)
+    assert spin_until(probe, fut.done, timeout), nodes.log("physics") if nodes else ""
+    return fut.result()
+
+
+def test_faults_injected_refused_and_cleared_live_with_their_consequences(nodes, probe):
+    from rescue_msgs.msg import BoatHelm, InstructorEvent, SimStatus, WinchState
+    from rescue_msgs.srv import InjectFault
+    from rclpy.qos import qos_profile_sensor_data
+    from rescue_sim.nodes.common import QOS
+    from std_msgs.msg import Float64
+    from std_srvs.srv import Trigger
+    nodes.start('physics', winch_mode='manual', real_time_factor=1.0, rate=50.0)
+    nodes.start('winch')
+    status, winch, events = [], [], []
+    probe.create_subscription(SimStatus, '/sim/status', status.append, QOS['reliable'])
+    probe.create_subscription(WinchState, '/winch/state', winch.append,
+                              qos_profile_sensor_data)
+    probe.create_subscription(InstructorEvent, '/instructor/events', events.append,
+                              QOS['events'])
+    assert spin_until(probe, lambda: len(winch) > 5 and len(status) > 5, 60.0), \
+        nodes.log('physics')
+    inject = probe.create_client(InjectFault, '/instructor/inject_fault')
+    clear = probe.create_client(Trigger, '/instructor/clear_faults')
+
+    # A refused fault names the field; the simulation keeps stepping.
+    res = _call(probe, inject, InjectFault.Request(type="gremlins", severity=1.0), nodes=nodes)
+    assert not res.accepted and res.message.startswith('type: unknown fault')
+    res = _call(probe, inject, InjectFault.Request(type='brake_slip', severity=1.5))
+    assert not res.accepted and res.message.startswith('severity:')
+    t0 = status[-1].sim_time
+    spin_for(probe, 1.0)
+    assert status[-1].sim_time > t0 + 0.5 and status[-1].phase == 'hanging'
+
+    # Brake failure: the governor takes the boat down at its speed.
+    res = _call(probe, inject, InjectFault.Request(type='brake_failure', severity=1.0,
+                                                   duration=0.0))
+    assert res.accepted, res.message
+    assert spin_until(probe, lambda: winch[-1].governor_active, 20.0)
+    assert winch[-1].active_faults == ['brake_failure']
+    assert 1.0 < winch[-1].payout_speed < 1.35              # governor speed 1.3 m/s
+    res = _call(probe, clear, Trigger.Request())
+    assert res.success and res.message == '1 fault(s) cleared'
+    assert spin_until(probe, lambda: winch[-1].payout_speed == 0.0
+                      and not winch[-1].active_faults, 20.0)
+    assert status[-1].phase in ('hanging', 'lowering') and status[-1].message == ''
+
+    # Bad equipment inputs are refused, named, logged for the instructor; stepping goes on.
+    brake = probe.create_publisher(Float64, '/winch/brake', QOS['reliable'])
+    helm = probe.create_publisher(BoatHelm, '/boat/helm', QOS['reliable'])
+    assert wait_matched(probe, brake) and wait_matched(probe, helm)
+    brake.publish(Float64(data=math.nan))
+    helm.publish(BoatHelm(throttle=2.0, steering=0.0))
+    kinds = lambda: [(e.kind, e.detail) for e in events]  # noqa: E731
+    assert spin_until(probe, lambda: any('brake lever: brake: the lever' in d
+                                         for _, d in kinds()), 20.0), kinds()
+    assert spin_until(probe, lambda: any('helm: throttle:' in d for _, d in kinds()), 20.0)
+    assert [k for k, _ in kinds()][:2] == ['refused', 'refused']
+    assert any(k == 'injected' and 'brake_failure' in d for k, d in kinds())
+    assert any(k == 'consequence' and 'brake not holding' in d for k, d in kinds())
+    assert any(k == 'cleared' for k, _ in kinds())
+
+    # The trainee's lever lowers the boat by gravity, the governor capping the speed.
+    brake.publish(Float64(data=1.0))
+    assert spin_until(probe, lambda: winch[-1].mode == 'lever'
+                      and winch[-1].payout_speed > 0.9, 20.0), nodes.log('physics')
+    brake.publish(Float64(data=0.0))
+    assert spin_until(probe, lambda: winch[-1].payout_speed == 0.0, 10.0)
+    t1 = status[-1].sim_time
+    spin_for(probe, 1.0)
+    assert status[-1].sim_time > t1 + 0.5
+
+
+def test_on_load_release_needs_the_override_first_live(nodes, probe, tmp_path):
+    import yaml
+    from rescue_msgs.msg import SlingState
+    from rclpy.qos import qos_profile_sensor_data
+    from std_srvs.srv import Trigger
+    scenario = tmp_path / 'on_load.yaml'
+    scenario.write_text(yaml.safe_dump({'winch': {'mode': 'manual', 'on_load_release': True}}))
+    nodes.start('physics', scenario=str(scenario), real_time_factor=1.0)
+    nodes.start('winch', scenario=str(scenario))
+    sling = []
+    probe.create_subscription(SlingState, '/sling/state', sling.append,
+                              qos_profile_sensor_data)
+    assert spin_until(probe, lambda: len(sling) > 5, 60.0), nodes.log('physics')
+    release = probe.create_client(Trigger, '/winch/release')
+    arm = probe.create_client(Trigger, '/winch/arm_on_load')
+    res = _call(probe, release, Trigger.Request())
+    assert not res.success and '/winch/arm_on_load' in res.message
+    res = _call(probe, arm, Trigger.Request())
+    assert res.success, res.message
+    assert sling[-1].hook_state == 'override' and sling[-1].override_armed
+    res = _call(probe, release, Trigger.Request())
+    assert res.success, res.message
+    assert spin_until(probe, lambda: not sling[-1].hooked and not sling[-1].safety_pin, 10.0)
