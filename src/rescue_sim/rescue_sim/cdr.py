@@ -99,6 +99,8 @@ class Encoder:
                 self.plan.append(('string', leaf[1]))
             else:
                 elem = Encoder(ts, leaf[2]) if leaf[3] == 2 else leaf[2]
+                if isinstance(elem, tuple):          # ('string', bound) of a string sequence
+                    elem = elem[0]
                 self.plan.append((leaf[0], leaf[1], elem))
         if run_paths:
             self.plan.append(_Fixed(run_paths, run_types))

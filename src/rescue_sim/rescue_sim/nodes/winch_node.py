@@ -152,7 +152,7 @@ class WinchNode(Node):
             self._publish(*sp)
 
     def on_brake(self, msg: Float64) -> None:
-        """A trainee took the brake lever: stop repeating the setpoint until the next command."""
+        """Stop repeating the setpoint until the next command: a trainee took the brake lever."""
         with self.lock:
             self.setpoint = None
 
