@@ -22,7 +22,7 @@ NODE_SPEED_BOUND = 100.0
 
 @st.composite
 def scenarios(draw, duration: float = 8.0) -> dict:
-    """Draw a scenario mapping (boom W, nodes, distance, swing, sea, side, davit, winch)."""
+    """Draw a scenario mapping (boom W, nodes, distance, swing, sea, side, davit, winch, faults)."""
     flexible = draw(st.booleans())
     side = draw(st.sampled_from(['port', 'starboard']))
     data = {
@@ -47,6 +47,19 @@ def scenarios(draw, duration: float = 8.0) -> dict:
         data['boom']['root'] = [-20.0, y, draw(st.floats(7.0, 18.0))]
     if draw(st.booleans()):
         data['winch']['speed'] = draw(st.floats(0.05, 1.3))
+    if draw(st.booleans()):                  # the winch as a machine, across its ranges
+        data['winch'].update({
+            'drum_inertia': 10 ** draw(st.floats(-3.0, 4.0)),
+            'drum_radius': draw(st.floats(0.05, 2.0)),
+            'brake_factor': draw(st.floats(0.0, 3.0)),
+            'governor_engage': draw(st.floats(0.0, 0.99))})
+    types = ['brake_slip', 'brake_failure', 'governor_failure', 'wire_snag', 'power_loss',
+             'hook_fails_to_open', 'premature_release', 'interlock_failure', 'engine_failure']
+    data['faults'] = [{'type': draw(st.sampled_from(types)), 'at': draw(st.floats(0.0, 6.0)),
+                       'duration': draw(st.one_of(st.none(), st.floats(0.1, 3.0))),
+                       'severity': draw(st.floats(0.0, 1.0))}
+                      for _ in range(draw(st.integers(0, 2)))]
+    data['boat'] = {'propulsion': {'autopilot': draw(st.booleans())}}
     if data['sea']['sea_state'] == 0:
         data['sea']['spectrum'] = 'calm'
     w = draw(st.floats(0.01, 10.0))
