@@ -11,13 +11,16 @@ def _call(probe, client, request, timeout=20.0, nodes=None):
     return fut.result()
 
 
-def test_faults_injected_refused_and_cleared_live_with_their_consequences(nodes, probe):
+def test_faults_injected_refused_and_cleared_live_with_their_consequences(nodes, probe,
+                                                                          tmp_path):
     from rescue_msgs.msg import BoatHelm, InstructorEvent, SimStatus, WinchState
     from rescue_msgs.srv import InjectFault
     from rclpy.qos import qos_profile_sensor_data
     from rescue_sim.nodes.common import QOS
     from std_msgs.msg import Float64
     from std_srvs.srv import Trigger
+    bag = tmp_path / 'faults_bag'
+    rec = nodes.start('recorder', output=str(bag))
     nodes.start('physics', winch_mode='manual', real_time_factor=1.0, rate=50.0)
     nodes.start('winch')
     status, winch, events = [], [], []
@@ -77,6 +80,13 @@ def test_faults_injected_refused_and_cleared_live_with_their_consequences(nodes,
     t1 = status[-1].sim_time
     spin_for(probe, 1.0)
     assert status[-1].sim_time > t1 + 0.5
+
+    # The instructor's log is in the bag, every line of it.
+    import signal
+    from rescue_sim.bag import read_messages
+    assert nodes.stop(rec, signal.SIGINT) == 0, nodes.log('recorder')
+    logged = [m.detail for _, _, m in read_messages(bag, ['/instructor/events'])]
+    assert logged == [e.detail for e in events], (logged, [e.detail for e in events])
 
 
 def test_on_load_release_needs_the_override_first_live(nodes, probe, tmp_path):
