@@ -22,7 +22,7 @@ NODE_SPEED_BOUND = 100.0
 
 @st.composite
 def scenarios(draw, duration: float = 8.0) -> dict:
-    """Draw a scenario mapping (boom W, nodes, distance, swing, sea, side, davit, winch, faults)."""
+    """Draw a scenario (boom W, nodes, distance, swing, sea, side, davit, winch, faults)."""
     flexible = draw(st.booleans())
     side = draw(st.sampled_from(['port', 'starboard']))
     data = {

@@ -106,14 +106,26 @@ def test_ship_velocity_is_the_rate_of_its_position_under_the_ramp():
     assert np.max(np.abs(rolls)) > 5e-3                        # the ship does roll
 
 
-def test_section_distance_of_plating_deck_edge_and_deck():
+def test_section_distance_of_plating_deck_edge_deck_bilge_and_bottom():
     n = np.empty(2)
-    assert section_distance(0.7, -2.0, n) == pytest.approx(0.7) and tuple(n) == (1.0, 0.0)
-    assert section_distance(0.3, 0.4, n) == pytest.approx(0.5)
+    mid = 5.0                               # half way up the side, far from the bilge
+
+    def dist(out_y, up_z, low_z=mid, bilge=1.5):
+        return section_distance(out_y, up_z, low_z, bilge, n)
+    assert dist(0.7, -2.0) == pytest.approx(0.7) and tuple(n) == (1.0, 0.0)
+    assert dist(0.3, 0.4) == pytest.approx(0.5)
     assert n == pytest.approx([0.6, 0.8])                      # the deck edge
-    assert section_distance(-1.0, 0.25, n) == pytest.approx(0.25) and tuple(n) == (0.0, 1.0)
-    assert section_distance(-0.2, -1.0, n) == pytest.approx(-0.2) and tuple(n) == (1.0, 0.0)
-    assert section_distance(-1.0, -0.1, n) == pytest.approx(-0.1) and tuple(n) == (0.0, 1.0)
+    assert dist(-1.0, 0.25) == pytest.approx(0.25) and tuple(n) == (0.0, 1.0)
+    assert dist(-0.2, -1.0) == pytest.approx(-0.2) and tuple(n) == (1.0, 0.0)
+    assert dist(-1.0, -0.1) == pytest.approx(-0.1) and tuple(n) == (0.0, 1.0)
+    # The turn of the bilge: a quarter circle of 1.5 m about (-1.5, 1.5) above the keel.
+    assert dist(0.5, -6.0, -0.5) == pytest.approx(math.sqrt(8.0) - 1.5)
+    assert n == pytest.approx([math.sqrt(0.5), -math.sqrt(0.5)])
+    assert dist(0.4, -6.0, 1.5) == pytest.approx(0.4) and n == pytest.approx([1.0, 0.0])
+    assert dist(-3.0, -6.0, -0.4) == pytest.approx(0.4) and tuple(n) == (0.0, -1.0)
+    assert dist(-3.0, -6.0, 0.1) == pytest.approx(-0.1) and tuple(n) == (0.0, -1.0)
+    assert dist(0.3, -6.0, -0.4, bilge=0.0) == pytest.approx(0.5)          # a sharp corner
+    assert n == pytest.approx([0.6, -0.8])
 
 
 @pytest.mark.parametrize('side', [1.0, -1.0])

@@ -12,8 +12,8 @@ from pathlib import Path
 
 #: The files whose compiled functions call one another (their caches must move together).
 COMPILED_SOURCES = ('boat.py', 'boom.py', 'contact.py', 'forces.py', 'implicit_chain.py',
-                    'multirate_kernel.py', 'rotations.py', 'ship_motion.py', 'sling.py',
-                    'waves.py')
+                    'multirate_kernel.py', 'painter.py', 'rotations.py', 'ship_motion.py',
+                    'sling.py', 'waves.py')
 
 
 def cache_dir() -> Path:

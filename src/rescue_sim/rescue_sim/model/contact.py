@@ -3,11 +3,12 @@ Boat against the ship's side: Hertz compression, permanent-indentation restituti
 
 The boat's hull is a set of spheres (``contact.points``, radius ``contact.radius``) in the boat
 frame. The ship, seen by the boat, is its section at the launching side: the side plating
-y_ship = +-B/2 (port/starboard) from the keel up to the deck, the deck edge, and the deck
-inboard of it (:func:`section_distance`), moving and rolling with the ship, bounded by the keel
-and the waterline length. Penetration delta = R - (signed distance of the sphere centre from
-that section), so a boat swung in above the deck meets the deck edge instead of appearing
-inside the plating; its rate uses the relative velocity of the two material points at the
+y_ship = +-B/2 (port/starboard), the turn of the bilge (a quarter circle of
+``ship.bilge_radius``) and the flat bottom below it, the deck edge, and the deck inboard of it
+(:func:`section_distance`), moving, rolling, listed and trimmed with the ship, bounded by the
+waterline length. A list away from the launching side brings the bilge under the boat.
+Penetration delta = R - (signed distance of the sphere centre from that section), so a boat
+swung in above the deck meets the deck edge instead of appearing inside the plating; its rate uses the relative velocity of the two material points at the
 contact, the ship's own velocity included. Against the edge the sphere-on-plate Hertz law is
 kept (the edge's own rounding is not modelled).
 
@@ -107,19 +108,32 @@ class ContactGeometry:
 
 
 @njit(cache=True)
-def section_distance(out_y: float, up_z: float, normal: np.ndarray) -> float:
+def section_distance(out_y: float, up_z: float, low_z: float, bilge: float,
+                     normal: np.ndarray) -> float:
     """
-    Signed distance [m] of a point from the ship's section: side plating, deck edge, deck.
+    Signed distance [m] of a point from the ship's section: plating, bilge, bottom, deck.
 
-    out_y: distance outboard of the side plane, up_z: height above the deck (ship frame);
-    normal (2,) receives the unit outward normal as (outboard, up) components. Outside the
-    hull the distance is to the nearest of plating, edge and deck; inside, to the nearest face
+    out_y: distance outboard of the side plane, up_z: height above the deck, low_z: height
+    above the keel (ship frame); bilge: the turn's radius [m]; normal (2,) receives the unit
+    outward normal as (outboard, up) components. Outside the hull the distance is to the
+    nearest of plating, bilge, bottom, deck edge and deck; inside, to the nearest face
     (negative).
     """
     if up_z <= 0.0:
-        if out_y >= up_z:                 # outboard, or nearer the plating than the deck
+        dy, dz = out_y + bilge, low_z - bilge
+        if dy >= 0.0 and dz <= 0.0:       # the bilge's quadrant: distance to the turn
+            n = math.sqrt(dy * dy + dz * dz)
+            if n > 1e-12:
+                normal[0], normal[1] = dy / n, dz / n
+            else:
+                normal[0], normal[1] = 1.0, 0.0
+            return n - bilge
+        if out_y >= up_z and out_y >= -low_z:     # outboard, or nearest the plating
             normal[0], normal[1] = 1.0, 0.0
             return out_y
+        if -low_z >= up_z:
+            normal[0], normal[1] = 0.0, -1.0
+            return -low_z
         normal[0], normal[1] = 0.0, 1.0
         return up_z
     if out_y <= 0.0:
@@ -139,9 +153,11 @@ class ShipSide:
         self.z_min = -ship.draft
         self.z_max = ship.depth - ship.draft
         self.x_half = ship.length_waterline / 2
-        #: The layout sphere_contacts reads: half beam, outboard sign, z_min, z_max, x_half.
+        self.bilge = ship.bilge_radius
+        #: The layout sphere_contacts reads: half beam, outboard sign, z_min, z_max, x_half,
+        #: bilge radius.
         self.params = np.array([self.half_beam, float(outboard), self.z_min, self.z_max,
-                                self.x_half])
+                                self.x_half, self.bilge])
 
     def geometry(self, points_b: np.ndarray, radius: float, r_g: np.ndarray, rot: np.ndarray,
                  v_g: np.ndarray, w_b: np.ndarray, ship_state) -> ContactGeometry:
@@ -266,12 +282,14 @@ def sphere_contacts(points_b, radius, r_g, rot, v_g, w_b, ship_rows, ship_rot, s
     points_b (P, 3): sphere centres in the boat frame; r_g, rot, v_g, w_b: the boat's CG,
     attitude, CG velocity, body rates; ship_rows (7, 3), ship_rot: the ship's state
     (ShipState.rows); side: half beam, outboard sign, z_min (keel), z_max (deck), x_half of the
-    side (ship frame). Out, per sphere: gap (P,) [m] = -penetration, +inf below the keel or
-    beyond the ship's ends; rate (P,) [m/s] the closing speed along the normal; point (P, 3)
-    the boat's surface point nearest the ship; normal (P, 3) unit, ship -> boat; v_rel (P, 3)
-    the velocity of that boat point relative to the ship's material point there.
+    side, bilge radius (ship frame; ShipSide.params). Out, per sphere: gap (P,) [m] =
+    -penetration, +inf beyond the ship's ends; rate (P,) [m/s] the closing speed along the
+    normal; point (P, 3) the boat's surface point nearest the ship; normal (P, 3) unit,
+    ship -> boat; v_rel (P, 3) the velocity of that boat point relative to the ship's material
+    point there.
     """
     half_beam, outboard, z_min, z_max, x_half = side[0], side[1], side[2], side[3], side[4]
+    bilge = side[5]
     nrm = np.empty(2)
     ww = np.empty(3)
     for r in range(3):
@@ -289,11 +307,11 @@ def sphere_contacts(points_b, radius, r_g, rot, v_g, w_b, ship_rows, ship_rot, s
             lx += ship_rot[r, 0] * d
             ly += ship_rot[r, 1] * d
             lz += ship_rot[r, 2] * d
-        dist = section_distance(outboard * ly - half_beam, lz - z_max, nrm)
+        dist = section_distance(outboard * ly - half_beam, lz - z_max, lz - z_min, bilge, nrm)
         for r in range(3):
             normal[i, r] = outboard * nrm[0] * ship_rot[r, 1] + nrm[1] * ship_rot[r, 2]
             point[i, r] = c[r] - radius * normal[i, r]
-        inside = z_min < lz and abs(lx) < x_half
+        inside = abs(lx) < x_half
         gap[i] = (dist - radius) if inside else np.inf
         # Boat point: v_G + w x (p - r_G); ship point: v_O + w_ship x (p - O).
         for r in range(3):

@@ -42,6 +42,9 @@ FAULT_TYPES: dict[str, tuple[str, str]] = {
                           'interlock shows'),
     'engine_failure': ('no thrust after the release', 'fend off, use the painter, call for '
                        'recovery'),
+    'painter_parted': ('the painter parts at the start time: a boat towed alongside falls '
+                       'astern', 'steer off the side with the engine; never rely on the '
+                       'painter alone when the ship has way on'),
 }
 
 

@@ -23,6 +23,7 @@ import numpy as np
 from ._jit import njit
 from .boat import hydro_kernel
 from .boom import boom_forces
+from .painter import painter_force
 from .params import HOOK_B, I_TOT, L0, WEIGHT
 from .rotations import quat_matrix_into
 from .sling import wire_force
@@ -153,16 +154,21 @@ def mass_data(rot, added, mass, inertia, m_t, m_t_inv, i_tot):
 
 
 @njit(cache=True)
-def slow_loads(rg, quat, vg, wb, water, mass, inertia, hydro, a, m_t, m_t_inv, i_tot):
+def slow_loads(rg, quat, vg, wb, water, ship_rows, ship_rot, pp, pout, mass, inertia, hydro, a,
+               m_t, m_t_inv, i_tot):
     """
-    Put the air and water loads into hydro, the mass data, and the slow accelerations into a.
+    Put the slow loads into hydro, the mass data, and the slow accelerations into a.
 
-    water: a boat.Water at the instant; mass, inertia: the boat's; the rest as in
+    The slow loads: air and water (boat.hydro_kernel: hydro's 16 outputs) plus the painter
+    (painter.painter_force, added to hydro's force and torque; pout (3) receives its tension,
+    distance and rate). water: a boat.Water at the instant; ship_rows, ship_rot: the ship
+    then; pp: the painter's vector; mass, inertia: the boat's; the rest as in
     :func:`mass_data`; a (6): CG acceleration (world) and body angular acceleration.
     """
     rot = np.empty((3, 3))
     quat_matrix_into(quat, rot)
     hydro_kernel(rg, rot, vg, wb, water, hydro)
+    painter_force(rg, rot, vg, wb, ship_rows, ship_rot, pp, hydro[0:3], hydro[3:6], pout)
     mass_data(rot, hydro[6:12], mass, inertia, m_t, m_t_inv, i_tot)
     for r in range(3):
         a[r] = m_t_inv[r, 0] * hydro[0] + m_t_inv[r, 1] * hydro[1] + m_t_inv[r, 2] * hydro[2]

@@ -22,7 +22,7 @@ positive definite, which :meth:`LaunchSystem.mass_matrix` asserts.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -32,6 +32,7 @@ from .constants import G
 from .contact import contact_forces, ContactGeometry, effective_modulus, hertz_stiffness, ShipSide
 from .forces import end_outputs, slow_loads
 from .multirate_kernel import root_rows
+from .painter import NO_PAINTER
 from .params import DAMPING, pack_params, set_inputs
 from .rotations import cross, quat_rate, quat_step, quat_to_matrix
 from .ship_motion import ShipMotion, ShipState
@@ -70,6 +71,7 @@ class Evaluation:
     contact_normal_force: np.ndarray
     boom_x: np.ndarray
     boom_v: np.ndarray
+    painter: np.ndarray = field(default_factory=lambda: np.zeros(3))  # T [N], d [m], d' [m/s]
 
     @property
     def buoyancy(self) -> float:
@@ -169,6 +171,8 @@ class LaunchSystem:
         #: The boat's propeller now: thrust [N], steering [rad], position (3, boat frame);
         #: the launch controller sets it (propulsion module), boat.hydro_kernel applies it.
         self.propeller = np.zeros(5)
+        #: The painter's vector (painter module layout); the Simulation sets it.
+        self.painter = NO_PAINTER.copy()
         self._params: np.ndarray | None = None
 
     # -- layout ------------------------------------------------------------------------
@@ -219,8 +223,10 @@ class LaunchSystem:
         m_t, m_t_inv, i_tot = np.empty((3, 3)), np.empty((3, 3)), np.empty(3)
         a_slow = np.empty(6)
         nodes, v_nodes = np.ascontiguousarray(nodes), np.ascontiguousarray(v_nodes)
+        painter_out = np.empty(3)
         slow_loads(r_g, quat, v_g, w_b, kernel_inputs(self.hull, self.boat_cfg, self.waves, t,
                                                       g=self.g, propeller=self.propeller),
+                   ship.rows(), ship.rotation, self.painter, painter_out,
                    self.mass, self.inertia, hydro_out, a_slow, m_t, m_t_inv, i_tot)
         root = self._root_rows(ship)
         p = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, i_tot)
@@ -247,7 +253,7 @@ class LaunchSystem:
             udot[6:] = (f_nodes / self.boom.mass[:, None]).ravel()
         sl = self.sling_output(end, r, t)
         bx, bv = self.boom_rows(root, nodes, v_nodes)
-        return Evaluation(udot, ship, sl, hydro, geo, fn, bx, bv)
+        return Evaluation(udot, ship, sl, hydro, geo, fn, bx, bv, painter_out)
 
     def sling_output(self, end: np.ndarray, r: Inputs, t: float) -> SlingForce:
         """Return the wire's outputs held in forces.end_outputs' ``end`` (T, l, dl/dt, e)."""

@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 
 from .faults import check_fault, FaultBook, FaultError
+from .painter import Painter
 from .propulsion import Propulsion
 from .release_gear import ReleaseGear
 from .winch import ARM_ON_LOAD, CommandError, HOLD, LEVER, LOWER, RELEASE, Winch
@@ -43,6 +44,7 @@ class LaunchControl:
                            scenario.working_load(), tension)
         self.gear = ReleaseGear(scenario.winch)
         self.engine = Propulsion(scenario.boat.propulsion, scenario.outboard())
+        self.painter = Painter(scenario, scenario.boat.mass)
         self.faults = FaultBook(check_fault(f.type, f.severity, f.duration, f.at,
                                             f'faults[{i}].')
                                 for i, f in enumerate(scenario.faults))
@@ -85,6 +87,9 @@ class LaunchControl:
                 self.gear.open_on_load()
                 self._opened_on_load(t, 'premature release')
                 opened = True
+            if f.type == 'painter_parted' and self.painter.attached:
+                self.painter.release()
+                book.log(t, 'consequence', f.type, f'painter parted at {t:.2f} s')
             if f.type == 'wire_snag':
                 self._snag_peak = self.tension
                 book.log(t, 'consequence', f.type, f'drum blocked at {t:.2f} s while paying '
@@ -198,6 +203,14 @@ class LaunchControl:
             return False, str(exc)
         self.lowering_started = True
         return True, f'brake lever at {lever:.2f}'
+
+    def release_painter(self, t: float) -> tuple[bool, str]:
+        """Let the painter go; return (done, message)."""
+        if not self.painter.attached:
+            return False, 'refused: the painter is not made fast'
+        self.painter.release()
+        self.faults.log(t, 'action', '', f'painter let go at {t:.2f} s')
+        return True, 'painter let go'
 
     def inject(self, t: float, type_: str, severity: float, duration: float) -> tuple[bool, str]:
         """Inject a fault now (duration <= 0: until cleared); return (accepted, message)."""

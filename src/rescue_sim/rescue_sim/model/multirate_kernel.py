@@ -85,16 +85,19 @@ class CarryArrays(NamedTuple):
     root: np.ndarray     # (15, 3) forces.root_at rows of the step
     f_end: np.ndarray    # (N, 3) fast node forces at the end
     end: np.ndarray      # (12,) forces.end_outputs at the end
+    painter: np.ndarray  # (3,) painter tension, distance, rate (forces.slow_loads)
 
 
 @njit(cache=True)
-def multirate_step(dt, n_fast, state, p, rao, root_ship, tangent_ship, water, mass, inertia, c):
+def multirate_step(dt, n_fast, state, p, rao, root_ship, tangent_ship, water, pp, mass, inertia,
+                   c):
     """
     One outer step of dt (state in place); False when the chain's Newton failed.
 
     state: a :class:`ChainState`; p: the params vector (its I_TOT receives the new added
     inertia); rao: ship_motion.ShipRao at t1, the end of the step; root_ship, tangent_ship:
-    the boom root and its tangent in the ship frame; water: boat.Water at t1; mass, inertia:
+    the boom root and its tangent in the ship frame; water: boat.Water at t1; pp: the
+    painter's vector (painter module); mass, inertia:
     the boat's; c: :class:`CarryArrays` (c.ship[0], c.ship_rot[0]: the ship at the start; out:
     the ship at t1, the step's root rows, the end-of-step outputs).
     """
@@ -115,7 +118,8 @@ def multirate_step(dt, n_fast, state, p, rao, root_ship, tangent_ship, water, ma
     for r in range(3):
         vp[r] = vg[r] + 0.5 * dt * a[r]
         wp[r] = wb[r] + 0.5 * dt * a[3 + r]
-    slow_loads(rg, quat, vp, wp, water, mass, inertia, c.hydro, a, c.m_t, c.m_t_inv, i_tot)
+    slow_loads(rg, quat, vp, wp, water, c.ship[1], c.ship_rot[1], pp, c.painter, mass, inertia,
+               c.hydro, a, c.m_t, c.m_t_inv, i_tot)
     for r in range(3):
         p[I_TOT + r] = i_tot[r]
         vg[r] += 0.5 * dt * a[r]
@@ -144,9 +148,10 @@ class Carry:
         self.ship = np.zeros((2, 7, 3))     # ship rows at the start and (out) the end
         self.ship_rot = np.zeros((2, 3, 3))
         self.root = np.zeros((15, 3))
+        self.painter = np.zeros(3)
         self.arrays = CarryArrays(self.jac, self.info, self.hydro, self.a, self.m_t,
                                   self.m_t_inv, self.i_tot, self.ship, self.ship_rot, self.root,
-                                  self.f_end, self.end)
+                                  self.f_end, self.end, self.painter)
 
     def invalidate(self) -> None:
         """Forget the Jacobian and the slow loads (after a jump in the state or the inputs)."""

@@ -119,6 +119,14 @@ class ShipConfig:
     pitch_damping: float = _p(0.25, 'pitch damping ratio [-]', lo=0.0, hi=2.0)
     roll_slope_factor: float = _p(0.8, 'effective wave-slope factor gamma of roll '
                                   'excitation [-]', lo=0.0, hi=1.5)
+    list: float = _p(0.0, 'static list [rad], heel to port positive (LSA Code 6.1.1.1: up to '  # noqa: A003,E501
+                     '20 deg either way)', lo=-0.5, hi=0.5)
+    trim: float = _p(0.0, 'static trim [rad], by the head positive (LSA: up to 10 deg)',
+                     lo=-0.3, hi=0.3)
+    speed: float = _p(0.0, 'headway [m/s] along world +x (5 knots = 2.572 m/s)', lo=0.0,
+                      hi=8.0)
+    bilge_radius: float = _p(1.5, 'radius of the turn of the hull between side and bottom [m]',
+                             lo=0.0, hi=20.0)
 
 
 @dataclass
@@ -278,6 +286,23 @@ class ContactConfig:
 
 
 @dataclass
+class PainterConfig:
+    """The painter: a tension-only line from a point forward on the ship to the boat's bow."""
+
+    enabled: bool = _p(False, 'rig the painter from the start')
+    ship_point: Optional[list[float]] = _p(None, 'ship end, ship frame [m]; null = 15 m forward '
+                                           'of the boom root at the deck edge', length=3)
+    boat_point: Optional[list[float]] = _p(None, 'boat end, boat frame from the CG [m]; null = '
+                                           'the stem at the gunwale', length=3)
+    length: Optional[float] = _p(None, 'unstretched length [m]; null = the distance at the '
+                                 'start plus 1 m of slack', lo=0.5, hi=500.0)
+    diameter: float = _p(0.024, 'rope diameter [m] (nominal area for EA)', lo=0.002, hi=0.2)
+    youngs_modulus: float = _p(2.0e9, "rope's effective Young's modulus [Pa] (polyester "
+                               'about 2e9, nylon about 1e9)', lo=1.0e6, hi=2.0e11)
+    damping_ratio: float = _p(0.1, 'damping ratio of the boat on the line [-]', lo=0.0, hi=2.0)
+
+
+@dataclass
 class SafetyConfig:
     """Pass/fail criteria of a launch (run report, studies)."""
 
@@ -294,7 +319,8 @@ class FaultConfig:
 
     type: str = _p('brake_slip', 'fault type (README table)', choices=(  # noqa: A003
         'brake_slip', 'brake_failure', 'governor_failure', 'wire_snag', 'power_loss',
-        'hook_fails_to_open', 'premature_release', 'interlock_failure', 'engine_failure'))
+        'hook_fails_to_open', 'premature_release', 'interlock_failure', 'engine_failure',
+        'painter_parted'))
     at: float = _p(0.0, 'start [s]', lo=0.0, hi=1.0e5)
     duration: Optional[float] = _p(None, 'how long it acts [s]; null = to the end',
                                    lo=0.0, hi=1.0e5, lo_open=True)
@@ -326,6 +352,7 @@ class Scenario:
     winch: WinchConfig = field(default_factory=WinchConfig)
     contact: ContactConfig = field(default_factory=ContactConfig)
     safety: SafetyConfig = field(default_factory=SafetyConfig)
+    painter: PainterConfig = field(default_factory=PainterConfig)
     faults: list[FaultConfig] = _p([], "the instructor's faults of the run: a list of "
                                    '{type, at, duration, severity}')
 
@@ -408,6 +435,39 @@ class Scenario:
             period = table[1]
         return float(height), float(period)
 
+    def _check_list_trim(self) -> None:
+        """
+        Refuse a list or trim the box hull cannot represent at the davit's section.
+
+        The ship's section at the boom root must keep its deck edge above and its keel below
+        the still waterline on the launching side (the side plating must reach the water).
+        """
+        s = self.ship
+        if s.bilge_radius > min(s.beam / 2, s.draft):
+            raise ScenarioError('ship.bilge_radius', s.bilge_radius, 'must not exceed half '
+                                'the beam or the draft')
+        if s.list == 0.0 and s.trim == 0.0:
+            return
+        # R = Ry(trim) Rx(-list): roll = -list (heel to port positive), pitch = trim.
+        roll, pitch = -s.list, s.trim
+        x, y = self.boom_root()[0], self.outboard() * s.beam / 2
+
+        def height(z: float) -> float:
+            return (-math.sin(pitch) * x + math.cos(pitch) * math.sin(roll) * y
+                    + math.cos(pitch) * math.cos(roll) * z)
+        deck = height(s.depth - s.draft)
+        keel = height(-s.draft)
+        key, value = ('ship.list', s.list)
+        if abs(s.trim) > abs(s.list):
+            key, value = 'ship.trim', s.trim
+        if deck <= 0.0:
+            raise ScenarioError(key, value, f'puts the deck edge at the davit {-deck:.2f} m '
+                                'under water (the box hull cannot represent it)')
+        if keel >= 0.0:
+            raise ScenarioError(key, value, f'lifts the keel at the davit {keel:.2f} m out of '
+                                'the water on the launching side (the ship motion model '
+                                'takes the side immersed)')
+
     def validate(self) -> None:
         """Check rules across fields; raise ScenarioError naming the key path."""
         sea = self.sea
@@ -467,6 +527,7 @@ class Scenario:
                                 'the hull height')
         if self.ship.depth <= self.ship.draft:
             raise ScenarioError('ship.depth', self.ship.depth, 'must exceed ship.draft')
+        self._check_list_trim()
         for i, pt in enumerate(self.contact.points):
             if len(pt) != 3:
                 raise ScenarioError(f'contact.points[{i}]', pt, 'needs 3 coordinates')
@@ -618,7 +679,7 @@ def with_overrides(sc: Scenario, overrides: dict) -> Scenario:
 
 __all__ = ['Scenario', 'SeaConfig', 'ShipConfig', 'BoatConfig', 'InitialConfig', 'BoomConfig',
            'SlingConfig', 'WinchConfig', 'ContactConfig', 'SafetyConfig', 'FaultConfig',
-           'PropulsionConfig', 'ScenarioError',
+           'PropulsionConfig', 'PainterConfig', 'ScenarioError',
            'load_scenario', 'yaml_load',
            'scenario_from_dict', 'scenario_to_dict', 'with_overrides', 'SEA_STATE_TABLE', 'G']
 

@@ -156,17 +156,17 @@ class MultiRate(Scheme):
         if not c.slow_valid:
             water = kernel_inputs(sys.hull, sys.boat_cfg, sys.waves, t, g=sys.g,
                                   propeller=sys.propeller)
-            slow_loads(rg, quat, vg, wb, water, sys.mass, sys.inertia, c.hydro, c.a, c.m_t,
-                       c.m_t_inv, c.i_tot)
             st = sys.ship.state(t)
             c.ship[0], c.ship_rot[0] = st.rows(), st.rotation
+            slow_loads(rg, quat, vg, wb, water, c.ship[0], c.ship_rot[0], sys.painter, c.painter,
+                       sys.mass, sys.inertia, c.hydro, c.a, c.m_t, c.m_t_inv, c.i_tot)
             c.slow_valid = True
         params = sys.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, c.i_tot)
         water = kernel_inputs(sys.hull, sys.boat_cfg, sys.waves, t + dt, g=sys.g,
                               propeller=sys.propeller)
         ok = multirate_step(dt, n_sub, ChainState(rg, quat, x, vg, wb, v), params,
                             sys.ship.kernel_arrays(t + dt), sys.root_ship, sys.tangent_ship,
-                            water, sys.mass, sys.inertia, c.arrays)
+                            water, sys.painter, sys.mass, sys.inertia, c.arrays)
         if not ok:
             c.invalidate()
             raise FloatingPointError('implicit boom step: Newton did not converge')
@@ -196,7 +196,7 @@ class MultiRate(Scheme):
         bx, bv = sys.boom_rows(c.root[2:4], nodes, v_nodes)   # the root at the step's end
         return Evaluation(udot, sys.ship.state(t), sys.sling_output(c.end, r, t),
                           loads_from_array(c.hydro), None, np.zeros(len(sys.contact_points)),
-                          bx, bv)
+                          bx, bv, c.painter.copy())
 
 
 SINGLE_RATE = {'verlet': Leapfrog, 'rk4': RungeKutta4}

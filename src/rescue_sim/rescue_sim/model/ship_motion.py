@@ -21,6 +21,13 @@ Degrees of freedom about the origin of the ``world`` frame (midship on the water
 - yaw: not modelled (zero): there is no closed form of the same standing, and it is small
   in beam seas, the paper's case.
 
+Static list and trim (``ship.list``, heel to port positive, so roll = -list; ``ship.trim``,
+by the head positive, so pitch = +trim) are added to the wave-induced angles, and headway
+``ship.speed`` U moves the origin ahead, x = U t. The ship meets each component at the
+encounter frequency w_e = w - k U cos(beta) (beta the direction the waves travel, from +x):
+the RAOs' dynamics are evaluated at w_e and the kernel's phases run at w_e, which is the
+phase of the wave at the moving origin.
+
 The roll natural period is the IMO IS Code's :math:`T_\phi = 2 C B / \sqrt{GM}`,
 :math:`C = 0.373 + 0.023 B/d - 0.043 L_{wl}/100`, unless the scenario gives it.
 """
@@ -116,7 +123,9 @@ class ShipRao(NamedTuple):
     What :func:`ship_state_kernel` reads: response amplitudes and component weights at t.
 
     amp_re, amp_im (6, M): complex response amplitudes (surge, sway, heave [m], roll, pitch,
-    yaw [rad]); omega (M,) [rad/s]; r, r1, r2 (M,): each component's weight and its rates.
+    yaw [rad]); omega (M,) [rad/s]: the encounter frequencies; r, r1, r2 (M,): each
+    component's weight and its rates; static (3,): roll and pitch offsets [rad] (list, trim)
+    and the headway [m/s].
     """
 
     amp_re: np.ndarray
@@ -125,6 +134,7 @@ class ShipRao(NamedTuple):
     r: np.ndarray
     r1: np.ndarray
     r2: np.ndarray
+    static: np.ndarray
 
 
 class ShipMotion:
@@ -155,6 +165,8 @@ class ShipMotion:
         self.c33 = rho * g * awp
         self.m33 = 2.0 * displacement        # displacement plus heave added mass of about 1x
         self.omega_heave = math.sqrt(self.c33 / self.m33)
+        self.speed = ship.speed
+        self.static = np.array([-ship.list, ship.trim, ship.speed])
         self._amplitudes = self._response_amplitudes()
         self._amp_re = np.ascontiguousarray(self._amplitudes.real)
         self._amp_im = np.ascontiguousarray(self._amplitudes.imag)
@@ -167,9 +179,9 @@ class ShipMotion:
         Rows: surge, sway, heave [m/m], roll, pitch, yaw [rad/m].
         """
         s = self.cfg
-        omega = np.asarray(omega, dtype=float)
         k = np.asarray(k, dtype=float)
         cb, sb = np.cos(direction), np.sin(direction)
+        omega = self.encounter(np.asarray(omega, dtype=float), k, direction)
         kx, ky = k * cb, k * sb
         out = np.zeros((6,) + omega.shape, dtype=complex)
         horiz = 1j * np.exp(-k * s.draft / 2)
@@ -187,12 +199,18 @@ class ShipMotion:
         out[4] = -1j * kx * _pitch_weight(kx * s.length_waterline / 2) * dyn5
         return out
 
+    def encounter(self, omega: np.ndarray, k: np.ndarray, direction: np.ndarray) -> np.ndarray:
+        """Return the encounter frequencies w_e = w - k U cos(beta) [rad/s] (module doc)."""
+        return omega - k * self.speed * np.cos(direction)
+
     def _response_amplitudes(self) -> np.ndarray:
         c = self.waves.components
         if self.fixed or len(c) == 0:
             self._columns = np.zeros(0, dtype=np.int64)
+            self._omega_e = np.zeros(0)
             return np.zeros((6, 0), dtype=complex)
         self._columns = np.arange(len(c))
+        self._omega_e = self.encounter(c.omega, c.k, c.direction)
         return self.raos(c.omega, c.k, c.direction) * (c.amplitude * np.exp(1j * c.phase))
 
     @classmethod
@@ -210,6 +228,7 @@ class ShipMotion:
         n_old = len(old.waves.components)
         ship._amplitudes = np.concatenate([old._amplitudes, new._amplitudes], axis=1)
         ship._columns = np.concatenate([old._columns, n_old + new._columns])
+        ship._omega_e = np.concatenate([old._omega_e, new._omega_e])
         ship._amp_re = np.ascontiguousarray(ship._amplitudes.real)
         ship._amp_im = np.ascontiguousarray(ship._amplitudes.imag)
         ship._cache = None
@@ -231,9 +250,9 @@ class ShipMotion:
         cols = self._columns
         w, w1, w2 = self.waves.weights(t)
         if cols.size == w.size:               # this ship responds to every component
-            return ShipRao(self._amp_re, self._amp_im, self.waves.components.omega, w, w1, w2)
-        return ShipRao(self._amp_re, self._amp_im, self.waves.components.omega[cols], w[cols],
-                       w1[cols], w2[cols])
+            return ShipRao(self._amp_re, self._amp_im, self._omega_e, w, w1, w2, self.static)
+        return ShipRao(self._amp_re, self._amp_im, self._omega_e, w[cols], w1[cols], w2[cols],
+                       self.static)
 
     def remember(self, t: float, rows: np.ndarray, rot: np.ndarray) -> ShipState:
         """Cache (and return) the state at t that compiled code found with ship_state_kernel."""
@@ -252,9 +271,9 @@ def ship_state_kernel(t, rao, rows, rot):
     r_j' x_j and x'' = sum r_j x_j'' + 2 r_j' x_j' + r_j'' x_j. rows (7, 3) receives position,
     velocity, acceleration, angular velocity, angular acceleration, Euler angles (roll, pitch,
     yaw); rot (3, 3) the rotation ship -> world. A ship without response (motion ``fixed``)
-    has M = 0 columns.
+    has M = 0 columns. The static list, trim and headway (rao.static) are added last.
     """
-    amp_re, amp_im, omega, r, r1, r2 = rao
+    amp_re, amp_im, omega, r, r1, r2, static = rao
     m = amp_re.shape[1]
     x = np.zeros(6)
     xd = np.zeros(6)
@@ -269,6 +288,10 @@ def ship_state_kernel(t, rao, rows, rot):
             x[d] += r[j] * re
             xd[d] += r[j] * w * im + r1[j] * re
             xdd[d] += -r[j] * w * w * re + 2 * r1[j] * w * im + r2[j] * re
+    x[0] += static[2] * t
+    xd[0] += static[2]
+    x[3] += static[0]
+    x[4] += static[1]
     roll, pitch, yaw = x[3], x[4], x[5]
     rd, pd, yd = xd[3], xd[4], xd[5]
     rdd, pdd, ydd = xdd[3], xdd[4], xdd[5]

@@ -80,6 +80,10 @@ class Output:
     active_faults: list
     thrust: float                     # [N]
     steering: float                   # [rad]
+    painter_attached: bool
+    painter_length: float             # [m] ship point to boat point
+    painter_tension: float            # [N]
+    painter_slack: bool
     buoyancy: float
     keel_clearance: float
     clearance: float                  # boat's side to ship's side [m]
@@ -164,7 +168,10 @@ class Simulation:
         self.control = LaunchControl(sc, payout, self.system.mass * self.system.g,
                                      self._tension_law())
         self.system.propeller = self.control.engine.propeller
+        self.system.painter = self.control.painter.pp
         self.last: Evaluation = self.system.evaluate(0.0, self.s.q, self.s.u, self._inputs(0.0))
+        if sc.painter.length is None:         # the distance at the start plus 1 m of slack
+            self.control.painter.set_length(float(self.last.painter[1]) + 1.0)
         self._wire = (self.last.wire_length, self.last.wire_rate)
         self._gap, self._rate = self._contact_gaps(self.last)
         self._gap_due = 0.0
@@ -390,6 +397,10 @@ class Simulation:
             return False, str(exc)
         return True, f'helm: throttle {throttle:+.2f}, steering {steering:+.2f} rad'
 
+    def release_painter(self) -> tuple[bool, str]:
+        """Let the painter go."""
+        return self.control.release_painter(self.s.t)
+
     def inject_fault(self, type_: str, severity: float = 1.0,
                      duration: float = 0.0) -> tuple[bool, str]:
         """Inject an instructor's fault now (duration <= 0: until cleared)."""
@@ -443,6 +454,9 @@ class Simulation:
             motor_on=w.mode == HOIST and w.faults.motor, winch_slipping=w.loads.slipping,
             active_faults=sorted(self.control.faults.active(s.t)),
             thrust=self.control.engine.thrust, steering=self.control.engine.steering,
+            painter_attached=self.control.painter.attached,
+            painter_length=float(ev.painter[1]), painter_tension=float(ev.painter[0]),
+            painter_slack=bool(ev.painter[0] <= 0.0),
             buoyancy=ev.hydro.buoyancy, keel_clearance=ev.hydro.keel_clearance,
             clearance=self._clearance_of(self._gap), contacts=self.tracker.count,
             max_contact_force=self.tracker.max_force, min_clearance=s.min_clearance,
