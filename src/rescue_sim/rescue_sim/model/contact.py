@@ -8,8 +8,9 @@ y_ship = +-B/2 (port/starboard), the turn of the bilge (a quarter circle of
 (:func:`section_distance`), moving, rolling, listed and trimmed with the ship, bounded by the
 waterline length. A list away from the launching side brings the bilge under the boat.
 Penetration delta = R - (signed distance of the sphere centre from that section), so a boat
-swung in above the deck meets the deck edge instead of appearing inside the plating; its rate uses the relative velocity of the two material points at the
-contact, the ship's own velocity included. Against the edge the sphere-on-plate Hertz law is
+swung in above the deck meets the deck edge instead of appearing inside the plating; its
+rate uses the relative velocity of the two material points at the contact, the ship's own
+velocity included. Against the edge the sphere-on-plate Hertz law is
 kept (the edge's own rounding is not modelled).
 
 Normal force (Lankarani & Nikravesh 1994; Machado et al. 2012, eqs. 10 and 22):
