@@ -89,17 +89,21 @@ def test_faults_injected_refused_and_cleared_live_with_their_consequences(nodes,
     assert logged == [e.detail for e in events], (logged, [e.detail for e in events])
 
 
-def test_on_load_release_needs_the_override_first_live(nodes, probe, tmp_path):
+def test_on_load_release_needs_the_override_first_and_the_painter_lets_go_live(nodes, probe,
+                                                                              tmp_path):
     import yaml
-    from rescue_msgs.msg import SlingState
+    from rescue_msgs.msg import PainterState, SlingState
     from rclpy.qos import qos_profile_sensor_data
     from std_srvs.srv import Trigger
     scenario = tmp_path / 'on_load.yaml'
-    scenario.write_text(yaml.safe_dump({'winch': {'mode': 'manual', 'on_load_release': True}}))
+    scenario.write_text(yaml.safe_dump({'winch': {'mode': 'manual', 'on_load_release': True},
+                                        'painter': {'enabled': True}}))
     nodes.start('physics', scenario=str(scenario), real_time_factor=1.0)
     nodes.start('winch', scenario=str(scenario))
-    sling = []
+    sling, painter = [], []
     probe.create_subscription(SlingState, '/sling/state', sling.append,
+                              qos_profile_sensor_data)
+    probe.create_subscription(PainterState, '/painter/state', painter.append,
                               qos_profile_sensor_data)
     assert spin_until(probe, lambda: len(sling) > 5, 60.0), nodes.log('physics')
     release = probe.create_client(Trigger, '/winch/release')
@@ -112,3 +116,9 @@ def test_on_load_release_needs_the_override_first_live(nodes, probe, tmp_path):
     res = _call(probe, release, Trigger.Request())
     assert res.success, res.message
     assert spin_until(probe, lambda: not sling[-1].hooked and not sling[-1].safety_pin, 10.0)
+    assert painter and painter[-1].attached and painter[-1].unstretched_length > 1.0
+    let_go = probe.create_client(Trigger, '/painter/release')
+    assert _call(probe, let_go, Trigger.Request()).success
+    assert spin_until(probe, lambda: not painter[-1].attached, 10.0)
+    res = _call(probe, let_go, Trigger.Request())
+    assert not res.success and 'not made fast' in res.message

@@ -16,6 +16,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/WinchState.msg"
   "msg/BoatHelm.msg"
   "msg/InstructorEvent.msg"
+  "msg/PainterState.msg"
   "srv/SetSeaState.srv"
   "srv/InjectFault.srv"
   "action/LowerBoat.action"

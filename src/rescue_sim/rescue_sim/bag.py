@@ -19,7 +19,8 @@ from .cdr import Encoder
 from .topics import TOPICS
 
 RESCUE_MSGS = ['WaveComponent', 'SeaState', 'ContactEvent', 'SlingState', 'WinchCommand',
-               'SimStatus', 'WinchState', 'BoatHelm', 'InstructorEvent']
+               'SimStatus', 'WinchState', 'BoatHelm', 'InstructorEvent',
+               'PainterState']
 
 
 def msg_dir() -> Path:

@@ -134,11 +134,14 @@ def cmd_study(args) -> int:
     from ..study import dist_key, make_tasks, PAPER_SAFE, run_tasks, summarize
     distances = [round(float(d), 4) for d in np.arange(args.min_distance,
                                                        args.max_distance + 1e-9, args.step)]
+    from ..model import scenario_from_dict, scenario_to_dict, with_overrides
     base = None
-    if args.scenario:
-        from ..model import scenario_to_dict
-        base = scenario_to_dict(_load(args.scenario))
+    ship = {k: v for k, v in (('list', args.list), ('trim', args.trim), ('speed', args.speed))
+            if v is not None}
     try:
+        if args.scenario or ship:
+            sc = _load(args.scenario) if args.scenario else scenario_from_dict({})
+            base = scenario_to_dict(with_overrides(sc, {'ship': ship}) if ship else sc)
         tasks = make_tasks(args.sea_state or [4, 5], distances, list(range(1, args.seeds + 1)),
                            args.duration, base)
     except ScenarioError as exc:
@@ -245,6 +248,9 @@ def build_parser() -> argparse.ArgumentParser:
     sd.add_argument('--max-distance', type=float, default=3.5)
     sd.add_argument('--step', type=float, default=0.25)
     sd.add_argument('--scenario', help='base scenario (default: built-in defaults)')
+    sd.add_argument('--list', type=float, help='ship.list [rad], heel to port positive')
+    sd.add_argument('--trim', type=float, help='ship.trim [rad], by the head positive')
+    sd.add_argument('--speed', type=float, help='ship.speed, headway [m/s]')
     sd.add_argument('--workers', type=int, help='processes (default: all cores)')
     sd.add_argument('--dask', metavar='ADDRESS', help='run on a Dask scheduler')
     sd.add_argument('--json', help='write the results as JSON')

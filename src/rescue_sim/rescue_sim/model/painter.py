@@ -134,6 +134,11 @@ class Painter:
         self.pp[DAMPER] = 2 * self.cfg.damping_ratio * math.sqrt(k * self.boat_mass)
 
     @property
+    def length(self) -> float:
+        """Return the unstretched length L [m]."""
+        return float(self.pp[LENGTH])
+
+    @property
     def attached(self) -> bool:
         """Return True while the line is made fast at both ends."""
         return self.pp[ATTACHED] > 0.5

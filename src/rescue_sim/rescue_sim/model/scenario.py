@@ -500,6 +500,7 @@ class Scenario:
                     raise ScenarioError('sea.height', h, f'steepness H/L = '
                                         f'{h * k / (2 * math.pi):.3f} exceeds the breaking '
                                         'limit 1/7')
+        self._check_list_trim()
         if self.boom.length is not None and self.initial.distance_boat_widths is not None:
             raise ScenarioError('boom.length', self.boom.length, 'give either boom.length or '
                                 'initial.distance_boat_widths (set the other to null); '
@@ -527,7 +528,6 @@ class Scenario:
                                 'the hull height')
         if self.ship.depth <= self.ship.draft:
             raise ScenarioError('ship.depth', self.ship.depth, 'must exceed ship.draft')
-        self._check_list_trim()
         for i, pt in enumerate(self.contact.points):
             if len(pt) != 3:
                 raise ScenarioError(f'contact.points[{i}]', pt, 'needs 3 coordinates')

@@ -83,6 +83,7 @@ class Output:
     painter_attached: bool
     painter_length: float             # [m] ship point to boat point
     painter_tension: float            # [N]
+    painter_unstretched: float        # [m] the line's length L
     painter_slack: bool
     buoyancy: float
     keel_clearance: float
@@ -456,6 +457,7 @@ class Simulation:
             thrust=self.control.engine.thrust, steering=self.control.engine.steering,
             painter_attached=self.control.painter.attached,
             painter_length=float(ev.painter[1]), painter_tension=float(ev.painter[0]),
+            painter_unstretched=self.control.painter.length,
             painter_slack=bool(ev.painter[0] <= 0.0),
             buoyancy=ev.hydro.buoyancy, keel_clearance=ev.hydro.keel_clearance,
             clearance=self._clearance_of(self._gap), contacts=self.tracker.count,

@@ -7,8 +7,8 @@ Publishes (frame ``world`` throughout, see rescue_sim.topics): /ship/pose, /boat
 and /markers. Subscribes /winch/command, /winch/brake (std_msgs/Float64: the trainee's brake
 lever, 0 applied .. 1 lifted), /boat/helm (rescue_msgs/BoatHelm, boat frame) and /sea_state.
 Services ~/reset (std_srvs/Trigger), ~/pause (std_srvs/SetBool),
-/instructor/inject_fault (rescue_msgs/InjectFault) and /instructor/clear_faults
-(std_srvs/Trigger). A refused input is logged and put on /instructor/events; the simulation
+/instructor/inject_fault (rescue_msgs/InjectFault), /instructor/clear_faults and
+/painter/release (std_srvs/Trigger); /painter/state (rescue_msgs/PainterState). A refused input is logged and put on /instructor/events; the simulation
 keeps stepping. The timer runs on the
 steady clock; messages are stamped with simulation time, which /clock publishes.
 /diagnostics once a second (wall clock): real-time factor, step cost p50/p99, overruns,
@@ -107,6 +107,7 @@ class PhysicsNode(Node):
         self._lever_since: int | None = None
         self.create_service(InjectFault, '/instructor/inject_fault', self.on_inject_fault)
         self.create_service(Trigger, '/instructor/clear_faults', self.on_clear_faults)
+        self.create_service(Trigger, '/painter/release', self.on_painter_release)
         self.create_service(Trigger, '~/reset', self.on_reset)
         self.create_service(SetBool, '~/pause', self.on_pause)
         self.add_on_set_parameters_callback(self.on_parameters)
@@ -361,6 +362,12 @@ class PhysicsNode(Node):
             self.get_logger().info(f'inject_fault: {why}')
         else:
             self.get_logger().warning(f'inject_fault refused: {why}')
+        self.publish_events()
+        return response
+
+    def on_painter_release(self, request, response):
+        ok, why = self.sim.release_painter()
+        response.success, response.message = ok, why
         self.publish_events()
         return response
 

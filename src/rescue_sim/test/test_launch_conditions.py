@@ -1,0 +1,162 @@
+"""
+Launch conditions the rules name: list, trim, headway and the painter, against closed forms.
+
+LSA Code 6.1.1.1: a trim of up to 10 degrees and a list of up to 20 degrees either way;
+lifeboats launched with the ship making headway (issue "Launch conditions the rules name").
+"""
+import math
+
+import numpy as np
+import pytest
+
+from rescue_sim.model import scenario_from_dict, ScenarioError, Simulation
+from rescue_sim.model.constants import RHO_AIR, RHO_WATER
+from rescue_sim.model.ship_motion import rotation_zyx
+from rescue_sim.model.waves import dispersion_k
+
+STILL = {'sea': {'spectrum': 'calm'}, 'ship': {'motion': 'fixed'}, 'winch': {'mode': 'hold'}}
+
+
+def _scenario(**blocks):
+    data = {k: dict(v) for k, v in STILL.items()}
+    for k, v in blocks.items():
+        data.setdefault(k, {}).update(v) if isinstance(v, dict) else data.update({k: v})
+    return scenario_from_dict(data)
+
+
+@pytest.mark.parametrize('list_, trim', [(-0.35, 0.0), (0.2, 0.0), (0.0, 0.17), (-0.2, -0.1)])
+def test_a_boat_hangs_where_the_listed_and_trimmed_davit_puts_it(list_, trim):
+    sc = _scenario(ship={'list': list_, 'trim': trim}, boom={'model': 'rigid'},
+                   initial={'height_above_water': 2.0})
+    sim = Simulation(sc)
+    out = sim.run(1.0)[-1]
+    # The davit head in the world: the ship's static rotation of root + L t (ship frame).
+    rot = rotation_zyx(-list_, trim, 0.0)
+    tip = rot @ (sim.system.root_ship + sim.system.boom_length * sim.system.tangent_ship)
+    hook = out.boat_position + np.array([0.0, 0.0, sc.boat.hook_offset])
+    stretch = sim.system.sling.static_stretch(out.payout, sc.boat.mass * 9.81)
+    assert hook[0] == pytest.approx(tip[0], abs=1e-4)
+    assert hook[1] == pytest.approx(tip[1], abs=1e-4)
+    assert tip[2] - hook[2] == pytest.approx(out.payout + stretch, abs=1e-4)
+    assert out.ship_euler == pytest.approx([-list_, trim, 0.0], abs=1e-12)
+    # The boat hangs level whatever the ship's list (gravity sets its attitude).
+    assert out.boat_quaternion == pytest.approx([1.0, 0.0, 0.0, 0.0], abs=1e-6)
+
+
+def test_check_refuses_a_list_or_trim_the_hull_cannot_represent():
+    with pytest.raises(ScenarioError, match=r'ship\.list.*deck edge at the davit'):
+        _scenario(ship={'list': 0.5, 'draft': 9.0}, initial={'height_above_water': 0.5})
+    with pytest.raises(ScenarioError, match=r'ship\.trim.*keel at the davit'):
+        _scenario(ship={'trim': 0.3})                      # by the head: the stern lifts
+    with pytest.raises(ScenarioError, match=r'ship\.list'):
+        _scenario(ship={'list': 0.6})                      # beyond the documented range
+
+
+@pytest.mark.parametrize('direction, name', [(math.pi, 'head'), (0.0, 'following')])
+def test_the_ship_meets_the_waves_at_the_encounter_frequency(direction, name):
+    speed, period = 2.572, 8.0
+    sc = scenario_from_dict({'sea': {'spectrum': 'regular', 'height': 2.0, 'period': period,
+                                     'sea_state': None, 'direction': direction,
+                                     'ramp_time': 0.0},
+                             'ship': {'speed': speed}})
+    ship = Simulation(sc).sea.ship
+    omega = 2 * math.pi / period
+    k = dispersion_k(omega, sc.sea.depth)
+    omega_e = omega - k * speed * math.cos(direction)
+    t = np.arange(0.0, 400.0, 0.05)
+    heave = np.array([ship.state(ti).position[2] for ti in t])
+    surge = np.array([ship.state(ti).position[0] for ti in t])
+    assert np.polyfit(t, surge, 1)[0] == pytest.approx(speed, rel=1e-3)
+    # Upward zero crossings of the heave (linear interpolation): its encounter period.
+    z = heave - heave.mean()
+    up = np.nonzero((z[:-1] < 0) & (z[1:] >= 0))[0]
+    crossings = t[up] - z[up] * (t[up + 1] - t[up]) / (z[up + 1] - z[up])
+    peak = 2 * math.pi * (len(crossings) - 1) / (crossings[-1] - crossings[0])
+    assert peak == pytest.approx(omega_e, rel=0.002), name
+    assert abs(omega_e - omega) > 0.15 * omega                 # the shift is visible
+
+
+def test_a_strike_on_a_listed_side_has_the_sides_normal():
+    list_ = -0.15                                   # port (the launching side) up
+    sc = _scenario(ship={'list': list_}, initial={'distance_boat_widths': 0.5,
+                                                   'height_above_water': 3.0,
+                                                   'swing_angle': 0.3},
+                   winch={'brake_factor': 3.0})
+    sim = Simulation(sc)
+    sim.run(3.0)
+    events = sim.take_events()
+    assert events, 'the swing reaches the side'
+    side_normal = rotation_zyx(-list_, 0.0, 0.0) @ np.array([0.0, 1.0, 0.0])
+    for ev in events:
+        assert ev.normal == pytest.approx(side_normal, abs=1e-9)
+
+
+def test_a_list_away_from_the_side_brings_the_bilge_under_the_boat():
+    # Port (the launching side) up 20 deg: the turn of the bilge is what a sphere below and
+    # outboard of it meets, at the distance from the turn's axis less its radius.
+    list_, r = -0.35, 2.0
+    sc = _scenario(ship={'list': list_, 'bilge_radius': r},
+                   initial={'distance_boat_widths': 2.0, 'height_above_water': 2.0})
+    sim = Simulation(sc)
+    ship = sim.sea.ship.state(0.0)
+    rot = rotation_zyx(-list_, 0.0, 0.0)
+    assert ship.rotation == pytest.approx(rot)
+    half, draft = sc.ship.beam / 2, sc.ship.draft
+    axis = rot @ np.array([0.0, half - r, -draft + r])           # the turn's axis at x = 0
+    radius = sc.contact.radius
+    points = np.array(sc.contact.points)
+    for angle, gap in ((math.radians(30), 0.05), (math.radians(60), 0.2)):
+        out = rot @ np.array([0.0, math.cos(angle), -math.sin(angle)])   # outboard, down
+        centre = axis + (r + radius + gap) * out
+        r_g = centre - points[1]                                   # the middle sphere there
+        geo = sim.system.side.geometry(points, radius, r_g, np.eye(3), np.zeros(3),
+                                       np.zeros(3), ship)
+        assert -geo.delta[1] == pytest.approx(gap, abs=1e-9)
+        assert geo.normal[1] == pytest.approx(out, abs=1e-9)
+    # Straight below the turn, the flat bottom: normal straight down in the ship's frame.
+    below = axis + rot @ np.array([0.0, -r - 1.0, -r - radius - 0.1])
+    geo = sim.system.side.geometry(points, radius, below - points[1], np.eye(3), np.zeros(3),
+                                   np.zeros(3), ship)
+    assert -geo.delta[1] == pytest.approx(0.1, abs=1e-9)
+    assert geo.normal[1] == pytest.approx(rot @ np.array([0.0, 0.0, -1.0]), abs=1e-9)
+
+
+def test_a_boat_towed_on_the_painter_settles_at_the_drag_balance():
+    speed, length = 2.0, 20.0
+    sc = _scenario(ship={'speed': speed}, winch={'mode': 'manual'},
+                   painter={'enabled': True, 'length': length,
+                            'ship_point': [-10.0, 14.0, 0.75], 'boat_point': [2.3, 0.0, 0.0]})
+    sim = Simulation(sc)
+    # Afloat, unhooked, moving with the ship, the bow a painter's length astern of its end.
+    z_float = sim.sc.boat_kg() - 0.45
+    sim.set_boat_state([-10.0 - length - 2.3, 14.0, z_float], velocity=(speed, 0.0, 0.0),
+                       hooked=False)
+    outs = sim.run(60.0)
+    late = [o for o in outs if o.time > 40.0]
+    tension = np.mean([o.painter_tension for o in late])
+    speed_x = np.mean([o.boat_velocity[0] for o in late])
+    draft = -np.mean([o.keel_clearance for o in late])
+    b = sc.boat
+    wet = draft / b.height
+    drag = 0.5 * b.cross_section_areas[0] * speed ** 2 * (
+        RHO_WATER * b.drag_coefficient_water * wet + RHO_AIR * b.drag_coefficient_air * (1 - wet))
+    assert speed_x == pytest.approx(speed, rel=1e-3)             # towed at the ship's speed
+    assert tension == pytest.approx(drag, rel=0.03)
+    assert all(o.painter_attached for o in outs)
+    sim.release_painter()
+    after = sim.run(10.0)
+    assert after[-1].painter_tension == 0.0 and after[-1].boat_velocity[0] < 0.6 * speed
+
+
+def test_the_safe_distance_study_takes_list_trim_and_speed(tmp_path, capsys):
+    import json
+    from rescue_sim.cli.main import main
+    out = tmp_path / 'study.json'
+    rc = main(['study', 'safe-distance', '--sea-state', '4', '--seeds', '1', '--duration', '3',
+               '--min-distance', '2.0', '--max-distance', '2.0', '--workers', '1',
+               '--list', '-0.1', '--trim', '0.05', '--speed', '1.5', '--json', str(out)])
+    assert rc == 0
+    runs = json.loads(out.read_text())['runs']
+    assert len(runs) == 1 and 'contacts' in runs[0]
+    assert main(['study', 'safe-distance', '--list', '0.9', '--seeds', '1']) == 2
+    assert 'ship.list' in capsys.readouterr().err
