@@ -15,6 +15,9 @@ Studies (the paper's checks, against references we can build honestly):
    point mass, no water; Ekman 2006's approach), while the boat hangs and is lowered.
 3. A collision test: the boat swung into the side of the still ship; acceleration peaks and
    the contact force history.
+5. Launch conditions: the default launch from a ship listed 20 degrees away from the boat's
+   side, and a launch in calm water with 5 knots of headway and the painter rigged.
+   ``validation/run_all.py --only listed_launch headway_launch`` recomputes just those.
 The safe-distance study is separate (rescue-sim study safe-distance; docs/safe_distance.*).
 """
 from __future__ import annotations
@@ -301,6 +304,112 @@ def collision() -> dict:
             'peak_vertical_accel': float(np.max(np.abs(acc[:, 2]))) if acc.size else 0.0}
 
 
+# -- 5. launch conditions: a listed ship, headway with the painter -------------------------
+def listed_launch(list_: float = -0.35) -> dict:
+    """The default sea-state-4 launch from a ship listed 20 degrees away from the boat's side."""
+    sc = with_overrides(load_scenario(CONFIG / 'default.yaml'), {'ship': {'list': list_}})
+    base = Simulation(with_overrides(sc, {'ship': {'list': 0.0}}))
+    sim = Simulation(sc)
+    runs = {}
+    for name, s in (('upright', base), ('listed', sim)):
+        outs = s.run(30.0)
+        released = next((o.time for o in outs if o.phase == 'released'), None)
+        rel = np.array([(o.boat_position - o.ship_position) for o in outs])
+        runs[name] = {'t': np.array([o.time for o in outs]), 'y': rel[:, 1], 'z': rel[:, 2],
+                      'min_clearance': float(min(o.clearance for o in outs)),
+                      'contacts': int(outs[-1].contacts),
+                      'max_force_kN': float(outs[-1].max_contact_force / 1e3),
+                      'released_at': released,
+                      'start_clearance': float(outs[0].clearance)}
+    fig, ax = plt.subplots(figsize=(8, 4.5), dpi=100)
+    for name, r in runs.items():
+        ax.plot(r['y'], r['z'], label=f'{name}: min clearance {r["min_clearance"]:.2f} m, '
+                f'{r["contacts"]} contacts')
+    # The listed ship's section at the davit (side plating, bilge turn, deck edge).
+    from rescue_sim.model.ship_motion import rotation_zyx
+    rot = rotation_zyx(-list_, 0.0, 0.0)
+    half, draft, depth, r_b = sc.ship.beam / 2, sc.ship.draft, sc.ship.depth, \
+        sc.ship.bilge_radius
+    arc = np.linspace(0.0, math.pi / 2, 20)
+    sect = np.array([[0.0, half - 4.0, depth - draft], [0.0, half, depth - draft],
+                     *[[0.0, half - r_b + r_b * math.cos(a), -draft + r_b - r_b * math.sin(a)]
+                       for a in arc], [0.0, half - 6.0, -draft]])
+    w = sect @ rot.T
+    ax.plot(w[:, 1], w[:, 2], 'k-', lw=2, label=f'ship section, listed {math.degrees(-list_):.0f} '
+            'deg away')
+    ax.axhline(0.0, color='tab:blue', lw=0.8, alpha=0.5)
+    ax.set_xlabel('boat CG y relative to the ship origin [m] (port +)')
+    ax.set_ylabel('z [m]')
+    ax.set_aspect('equal')
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title('Launch from a listed ship, sea state 4')
+    fig.tight_layout()
+    fig.savefig(FIG / 'listed_launch.png')
+    plt.close(fig)
+    return {'list': list_, **{f'{k}_{name}': v for name, r in runs.items()
+                              for k, v in r.items() if k not in ('t', 'y', 'z')}}
+
+
+def headway_launch(speed: float = 2.572) -> dict:
+    """A launch in calm water with the ship at 5 knots, the painter rigged."""
+    from rescue_sim.model.winch import HOLD, RELEASE
+    sc = with_overrides(load_scenario(CONFIG / 'default.yaml'), {
+        'sea': {'spectrum': 'calm'}, 'ship': {'speed': speed}, 'winch': {'release': 'manual'},
+        'painter': {'enabled': True}, 'duration': 45.0})
+    sim = Simulation(sc)
+    outs = [sim.advance()]
+    while outs[-1].phase != 'waterborne':      # lowered to the water, then held on the wire
+        outs.append(sim.advance())
+    outs += sim.run(0.6)                        # 0.35 m more wire: afloat, the wire still on
+    sim.command(HOLD)
+    outs += sim.run(25.0 - outs[-1].time)
+    hooked = outs[-1]
+    ok, why = sim.command(RELEASE)
+    assert ok, why
+    outs += sim.run(20.0)
+    t = np.array([o.time for o in outs])
+    aft = np.array([o.boat_position[0] - o.boom_nodes[-1][0] for o in outs])  # + ahead of tip
+    painter = np.array([o.painter_tension for o in outs])
+    tension = np.array([o.tension for o in outs])
+    speed_x = np.array([o.boat_velocity[0] for o in outs])
+    wet = next((o.time for o in outs if o.keel_clearance < 0), None)
+    released = next((o.time for o in outs if o.phase == 'released'), None)
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 6), dpi=100, sharex=True)
+    a1.plot(t, aft, label='boat CG ahead of the boom tip [m]')
+    a1.plot(t, speed_x, label='boat speed ahead [m/s]')
+    a1.axhline(speed, color='k', lw=0.8, ls='--', label=f'ship speed {speed:.2f} m/s')
+    a1.legend(fontsize=8)
+    a1.grid(alpha=0.3)
+    a2.plot(t, tension / 1e3, label='wire tension [kN]')
+    a2.plot(t, painter / 1e3, label='painter tension [kN]')
+    for x, lab in ((wet, 'keel wet'), (released, 'released')):
+        if x is not None:
+            for a in (a1, a2):
+                a.axvline(x, color='gray', lw=0.8)
+            a2.text(x, a2.get_ylim()[1] * 0.9, ' ' + lab, fontsize=8)
+    a2.set_xlabel('time [s]')
+    a2.legend(fontsize=8)
+    a2.grid(alpha=0.3)
+    a1.set_title('Launch with headway (5 knots, calm), painter rigged')
+    fig.tight_layout()
+    fig.savefig(FIG / 'headway_launch.png')
+    plt.close(fig)
+    after = t > (released or t[-1]) + 10.0
+    tip = hooked.boom_nodes[-1]
+    hook = hooked.boat_position + np.array([0.0, 0.0, sc.boat.hook_offset])
+    return {'speed': speed, 'keel_wet_at': wet, 'released_at': released,
+            'aft_swing_at_release_m': float(-aft[t <= (released or t[-1])][-1]),
+            'wire_angle_aft_deg': float(math.degrees(math.atan2(tip[0] - hook[0],
+                                                                tip[2] - hook[2]))),
+            'wire_tension_towed_kN': float(hooked.tension / 1e3),
+            'max_wire_tension_kN': float(tension.max() / 1e3),
+            'painter_tension_towed_kN': float(np.mean(painter[after]) / 1e3) if after.any()
+            else 0.0,
+            'boat_speed_towed': float(np.mean(speed_x[after])) if after.any() else 0.0,
+            'contacts': int(outs[-1].contacts)}
+
+
 def write_markdown(res: dict) -> None:
     b, c = res['boom_profile'], res['collision']
     lines = ['# Validation', '',
@@ -380,6 +489,40 @@ def write_markdown(res: dict) -> None:
               'hull flexibility would lower them; the vertical peak is small because the '
               'contact normal is horizontal (friction and the roll it starts give the rest).',
               '']
+    if 'listed_launch' in res and 'headway_launch' in res:
+        li, hw = res['listed_launch'], res['headway_launch']
+        lines += ['## 5. Launch conditions: a listed ship, headway with the painter', '',
+                  f'**Listed ship.** The default launch (sea state 4, 2.0 boat widths) from a '
+                  f'ship listed {math.degrees(-li["list"]):.0f} degrees away from the boat\'s side '
+                  '(LSA Code 6.1.1.1: up to 20 degrees either way). The davit head swings '
+                  'inboard and the side plating slopes out under the boat, so the gap at the '
+                  'start and the smallest gap shrink; the contact geometry is the listed '
+                  'section (plating, the 1.5 m turn of the bilge, the bottom).', '',
+                  '| | upright | listed |', '|---|---|---|',
+                  f'| gap at the start | {li["start_clearance_upright"]:.2f} m | '
+                  f'{li["start_clearance_listed"]:.2f} m |',
+                  f'| smallest gap | {li["min_clearance_upright"]:.2f} m | '
+                  f'{li["min_clearance_listed"]:.2f} m |',
+                  f'| contacts | {li["contacts_upright"]} | {li["contacts_listed"]} |',
+                  f'| largest contact force | {li["max_force_kN_upright"]:.0f} kN | '
+                  f'{li["max_force_kN_listed"]:.0f} kN |',
+                  f'| released at | {li["released_at_upright"]:.2f} s | '
+                  f'{li["released_at_listed"]:.2f} s |',
+                  '', '![listed launch](figures/listed_launch.png)', '',
+                  f'**Headway.** Calm water, the ship at {hw["speed"]:.2f} m/s (5 knots), the '
+                  'painter rigged from 15 m ahead of the davit to the stem; the winch holds '
+                  'just after the boat is waterborne and the release waits until 25 s. In the air the boat travels with the davit; once the keel is '
+                  f'wet ({hw["keel_wet_at"]:.2f} s) the water drags it aft until the painter '
+                  f'takes the tow (at 25 s the CG is {hw["aft_swing_at_release_m"]:.2f} m behind '
+                  'the boom tip, the wire slack: the painter, 1 m longer than the distance at '
+                  'the start, holds the boat). After the release '
+                  f'({hw["released_at"]:.2f} s) the painter alone tows it: '
+                  f'{hw["painter_tension_towed_kN"]:.2f} kN at {hw["boat_speed_towed"]:.2f} m/s '
+                  '(the hull\'s drag at that speed, as the closed-form test holds it). '
+                  f'With nobody at the helm the painter, led from the deck edge, draws the boat '
+                  f'alongside ({hw["contacts"]} contacts with the side in the run): sheering off '
+                  'is the coxswain\'s job (`/boat/helm`, or `boat.propulsion.autopilot`).', '',
+                  '![headway launch](figures/headway_launch.png)', '']
     sd = DOCS / 'safe_distance.json'
     if sd.exists():
         data = json.loads(sd.read_text())['results']
@@ -411,6 +554,15 @@ def write_markdown(res: dict) -> None:
 
 def main() -> int:
     FIG.mkdir(parents=True, exist_ok=True)
+    if sys.argv[1:2] == ['--only']:         # recompute some sections, keep the others
+        res = json.loads((DOCS / 'validation.json').read_text())
+        for name in sys.argv[2:]:
+            res[name] = STUDIES[name]()
+            print(name, res[name], flush=True)
+        (DOCS / 'validation.json').write_text(json.dumps(res, indent=2))
+        write_markdown(res)
+        print(f'wrote {DOCS / "validation.md"}')
+        return 0
     res = {'boom_profile': boom_profile()}
     print('boom profile', res['boom_profile'], flush=True)
     res['large_deflection'] = large_deflection()
@@ -420,10 +572,18 @@ def main() -> int:
         print(name, res[name], flush=True)
     res['collision'] = collision()
     print('collision', res['collision'], flush=True)
+    for name in ('listed_launch', 'headway_launch'):
+        res[name] = STUDIES[name]()
+        print(name, res[name], flush=True)
     (DOCS / 'validation.json').write_text(json.dumps(res, indent=2))
     write_markdown(res)
     print(f'wrote {DOCS / "validation.md"}')
     return 0
+
+
+#: The sections ``--only`` can recompute.
+STUDIES = {'listed_launch': listed_launch, 'headway_launch': headway_launch,
+           'collision': collision}
 
 
 if __name__ == '__main__':

@@ -60,6 +60,11 @@ def scenarios(draw, duration: float = 8.0) -> dict:
                        'severity': draw(st.floats(0.0, 1.0))}
                       for _ in range(draw(st.integers(0, 2)))]
     data['boat'] = {'propulsion': {'autopilot': draw(st.booleans())}}
+    if draw(st.booleans()):                  # launch conditions: list, trim, headway, painter
+        data['ship'].update({'list': draw(st.floats(-0.5, 0.5)),
+                             'trim': draw(st.floats(-0.3, 0.3)),
+                             'speed': draw(st.floats(0.0, 8.0))})
+        data['painter'] = {'enabled': draw(st.booleans())}
     if data['sea']['sea_state'] == 0:
         data['sea']['spectrum'] = 'calm'
     w = draw(st.floats(0.01, 10.0))

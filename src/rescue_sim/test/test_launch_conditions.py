@@ -78,10 +78,8 @@ def test_the_ship_meets_the_waves_at_the_encounter_frequency(direction, name):
 
 def test_a_strike_on_a_listed_side_has_the_sides_normal():
     list_ = -0.15                                   # port (the launching side) up
-    sc = _scenario(ship={'list': list_}, initial={'distance_boat_widths': 0.5,
-                                                   'height_above_water': 3.0,
-                                                   'swing_angle': 0.3},
-                   winch={'brake_factor': 3.0})
+    start = {'distance_boat_widths': 0.5, 'height_above_water': 3.0, 'swing_angle': 0.3}
+    sc = _scenario(ship={'list': list_}, initial=start, winch={'brake_factor': 3.0})
     sim = Simulation(sc)
     sim.run(3.0)
     events = sim.take_events()

@@ -118,3 +118,22 @@ def test_a_heavily_bent_boom_whipping_back_after_the_release_keeps_stepping():
     assert sim.phase == 'released'
     assert all(np.isfinite(o.boat_position).all() for o in outs)
     assert sim.free.carry.info[4] > 0                # the step was halved on the way
+
+
+def test_a_brake_too_weak_for_the_boat_chatters_stick_slip_without_a_fault():
+    # The brake holds 0.96 of the weight: the drum sticks and slips from step to step, the
+    # step size with it (the slipping drum's bound, then the outer step). The chain's
+    # Jacobian, kept from the small step, used to fail Newton on the next large one.
+    from scenario_space import build, launch
+    data = {'duration': 3.0, 'seed': 4557,
+            'sea': {'sea_state': 3, 'spectrum': 'pierson_moskowitz', 'direction': -1.7326},
+            'initial': {'distance_boat_widths': 1.1, 'swing_angle': 0.0748,
+                        'height_above_water': 1.205},
+            'boom': {'model': 'flexible', 'side': 'port', 'nodes': 22, 'elevation': 0.3366},
+            'winch': {'mode': 'autopilot', 'start_delay': 0.402, 'speed': 0.2593,
+                      'drum_inertia': 1.0, 'drum_radius': 0.5155, 'brake_factor': 0.96,
+                      'governor_engage': 0.88},
+            '__W': 0.5}
+    assert build(data).winch.brake_factor < 1.0
+    kind, info = launch(data)
+    assert kind == 'ok', info

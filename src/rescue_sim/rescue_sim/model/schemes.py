@@ -141,6 +141,7 @@ class MultiRate(Scheme):
         super().__init__(system, step_size)
         self.substep = substep
         self.carry = Carry(system.n_nodes)
+        self._h = 0.0                      # the chain step the Jacobian was built for
 
     def reset(self) -> None:
         """Forget the carried slow loads and the chain's Jacobian."""
@@ -151,6 +152,10 @@ class MultiRate(Scheme):
         """Advance (q, u) over the outer step dt in one compiled call; return (q, u, carry)."""
         sys, c = self.system, self.carry
         n_sub = max(1, int(np.ceil(dt / self.substep - 1e-9)))
+        h = dt / n_sub
+        if abs(h - self._h) > 1e-6 * h:    # the chain's Jacobian belongs to its step
+            c.info[0] = 0.0
+            self._h = h
         q1, u1 = q.copy(), u.copy()
         rg, quat, x, vg, wb, v = sys.split(q1, u1)
         if not c.slow_valid:

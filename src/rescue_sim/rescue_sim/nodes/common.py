@@ -61,15 +61,16 @@ def spin_until_shutdown(executor) -> None:
     """
     Spin an executor until Ctrl-C or SIGTERM.
 
-    A SIGTERM can shut the context down while the executor builds its next wait set; rclpy
-    then raises RCLError instead of ExternalShutdownException. On a context that is no
-    longer valid that is the same shutdown; on a valid one it is an error and is raised.
+    A SIGTERM or SIGINT can shut the context down while the executor builds its next wait
+    set or takes a message; rclpy then raises RCLError (or, from take_message, a pybind
+    RuntimeError) instead of ExternalShutdownException. On a context that is no longer valid
+    that is the same shutdown; on a valid one it is an error and is raised.
     """
     try:
         executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
-    except _rclpy.RCLError:
+    except (_rclpy.RCLError, RuntimeError):
         if executor.context.ok():
             raise
 

@@ -8,9 +8,9 @@ and /markers. Subscribes /winch/command, /winch/brake (std_msgs/Float64: the tra
 lever, 0 applied .. 1 lifted), /boat/helm (rescue_msgs/BoatHelm, boat frame) and /sea_state.
 Services ~/reset (std_srvs/Trigger), ~/pause (std_srvs/SetBool),
 /instructor/inject_fault (rescue_msgs/InjectFault), /instructor/clear_faults and
-/painter/release (std_srvs/Trigger); /painter/state (rescue_msgs/PainterState). A refused input is logged and put on /instructor/events; the simulation
-keeps stepping. The timer runs on the
-steady clock; messages are stamped with simulation time, which /clock publishes.
+/painter/release (std_srvs/Trigger); /painter/state (rescue_msgs/PainterState). A refused
+input is logged and put on /instructor/events; the simulation keeps stepping. The timer runs
+on the steady clock; messages are stamped with simulation time, which /clock publishes.
 /diagnostics once a second (wall clock): real-time factor, step cost p50/p99, overruns,
 phase; WARN when real time lags more than 5 %, ERROR on a fault.
 """
