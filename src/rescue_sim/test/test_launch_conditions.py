@@ -158,3 +158,20 @@ def test_the_safe_distance_study_takes_list_trim_and_speed(tmp_path, capsys):
     assert len(runs) == 1 and 'contacts' in runs[0]
     assert main(['study', 'safe-distance', '--list', '0.9', '--seeds', '1']) == 2
     assert 'ship.list' in capsys.readouterr().err
+
+
+def test_a_parted_painter_lets_the_towed_boat_fall_astern():
+    sc = _scenario(ship={'speed': 2.0}, winch={'mode': 'manual'},
+                   painter={'enabled': True, 'length': 20.0, 'ship_point': [-10.0, 14.0, 0.75],
+                            'boat_point': [2.3, 0.0, 0.0]},
+                   faults=[{'type': 'painter_parted', 'at': 20.0}])
+    sim = Simulation(sc)
+    sim.set_boat_state([-32.3, 14.0, sim.sc.boat_kg() - 0.45], velocity=(2.0, 0.0, 0.0),
+                       hooked=False)
+    outs = sim.run(30.0)
+    assert all(o.painter_attached for o in outs if o.time < 20.0)
+    assert not outs[-1].painter_attached and outs[-1].painter_tension == 0.0
+    assert outs[-1].boat_velocity[0] < 1.2                  # falling astern of the ship
+    events = sim.take_instructor_events()
+    assert any(e.kind == 'consequence' and 'painter parted at 20.00 s' in e.detail
+               for e in events)

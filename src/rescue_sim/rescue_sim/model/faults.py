@@ -63,7 +63,9 @@ class Fault:
 
     def active(self, t: float) -> bool:
         """Return True while the fault acts at time t."""
-        return t >= self.at and (self.duration is None or t < self.at + self.duration)
+        # (1e-9 s: the stepping's sum of steps lands a hair before a round start time)
+        return t >= self.at - 1e-9 and (self.duration is None
+                                        or t < self.at + self.duration - 1e-9)
 
 
 def check_fault(type_: str, severity: float, duration: float | None, at: float = 0.0,
