@@ -17,6 +17,8 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/BoatHelm.msg"
   "msg/InstructorEvent.msg"
   "msg/PainterState.msg"
+  "msg/CriterionResult.msg"
+  "msg/Assessment.msg"
   "srv/SetSeaState.srv"
   "srv/InjectFault.srv"
   "action/LowerBoat.action"

@@ -20,7 +20,7 @@ from .topics import TOPICS
 
 RESCUE_MSGS = ['WaveComponent', 'SeaState', 'ContactEvent', 'SlingState', 'WinchCommand',
                'SimStatus', 'WinchState', 'BoatHelm', 'InstructorEvent',
-               'PainterState']
+               'PainterState', 'CriterionResult', 'Assessment']
 
 
 def msg_dir() -> Path:

@@ -9,9 +9,10 @@ import time
 import numpy as np
 import yaml
 
+from .assessment import Assessor, Limits, Sample
 from .model import scenario_to_dict, Simulation, SimulationFault
-from .topics import (accel_message, contact_message, instructor_event_message,
-                     sea_state_message, state_messages)
+from .topics import (accel_message, assessment_message, contact_message,
+                     instructor_event_message, sea_state_message, state_messages)
 
 
 @dataclass
@@ -32,6 +33,7 @@ class RunSummary:
     fault: str = ''
     messages: dict = field(default_factory=dict)
     events: list = field(default_factory=list)     # the instructor's log (faults module)
+    assessment: dict = field(default_factory=dict)  # assessment.Assessor.result()
 
     @property
     def real_time_factor(self) -> float:
@@ -53,6 +55,12 @@ class RunSummary:
             f'{self.max_boat_accel:.2f} m/s^2',
         ]
         lines += [f'instructor    {e.time:7.2f} s  {e.kind}: {e.detail}' for e in self.events]
+        if self.assessment:
+            a = self.assessment
+            failed = [c['name'] for c in a['criteria'] if not c['passed']]
+            lines.append(f'assessment    score {a["score"]:.0f} / 100, '
+                         f'{"passed" if a["passed"] else "FAILED"}'
+                         + (f' (failed: {", ".join(failed)})' if failed else ''))
         return '\n'.join(lines)
 
 
@@ -61,6 +69,7 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
     """Run ``scenario`` for ``duration`` [s] (default: its own); record to ``bag`` if given."""
     from .bag import BagWriter  # rosbags only when recording
     sim = Simulation(scenario)
+    assessor = Assessor(Limits.from_scenario(scenario), scenario.boat.length)
     duration = scenario.duration if duration is None else duration
     n_out = int(round(duration * scenario.output_rate))
     writer = None
@@ -79,6 +88,8 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
                                                             scenario.seed))
             _write_state(writer, out)
         summary.phase_times[out.phase] = 0.0
+        assessor.add(Sample.from_output(out))
+        next_assessment = 1.0
         for _ in range(n_out):
             try:
                 out = sim.advance()
@@ -89,11 +100,15 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
                 if writer:
                     _write_state(writer, out)
                 break
+            assessor.add(Sample.from_output(out))
             for ev in sim.take_events():
+                if ev.phase == 1:
+                    assessor.add_contact(ev.impact_velocity)
                 summary.max_contact_force = max(summary.max_contact_force, ev.peak_force)
                 if writer:
                     writer.write('/contact', int(round(ev.time * 1e9)), contact_message(ev))
             for iev in sim.take_instructor_events():
+                assessor.add_event(iev.time, iev.kind, iev.fault)
                 summary.events.append(iev)
                 if writer:
                     writer.write('/instructor/events', int(round(iev.time * 1e9)),
@@ -101,6 +116,8 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
             for smp in sim.take_accel_samples():
                 summary.max_boat_accel = max(summary.max_boat_accel,
                                              float(np.linalg.norm(smp.accel)))
+                if abs(smp.time - out.time) > 1e-9:
+                    assessor.add_accel(float(np.linalg.norm(smp.accel)))
                 if writer and abs(smp.time - out.time) > 1e-9:
                     writer.write('/boat/accel', int(round(smp.time * 1e9)),
                                  accel_message(smp.time, smp.accel, np.zeros(3)))
@@ -111,10 +128,17 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
                                          float(np.linalg.norm(out.boat_accel)))
             if writer:
                 _write_state(writer, out)
+                if out.time >= next_assessment - 1e-9:
+                    next_assessment += 1.0
+                    writer.write('/assessment', int(round(out.time * 1e9)),
+                                 assessment_message(out.time, assessor.result()))
             if progress:
                 progress(out)
     finally:
+        summary.assessment = assessor.result()
         if writer:
+            writer.write('/assessment', int(round(out.time * 1e9)) + 1,
+                         assessment_message(out.time, summary.assessment, final=True))
             summary.messages = dict(writer.counts)
             writer.close()
     summary.wall_time = time.perf_counter() - t_wall

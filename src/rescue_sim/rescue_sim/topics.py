@@ -49,6 +49,8 @@ TOPICS: dict[str, Topic] = {t.name: t for t in [
     Topic('/painter/state', 'rescue_msgs/msg/PainterState', 'sensor',
           'painter length, tension, slack, attached'),
     Topic('/sim/status', 'rescue_msgs/msg/SimStatus', 'reliable', 'phase, time, steps'),
+    Topic('/assessment', 'rescue_msgs/msg/Assessment', 'events',
+          'the running assessment (criteria, score, verdict) at 1 Hz, on events, and final'),
     Topic('/instructor/events', 'rescue_msgs/msg/InstructorEvent', 'events',
           "faults injected, cleared, ended and their consequences (the instructor's log)"),
     Topic('/sea_state', 'rescue_msgs/msg/SeaState', 'latched', 'the sea with components'),
@@ -146,7 +148,9 @@ def status_message(out, real_time_factor: float = 0.0) -> dict:
             'max_contact_force': _finite(out.max_contact_force),
             'height_above_water': _finite(out.keel_clearance),
             'buoyancy': _finite(out.buoyancy),
-            'min_clearance': float(clearance), 'message': out.message}
+            'min_clearance': float(clearance),
+            'clearance': float(out.clearance) if math.isfinite(out.clearance) else -1.0,
+            'message': out.message}
 
 
 def contact_message(ev) -> dict:
@@ -163,6 +167,17 @@ def contact_message(ev) -> dict:
 def instructor_event_message(ev) -> dict:
     """rescue_msgs/InstructorEvent of a core faults.InstructorEvent."""
     return {'header': header(ev.time), 'kind': ev.kind, 'fault': ev.fault, 'detail': ev.detail}
+
+
+def assessment_message(t: float, result: dict, final: bool = False) -> dict:
+    """rescue_msgs/Assessment of an assessment.Assessor result (NaN values as not measured)."""
+    crit = [{'name': c['name'], 'value': float(c['value']) if math.isfinite(c['value']) else 0.0,
+             'measured': bool(math.isfinite(c['value'])), 'limit': _finite(c['limit']),
+             'unit': c['unit'], 'source': c['source'], 'weight': _finite(c['weight']),
+             'required': bool(c['required']), 'passed': bool(c['passed']),
+             'detail': c['detail']} for c in result['criteria']]
+    return {'header': header(t), 'criteria': crit, 'score': _finite(result['score']),
+            'passed': bool(result['passed']), 'final': bool(final)}
 
 
 def sea_state_message(t: float, sea_cfg, height: float, period: float, components,

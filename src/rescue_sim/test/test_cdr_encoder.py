@@ -9,7 +9,7 @@ from rescue_sim.cdr import Encoder  # noqa: E402
 from rescue_sim.model import load_scenario, Simulation, with_overrides  # noqa: E402
 from rescue_sim.model.faults import InstructorEvent  # noqa: E402
 from rescue_sim.resources import default_scenario_path  # noqa: E402
-from rescue_sim.topics import (accel_message, contact_message,  # noqa: E402
+from rescue_sim.topics import (accel_message, assessment_message, contact_message,  # noqa: E402
                                instructor_event_message, sea_state_message, state_messages,
                                to_rosbags, TOPICS)
 
@@ -53,4 +53,9 @@ def test_every_recorded_message_encodes_like_rosbags():
     _same(ts, TOPICS['/instructor/events'].msgtype, instructor_event_message(
         InstructorEvent(3.02, 'consequence', 'premature_release',
                         'hook opened on load at 3.02 s, keel 4.1 m above water')))
-    assert seen == set(TOPICS) - {'/contact', '/sea_state', '/instructor/events'}
+    # The assessment: a sequence of messages with strings, a criterion not measured yet.
+    from rescue_sim.assessment import Assessor, Limits, Sample
+    a = Assessor(Limits.from_scenario(sc))
+    a.add(Sample.from_output(out))
+    _same(ts, TOPICS['/assessment'].msgtype, assessment_message(1.0, a.result(), final=True))
+    assert seen == set(TOPICS) - {'/contact', '/sea_state', '/instructor/events', '/assessment'}

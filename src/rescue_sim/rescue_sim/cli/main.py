@@ -124,6 +124,59 @@ def cmd_replay(args) -> int:
     return replay(args.bag, args.rate)
 
 
+def cmd_assess(args) -> int:
+    """Assess recorded launches: the criteria table, JSON of one, CSV of several."""
+    import json
+
+    import yaml
+
+    from ..analysis import BagError
+    from ..assessment import assess_bag, table
+    from ..bag import custom_data
+    from ..model import scenario_from_dict, ScenarioError, with_overrides
+    override = None
+    if args.criteria:
+        try:
+            data = yaml.safe_load(Path(args.criteria).read_text()) or {}
+        except (OSError, yaml.YAMLError) as exc:
+            print(f'rescue-sim assess: {args.criteria}: {exc}', file=sys.stderr)
+            return 2
+        override = data.get('assessment', data) if isinstance(data, dict) else data
+    rows = []
+    for bag in args.bag:
+        try:
+            text = custom_data(bag).get('scenario', '')
+            sc = scenario_from_dict(yaml.safe_load(text) if text else None)
+            if override is not None:
+                sc = with_overrides(sc, {'assessment': override})
+            result = assess_bag(bag, sc)
+        except ScenarioError as exc:
+            where = args.criteria if override is not None else bag
+            print(f'rescue-sim assess: {where}: {exc}', file=sys.stderr)
+            return 2
+        except (BagError, OSError, ValueError, KeyError) as exc:
+            print(f'rescue-sim assess: {bag}: {exc}', file=sys.stderr)
+            return 2
+        print(f'== {bag}')
+        print(table(result))
+        rows.append((bag, result))
+    if args.json:
+        Path(args.json).write_text(json.dumps(rows[0][1] if len(rows) == 1 else
+                                              [{'bag': b, **r} for b, r in rows], indent=1))
+    if args.csv:
+        import csv
+        names = [c['name'] for c in rows[0][1]['criteria']]
+        with open(args.csv, 'w', newline='') as fh:
+            w = csv.writer(fh)
+            w.writerow(['session', 'score', 'passed'] + [f'{n}' for n in names]
+                       + [f'{n}_passed' for n in names])
+            for b, r in rows:
+                w.writerow([b, f'{r["score"]:.1f}', r['passed']]
+                           + [c['value'] for c in r['criteria']]
+                           + [c['passed'] for c in r['criteria']])
+    return 0 if all(r['passed'] for _, r in rows) else 1
+
+
 def cmd_study(args) -> int:
     import json
 
@@ -237,6 +290,12 @@ def build_parser() -> argparse.ArgumentParser:
     rl.add_argument('bag')
     rl.add_argument('--rate', type=float, default=1.0, help='playback speed factor')
     rl.set_defaults(func=cmd_replay)
+    asx = sub.add_parser('assess', help='score recorded launches against the criteria')
+    asx.add_argument('bag', nargs='+', help="one bag, or a trainee's sessions")
+    asx.add_argument('--criteria', help='YAML with an assessment block (limits, weights)')
+    asx.add_argument('--json', help='write the result as JSON')
+    asx.add_argument('--csv', help='write one row a session')
+    asx.set_defaults(func=cmd_assess)
     st = sub.add_parser('study', help='studies over many headless launches')
     ss = st.add_subparsers(dest='study', required=True)
     sd = ss.add_parser('safe-distance', help='smallest initial distance with no contact',

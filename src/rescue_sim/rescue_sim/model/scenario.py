@@ -302,6 +302,49 @@ class PainterConfig:
     damping_ratio: float = _p(0.1, 'damping ratio of the boat on the line [-]', lo=0.0, hi=2.0)
 
 
+def _criterion(limit: float | None, doc: str, *, weight: float = 1.0, required: bool = True,
+               distance: float | None = None) -> Any:
+    """Declare one assessment criterion's block with its defaults."""
+    def make():
+        c = CriterionConfig(limit=limit, weight=weight, required=required)
+        if distance is not None:
+            c.distance = distance
+        return c
+    return field(default_factory=make, metadata={'doc': doc})
+
+
+@dataclass
+class CriterionConfig:
+    """One assessment criterion (rescue_sim.assessment): limit, weight, required."""
+
+    limit: Optional[float] = _p(None, "the limit in the criterion's unit; null = its source's "
+                                '(README, assessment table)')
+    weight: float = _p(1.0, 'weight in the 0-100 score', lo=0.0, hi=100.0)
+    required: bool = _p(True, 'the overall pass needs this criterion')
+    distance: float = _p(10.0, 'drive_away: distance from the side to reach [m]', lo=0.0,
+                         hi=1000.0)
+
+
+@dataclass
+class AssessmentConfig:
+    """The criteria a launch is assessed on (rescue_sim.assessment; ``rescue-sim assess``)."""
+
+    lowering_speed: CriterionConfig = _criterion(None, 'payout speed while lowering [m/s]')
+    side_impact_speed: CriterionConfig = _criterion(None, 'impact speed on the side [m/s]',
+                                                    weight=2.0)
+    water_entry_speed: CriterionConfig = _criterion(None, 'keel speed at water entry [m/s]')
+    max_acceleration: CriterionConfig = _criterion(None, 'crew acceleration [m/s^2]')
+    release_waterborne: CriterionConfig = _criterion(None, 'off-load release, seconds after '
+                                                     'waterborne', weight=2.0)
+    min_clearance: CriterionConfig = _criterion(None, 'gap to the side [m]', required=False)
+    wire_shock: CriterionConfig = _criterion(None, 'peak / static wire tension [-]',
+                                             required=False)
+    drive_away: CriterionConfig = _criterion(None, 'seconds to get clear after the release',
+                                             required=False, distance=10.0)
+    fault_response: CriterionConfig = _criterion(None, "trainee's reaction to faults [s]",
+                                                 required=False)
+
+
 @dataclass
 class SafetyConfig:
     """Pass/fail criteria of a launch (run report, studies)."""
@@ -353,6 +396,7 @@ class Scenario:
     contact: ContactConfig = field(default_factory=ContactConfig)
     safety: SafetyConfig = field(default_factory=SafetyConfig)
     painter: PainterConfig = field(default_factory=PainterConfig)
+    assessment: AssessmentConfig = field(default_factory=AssessmentConfig)
     faults: list[FaultConfig] = _p([], "the instructor's faults of the run: a list of "
                                    '{type, at, duration, severity}')
 
@@ -609,7 +653,17 @@ def _build(cls: type, data: Any, prefix: str = '') -> Any:
     for name, f in names.items():
         if name in data:
             path = f'{prefix}.{name}' if prefix else name
-            kwargs[name] = _convert(path, data[name], hints[name], dict(f.metadata))
+            value = data[name]
+            if isinstance(value, dict) and f.default_factory is not dataclasses.MISSING:
+                default = f.default_factory()
+                if dataclasses.is_dataclass(default):
+                    # A partial block keeps the rest of this field's own defaults (the
+                    # assessment's criteria differ in weight and required).
+                    value = {**{k.name: getattr(default, k.name)
+                                for k in dataclasses.fields(default)
+                                if not dataclasses.is_dataclass(getattr(default, k.name))},
+                             **value}
+            kwargs[name] = _convert(path, value, hints[name], dict(f.metadata))
     return cls(**kwargs)
 
 
@@ -679,7 +733,8 @@ def with_overrides(sc: Scenario, overrides: dict) -> Scenario:
 
 __all__ = ['Scenario', 'SeaConfig', 'ShipConfig', 'BoatConfig', 'InitialConfig', 'BoomConfig',
            'SlingConfig', 'WinchConfig', 'ContactConfig', 'SafetyConfig', 'FaultConfig',
-           'PropulsionConfig', 'PainterConfig', 'ScenarioError',
+           'PropulsionConfig', 'PainterConfig',
+           'AssessmentConfig', 'CriterionConfig', 'ScenarioError',
            'load_scenario', 'yaml_load',
            'scenario_from_dict', 'scenario_to_dict', 'with_overrides', 'SEA_STATE_TABLE', 'G']
 

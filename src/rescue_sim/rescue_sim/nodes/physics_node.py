@@ -3,9 +3,9 @@
 
 Publishes (frame ``world`` throughout, see rescue_sim.topics): /ship/pose, /boat/pose,
 /boat/twist, /boat/accel, /boom/nodes, /sling/state, /winch/state, /contact, /sim/status,
-/instructor/events (reliable, transient local), /clock, /tf (world -> ship, boom_tip, boat)
-and /markers. Subscribes /winch/command, /winch/brake (std_msgs/Float64: the trainee's brake
-lever, 0 applied .. 1 lifted), /boat/helm (rescue_msgs/BoatHelm, boat frame) and /sea_state.
+/instructor/events and /assessment (reliable, transient local), /clock, /tf (world ->
+ship, boom_tip, boat) and /markers. Subscribes /winch/command, /winch/brake
+(std_msgs/Float64: the trainee's brake lever, 0 applied .. 1 lifted), /boat/helm (rescue_msgs/BoatHelm, boat frame) and /sea_state.
 Services ~/reset (std_srvs/Trigger), ~/pause (std_srvs/SetBool),
 /instructor/inject_fault (rescue_msgs/InjectFault), /instructor/clear_faults and
 /painter/release (std_srvs/Trigger); /painter/state (rescue_msgs/PainterState). A refused
@@ -36,11 +36,13 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from . import diagnostics as diag
 from .common import describe, msg_class, QOS, run_node
+from ..assessment import Assessor, Limits, Sample
 from ..model import (load_scenario, ScenarioError, Sea, Simulation, SimulationFault,
                      WaveComponents, with_overrides)
 from ..resources import default_scenario_path
-from ..topics import (accel_message, contact_message, header, instructor_event_message, stamp,
-                      state_messages, status_message, to_rclpy, TOPICS)
+from ..topics import (accel_message, assessment_message, contact_message, header,
+                      instructor_event_message, stamp, state_messages, status_message, to_rclpy,
+                      TOPICS)
 
 MARKER_RATE = 10.0  # [Hz]
 
@@ -121,6 +123,9 @@ class PhysicsNode(Node):
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
         self.create_timer(diag.PERIOD, self.publish_diagnostics,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self._new_assessor()
+        self.create_timer(1.0, self.publish_assessment,
+                          clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.publish(self.sim.output())
         self.get_logger().info(
             f'scenario {self.scenario_path}: {self.scenario.sea.spectrum} sea, boom '
@@ -174,15 +179,38 @@ class PhysicsNode(Node):
             out.message = str(exc)
             self._publish_status(out)
             return
+        self.assessor.add(Sample.from_output(out))
+        news = False
         for ev in self.sim.take_events():
+            if ev.phase == 1:
+                self.assessor.add_contact(ev.impact_velocity)
+                news = True
             self.pubs['/contact'].publish(to_rclpy(self.msg_types['/contact'],
                                                    contact_message(ev)))
         for smp in self.sim.take_accel_samples():
             if abs(smp.time - out.time) > 1e-9:
+                self.assessor.add_accel(float(np.linalg.norm(smp.accel)))
                 self.pubs['/boat/accel'].publish(to_rclpy(
                     self.msg_types['/boat/accel'],
                     accel_message(smp.time, smp.accel, np.zeros(3))))
         self.publish(out)
+        if news:
+            self.publish_assessment()
+        if not self._final_sent and out.time >= self.scenario.duration - 1e-9:
+            self._final_sent = True
+            self.publish_assessment(final=True)
+
+    def _new_assessor(self) -> None:
+        self.assessor = Assessor(Limits.from_scenario(self.scenario), self.scenario.boat.length)
+        self.assessor.add(Sample.from_output(self.sim.output()))
+        self._final_sent = False
+
+    def publish_assessment(self, final: bool = False) -> None:
+        """Put the running assessment on /assessment (1 Hz, on events, final at the end)."""
+        self.pubs['/assessment'].publish(to_rclpy(self.msg_types['/assessment'],
+                                                  assessment_message(self.sim.time,
+                                                                     self.assessor.result(),
+                                                                     final)))
 
     def publish_diagnostics(self) -> None:
         """Real-time factor, step cost p50/p99, overruns and fault state on /diagnostics."""
@@ -209,9 +237,13 @@ class PhysicsNode(Node):
 
     def publish_events(self) -> None:
         """Put the instructor events since the last call on /instructor/events."""
-        for ev in self.sim.take_instructor_events():
+        events = self.sim.take_instructor_events()
+        for ev in events:
+            self.assessor.add_event(ev.time, ev.kind, ev.fault)
             self.pubs['/instructor/events'].publish(to_rclpy(
                 self.msg_types['/instructor/events'], instructor_event_message(ev)))
+        if events:
+            self.publish_assessment()
 
     def publish(self, out) -> None:
         self.publish_events()
@@ -381,6 +413,7 @@ class PhysicsNode(Node):
         self.sim.reset()
         self._last_command = None
         self._lever_since = None
+        self._new_assessor()
         self.publish(self.sim.output())
         response.success, response.message = True, 'simulation reset to t = 0'
         return response

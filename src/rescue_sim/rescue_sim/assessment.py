@@ -1,0 +1,372 @@
+"""
+Assessment of a trainee's launch against stated criteria, live and from a bag: one code path.
+
+An :class:`Assessor` takes the run as it goes: state samples (:class:`Sample`, from a core
+Output or from a bag's messages), contact events and the instructor's events, and at any time
+gives the criteria (:class:`Criterion`: name, value, limit, unit, source, weight, verdict), a
+score 0-100 (the passed criteria's share of the weights) and the overall verdict (every
+``required`` criterion passed). ROS-free; the limits come from the scenario's ``assessment``
+block (model.scenario.AssessmentConfig).
+
+Criteria and the sources of their limits:
+
+- ``lowering_speed`` [m/s]: median payout speed while lowering, between the LSA Code 6.1.2
+  minimum 0.4 + 0.02 H (H the davit head above the waterline) and ``winch.max_speed``;
+- ``side_impact_speed`` [m/s]: largest normal impact speed on the ship's side, at most 3.5
+  (LSA Code 4.4.1.1/6.1.1.5 and MSC.81(70) 1.6: a lifeboat's lateral-impact design speed);
+- ``water_entry_speed`` [m/s]: vertical speed of the keel at water entry, at most the speed of
+  the 3 m design drop sqrt(2 g 3) = 7.67 (LSA Code 4.4.1.1 and 4.7.3.1, drop tests); a boat
+  released or dropped above water also reports its free-fall height;
+- ``max_acceleration`` [m/s^2]: crew acceleration at the CG, at most ``safety.max_acceleration``
+  (5 g by default; MSC.81(70) 6.17 uses acceleration indices around it);
+- ``release_waterborne`` [s]: released only when waterborne (off-load, LSA 4.4.7.6.2), within
+  the limit after becoming waterborne (a centre's choice: 10 s, so the boat does not ride the
+  waves on the hook);
+- ``min_clearance`` [m]: smallest gap to the ship's side, at least ``safety.min_clearance``;
+- ``wire_shock`` [-]: peak wire tension over the static tension (the boat's weight), at most
+  2.0 (a centre's choice; the LSA dynamic winch test loads 1.1 times the working load);
+- ``drive_away`` [s]: after the release, the time until the boat is ``distance`` clear of the
+  side, at most the limit (a centre's choice: 10 m within 60 s);
+- ``fault_response`` [s]: for each injected fault with a right action (RIGHT_ACTIONS), the
+  trainee's reaction time and whether the action was right; the worst counts.
+"""
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+import math
+
+#: Gravity for the drop-height speed [m/s^2].
+G = 9.81
+#: The LSA Code design drop [m] of water_entry_speed.
+DESIGN_DROP = 3.0
+#: Fault -> (the right actions a trainee's winch shows, in words). Actions are winch modes
+#: ("hold", "lever" with the brake at most half lifted, "not hoist").
+RIGHT_ACTIONS = {
+    'brake_slip': ({'hold'}, 'stop lowering (HOLD)'),
+    'governor_failure': ({'hold', 'lever'}, 'take the brake lever or HOLD'),
+    'wire_snag': ({'hold'}, 'stop the winch (HOLD)'),
+    'power_loss': ({'hold', 'lower', 'lever'}, 'stop hoisting'),
+    'hook_fails_to_open': ({'hold'}, 'hold the winch and retry the release'),
+}
+
+
+@dataclass
+class Criterion:
+    """One assessed criterion."""
+
+    name: str
+    value: float
+    limit: float
+    unit: str
+    source: str
+    weight: float
+    required: bool
+    passed: bool
+    detail: str = ''
+
+
+@dataclass
+class Sample:
+    """What the assessment reads of one output instant."""
+
+    time: float
+    phase: str
+    payout_speed: float          # [m/s] + lowering
+    keel: float                  # [m] keel above the local water surface
+    vz: float                    # [m/s] boat CG vertical speed
+    accel: float                 # [m/s^2] boat CG acceleration magnitude
+    tension: float               # [N]
+    clearance: float             # [m] gap to the ship's side now (inf beyond the plate)
+    hooked: bool
+    winch_mode: str
+    brake_lever: float
+
+    @classmethod
+    def from_output(cls, out) -> 'Sample':
+        """Return the sample of a core Output (model.simulation.Output)."""
+        a = out.boat_accel
+        return cls(out.time, out.phase, out.payout_speed, out.keel_clearance,
+                   float(out.boat_velocity[2]), math.sqrt(a[0] ** 2 + a[1] ** 2 + a[2] ** 2),
+                   out.tension, out.clearance, out.hooked, out.winch_mode, out.brake_lever)
+
+
+@dataclass
+class Limits:
+    """The limits and weights of one run (from the scenario; see model.scenario)."""
+
+    lowering_min: float
+    lowering_max: float
+    weight_n: float              # boat weight [N] (static tension)
+    criteria: dict = field(default_factory=dict)   # name -> CriterionConfig
+
+    @classmethod
+    def from_scenario(cls, sc) -> 'Limits':
+        """Return the limits of a model.scenario.Scenario."""
+        a = sc.assessment
+        return cls(0.4 + 0.02 * sc.davit_head_height(), sc.winch.max_speed,
+                   sc.boat.mass * G, {f: getattr(a, f) for f in CRITERIA})
+
+
+#: The criteria, in the order reported.
+CRITERIA = ('lowering_speed', 'side_impact_speed', 'water_entry_speed', 'max_acceleration',
+            'release_waterborne', 'min_clearance', 'wire_shock', 'drive_away',
+            'fault_response')
+
+
+class Assessor:
+    """Criteria of one run, updated sample by sample (module doc)."""
+
+    def __init__(self, limits: Limits, boat_length: float = 4.6):
+        self.lim = limits
+        self.boat_length = boat_length
+        self.lowering: list[float] = []
+        self.impact = 0.0
+        self.contacts = 0
+        self.entry_speed: float | None = None
+        self.entry_time: float | None = None
+        self.drop: float = 0.0
+        self.max_accel = 0.0
+        self.min_clear = math.inf
+        self.peak_tension = 0.0
+        self.waterborne_at: float | None = None
+        self.released_at: float | None = None
+        self.released_afloat: bool | None = None
+        self.clear_at: float | None = None
+        self.faults: list[dict] = []
+        self.last: Sample | None = None
+        self.end = 0.0
+
+    # -- feeding -------------------------------------------------------------------------
+    def add(self, s: Sample) -> None:
+        """Take one state sample (in time order)."""
+        prev = self.last
+        self.end = s.time
+        if s.phase == 'lowering' and s.payout_speed > 0.02:
+            self.lowering.append(s.payout_speed)
+        if math.isfinite(s.accel):
+            self.max_accel = max(self.max_accel, s.accel)
+        self.min_clear = min(self.min_clear, s.clearance)
+        if s.hooked:
+            self.peak_tension = max(self.peak_tension, s.tension)
+        if s.phase == 'waterborne' and self.waterborne_at is None:
+            self.waterborne_at = s.time
+        if prev is not None:
+            if prev.keel > 0.0 >= s.keel and self.entry_speed is None:
+                # The speed of the last sample in the air (the water acts within the next
+                # step); a boat off the hook falls freely over the rest, v^2 + 2 g h.
+                down = max(-prev.vz, 0.0)
+                self.entry_speed = down if prev.hooked else math.sqrt(down * down
+                                                                      + 2 * G * prev.keel)
+                f = prev.keel / (prev.keel - s.keel)
+                self.entry_time = prev.time + f * (s.time - prev.time)
+            if prev.hooked and not s.hooked and self.released_at is None:
+                self.released_at = s.time
+                self.released_afloat = prev.phase == 'waterborne' or prev.keel <= 0.0
+                if prev.keel > 0.0:
+                    self.drop = prev.keel
+            if self.released_at is not None and self.clear_at is None:
+                cfg = self.lim.criteria.get('drive_away')
+                if cfg is not None and s.clearance >= cfg.distance:
+                    self.clear_at = s.time
+            for f in self.faults:
+                if f['action_at'] is None and s.time > f['at'] and (
+                        s.winch_mode != f['mode'] or abs(s.brake_lever - f['lever']) > 0.2):
+                    f['action_at'] = s.time
+                    f['action'] = s.winch_mode if s.winch_mode != 'lever' or \
+                        s.brake_lever > 0.5 else 'lever'
+                    if s.winch_mode == 'lever' and s.brake_lever > 0.5:
+                        f['action'] = 'lever lifted'
+        self.last = s
+
+    def add_accel(self, accel: float) -> None:
+        """Take a fine acceleration sample [m/s^2] (the contact sub-steps between outputs)."""
+        if math.isfinite(accel):
+            self.max_accel = max(self.max_accel, accel)
+
+    def add_contact(self, impact_velocity: float) -> None:
+        """Take one contact's first touch (its normal impact speed [m/s])."""
+        self.contacts += 1
+        self.impact = max(self.impact, float(impact_velocity))
+
+    def add_event(self, time: float, kind: str, fault: str) -> None:
+        """Take one instructor event (faults.InstructorEvent's fields)."""
+        if kind == 'injected' and fault in RIGHT_ACTIONS:
+            s = self.last
+            self.faults.append({'fault': fault, 'at': time, 'action_at': None, 'action': '',
+                                'mode': s.winch_mode if s else 'hold',
+                                'lever': s.brake_lever if s else 0.0})
+
+    # -- verdict -------------------------------------------------------------------------
+    def criteria(self) -> list[Criterion]:
+        """Return every criterion now (a running value until the run ends)."""
+        out = []
+        for name in CRITERIA:
+            cfg = self.lim.criteria[name]
+            value, limit, unit, source, passed, detail = getattr(self, '_' + name)(cfg)
+            out.append(Criterion(name, float(value), float(limit), unit, source,
+                                 float(cfg.weight), bool(cfg.required), bool(passed), detail))
+        return out
+
+    def result(self) -> dict:
+        """Return {criteria: [...], score, passed} (the JSON of rescue-sim assess)."""
+        crit = self.criteria()
+        total = sum(c.weight for c in crit) or 1.0
+        score = 100.0 * sum(c.weight for c in crit if c.passed) / total
+        return {'criteria': [asdict(c) for c in crit], 'score': score,
+                'passed': all(c.passed for c in crit if c.required)}
+
+    def _lowering_speed(self, cfg):
+        lo = self.lim.lowering_min if cfg.limit is None else cfg.limit
+        hi = self.lim.lowering_max
+        if not self.lowering:
+            return math.nan, lo, 'm/s', 'LSA Code 6.1.2', True, 'no lowering yet'
+        v = sorted(self.lowering)[len(self.lowering) // 2]
+        return (v, lo, 'm/s', 'LSA Code 6.1.2: 0.4 + 0.02 H, at most winch.max_speed',
+                lo <= v <= hi, f'median of {len(self.lowering)} samples; allowed '
+                f'{lo:.3f} to {hi:.3f} m/s')
+
+    def _side_impact_speed(self, cfg):
+        lim = 3.5 if cfg.limit is None else cfg.limit
+        return (self.impact, lim, 'm/s', 'LSA Code 6.1.1.5 / MSC.81(70): lateral impact 3.5 '
+                'm/s', self.impact <= lim, f'{self.contacts} contacts')
+
+    def _water_entry_speed(self, cfg):
+        lim = math.sqrt(2 * G * DESIGN_DROP) if cfg.limit is None else cfg.limit
+        v = self.entry_speed if self.entry_speed is not None else 0.0
+        detail = 'not in the water yet' if self.entry_speed is None else \
+            f'at {self.entry_time:.2f} s'
+        if self.drop > 0:
+            detail += f'; fell {self.drop:.2f} m after a release above water'
+        ok = v <= lim and self.drop <= DESIGN_DROP
+        return v, lim, 'm/s', 'LSA Code 4.4.1.1 / 4.7.3.1: the 3 m design drop', ok, detail
+
+    def _max_acceleration(self, cfg):
+        lim = 5 * G if cfg.limit is None else cfg.limit
+        return (self.max_accel, lim, 'm/s^2', 'safety.max_acceleration (5 g)',
+                self.max_accel <= lim, '')
+
+    def _release_waterborne(self, cfg):
+        lim = 10.0 if cfg.limit is None else cfg.limit
+        if self.released_at is None:
+            return math.nan, lim, 's', 'LSA Code 4.4.7.6.2: off-load release', \
+                self.waterborne_at is None or self.end - self.waterborne_at <= lim, \
+                'not released'
+        if not self.released_afloat or self.waterborne_at is None:
+            return (-1.0, lim, 's', 'LSA Code 4.4.7.6.2: off-load release', False,
+                    f'released on load at {self.released_at:.2f} s')
+        dt = self.released_at - self.waterborne_at
+        return (dt, lim, 's', "LSA Code 4.4.7.6.2: off-load release; limit a centre's choice",
+                dt <= lim, f'released {dt:.2f} s after becoming waterborne')
+
+    def _min_clearance(self, cfg):
+        lim = 0.0 if cfg.limit is None else cfg.limit
+        v = self.min_clear if math.isfinite(self.min_clear) else -1.0
+        return v, lim, 'm', 'safety.min_clearance', self.min_clear >= lim, ''
+
+    def _wire_shock(self, cfg):
+        lim = 2.0 if cfg.limit is None else cfg.limit
+        v = self.peak_tension / self.lim.weight_n
+        return (v, lim, '-', "a centre's choice (LSA dynamic winch test: 1.1 x)", v <= lim,
+                f'peak {self.peak_tension / 1e3:.1f} kN')
+
+    def _drive_away(self, cfg):
+        lim = 60.0 if cfg.limit is None else cfg.limit
+        if self.released_at is None:
+            return math.nan, lim, 's', "a centre's choice", True, 'not released'
+        if self.clear_at is None:
+            waited = self.end - self.released_at
+            return (waited, lim, 's', "a centre's choice", waited <= lim,
+                    f'not {cfg.distance:g} m clear yet')
+        dt = self.clear_at - self.released_at
+        return (dt, lim, 's', "a centre's choice", dt <= lim,
+                f'{cfg.distance:g} m clear {dt:.1f} s after the release')
+
+    def _fault_response(self, cfg):
+        lim = 10.0 if cfg.limit is None else cfg.limit
+        if not self.faults:
+            return 0.0, lim, 's', "a centre's choice", True, 'no fault with a right action'
+        worst, ok, parts = 0.0, True, []
+        for f in self.faults:
+            right, words = RIGHT_ACTIONS[f['fault']]
+            if f['action_at'] is None:
+                waited = self.end - f['at']
+                worst = max(worst, waited)
+                ok = ok and waited <= lim
+                parts.append(f'{f["fault"]}: no action yet ({words})')
+                continue
+            rt = f['action_at'] - f['at']
+            good = f['action'] in right
+            worst = max(worst, rt)
+            ok = ok and good and rt <= lim
+            parts.append(f'{f["fault"]}: {f["action"]} after {rt:.1f} s'
+                         + ('' if good else f' (wrong: {words})'))
+        return worst, lim, 's', "a centre's choice", ok, '; '.join(parts)
+
+
+def assess_bag(path, scenario=None) -> dict:
+    """
+    Return the result of a recorded launch, fed to an Assessor as the live run feeds it.
+
+    scenario: the model.scenario.Scenario whose limits apply (default: the one in the bag's
+    metadata). The state topics share each output's stamp; fine /boat/accel samples between
+    outputs go to add_accel, like the live run's contact sub-steps.
+    """
+    import yaml
+
+    from .bag import custom_data, read_messages
+    from .model import scenario_from_dict
+    if scenario is None:
+        text = custom_data(path).get('scenario', '')
+        scenario = scenario_from_dict(yaml.safe_load(text) if text else None)
+    a = Assessor(Limits.from_scenario(scenario), scenario.boat.length)
+    topics = ['/sim/status', '/sling/state', '/boat/twist', '/boat/accel', '/winch/state',
+              '/contact', '/instructor/events']
+    parts: dict[int, dict] = {}
+    order: list[tuple[int, str, object]] = []
+    for topic, _, m in read_messages(path, topics):
+        ns = m.header.stamp.sec * 1_000_000_000 + m.header.stamp.nanosec
+        if topic in ('/contact', '/instructor/events'):
+            order.append((ns, topic, m))
+        else:
+            parts.setdefault(ns, {})[topic] = m
+    for ns, p in parts.items():
+        order.append((ns, 'state', p))
+    rank = {'state': 0, '/contact': 1, '/instructor/events': 2}
+    for ns, kind, m in sorted(order, key=lambda x: (x[0], rank[x[1]])):
+        if kind == '/contact':
+            if m.phase == 1:
+                a.add_contact(m.impact_velocity)
+        elif kind == '/instructor/events':
+            a.add_event(ns * 1e-9, m.kind, m.fault)
+        elif {'/sim/status', '/sling/state', '/boat/twist'} <= set(m):
+            st, sl, tw = m['/sim/status'], m['/sling/state'], m['/boat/twist']
+            acc = m.get('/boat/accel')
+            ws = m.get('/winch/state')
+            acc_n = math.sqrt(acc.accel.linear.x ** 2 + acc.accel.linear.y ** 2
+                              + acc.accel.linear.z ** 2) if acc is not None else 0.0
+            a.add(Sample(st.sim_time, st.phase, sl.payout_speed, st.height_above_water,
+                         tw.twist.linear.z, acc_n, sl.tension,
+                         st.clearance if st.clearance >= 0 else math.inf, sl.hooked,
+                         ws.mode if ws is not None else 'hold',
+                         ws.brake_lever if ws is not None else 0.0))
+        elif '/boat/accel' in m:
+            acc = m['/boat/accel'].accel.linear
+            a.add_accel(math.sqrt(acc.x ** 2 + acc.y ** 2 + acc.z ** 2))
+    return a.result()
+
+
+def table(result: dict) -> str:
+    """Return the criteria as a text table with the score and the verdict."""
+    rows = [f'{"criterion":20s} {"value":>10s} {"limit":>10s} {"unit":6s} verdict  detail']
+    for c in result['criteria']:
+        v = 'n/a' if math.isnan(c['value']) else f'{c["value"]:.3f}'
+        rows.append(f'{c["name"]:20s} {v:>10s} {c["limit"]:>10.3f} {c["unit"]:6s} '
+                    f'{"pass" if c["passed"] else "FAIL":4s}{"*" if c["required"] else " "}'
+                    f'    {c["detail"]}')
+    rows.append(f'score {result["score"]:.0f} / 100, '
+                f'{"PASSED" if result["passed"] else "FAILED"} (* required)')
+    return '\n'.join(rows)
+
+
+__all__ = ['Assessor', 'Criterion', 'Limits', 'Sample', 'CRITERIA', 'RIGHT_ACTIONS', 'table',
+           'assess_bag']

@@ -1,0 +1,138 @@
+"""The assessment of a launch: criteria on hand-made traces, on real runs, live against bag."""
+import math
+
+import pytest
+
+from rescue_sim.assessment import Assessor, Limits, Sample
+from rescue_sim.model import load_scenario, scenario_from_dict, Simulation, with_overrides
+from rescue_sim.resources import default_scenario_path
+
+G = 9.81
+
+
+def _limits(**over):
+    sc = scenario_from_dict({'assessment': over} if over else None)
+    return Limits.from_scenario(sc), sc
+
+
+def _sample(t, phase='hanging', v=0.0, keel=5.0, vz=0.0, accel=9.81, tension=20800.0,
+            clearance=4.0, hooked=True, mode='hold', lever=0.0):
+    return Sample(t, phase, v, keel, vz, accel, tension, clearance, hooked, mode, lever)
+
+
+def _by_name(a):
+    return {c.name: c for c in a.criteria()}
+
+
+def test_criteria_on_a_hand_made_trace_with_known_answers():
+    lim, sc = _limits()
+    a = Assessor(lim)
+    # Hanging 1 s, lowering at 0.5 / 0.6 / 0.7 m/s, the keel crossing the water between two
+    # samples (keel 0.1 -> -0.1: entry half way, at the speed of the last sample in the air).
+    a.add(_sample(0.0))
+    a.add(_sample(1.0))
+    for i, v in enumerate((0.5, 0.6, 0.7, 0.6, 0.6)):
+        a.add(_sample(2.0 + i, 'lowering', v, keel=4.0 - 0.5 * i,
+                      tension=20800.0 * (1.5 if i == 2 else 1.0)))
+    a.add(_sample(7.0, 'lowering', 0.6, keel=0.1, vz=-0.6))
+    a.add(_sample(7.2, 'lowering', 0.6, keel=-0.1, vz=-0.8))
+    a.add(_sample(8.0, 'waterborne', 0.0, keel=-0.3, clearance=2.5))
+    a.add(_sample(11.0, 'released', 0.0, keel=-0.3, hooked=False, clearance=3.0))
+    a.add_contact(1.2)
+    a.add_contact(0.4)
+    a.add(_sample(30.0, 'released', 0.0, keel=-0.3, hooked=False, clearance=12.0))
+    c = _by_name(a)
+    assert c['lowering_speed'].value == pytest.approx(0.6)            # the median
+    assert c['lowering_speed'].limit == pytest.approx(0.4 + 0.02 * sc.davit_head_height())
+    assert c['side_impact_speed'].value == 1.2 and c['side_impact_speed'].passed
+    assert c['water_entry_speed'].value == pytest.approx(0.6)
+    assert 'at 7.10 s' in c['water_entry_speed'].detail
+    assert c['water_entry_speed'].limit == pytest.approx(math.sqrt(2 * G * 3.0))
+    assert c['release_waterborne'].value == pytest.approx(3.0) and c['release_waterborne'].passed
+    assert c['min_clearance'].value == 2.5
+    assert c['wire_shock'].value == pytest.approx(20800.0 * 1.5 / (sc.boat.mass * G))
+    assert c['drive_away'].value == pytest.approx(19.0)               # 10 m clear at 30 s
+    assert c['max_acceleration'].value == pytest.approx(9.81)
+    res = a.result()
+    assert res['passed'] and res['score'] == pytest.approx(100.0)
+
+
+def test_weights_required_and_the_fault_response():
+    lim, _ = _limits(wire_shock={'limit': 1.2, 'weight': 3.0},
+                     fault_response={'limit': 5.0, 'required': True})
+    a = Assessor(lim)
+    a.add(_sample(0.0, 'lowering', 0.6, mode='lower', tension=30000.0))
+    a.add_event(1.0, 'injected', 'brake_slip')
+    a.add(_sample(2.0, 'lowering', 0.9, mode='lower'))
+    a.add(_sample(4.5, 'hanging', 0.0, mode='hold'))                    # HOLD 3.5 s after
+    c = _by_name(a)
+    assert c['fault_response'].value == pytest.approx(3.5) and c['fault_response'].passed
+    assert not c['wire_shock'].passed                                   # 1.44 > 1.2
+    res = a.result()
+    total = sum(x.weight for x in a.criteria())
+    assert res['score'] == pytest.approx(100 * (total - 3.0) / total)
+    assert res['passed']                                                # wire_shock optional
+    b = Assessor(lim)
+    b.add(_sample(0.0, 'lowering', 0.6, mode='lower'))
+    b.add_event(1.0, 'injected', 'governor_failure')
+    b.add(_sample(3.0, 'lowering', 1.5, mode='lever', lever=1.0))       # lifts it: wrong
+    assert not _by_name(b)['fault_response'].passed and not b.result()['passed']
+    assert 'wrong' in _by_name(b)['fault_response'].detail
+
+
+def _assess(overrides, duration=40.0):
+    sc = with_overrides(load_scenario(default_scenario_path()), overrides)
+    sim = Simulation(sc)
+    a = Assessor(Limits.from_scenario(sc))
+    a.add(Sample.from_output(sim.output()))
+    while sim.time < duration - 1e-9:
+        out = sim.advance()
+        a.add(Sample.from_output(out))
+        for ev in sim.take_events():
+            if ev.phase == 1:
+                a.add_contact(ev.impact_velocity)
+        for ev in sim.take_instructor_events():
+            a.add_event(ev.time, ev.kind, ev.fault)
+    return a, sim
+
+
+def test_the_default_launch_passes_and_a_slow_lowering_fails():
+    a, _ = _assess({})
+    assert a.result()['passed'], a.result()
+    slow, _ = _assess({'winch': {'speed': 0.2}})
+    c = _by_name(slow)
+    assert not c['lowering_speed'].passed and c['lowering_speed'].value == pytest.approx(0.2)
+    assert not slow.result()['passed']
+
+
+def test_a_premature_release_fails_the_water_entry_at_sqrt_2gh():
+    calm = {'sea': {'spectrum': 'calm'}, 'ship': {'motion': 'fixed'},
+            'faults': [{'type': 'premature_release', 'at': 3.0}]}
+    sc = with_overrides(load_scenario(default_scenario_path()), calm)
+    sim = Simulation(sc)
+    sim.run(3.0)
+    keel = sim.output().keel_clearance                     # on the hook until 3 s
+    a, _ = _assess(calm, duration=8.0)
+    c = _by_name(a)
+    assert not c['water_entry_speed'].passed and not c['release_waterborne'].passed
+    assert c['water_entry_speed'].value == pytest.approx(math.sqrt(2 * G * keel), rel=0.01)
+    assert f'fell {keel:.2f} m' in c['water_entry_speed'].detail
+
+
+def test_the_live_verdict_and_the_bag_verdict_agree(tmp_path):
+    pytest.importorskip('rosbags')
+    from rescue_sim.assessment import assess_bag
+    from rescue_sim.runner import run_headless
+    sc = with_overrides(load_scenario(default_scenario_path()), {
+        'duration': 20.0, 'faults': [{'type': 'brake_slip', 'at': 5.0, 'severity': 0.6}]})
+    summary = run_headless(sc, bag=tmp_path / 'bag')
+    live = summary.assessment
+    after = assess_bag(tmp_path / 'bag')
+    assert [c['name'] for c in after['criteria']] == [c['name'] for c in live['criteria']]
+    for x, y in zip(live['criteria'], after['criteria']):
+        assert x['passed'] == y['passed'], x['name']
+        if math.isnan(x['value']):
+            assert math.isnan(y['value'])
+        else:
+            assert y['value'] == pytest.approx(x['value'], rel=1e-9, abs=1e-9), x['name']
+    assert after['score'] == pytest.approx(live['score']) and after['passed'] == live['passed']
