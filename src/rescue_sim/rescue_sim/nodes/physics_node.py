@@ -5,7 +5,8 @@ Publishes (frame ``world`` throughout, see rescue_sim.topics): /ship/pose, /boat
 /boat/twist, /boat/accel, /boom/nodes, /sling/state, /winch/state, /contact, /sim/status,
 /instructor/events and /assessment (reliable, transient local), /clock, /tf (world ->
 ship, boom_tip, boat) and /markers. Subscribes /winch/command, /winch/brake
-(std_msgs/Float64: the trainee's brake lever, 0 applied .. 1 lifted), /boat/helm (rescue_msgs/BoatHelm, boat frame) and /sea_state.
+(std_msgs/Float64: the trainee's brake lever, 0 applied .. 1 lifted), /boat/helm
+(rescue_msgs/BoatHelm, boat frame) and /sea_state.
 Services ~/reset (std_srvs/Trigger), ~/pause (std_srvs/SetBool),
 /instructor/inject_fault (rescue_msgs/InjectFault), /instructor/clear_faults and
 /painter/release (std_srvs/Trigger); /painter/state (rescue_msgs/PainterState). A refused
