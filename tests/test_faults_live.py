@@ -13,7 +13,7 @@ def _call(probe, client, request, timeout=20.0, nodes=None):
 
 def test_faults_injected_refused_and_cleared_live_with_their_consequences(nodes, probe,
                                                                           tmp_path):
-    from rescue_msgs.msg import BoatHelm, InstructorEvent, SimStatus, WinchState
+    from rescue_msgs.msg import Assessment, BoatHelm, InstructorEvent, SimStatus, WinchState
     from rescue_msgs.srv import InjectFault
     from rclpy.qos import qos_profile_sensor_data
     from rescue_sim.nodes.common import QOS
@@ -23,8 +23,9 @@ def test_faults_injected_refused_and_cleared_live_with_their_consequences(nodes,
     rec = nodes.start('recorder', output=str(bag))
     nodes.start('physics', winch_mode='manual', real_time_factor=1.0, rate=50.0)
     nodes.start('winch')
-    status, winch, events = [], [], []
+    status, winch, events, assessed = [], [], [], []
     probe.create_subscription(SimStatus, '/sim/status', status.append, QOS['reliable'])
+    probe.create_subscription(Assessment, '/assessment', assessed.append, QOS['events'])
     probe.create_subscription(WinchState, '/winch/state', winch.append,
                               qos_profile_sensor_data)
     probe.create_subscription(InstructorEvent, '/instructor/events', events.append,
@@ -70,6 +71,13 @@ def test_faults_injected_refused_and_cleared_live_with_their_consequences(nodes,
     assert any(k == 'injected' and 'brake_failure' in d for k, d in kinds())
     assert any(k == 'consequence' and 'brake not holding' in d for k, d in kinds())
     assert any(k == 'cleared' for k, _ in kinds())
+
+    # The running assessment: 1 Hz and on events, every criterion named.
+    assert spin_until(probe, lambda: len(assessed) >= 3, 20.0)
+    names = [c.name for c in assessed[-1].criteria]
+    assert names[:3] == ['lowering_speed', 'side_impact_speed', 'water_entry_speed']
+    assert len(names) == 9 and 0.0 <= assessed[-1].score <= 100.0
+    assert all(math.isfinite(c.value) for c in assessed[-1].criteria)
 
     # The trainee's lever lowers the boat by gravity, the governor capping the speed.
     brake.publish(Float64(data=1.0))

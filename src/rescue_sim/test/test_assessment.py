@@ -136,3 +136,31 @@ def test_the_live_verdict_and_the_bag_verdict_agree(tmp_path):
         else:
             assert y['value'] == pytest.approx(x['value'], rel=1e-9, abs=1e-9), x['name']
     assert after['score'] == pytest.approx(live['score']) and after['passed'] == live['passed']
+
+
+def test_rescue_sim_assess_prints_writes_json_and_compares_sessions(tmp_path, capsys):
+    pytest.importorskip('rosbags')
+    import csv
+    import json
+    from rescue_sim.cli.main import main
+    from rescue_sim.runner import run_headless
+    base = load_scenario(default_scenario_path())
+    run_headless(with_overrides(base, {'duration': 15.0}), bag=tmp_path / 'good')
+    run_headless(with_overrides(base, {'duration': 15.0, 'winch': {'speed': 0.2}}),
+                 bag=tmp_path / 'slow')
+    assert main(['assess', str(tmp_path / 'good'), '--json', str(tmp_path / 'a.json')]) == 0
+    out = json.loads((tmp_path / 'a.json').read_text())
+    assert set(out) == {'criteria', 'score', 'passed'} and out['passed']
+    assert {'name', 'value', 'limit', 'unit', 'passed'} <= set(out['criteria'][0])
+    assert 'lowering_speed' in capsys.readouterr().out
+    crit = tmp_path / 'strict.yaml'
+    crit.write_text('assessment:\n  wire_shock: {limit: 1.01, required: true}\n')
+    rc = main(['assess', str(tmp_path / 'good'), str(tmp_path / 'slow'), '--criteria',
+               str(crit), '--csv', str(tmp_path / 's.csv')])
+    assert rc == 1
+    rows = list(csv.DictReader(open(tmp_path / 's.csv')))
+    assert [r['passed'] for r in rows] == ['False', 'False']
+    assert rows[1]['lowering_speed_passed'] == 'False' and rows[0]['wire_shock_passed'] == 'False'
+    crit.write_text('assessment:\n  wire_shock: {limit: fast}\n')
+    assert main(['assess', str(tmp_path / 'good'), '--criteria', str(crit)]) == 2
+    assert 'assessment.wire_shock.limit' in capsys.readouterr().err
