@@ -90,8 +90,10 @@ def test_plots_and_report_are_valid_files(headless_bag, tmp_path):
         assert width >= 600 and height >= 400 and len(data) > 10_000
     page = write_report(run, tmp_path / 'r.html').read_text()
     assert page.startswith('<!DOCTYPE html>') and page.rstrip().endswith('</html>')
-    assert page.count('data:image/png;base64,') == 5
+    assert page.count('data:image/png;base64,') == 7           # debrief: limits, filmstrip
     assert 'released' in page and 'Safety criteria' in page
+    assert 'Assessment: score' in page and 'lowering_speed' in page and 'Timeline' in page
+    assert 'None' not in page.split('<h2>Scenario</h2>')[1].split('</table>')[0]
     csvs = {p.name: p for p in export_csv(headless_bag, tmp_path / 'csv')}
     header = csvs['boat_pose.csv'].read_text().splitlines()[0]
     assert 'pose.position.x' in header

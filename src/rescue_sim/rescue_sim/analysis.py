@@ -53,6 +53,11 @@ class Run:
     boom: np.ndarray                     # (B, N+1, 3)
     contacts: list = field(default_factory=list)
     sea: object | None = None
+    boat_quat: np.ndarray = field(default_factory=lambda: np.zeros((0, 4)))   # x, y, z, w
+    payout_speed: np.ndarray = field(default_factory=lambda: np.zeros(0))     # at sling_t
+    clearance_now: np.ndarray = field(default_factory=lambda: np.zeros(0))    # at status_t
+    events: list = field(default_factory=list)          # /instructor/events messages
+    winch: list = field(default_factory=list)           # /winch/state messages
 
     def phase_times(self) -> dict[str, float]:
         """First time each phase was seen [s]."""
@@ -138,7 +143,12 @@ def load_run(path: str | Path) -> Run:
         boom=np.array([[[p.position.x, p.position.y, p.position.z] for p in m.poses]
                        for m in bn]),
         contacts=series.get('/contact', []),
-        sea=(series.get('/sea_state') or [None])[0])
+        sea=(series.get('/sea_state') or [None])[0],
+        boat_quat=np.array([[m.pose.orientation.x, m.pose.orientation.y, m.pose.orientation.z,
+                             m.pose.orientation.w] for m in bp]),
+        payout_speed=np.array([m.payout_speed for m in ss]),
+        clearance_now=np.array([getattr(m, 'clearance', -1.0) for m in st]),
+        events=series.get('/instructor/events', []), winch=series.get('/winch/state', []))
 
 
 __all__ = ['Run', 'load_run', 'BagError']

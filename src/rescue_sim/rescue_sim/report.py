@@ -1,4 +1,10 @@
-"""One self-contained HTML page for a recorded launch: scenario, phases, contacts, verdict."""
+"""
+The debrief of a recorded launch: one self-contained HTML page.
+
+Scenario and sea in words, the assessment (criteria table, score, verdict: rescue_sim.assessment,
+the same as live), a timeline of phases, winch modes, faults and contacts, the plots with the
+limits drawn, a filmstrip of the launch from astern, and the earlier figures.
+"""
 from __future__ import annotations
 
 import base64
@@ -38,6 +44,10 @@ def verdict(run: Run) -> list[tuple[str, bool, str]]:
     return checks
 
 
+def _num(v: float) -> str:
+    return 'n/a' if math.isnan(v) else f'{v:.3f}'
+
+
 def _img(path: Path) -> str:
     data = base64.b64encode(path.read_bytes()).decode()
     return f'<img alt="{path.stem}" src="data:image/png;base64,{data}" width="720">'
@@ -48,25 +58,37 @@ def write_report(run: Run, out: str | Path) -> Path:
     from .plots import write_all
     out = Path(out)
     sc = run.scenario
-    sea = sc.get('sea', {})
     init = sc.get('initial', {})
+    from .assessment import assess_bag
+    from .debrief import describe_sea, filmstrip, limits_figure, timeline
     checks = verdict(run)
-    passed = all(ok for _, ok, _ in checks)
+    try:
+        result = assess_bag(run.path)
+    except Exception as exc:  # noqa: BLE001 - an old bag without the topics: no assessment
+        result = {'criteria': [], 'score': 0.0, 'passed': False, 'error': str(exc)}
+    passed = all(ok for _, ok, _ in checks) and result['passed']
     with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        debrief = [_img(limits_figure(run, result, tmp / 'limits.png')) if result['criteria']
+                   else '', _img(filmstrip(run, tmp / 'filmstrip.png'))]
         figs = [_img(p) for p in write_all(run, tmp)]
     rows = ''.join(f'<tr><td>{html.escape(k)}</td><td>{html.escape(str(v))}</td></tr>'
                    for k, v in [
-                       ('bag', run.path), ('sea', f'{sea.get("spectrum")} sea state '
-                                                  f'{sea.get("sea_state")}, H '
-                                                  f'{sea.get("height")}, T {sea.get("period")}'),
-                       ('wave direction [rad]', sea.get('direction')),
+                       ('bag', run.path), ('sea', describe_sea(run)),
                        ('initial distance [boat widths]', init.get('distance_boat_widths')),
                        ('keel above water at start [m]', init.get('height_above_water')),
                        ('seed', sc.get('seed')), ('simulated [s]', f'{run.t[-1]:.2f}')])
-    if run.sea is not None:
-        rows += (f'<tr><td>sea (as simulated)</td><td>{html.escape(run.sea.spectrum)}, '
-                 f'H {run.sea.height:.2f} m, T {run.sea.period:.2f} s, '
-                 f'{len(run.sea.components)} components</td></tr>')
+    if run.sea is not None and len(run.sea.components):
+        rows += (f'<tr><td>sea (as simulated)</td><td>{len(run.sea.components)} wave '
+                 f'components, seed {run.sea.seed}</td></tr>')
+    crit_rows = ''.join(
+        f'<tr><td>{html.escape(c["name"])}{" *" if c["required"] else ""}</td>'
+        f'<td>{_num(c["value"])}</td><td>{c["limit"]:.3f}</td><td>{html.escape(c["unit"])}</td>'
+        f'<td class="{"ok" if c["passed"] else "bad"}">{"pass" if c["passed"] else "FAIL"}'
+        f'</td><td>{html.escape(c["detail"])}</td><td>{html.escape(c["source"])}</td></tr>'
+        for c in result['criteria'])
+    line_rows = ''.join(f'<tr><td>{t:.2f} s</td><td>{html.escape(k)}</td>'
+                        f'<td>{html.escape(w)}</td></tr>' for t, k, w in timeline(run))
     phase_rows = ''.join(f'<tr><td>{html.escape(p)}</td><td>{t:.2f} s</td></tr>'
                          for p, t in run.phase_times().items())
     check_rows = ''.join(
@@ -76,7 +98,7 @@ def write_report(run: Run, out: str | Path) -> Path:
     cs = run.contact_summary()
     page = f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>rescue_sim run report</title>
-<style>body{{font-family:sans-serif;max-width:780px;margin:2em auto}}
+<style>body{{font-family:sans-serif;max-width:980px;margin:2em auto}}
 table{{border-collapse:collapse;margin:1em 0}}td,th{{border:1px solid #bbb;padding:4px 8px}}
 .ok{{color:#070;font-weight:bold}}.bad{{color:#b00;font-weight:bold}}</style></head><body>
 <h1>Rescue-boat launch: <span class="{"ok" if passed else "bad"}">{"PASS" if passed else "FAIL"}
@@ -87,6 +109,13 @@ table{{border-collapse:collapse;margin:1em 0}}td,th{{border:1px solid #bbb;paddi
 largest impact speed {cs["max_impact_speed"]:.2f} m/s; largest boat acceleration
 {run.max_accel():.1f} m/s^2; minimum clearance to the ship's side
 {run.min_clearance():.2f} m.</p>
+<h2>Assessment: score {result["score"]:.0f} / 100,
+<span class="{"ok" if result["passed"] else "bad"}">{"passed" if result["passed"] else
+"FAILED"}</span></h2>
+<table><tr><th>criterion (* required)</th><th>value</th><th>limit</th><th>unit</th>
+<th>verdict</th><th>detail</th><th>source of the limit</th></tr>{crit_rows}</table>
+<h2>Timeline</h2><table><tr><th>time</th><th>what</th><th>detail</th></tr>{line_rows}</table>
+<h2>Debrief</h2>{"".join(debrief)}
 <h2>Safety criteria</h2><table><tr><th>criterion</th><th>result</th><th>detail</th></tr>
 {check_rows}</table>
 <h2>Figures</h2>{"".join(figs)}
