@@ -52,8 +52,11 @@ def _flatten(ts, msgtype: str, path: tuple = ()):
             raise ValueError(f'{msgtype}.{name}: field kind {kind} not supported')
 
 
-def _get(data, path):
+def _get(data, path, default=0):
+    """Return the value at path; a field the dict leaves out has its default (0, '', [])."""
     for key in path:
+        if key not in data:
+            return default
         data = data[key]
     return data
 
@@ -119,7 +122,7 @@ class Encoder:
                 out.extend(st.pack(*[_get(data, p) for p in step.paths]))
                 continue
             kind, path = step[0], step[1]
-            value = _get(data, path)
+            value = _get(data, path, '' if kind == 'string' else [])
             if kind == 'string':
                 raw = value.encode() + b'\x00'
                 out.extend(b'\x00' * ((-(len(out) - 4)) % 4))

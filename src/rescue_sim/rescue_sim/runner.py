@@ -12,7 +12,8 @@ import yaml
 from .assessment import Assessor, Limits, Sample
 from .model import scenario_to_dict, Simulation, SimulationFault
 from .topics import (accel_message, assessment_message, contact_message,
-                     instructor_event_message, sea_state_message, state_messages)
+                     instructor_event_message, MARKER_RATE, markers_message, sea_state_message,
+                     state_messages, tf_static_message)
 
 
 @dataclass
@@ -86,7 +87,10 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
             writer.write('/sea_state', 0, sea_state_message(0.0, scenario.sea, h, tp,
                                                             sim.sea.waves.components,
                                                             scenario.seed))
+            writer.write('/tf_static', 0, tf_static_message(scenario))
             _write_state(writer, out)
+            writer.write('/markers', 0, markers_message(out, scenario))
+        next_marker = 1.0 / MARKER_RATE
         summary.phase_times[out.phase] = 0.0
         assessor.add(Sample.from_output(out))
         next_assessment = 1.0
@@ -128,6 +132,10 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
                                          float(np.linalg.norm(out.boat_accel)))
             if writer:
                 _write_state(writer, out)
+                if out.time >= next_marker - 1e-9:
+                    next_marker += 1.0 / MARKER_RATE
+                    writer.write('/markers', int(round(out.time * 1e9)),
+                                 markers_message(out, scenario))
                 if out.time >= next_assessment - 1e-9:
                     next_assessment += 1.0
                     writer.write('/assessment', int(round(out.time * 1e9)),

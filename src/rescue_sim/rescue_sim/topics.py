@@ -55,7 +55,17 @@ TOPICS: dict[str, Topic] = {t.name: t for t in [
           "faults injected, cleared, ended and their consequences (the instructor's log)"),
     Topic('/sea_state', 'rescue_msgs/msg/SeaState', 'latched', 'the sea with components'),
     Topic('/clock', 'rosgraph_msgs/msg/Clock', 'clock', 'simulation time'),
+    Topic('/tf', 'tf2_msgs/msg/TFMessage', 'tf', 'world -> ship, boom_tip, boat'),
+    Topic('/tf_static', 'tf2_msgs/msg/TFMessage', 'latched',
+          'ship -> davit_root, boat -> hook (fixed in their bodies)'),
+    Topic('/markers', 'visualization_msgs/msg/MarkerArray', 'reliable',
+          'hull, boom, sling, boat for RViz and Foxglove (10 Hz)'),
 ]}
+
+#: The topics the state builders publish at a lower rate or once (not in state_messages).
+SCENE_TOPICS = ('/tf_static', '/markers')
+#: Rate of /markers [Hz].
+MARKER_RATE = 10.0
 
 #: Topics written by the headless runner (the live node adds /tf and /markers).
 BAG_TOPICS = list(TOPICS)
@@ -131,7 +141,58 @@ def state_messages(out) -> dict[str, dict]:
                            'attached': bool(out.painter_attached)},
         '/sim/status': status_message(out),
         '/clock': {'clock': stamp(t)},
+        '/tf': tf_message(out),
     }
+
+
+def _transform(t: float, parent: str, child: str, pos, quat) -> dict:
+    return {'header': header(t, parent), 'child_frame_id': child,
+            'transform': {'translation': _vec(pos), 'rotation': _quat(quat)}}
+
+
+def tf_message(out) -> dict:
+    """tf2_msgs/TFMessage: world -> ship, boom_tip, boat (the bodies' reference points)."""
+    t = out.time
+    return {'transforms': [
+        _transform(t, WORLD, 'ship', out.ship_position, out.ship_quaternion),
+        _transform(t, WORLD, 'boom_tip', out.boom_nodes[-1], (1.0, 0.0, 0.0, 0.0)),
+        _transform(t, WORLD, 'boat', out.boat_position, out.boat_quaternion)]}
+
+
+def tf_static_message(sc) -> dict:
+    """tf2_msgs/TFMessage (latched): ship -> davit_root and boat -> hook."""
+    one = (1.0, 0.0, 0.0, 0.0)
+    return {'transforms': [
+        _transform(0.0, 'ship', 'davit_root', sc.boom_root(), one),
+        _transform(0.0, 'boat', 'hook', (0.0, 0.0, sc.boat.hook_offset), one)]}
+
+
+def markers_message(out, sc) -> dict:
+    """visualization_msgs/MarkerArray: hull, boom, sling, boat (world)."""
+    from .model.rotations import quat_to_matrix
+    t = out.time
+    cube, strip, lines = 1, 4, 5          # Marker.CUBE, LINE_STRIP, LINE_LIST
+
+    def marker(mid, kind, ns, rgba, pos=(0.0, 0.0, 0.0), quat=(1.0, 0.0, 0.0, 0.0),
+               scale=(1.0, 1.0, 1.0), points=()):
+        return {'header': header(t), 'ns': ns, 'id': mid, 'type': kind, 'action': 0,
+                'pose': {'position': _vec(pos), 'orientation': _quat(quat)},
+                'scale': _vec(scale),
+                'color': {'r': rgba[0], 'g': rgba[1], 'b': rgba[2], 'a': rgba[3]},
+                'points': [_vec(p) for p in points]}
+    centre = np.array([0.0, 0.0, (sc.ship.depth - 2 * sc.ship.draft) / 2])
+    hull_pos = out.ship_position + quat_to_matrix(out.ship_quaternion) @ centre
+    hook = out.boat_position + quat_to_matrix(out.boat_quaternion) @ np.array(
+        [0.0, 0.0, sc.boat.hook_offset])
+    return {'markers': [
+        marker(0, cube, 'ship', (0.6, 0.6, 0.65, 0.6), hull_pos, out.ship_quaternion,
+               (sc.ship.length_waterline, sc.ship.beam, sc.ship.depth)),
+        marker(1, strip, 'boom', (0.9, 0.5, 0.1, 1.0), scale=(0.15, 0.0, 0.0),
+               points=list(out.boom_nodes)),
+        marker(2, lines, 'sling', (0.1, 0.1, 0.1, 1.0), scale=(0.03, 0.0, 0.0),
+               points=[out.boom_nodes[-1], hook] if out.hooked else []),
+        marker(3, cube, 'boat', (1.0, 0.4, 0.0, 0.9), out.boat_position, out.boat_quaternion,
+               (sc.boat.length, sc.boat.beam, sc.boat.height))]}
 
 
 def accel_message(t: float, accel, alpha) -> dict:
@@ -234,6 +295,9 @@ def to_rosbags(typestore, msgtype: str, data: dict):
     fields = typestore.fielddefs[msgtype][1]
     kwargs = {}
     for fname, fdesc in fields:
+        if fname not in data:                 # left out: the field's default
+            kwargs[fname] = _rosbags_default(typestore, fdesc)
+            continue
         value = data[fname]
         kind = fdesc[0]
         if kind == 2:                      # NAME: nested message
@@ -243,3 +307,19 @@ def to_rosbags(typestore, msgtype: str, data: dict):
         else:
             kwargs[fname] = value
     return cls(**kwargs)
+
+
+def _rosbags_default(typestore, fdesc):
+    """Return the default of a rosbags field description (0, '', False, [] or a message)."""
+    kind, detail = fdesc
+    if kind == 2:
+        return to_rosbags(typestore, detail, {})
+    if kind in (3, 4):
+        (ekind, edetail), n = detail
+        if ekind == 1 and edetail[0] != 'string':
+            dtype = np.bool_ if edetail[0] == 'bool' else np.dtype(edetail[0])
+            return np.zeros(n if kind == 3 else 0, dtype=dtype)
+        return [] if kind == 4 else [_rosbags_default(typestore, (ekind, edetail))] * n
+    typ = detail[0]
+    return '' if typ == 'string' else False if typ == 'bool' else 0.0 if typ.startswith(
+        'float') else 0

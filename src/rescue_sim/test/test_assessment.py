@@ -136,6 +136,14 @@ def test_the_live_verdict_and_the_bag_verdict_agree(tmp_path):
         else:
             assert y['value'] == pytest.approx(x['value'], rel=1e-9, abs=1e-9), x['name']
     assert after['score'] == pytest.approx(live['score']) and after['passed'] == live['passed']
+    # The bag carries the scene like a live recording (Foxglove): frames and markers.
+    from rescue_sim.bag import read_messages
+    counts = {}
+    for topic, _, m in read_messages(tmp_path / 'bag', ['/tf', '/tf_static', '/markers']):
+        counts[topic] = counts.get(topic, 0) + 1
+        if topic == '/markers':
+            assert [k.ns for k in m.markers] == ['ship', 'boom', 'sling', 'boat']
+    assert counts['/tf_static'] == 1 and counts['/tf'] > 900 and 190 <= counts['/markers'] <= 202
 
 
 def test_rescue_sim_assess_prints_writes_json_and_compares_sessions(tmp_path, capsys):

@@ -58,4 +58,9 @@ def test_every_recorded_message_encodes_like_rosbags():
     a = Assessor(Limits.from_scenario(sc))
     a.add(Sample.from_output(out))
     _same(ts, TOPICS['/assessment'].msgtype, assessment_message(1.0, a.result(), final=True))
-    assert seen == set(TOPICS) - {'/contact', '/sea_state', '/instructor/events', '/assessment'}
+    # The scene for Foxglove: markers (fields left out take their defaults) and static frames.
+    from rescue_sim.topics import markers_message, tf_static_message
+    _same(ts, TOPICS['/markers'].msgtype, markers_message(out, sc))
+    _same(ts, TOPICS['/tf_static'].msgtype, tf_static_message(sc))
+    assert seen == set(TOPICS) - {'/contact', '/sea_state', '/instructor/events', '/assessment',
+                                  '/tf_static', '/markers'}

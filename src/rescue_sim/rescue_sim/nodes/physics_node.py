@@ -22,7 +22,6 @@ import sys
 import time
 
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import TransformStamped
 import numpy as np
 from rcl_interfaces.msg import SetParametersResult
 import rclpy
@@ -32,8 +31,6 @@ from rescue_msgs.msg import BoatHelm, SeaState, WinchCommand
 from rescue_msgs.srv import InjectFault
 from std_msgs.msg import Float64
 from std_srvs.srv import SetBool, Trigger
-from tf2_msgs.msg import TFMessage
-from visualization_msgs.msg import Marker, MarkerArray
 
 from . import diagnostics as diag
 from .common import describe, msg_class, QOS, run_node
@@ -41,11 +38,9 @@ from ..assessment import Assessor, Limits, Sample
 from ..model import (load_scenario, ScenarioError, Sea, Simulation, SimulationFault,
                      WaveComponents, with_overrides)
 from ..resources import default_scenario_path
-from ..topics import (accel_message, assessment_message, contact_message, header,
-                      instructor_event_message, stamp, state_messages, status_message, to_rclpy,
-                      TOPICS)
-
-MARKER_RATE = 10.0  # [Hz]
+from ..topics import (accel_message, assessment_message, contact_message,
+                      instructor_event_message, MARKER_RATE, markers_message, state_messages,
+                      status_message, tf_static_message, to_rclpy, TOPICS)
 
 
 class PhysicsNode(Node):
@@ -98,8 +93,6 @@ class PhysicsNode(Node):
         self.pubs = {name: self.create_publisher(msg_class(t.msgtype), name, qos(t.qos))
                      for name, t in TOPICS.items() if name != '/sea_state'}
         self.msg_types = {name: msg_class(t.msgtype) for name, t in TOPICS.items()}
-        self.tf_pub = self.create_publisher(TFMessage, '/tf', QOS['tf'])
-        self.marker_pub = self.create_publisher(MarkerArray, '/markers', 10)
         self.create_subscription(WinchCommand, '/winch/command', self.on_winch_command,
                                  QOS['reliable'])
         self.create_subscription(SeaState, '/sea_state', self.on_sea_state, QOS['latched'])
@@ -125,6 +118,8 @@ class PhysicsNode(Node):
         self.create_timer(diag.PERIOD, self.publish_diagnostics,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
         self._new_assessor()
+        self.pubs['/tf_static'].publish(to_rclpy(self.msg_types['/tf_static'],
+                                                 tf_static_message(self.scenario)))
         self.create_timer(1.0, self.publish_assessment,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.publish(self.sim.output())
@@ -256,70 +251,14 @@ class PhysicsNode(Node):
         msgs['/sim/status'] = status_message(out, self._rtf_measured)
         for topic, data in msgs.items():
             self.pubs[topic].publish(to_rclpy(self.msg_types[topic], data))
-        self._publish_tf(out)
         if out.time - self._last_marker >= 1.0 / MARKER_RATE - 1e-9:
             self._last_marker = out.time
-            self.marker_pub.publish(self._markers(out))
+            self.pubs['/markers'].publish(to_rclpy(self.msg_types['/markers'],
+                                                   markers_message(out, self.scenario)))
 
     def _publish_status(self, out) -> None:
         self.pubs['/sim/status'].publish(to_rclpy(self.msg_types['/sim/status'],
                                                   status_message(out, 0.0)))
-
-    def _publish_tf(self, out) -> None:
-        tfs = []
-        for child, pos, quat in (('ship', out.ship_position, out.ship_quaternion),
-                                 ('boom_tip', out.boom_nodes[-1], (1.0, 0.0, 0.0, 0.0)),
-                                 ('boat', out.boat_position, out.boat_quaternion)):
-            t = TransformStamped()
-            t.header.stamp.sec, t.header.stamp.nanosec = _stamp_parts(out.time)
-            t.header.frame_id = 'world'
-            t.child_frame_id = child
-            t.transform.translation.x, t.transform.translation.y, \
-                t.transform.translation.z = (float(v) for v in pos)
-            t.transform.rotation.w, t.transform.rotation.x, t.transform.rotation.y, \
-                t.transform.rotation.z = (float(v) for v in quat)
-            tfs.append(t)
-        self.tf_pub.publish(TFMessage(transforms=tfs))
-
-    def _markers(self, out) -> MarkerArray:
-        sc = self.scenario
-        arr = MarkerArray()
-        hdr = header(out.time)
-
-        def marker(mid, kind, ns, rgba):
-            m = Marker()
-            m.header.stamp.sec, m.header.stamp.nanosec = _stamp_parts(out.time)
-            m.header.frame_id = hdr['frame_id']
-            m.ns, m.id, m.type, m.action = ns, mid, kind, Marker.ADD
-            m.color.r, m.color.g, m.color.b, m.color.a = rgba
-            m.pose.orientation.w = 1.0
-            return m
-        hull = marker(0, Marker.CUBE, 'ship', (0.6, 0.6, 0.65, 0.6))
-        rot_ship = out.ship_quaternion
-        centre = np.array([0.0, 0.0, (sc.ship.depth - 2 * sc.ship.draft) / 2])
-        from ..model.rotations import quat_to_matrix
-        pos = out.ship_position + quat_to_matrix(rot_ship) @ centre
-        hull.pose.position.x, hull.pose.position.y, hull.pose.position.z = map(float, pos)
-        hull.pose.orientation.w, hull.pose.orientation.x, hull.pose.orientation.y, \
-            hull.pose.orientation.z = map(float, rot_ship)
-        hull.scale.x, hull.scale.y, hull.scale.z = (sc.ship.length_waterline, sc.ship.beam,
-                                                    sc.ship.depth)
-        boom = marker(1, Marker.LINE_STRIP, 'boom', (0.9, 0.5, 0.1, 1.0))
-        boom.scale.x = 0.15
-        boom.points = [_point(p) for p in out.boom_nodes]
-        sling = marker(2, Marker.LINE_LIST, 'sling', (0.1, 0.1, 0.1, 1.0))
-        sling.scale.x = 0.03
-        hook = out.boat_position + quat_to_matrix(out.boat_quaternion) @ np.array(
-            [0.0, 0.0, sc.boat.hook_offset])
-        sling.points = [_point(out.boom_nodes[-1]), _point(hook)] if out.hooked else []
-        boat = marker(3, Marker.CUBE, 'boat', (1.0, 0.4, 0.0, 0.9))
-        boat.pose.position.x, boat.pose.position.y, boat.pose.position.z = map(
-            float, out.boat_position)
-        boat.pose.orientation.w, boat.pose.orientation.x, boat.pose.orientation.y, \
-            boat.pose.orientation.z = map(float, out.boat_quaternion)
-        boat.scale.x, boat.scale.y, boat.scale.z = sc.boat.length, sc.boat.beam, sc.boat.height
-        arr.markers = [hull, boom, sling, boat]
-        return arr
 
     # -- inputs ------------------------------------------------------------------------
     def on_winch_command(self, msg: WinchCommand) -> None:
@@ -412,6 +351,7 @@ class PhysicsNode(Node):
 
     def on_reset(self, request, response):
         self.sim.reset()
+        self._last_marker = -math.inf
         self._last_command = None
         self._lever_since = None
         self._new_assessor()
@@ -424,16 +364,6 @@ class PhysicsNode(Node):
         response.success = True
         response.message = 'paused' if self.paused else 'running'
         return response
-
-
-def _stamp_parts(t: float) -> tuple[int, int]:
-    s = stamp(t)
-    return s['sec'], s['nanosec']
-
-
-def _point(p):
-    from geometry_msgs.msg import Point
-    return Point(x=float(p[0]), y=float(p[1]), z=float(p[2]))
 
 
 def main(args=None) -> int:

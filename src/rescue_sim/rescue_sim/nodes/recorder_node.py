@@ -25,7 +25,8 @@ from ..bag import SegmentedBag
 from ..resources import default_scenario_path
 from ..topics import TOPICS
 
-EXTRA = {'/tf': ('tf2_msgs/msg/TFMessage', 'tf')}
+#: Topics recorded beside rescue_sim.topics.TOPICS (name -> (type, QoS kind)).
+EXTRA: dict[str, tuple[str, str]] = {}
 
 
 class RecorderNode(Node):
