@@ -48,6 +48,13 @@ FIG = DOCS / 'figures'
 CONFIG = ROOT / 'src' / 'rescue_sim' / 'config'
 
 
+def _save(fig, name: str) -> None:
+    """Lay out, write docs/figures/NAME and close a figure."""
+    fig.tight_layout()
+    fig.savefig(FIG / name)
+    plt.close(fig)
+
+
 # -- 1b. large deflection -------------------------------------------------------------------
 def large_deflection(loads=(0.1, 0.5, 1.0, 2.0, 5.0, 10.0), length: float = 5.0,
                      nodes: int = 30) -> dict:
@@ -88,9 +95,7 @@ def large_deflection(loads=(0.1, 0.5, 1.0, 2.0, 5.0, 10.0), length: float = 5.0,
     ax.set_ylabel('tip position / L')
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(FIG / 'boom_large_deflection.png')
-    plt.close(fig)
+    _save(fig, 'boom_large_deflection.png')
     return {'nodes': nodes, 'length_m': length, 'rows': rows}
 
 
@@ -139,9 +144,7 @@ def boom_profile(nodes: int = 10) -> dict:
     ax.set_title('Boom profile under the hanging boat')
     ax.grid(alpha=0.3)
     ax.legend()
-    fig.tight_layout()
-    fig.savefig(FIG / 'boom_profile.png')
-    plt.close(fig)
+    _save(fig, 'boom_profile.png')
     return {'nodes': nodes, 'tip_deflection_mm': float(-w_static[-1] * 1e3),
             'tip_deflection_eb_mm': float(tip * 1e3),
             'max_profile_error_static_rel': err_static,
@@ -248,9 +251,7 @@ def _against_pendulum(name, sc, sim, t, rel, phases, out, t_f, rel_f) -> dict:
     axes[0].legend(fontsize=8)
     axes[1].set_xlabel('time [s]')
     axes[0].set_title(f'{name}: boat trajectory relative to the ship')
-    fig.tight_layout()
-    fig.savefig(FIG / f'{name}_trajectory.png')
-    plt.close(fig)
+    _save(fig, f'{name}_trajectory.png')
     return {'duration_s': float(t[-1]), 'compared_with_pendulum_until_s': float(t[n - 1]),
             'vs_finer_run': dev_fine, 'vs_pendulum': dev_pend,
             'phase_at_end': phases[-1]}
@@ -289,9 +290,7 @@ def collision() -> dict:
     ax.set_title('Collision with the ship\'s side (3 contact spheres, e = 0.8)')
     ax.grid(alpha=0.3)
     ax.legend()
-    fig.tight_layout()
-    fig.savefig(FIG / 'collision.png')
-    plt.close(fig)
+    _save(fig, 'collision.png')
     return {'contacts': len(first),
             'impact_velocity': float(first[0].impact_velocity) if first else 0.0,
             'rebound_ratio': float(-seps[0].normal_velocity / first[0].impact_velocity)
@@ -344,9 +343,7 @@ def listed_launch(list_: float = -0.35) -> dict:
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     ax.set_title('Launch from a listed ship, sea state 4')
-    fig.tight_layout()
-    fig.savefig(FIG / 'listed_launch.png')
-    plt.close(fig)
+    _save(fig, 'listed_launch.png')
     return {'list': list_, **{f'{k}_{name}': v for name, r in runs.items()
                               for k, v in r.items() if k not in ('t', 'y', 'z')}}
 
@@ -392,9 +389,7 @@ def headway_launch(speed: float = 2.572) -> dict:
     a2.legend(fontsize=8)
     a2.grid(alpha=0.3)
     a1.set_title('Launch with headway (5 knots, calm), painter rigged')
-    fig.tight_layout()
-    fig.savefig(FIG / 'headway_launch.png')
-    plt.close(fig)
+    _save(fig, 'headway_launch.png')
     after = t > (released or t[-1]) + 10.0
     tip = hooked.boom_nodes[-1]
     hook = hooked.boat_position + np.array([0.0, 0.0, sc.boat.hook_offset])
