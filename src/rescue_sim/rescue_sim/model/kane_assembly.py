@@ -175,6 +175,11 @@ class LaunchSystem:
         self.painter = NO_PAINTER.copy()
         self._params: np.ndarray | None = None
 
+    def water(self, t: float):
+        """Return the boat.Water of the slow loads at time t (this sea, hull, propeller)."""
+        return kernel_inputs(self.hull, self.boat_cfg, self.waves, t, g=self.g,
+                             propeller=self.propeller)
+
     # -- layout ------------------------------------------------------------------------
     def split(self, q: np.ndarray, u: np.ndarray):
         """Return views of the state: r_G, quaternion, nodes (N, 3); v_G, w_B, node speeds."""
@@ -224,10 +229,8 @@ class LaunchSystem:
         a_slow = np.empty(6)
         nodes, v_nodes = np.ascontiguousarray(nodes), np.ascontiguousarray(v_nodes)
         painter_out = np.empty(3)
-        slow_loads(r_g, quat, v_g, w_b, kernel_inputs(self.hull, self.boat_cfg, self.waves, t,
-                                                      g=self.g, propeller=self.propeller),
-                   ship.rows(), ship.rotation, self.painter, painter_out,
-                   self.mass, self.inertia, hydro_out, a_slow, m_t, m_t_inv, i_tot)
+        slow_loads(r_g, quat, v_g, w_b, self.water(t), ship.rows(), ship.rotation, self.painter,
+                   painter_out, self.mass, self.inertia, hydro_out, a_slow, m_t, m_t_inv, i_tot)
         root = self._root_rows(ship)
         p = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, i_tot)
         f_nodes, end = np.empty((self.n_nodes, 3)), np.empty(12)

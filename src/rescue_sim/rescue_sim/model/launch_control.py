@@ -57,11 +57,6 @@ class LaunchControl:
         self._t = 0.0                   # the time of the step being taken [s]
         self._jam_logged = False        # a jammed hook's refusal is logged once per fault
 
-    @property
-    def hook(self) -> ReleaseGear:
-        """Return the release gear (the hook and its interlock)."""
-        return self.gear
-
     # -- before each step ----------------------------------------------------------------
     def before_step(self, t: float) -> bool:
         """Apply the faults and the autopilot at time t; return True when the hook opened."""

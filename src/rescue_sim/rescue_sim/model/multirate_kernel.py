@@ -24,7 +24,7 @@ from .forces import end_outputs, slow_loads
 from .implicit_chain import chain_steps
 from .params import I_TOT
 from .rotations import cross_into
-from .ship_motion import ship_state_kernel
+from .ship_motion import ship_point_kernel, ship_state_kernel
 
 
 @njit(cache=True)
@@ -35,19 +35,15 @@ def root_rows(ship_a, rot_a, ship_b, rot_b, root_ship, tangent_ship, dt, out):
     ship_a, ship_b (7, 3): rows of ship_motion.ship_state_kernel; root point p = O + R r, its
     velocity v_O + w x (R r), tangent t = R t_s and its rate w x t (LaunchSystem.root_kinematics).
     """
-    arm = np.empty(3)
     wxa = np.empty(3)
     for i in range(2):
         ship = ship_a if i == 0 else ship_b
         rot = rot_a if i == 0 else rot_b
+        ship_point_kernel(ship, rot, root_ship, out[2 * i], out[2 * i + 1])
         for r in range(3):
-            arm[r] = rot[r, 0] * root_ship[0] + rot[r, 1] * root_ship[1] + rot[r, 2] * root_ship[2]
             out[4 + 2 * i, r] = rot[r, 0] * tangent_ship[0] + rot[r, 1] * tangent_ship[1] \
                 + rot[r, 2] * tangent_ship[2]
-        cross_into(ship[3], arm, wxa)
         for r in range(3):
-            out[2 * i, r] = ship[0, r] + arm[r]
-            out[2 * i + 1, r] = ship[1, r] + wxa[r]
             out[8 + 2 * i, r] = ship[0, r]
             out[9 + 2 * i, r] = ship[1, r]
             out[12 + i, r] = ship[3, r]

@@ -30,6 +30,7 @@ import math
 import numpy as np
 
 from ._jit import njit
+from .ship_motion import ship_point_kernel
 
 ATTACHED, LENGTH, EA, DAMPER, SHIP_PT, BOAT_PT = 0, 1, 2, 3, 4, 7
 #: Length of the vector.
@@ -53,16 +54,9 @@ def painter_force(rg, rot, vg, wb, ship_rows, ship_rot, pp, force, torque, out):
     if pp[ATTACHED] < 0.5:
         return
     a = np.empty(3)
-    arm = np.empty(3)
+    va = np.empty(3)
     d = np.empty(3)
-    for r in range(3):
-        arm[r] = ship_rot[r, 0] * pp[SHIP_PT] + ship_rot[r, 1] * pp[SHIP_PT + 1] \
-            + ship_rot[r, 2] * pp[SHIP_PT + 2]
-        a[r] = ship_rows[0, r] + arm[r]
-    w = ship_rows[3]
-    va0 = ship_rows[1, 0] + w[1] * arm[2] - w[2] * arm[1]
-    va1 = ship_rows[1, 1] + w[2] * arm[0] - w[0] * arm[2]
-    va2 = ship_rows[1, 2] + w[0] * arm[1] - w[1] * arm[0]
+    ship_point_kernel(ship_rows, ship_rot, pp[SHIP_PT:SHIP_PT + 3], a, va)
     b0, b1, b2 = pp[BOAT_PT], pp[BOAT_PT + 1], pp[BOAT_PT + 2]
     for r in range(3):
         d[r] = rg[r] + rot[r, 0] * b0 + rot[r, 1] * b1 + rot[r, 2] * b2 - a[r]
@@ -74,11 +68,9 @@ def painter_force(rg, rot, vg, wb, ship_rows, ship_rot, pp, force, torque, out):
     wxb1 = wb[2] * b0 - wb[0] * b2
     wxb2 = wb[0] * b1 - wb[1] * b0
     rate = 0.0
-    vrel = (vg[0] + rot[0, 0] * wxb0 + rot[0, 1] * wxb1 + rot[0, 2] * wxb2 - va0,
-            vg[1] + rot[1, 0] * wxb0 + rot[1, 1] * wxb1 + rot[1, 2] * wxb2 - va1,
-            vg[2] + rot[2, 0] * wxb0 + rot[2, 1] * wxb1 + rot[2, 2] * wxb2 - va2)
     for r in range(3):
-        rate += vrel[r] * d[r] / dist
+        vrel = vg[r] + rot[r, 0] * wxb0 + rot[r, 1] * wxb1 + rot[r, 2] * wxb2 - va[r]
+        rate += vrel * d[r] / dist
     out[2] = rate
     length = pp[LENGTH]
     if dist <= length:

@@ -25,7 +25,7 @@ import math
 
 import numpy as np
 
-from .boat import kernel_inputs, loads_from_array
+from .boat import loads_from_array
 from .forces import slow_loads
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
 from .multirate_kernel import Carry, ChainState, multirate_step
@@ -159,19 +159,15 @@ class MultiRate(Scheme):
         q1, u1 = q.copy(), u.copy()
         rg, quat, x, vg, wb, v = sys.split(q1, u1)
         if not c.slow_valid:
-            water = kernel_inputs(sys.hull, sys.boat_cfg, sys.waves, t, g=sys.g,
-                                  propeller=sys.propeller)
             st = sys.ship.state(t)
             c.ship[0], c.ship_rot[0] = st.rows(), st.rotation
-            slow_loads(rg, quat, vg, wb, water, c.ship[0], c.ship_rot[0], sys.painter, c.painter,
-                       sys.mass, sys.inertia, c.hydro, c.a, c.m_t, c.m_t_inv, c.i_tot)
+            slow_loads(rg, quat, vg, wb, sys.water(t), c.ship[0], c.ship_rot[0], sys.painter,
+                       c.painter, sys.mass, sys.inertia, c.hydro, c.a, c.m_t, c.m_t_inv, c.i_tot)
             c.slow_valid = True
         params = sys.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, c.i_tot)
-        water = kernel_inputs(sys.hull, sys.boat_cfg, sys.waves, t + dt, g=sys.g,
-                              propeller=sys.propeller)
         ok = multirate_step(dt, n_sub, ChainState(rg, quat, x, vg, wb, v), params,
                             sys.ship.kernel_arrays(t + dt), sys.root_ship, sys.tangent_ship,
-                            water, sys.painter, sys.mass, sys.inertia, c.arrays)
+                            sys.water(t + dt), sys.painter, sys.mass, sys.inertia, c.arrays)
         if not ok:
             c.invalidate()
             raise FloatingPointError('implicit boom step: Newton did not converge')

@@ -262,6 +262,24 @@ class ShipMotion:
 
 
 @njit(cache=True)
+def ship_point_kernel(ship_rows, ship_rot, r_ship, pos, vel):
+    """
+    Put the world position and velocity of the ship-fixed point r_ship into pos, vel (3).
+
+    p = O + R r, v = v_O + w x (R r) (ShipState.points, compiled); ship_rows, ship_rot: the
+    ship's state as :func:`ship_state_kernel` gives it.
+    """
+    arm = np.empty(3)
+    for r in range(3):
+        arm[r] = ship_rot[r, 0] * r_ship[0] + ship_rot[r, 1] * r_ship[1] \
+            + ship_rot[r, 2] * r_ship[2]
+    cross_into(ship_rows[3], arm, vel)
+    for r in range(3):
+        pos[r] = ship_rows[0, r] + arm[r]
+        vel[r] += ship_rows[1, r]
+
+
+@njit(cache=True)
 def ship_state_kernel(t, rao, rows, rot):
     """
     Put the ship's pose and motion at t from its RAO sums (module doc) into rows, rot.
@@ -319,4 +337,4 @@ def ship_state_kernel(t, rao, rows, rot):
 
 
 __all__ = ['ShipMotion', 'ShipState', 'imo_roll_period', 'rotation_zyx', 'ship_state_kernel',
-           'ShipRao']
+           'ship_point_kernel', 'ShipRao']

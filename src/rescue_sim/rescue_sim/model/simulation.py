@@ -24,7 +24,7 @@ from .initial_state import hanging_start
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
 from .launch_control import LaunchControl
 from .release_gear import ReleaseGear
-from .rotations import quat_from_euler, quat_to_matrix
+from .rotations import euler_from_matrix, quat_from_euler, quat_to_matrix
 from .schemes import create_schemes, stable_step
 from .sea import Sea
 from .sling import axial_tension
@@ -289,7 +289,8 @@ class Simulation:
             if self.control.before_step(s.t):
                 self._reset_schemes()
             if self.hook.released and self.sc.boat.propulsion.autopilot:
-                self.control.drive(self._yaw(s.q), float(self.last.ship.euler[2]))
+                self.control.drive(euler_from_matrix(quat_to_matrix(s.q[3:7]))[2],
+                                   float(self.last.ship.euler[2]))
             p_start = self.winch.payout
             speed = self.control.advance(s.t, dt, *self._wire)
             r = Inputs(p_start, speed, not self.hook.released, self.tracker.delta_max.copy(),
@@ -364,11 +365,6 @@ class Simulation:
     def hook(self) -> ReleaseGear:
         """Return the launch controller's release gear (hook, interlock, override)."""
         return self.control.gear
-
-    @staticmethod
-    def _yaw(q: np.ndarray) -> float:
-        w, x, y, z = q[3:7]
-        return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
 
     def command(self, mode: int, speed: float | None = None) -> tuple[bool, str]:
         """
@@ -448,11 +444,10 @@ class Simulation:
             hooked=not self.hook.released, hook_state=self.hook.state,
             interlock_waterborne=self.hook.waterborne, override_armed=self.hook.override,
             safety_pin=self.hook.pin_in, winch_mode=MODE_NAMES[w.mode],
-            drum_speed=w.speed / w.radius, brake_lever=w.lever if self.control.lever_mode
-            else (1.0 if w.mode == HOIST and w.faults.motor else 0.0),
+            drum_speed=w.speed / w.radius, brake_lever=w.lever_position,
             brake_torque=w.loads.brake * w.radius, governor_torque=w.loads.governor * w.radius,
             motor_torque=-w.loads.motor * w.radius, governor_active=w.governor_active,
-            motor_on=w.mode == HOIST and w.faults.motor, winch_slipping=w.loads.slipping,
+            motor_on=w.motor_on, winch_slipping=w.loads.slipping,
             active_faults=sorted(self.control.faults.active(s.t)),
             thrust=self.control.engine.thrust, steering=self.control.engine.steering,
             painter_attached=self.control.painter.attached,

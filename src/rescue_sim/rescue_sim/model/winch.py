@@ -165,6 +165,18 @@ class Winch:
         return self.faults.governor and self.speed > self.engage_speed
 
     @property
+    def motor_on(self) -> bool:
+        """Return True while the hoist motor drives (HOIST with power)."""
+        return self.mode == HOIST and self.faults.motor
+
+    @property
+    def lever_position(self) -> float:
+        """Return the brake lever as it stands: the trainee's, lifted by the hoist, or 0."""
+        if self.mode == LEVER:
+            return self.lever
+        return 1.0 if self.motor_on else 0.0
+
+    @property
     def capacity(self) -> float:
         """Return the brake's holding force now [N] at the wire (lever and faults included)."""
         lever = self.lever if self.mode == LEVER else 0.0
