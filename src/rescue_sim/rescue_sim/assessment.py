@@ -35,6 +35,8 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field
 import math
 
+from .model.contact import COMPRESSION
+
 #: Gravity for the drop-height speed [m/s^2].
 G = 9.81
 #: The LSA Code design drop [m] of water_entry_speed.
@@ -116,9 +118,8 @@ CRITERIA = ('lowering_speed', 'side_impact_speed', 'water_entry_speed', 'max_acc
 class Assessor:
     """Criteria of one run, updated sample by sample (module doc)."""
 
-    def __init__(self, limits: Limits, boat_length: float = 4.6):
+    def __init__(self, limits: Limits):
         self.lim = limits
-        self.boat_length = boat_length
         self.lowering: list[float] = []
         self.impact = 0.0
         self.contacts = 0
@@ -183,10 +184,28 @@ class Assessor:
         if math.isfinite(accel):
             self.max_accel = max(self.max_accel, accel)
 
+    @classmethod
+    def for_scenario(cls, sc) -> 'Assessor':
+        """Return the assessor of a model.scenario.Scenario's limits."""
+        return cls(Limits.from_scenario(sc))
+
     def add_contact(self, impact_velocity: float) -> None:
         """Take one contact's first touch (its normal impact speed [m/s])."""
         self.contacts += 1
         self.impact = max(self.impact, float(impact_velocity))
+
+    def add_contacts(self, events) -> bool:
+        """
+        Take contact events (model.contact.ContactEvent or rescue_msgs/ContactEvent).
+
+        Only first touches (phase COMPRESSION) count; return True when there was one.
+        """
+        first = False
+        for ev in events:
+            if ev.phase == COMPRESSION:
+                self.add_contact(ev.impact_velocity)
+                first = True
+        return first
 
     def add_event(self, time: float, kind: str, fault: str) -> None:
         """Take one instructor event (faults.InstructorEvent's fields)."""
@@ -318,7 +337,7 @@ def assess_bag(path, scenario=None) -> dict:
     if scenario is None:
         text = custom_data(path).get('scenario', '')
         scenario = scenario_from_dict(yaml.safe_load(text) if text else None)
-    a = Assessor(Limits.from_scenario(scenario), scenario.boat.length)
+    a = Assessor.for_scenario(scenario)
     topics = ['/sim/status', '/sling/state', '/boat/twist', '/boat/accel', '/winch/state',
               '/contact', '/instructor/events']
     parts: dict[int, dict] = {}
@@ -334,8 +353,7 @@ def assess_bag(path, scenario=None) -> dict:
     rank = {'state': 0, '/contact': 1, '/instructor/events': 2}
     for ns, kind, m in sorted(order, key=lambda x: (x[0], rank[x[1]])):
         if kind == '/contact':
-            if m.phase == 1:
-                a.add_contact(m.impact_velocity)
+            a.add_contacts([m])
         elif kind == '/instructor/events':
             a.add_event(ns * 1e-9, m.kind, m.fault)
         elif {'/sim/status', '/sling/state', '/boat/twist'} <= set(m):

@@ -18,6 +18,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from .analysis import Run  # noqa: E402
+from .model.contact import COMPRESSION  # noqa: E402
+from .model.rotations import euler_from_matrix, quat_to_matrix  # noqa: E402
 
 
 def describe_sea(run: Run) -> str:
@@ -60,7 +62,7 @@ def timeline(run: Run) -> list[tuple[float, str, str]]:
         t = e.header.stamp.sec + 1e-9 * e.header.stamp.nanosec
         rows.append((t, e.kind, e.detail))
     for c in run.contacts:
-        if c.phase == 1:
+        if c.phase == COMPRESSION:
             t = c.header.stamp.sec + 1e-9 * c.header.stamp.nanosec
             rows.append((t, 'contact', f'{c.boat_point} at {c.impact_velocity:.2f} m/s'))
     return sorted(rows, key=lambda r: r[0])
@@ -123,7 +125,7 @@ def key_moments(run: Run) -> list[tuple[str, float]]:
     wet = np.nonzero(run.height_above_water <= 0)[0]
     if wet.size:
         out.append(('water entry', float(run.status_t[wet[0]])))
-    first = [c for c in run.contacts if c.phase == 1]
+    first = [c for c in run.contacts if c.phase == COMPRESSION]
     if first:
         c = first[0]
         out.append(('first contact', c.header.stamp.sec + 1e-9 * c.header.stamp.nanosec))
@@ -174,7 +176,7 @@ def filmstrip(run: Run, path: Path) -> Path:
             nodes = run.boom[k]
             ax.plot(nodes[:, 1], nodes[:, 2], '-', color='tab:orange', lw=3)
             qx, qy, qz, qw = run.boat_quat[i]
-            roll = math.atan2(2 * (qw * qx + qy * qz), 1 - 2 * (qx * qx + qy * qy))
+            roll = euler_from_matrix(quat_to_matrix(np.array([qw, qx, qy, qz])))[0]
             hook = bp + np.array([0.0, -math.sin(roll), math.cos(roll)]) * \
                 float(boat.get('hook_offset', 1.0))
             sl = np.searchsorted(run.sling_t, t)

@@ -9,7 +9,7 @@ import time
 import numpy as np
 import yaml
 
-from .assessment import Assessor, Limits, Sample
+from .assessment import Assessor, Sample
 from .model import scenario_to_dict, Simulation, SimulationFault
 from .topics import (accel_message, assessment_message, contact_message,
                      instructor_event_message, MARKER_RATE, markers_message, sea_state_message,
@@ -70,7 +70,7 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
     """Run ``scenario`` for ``duration`` [s] (default: its own); record to ``bag`` if given."""
     from .bag import BagWriter  # rosbags only when recording
     sim = Simulation(scenario)
-    assessor = Assessor(Limits.from_scenario(scenario), scenario.boat.length)
+    assessor = Assessor.for_scenario(scenario)
     duration = scenario.duration if duration is None else duration
     n_out = int(round(duration * scenario.output_rate))
     writer = None
@@ -105,9 +105,9 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
                     _write_state(writer, out)
                 break
             assessor.add(Sample.from_output(out))
-            for ev in sim.take_events():
-                if ev.phase == 1:
-                    assessor.add_contact(ev.impact_velocity)
+            contacts = sim.take_events()
+            assessor.add_contacts(contacts)
+            for ev in contacts:
                 summary.max_contact_force = max(summary.max_contact_force, ev.peak_force)
                 if writer:
                     writer.write('/contact', int(round(ev.time * 1e9)), contact_message(ev))

@@ -83,14 +83,12 @@ def test_weights_required_and_the_fault_response():
 def _assess(overrides, duration=40.0):
     sc = with_overrides(load_scenario(default_scenario_path()), overrides)
     sim = Simulation(sc)
-    a = Assessor(Limits.from_scenario(sc))
+    a = Assessor.for_scenario(sc)
     a.add(Sample.from_output(sim.output()))
     while sim.time < duration - 1e-9:
         out = sim.advance()
         a.add(Sample.from_output(out))
-        for ev in sim.take_events():
-            if ev.phase == 1:
-                a.add_contact(ev.impact_velocity)
+        a.add_contacts(sim.take_events())
         for ev in sim.take_instructor_events():
             a.add_event(ev.time, ev.kind, ev.fault)
     return a, sim

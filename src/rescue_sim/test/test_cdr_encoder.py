@@ -54,8 +54,8 @@ def test_every_recorded_message_encodes_like_rosbags():
         InstructorEvent(3.02, 'consequence', 'premature_release',
                         'hook opened on load at 3.02 s, keel 4.1 m above water')))
     # The assessment: a sequence of messages with strings, a criterion not measured yet.
-    from rescue_sim.assessment import Assessor, Limits, Sample
-    a = Assessor(Limits.from_scenario(sc))
+    from rescue_sim.assessment import Assessor, Sample
+    a = Assessor.for_scenario(sc)
     a.add(Sample.from_output(out))
     _same(ts, TOPICS['/assessment'].msgtype, assessment_message(1.0, a.result(), final=True))
     # The scene for Foxglove: markers (fields left out take their defaults) and static frames.

@@ -34,7 +34,7 @@ from std_srvs.srv import SetBool, Trigger
 
 from . import diagnostics as diag
 from .common import describe, msg_class, QOS, run_node
-from ..assessment import Assessor, Limits, Sample
+from ..assessment import Assessor, Sample
 from ..model import (load_scenario, ScenarioError, Sea, Simulation, SimulationFault,
                      WaveComponents, with_overrides)
 from ..resources import default_scenario_path
@@ -176,11 +176,9 @@ class PhysicsNode(Node):
             self._publish_status(out)
             return
         self.assessor.add(Sample.from_output(out))
-        news = False
-        for ev in self.sim.take_events():
-            if ev.phase == 1:
-                self.assessor.add_contact(ev.impact_velocity)
-                news = True
+        contacts = self.sim.take_events()
+        news = self.assessor.add_contacts(contacts)
+        for ev in contacts:
             self.pubs['/contact'].publish(to_rclpy(self.msg_types['/contact'],
                                                    contact_message(ev)))
         for smp in self.sim.take_accel_samples():
@@ -197,7 +195,7 @@ class PhysicsNode(Node):
             self.publish_assessment(final=True)
 
     def _new_assessor(self) -> None:
-        self.assessor = Assessor(Limits.from_scenario(self.scenario), self.scenario.boat.length)
+        self.assessor = Assessor.for_scenario(self.scenario)
         self.assessor.add(Sample.from_output(self.sim.output()))
         self._final_sent = False
 
