@@ -547,6 +547,14 @@ def write_markdown(res: dict) -> None:
     (DOCS / 'validation.md').write_text('\n'.join(lines))
 
 
+def _write(res: dict) -> int:
+    """Write docs/validation.json and docs/validation.md from the results."""
+    (DOCS / 'validation.json').write_text(json.dumps(res, indent=2))
+    write_markdown(res)
+    print(f'wrote {DOCS / "validation.md"}')
+    return 0
+
+
 def main() -> int:
     FIG.mkdir(parents=True, exist_ok=True)
     if sys.argv[1:2] == ['--only']:         # recompute some sections, keep the others
@@ -554,10 +562,7 @@ def main() -> int:
         for name in sys.argv[2:]:
             res[name] = STUDIES[name]()
             print(name, res[name], flush=True)
-        (DOCS / 'validation.json').write_text(json.dumps(res, indent=2))
-        write_markdown(res)
-        print(f'wrote {DOCS / "validation.md"}')
-        return 0
+        return _write(res)
     res = {'boom_profile': boom_profile()}
     print('boom profile', res['boom_profile'], flush=True)
     res['large_deflection'] = large_deflection()
@@ -570,10 +575,7 @@ def main() -> int:
     for name in ('listed_launch', 'headway_launch'):
         res[name] = STUDIES[name]()
         print(name, res[name], flush=True)
-    (DOCS / 'validation.json').write_text(json.dumps(res, indent=2))
-    write_markdown(res)
-    print(f'wrote {DOCS / "validation.md"}')
-    return 0
+    return _write(res)
 
 
 #: The sections ``--only`` can recompute.
