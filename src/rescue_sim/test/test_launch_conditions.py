@@ -160,6 +160,12 @@ def test_the_safe_distance_study_takes_list_trim_and_speed(tmp_path, capsys):
     assert 'ship.list' in capsys.readouterr().err
 
 
+def test_check_refuses_a_painter_shorter_than_its_run_at_the_start():
+    with pytest.raises(ScenarioError, match=r'painter\.length.*shorter than the'):
+        Simulation(_scenario(painter={'enabled': True, 'length': 0.5}))
+    Simulation(_scenario(painter={'enabled': False, 'length': 0.5}))      # not rigged: fine
+
+
 def test_a_parted_painter_lets_the_towed_boat_fall_astern():
     sc = _scenario(ship={'speed': 2.0}, winch={'mode': 'manual'},
                    painter={'enabled': True, 'length': 20.0, 'ship_point': [-10.0, 14.0, 0.75],

@@ -171,8 +171,13 @@ class Simulation:
         self.system.propeller = self.control.engine.propeller
         self.system.painter = self.control.painter.pp
         self.last: Evaluation = self.system.evaluate(0.0, self.s.q, self.s.u, self._inputs(0.0))
+        start = float(self.last.painter[1])
         if sc.painter.length is None:         # the distance at the start plus 1 m of slack
-            self.control.painter.set_length(float(self.last.painter[1]) + 1.0)
+            self.control.painter.set_length(start + 1.0)
+        elif sc.painter.enabled and sc.painter.length < start:
+            raise ScenarioError('painter.length', sc.painter.length,
+                                f'shorter than the {start:.2f} m from its ship point to the '
+                                'boat point at the start (the line would start overloaded)')
         self._wire = (self.last.wire_length, self.last.wire_rate)
         self._gap, self._rate = self._contact_gaps(self.last)
         self._gap_due = 0.0
