@@ -20,6 +20,13 @@ sysdeps:
 	  echo "installing system packages: python3.11 python3.11-venv python3.11-dev cmake g++"; \
 	  apt-get update -qq && apt-get install -y -qq python3.11 python3.11-venv python3.11-dev cmake g++; \
 	fi
+	@# Headless Chromium for the station's browser tests (Playwright drives /usr/bin/chromium;
+	@# it cannot download a browser here: shared/reference/web-testing.md).
+	@if ! command -v chromium >/dev/null; then \
+	  echo "installing system package: chromium (browser tests of the station)"; \
+	  apt-get update -qq && apt-get install -y -qq chromium || \
+	    { echo "sysdeps: could not install chromium (root and the Debian mirror needed)" >&2; exit 1; }; \
+	fi
 
 setup: sysdeps
 	@bash scripts/setup.sh

@@ -6,7 +6,7 @@ RUN apt-get update && apt-get install -y --no-install-recommends \
       python3-numpy python3-scipy python3-yaml python3-pip ros-kilted-tf2-msgs \
       ros-kilted-visualization-msgs ros-kilted-std-srvs \
     && rm -rf /var/lib/apt/lists/*
-RUN pip3 install --break-system-packages rosbags numba
+RUN pip3 install --break-system-packages rosbags numba aiohttp
 WORKDIR /ws
 COPY src/rescue_msgs src/rescue_msgs
 COPY src/rescue_sim src/rescue_sim

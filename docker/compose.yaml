@@ -18,3 +18,6 @@ services:
   winch:
     <<: *node
     command: ["bash", "-c", ". /ws/install/setup.bash && ros2 run rescue_sim winch --ros-args -p use_sim_time:=true"]
+  station:
+    <<: *node
+    command: ["bash", "-c", ". /ws/install/setup.bash && ros2 run rescue_sim station"]
