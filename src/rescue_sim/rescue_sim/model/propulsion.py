@@ -24,6 +24,20 @@ class HelmError(ValueError):
     """A helm command is refused; the message names the field and the reason."""
 
 
+def helm_error(throttle, steering, max_steering: float) -> str:
+    """Return '' for throttle in [-1, 1] and |steering| <= max_steering, else the reason."""
+    for name, value in (('throttle', throttle), ('steering', steering)):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) \
+                or not math.isfinite(value):
+            return f'{name}: must be a finite number (got {value!r})'
+    if not -1.0 <= throttle <= 1.0:
+        return f'throttle: must be in [-1, 1] (got {throttle})'
+    if abs(steering) > max_steering + 1e-12:
+        return (f'steering: {steering} rad exceeds boat.propulsion.max_steering '
+                f'{max_steering} rad')
+    return ''
+
+
 class Propulsion:
     """Helm, thrust state and the propeller input of the water loads (module doc)."""
 
@@ -39,16 +53,9 @@ class Propulsion:
 
     def helm(self, throttle: float, steering: float) -> None:
         """Take a helm command (throttle in [-1, 1], steering [rad]); raise HelmError."""
-        for name, value in (('throttle', throttle), ('steering', steering)):
-            if isinstance(value, bool) or not isinstance(value, (int, float)) \
-                    or not math.isfinite(value):
-                raise HelmError(f'{name}: must be a finite number (got {value!r})')
-        if not -1.0 <= throttle <= 1.0:
-            raise HelmError(f'throttle: must be in [-1, 1] (got {throttle})')
-        lim = self.cfg.max_steering
-        if abs(steering) > lim + 1e-12:
-            raise HelmError(f'steering: {steering} rad exceeds boat.propulsion.max_steering '
-                            f'{lim} rad')
+        why = helm_error(throttle, steering, self.cfg.max_steering)
+        if why:
+            raise HelmError(why)
         self.throttle, self.steering = float(throttle), float(steering)
 
     def autopilot(self, yaw: float, ship_yaw: float) -> None:
@@ -69,4 +76,4 @@ class Propulsion:
         return self.propeller
 
 
-__all__ = ['Propulsion', 'HelmError', 'HEADING_GAIN']
+__all__ = ['Propulsion', 'HelmError', 'helm_error', 'HEADING_GAIN']

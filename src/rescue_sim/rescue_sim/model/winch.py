@@ -52,6 +52,26 @@ class CommandError(ValueError):
     """A winch command is refused; the message names the field and the reason."""
 
 
+def speed_error(speed, max_speed: float) -> str:
+    """Return '' for a wire speed in [0, max_speed] m/s, else the reason naming ``speed``."""
+    if isinstance(speed, bool) or not isinstance(speed, (int, float)) \
+            or not math.isfinite(speed):
+        return f'speed: must be a finite number (got {speed!r})'
+    if speed < 0:
+        return f'speed: must be >= 0, the mode gives the direction (got {speed})'
+    if speed > max_speed:
+        return f'speed: {speed} m/s exceeds winch.max_speed {max_speed} m/s'
+    return ''
+
+
+def lever_error(lever) -> str:
+    """Return '' for a brake lever position in [0, 1], else the reason naming ``brake``."""
+    if isinstance(lever, bool) or not isinstance(lever, (int, float)) \
+            or not math.isfinite(lever) or not 0.0 <= lever <= 1.0:
+        return f'brake: the lever must be a number in [0, 1] (got {lever!r})'
+    return ''
+
+
 @dataclass
 class DrumLoads:
     """The forces on the drum over the last step, referred to the wire [N] (+ paying out)."""
@@ -126,14 +146,9 @@ class Winch:
             raise CommandError(f'mode: unknown winch mode {mode!r} (HOLD=0, LOWER=1, HOIST=2)')
         if speed is None or speed == 0.0 and mode != HOLD:
             speed = self.lowering_speed if mode == LOWER else self.cfg.hoist_speed
-        if isinstance(speed, bool) or not isinstance(speed, (int, float)) \
-                or not math.isfinite(speed):
-            raise CommandError(f'speed: must be a finite number (got {speed!r})')
-        if speed < 0:
-            raise CommandError(f'speed: must be >= 0, the mode gives the direction (got {speed})')
-        if speed > self.cfg.max_speed:
-            raise CommandError(f'speed: {speed} m/s exceeds winch.max_speed '
-                               f'{self.cfg.max_speed} m/s')
+        why = speed_error(speed, self.cfg.max_speed)
+        if why:
+            raise CommandError(why)
         if mode == HOIST and speed > self.motor_speed + 1e-12:
             raise CommandError(f'speed: {speed} m/s exceeds the hoist motor speed '
                                f'{self.motor_speed} m/s (winch.motor_speed)')
@@ -143,9 +158,9 @@ class Winch:
 
     def set_lever(self, lever: float) -> None:
         """Put the brake lever in a trainee's hand: 0 applied .. 1 fully lifted."""
-        if isinstance(lever, bool) or not isinstance(lever, (int, float)) \
-                or not math.isfinite(lever) or not 0.0 <= lever <= 1.0:
-            raise CommandError(f'brake: the lever must be a number in [0, 1] (got {lever!r})')
+        why = lever_error(lever)
+        if why:
+            raise CommandError(why)
         self.mode = LEVER
         self.lever = float(lever)
         self.target = 0.0
@@ -259,5 +274,6 @@ class Winch:
         return max(0.2 / omega, MIN_STEP)
 
 
-__all__ = ['Winch', 'DrumLoads', 'DrumFaults', 'CommandError', 'HOLD', 'LOWER', 'HOIST',
+__all__ = ['Winch', 'DrumLoads', 'DrumFaults', 'CommandError', 'speed_error', 'lever_error',
+           'HOLD', 'LOWER', 'HOIST',
            'RELEASE', 'ARM_ON_LOAD', 'LEVER', 'MODE_NAMES']

@@ -18,7 +18,6 @@
 """
 from __future__ import annotations
 
-import math
 import sys
 import threading
 import time
@@ -37,6 +36,7 @@ from std_srvs.srv import Trigger
 
 from .common import describe, QOS, spin_until_shutdown
 from ..model import load_scenario, ScenarioError
+from ..model.winch import speed_error
 from ..resources import default_scenario_path
 
 POLL = 0.02          # [s] wall time between checks inside the action
@@ -117,13 +117,7 @@ class WinchNode(Node):
                         WinchCommand.RELEASE, WinchCommand.ARM_ON_LOAD):
             return (f'mode: unknown mode {mode} (HOLD=0, LOWER=1, HOIST=2, RELEASE=3, '
                     'ARM_ON_LOAD=4)')
-        if not math.isfinite(speed):
-            return f'speed: must be finite (got {speed})'
-        if speed < 0:
-            return f'speed: must be >= 0, the mode gives the direction (got {speed})'
-        if speed > self.cfg.max_speed:
-            return f'speed: {speed} m/s exceeds winch.max_speed {self.cfg.max_speed} m/s'
-        return ''
+        return speed_error(speed, self.cfg.max_speed)
 
     def send(self, mode: int, speed: float = 0.0) -> None:
         """Make (mode, speed) the setpoint and publish it now (and every REPEAT s)."""
