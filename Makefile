@@ -5,10 +5,11 @@ SHELL := /bin/bash
 ACTIVATE := source ros2_ws/activate
 PYTEST_ARGS ?=
 
-.PHONY: help setup build test test-core run bench clean sysdeps
+.PHONY: help setup build test test-core run station bench clean sysdeps
 
 help:
 	@echo "make run    - set up, build, run the default launch scenario (nodes over DDS on loopback)"
+	@echo "make station - the same nodes and the web station, no autopilot: drive it yourself"
 	@echo "make test   - set up, build, run every test (core, nodes, system over DDS)"
 	@echo "make build  - set up and build ros2_ws"
 	@echo "make bench  - run the benchmarks (bench/run)"
@@ -42,6 +43,9 @@ test-core: setup
 
 run: build
 	@$(ACTIVATE) && bash scripts/run.sh
+
+station: build
+	@$(ACTIVATE) && bash scripts/run.sh --manual
 
 bench: build
 	@$(ACTIVATE) && bench/run

@@ -8,6 +8,7 @@ setup(
     name=package_name,
     version='0.1.0',
     packages=find_packages(exclude=['test']),
+    package_data={'rescue_sim.station': ['static/*']},
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
@@ -28,6 +29,8 @@ setup(
             'winch = rescue_sim.nodes.winch_node:main',
             'bringup = rescue_sim.nodes.bringup:main',
             'recorder = rescue_sim.nodes.recorder_node:main',
+            'station = rescue_sim.nodes.station_node:main',
+            'teleop = rescue_sim.cli.teleop:main',
             'rescue-sim = rescue_sim.cli.main:main',
         ],
     },

@@ -72,16 +72,23 @@ def cmd_run(args) -> int:
 def cmd_node(args) -> int:
     import importlib
     modules = {'physics': 'physics_node', 'wave': 'wave_node', 'winch': 'winch_node',
-               'bringup': 'bringup', 'recorder': 'recorder_node'}
+               'bringup': 'bringup', 'recorder': 'recorder_node', 'station': 'station_node'}
     mod = importlib.import_module(f'rescue_sim.nodes.{modules[args.name]}')
     return mod.main([sys.argv[0]] + args.ros_args) or 0
+
+
+def cmd_teleop(args) -> int:
+    from .teleop import run
+    return run(args.scenario)
 
 
 def cmd_launch(args) -> int:
     from .launch import run_launch
     _load(args.scenario)
+    stay = args.stay == 'yes' or (args.stay == 'auto' and sys.stdin.isatty())
     return run_launch(str(Path(args.scenario).resolve()), args.bag, args.real_time_factor,
-                      args.after, args.timeout)
+                      args.after, args.timeout, station_port=args.station_port,
+                      stay=stay, manual=args.manual)
 
 
 def _run_of(bag: str):
@@ -273,6 +280,14 @@ def build_parser() -> argparse.ArgumentParser:
     la.add_argument('--after', type=float, default=5.0,
                     help='simulated seconds to keep running after the result')
     la.add_argument('--timeout', type=float, default=300.0, help='wall seconds for the result')
+    la.add_argument('--station-port', type=int, default=8080,
+                    help='port of the station page on 127.0.0.1 (-1: no station)')
+    la.add_argument('--stay', choices=['auto', 'yes', 'no'], default='auto',
+                    help='keep the nodes and the page up after the result until Ctrl-C '
+                         '(auto: when stdin is a terminal)')
+    la.add_argument('--manual', action='store_true',
+                    help='no autopilot: the trainee drives from the page or teleop until '
+                         'Ctrl-C')
     la.set_defaults(func=cmd_launch)
     pl = sub.add_parser('plot', help='PNG figures of a recorded run')
     pl.add_argument('bag')
@@ -319,8 +334,13 @@ def build_parser() -> argparse.ArgumentParser:
     rc = sub.add_parser('recover', help='rebuild a bag from the segments of a crashed recorder')
     rc.add_argument('bag', help="the recorder's output folder")
     rc.set_defaults(func=cmd_recover)
+    tp = sub.add_parser('teleop', help='drive the winch, release and helm from the keyboard')
+    tp.add_argument('--scenario', default=default_scenario_path(),
+                    help='scenario YAML (winch and helm limits)')
+    tp.set_defaults(func=cmd_teleop)
     n = sub.add_parser('node', help='run a node, like `ros2 run rescue_sim NAME`')
-    n.add_argument('name', choices=['physics', 'wave', 'winch', 'bringup', 'recorder'])
+    n.add_argument('name', choices=['physics', 'wave', 'winch', 'bringup', 'recorder',
+                                    'station'])
     n.add_argument('ros_args', nargs=argparse.REMAINDER)
     n.set_defaults(func=cmd_node)
     return p

@@ -77,9 +77,13 @@ class WaveNode(Node):
                 response.accepted = False
                 response.message = f'sea.{key}: must be finite (got {value})'
                 return response
-        if req.ramp_time < 0:
-            response.accepted, response.message = False, 'sea.ramp_time: must be >= 0'
-            return response
+        for key in ('height', 'period', 'wavelength', 'depth', 'ramp_time'):
+            if getattr(req, key) < 0:
+                response.accepted = False
+                response.message = f'sea.{key}: must be >= 0, 0 = not given ' \
+                    f'(got {getattr(req, key)})'
+                self.get_logger().warning(f'set_sea_state refused: {response.message}')
+                return response
         overrides = {'sea': sea}
         if req.seed > 0:
             overrides['seed'] = int(req.seed)

@@ -1,0 +1,424 @@
+"""
+``station`` node: the trainee's and the instructor's web page, a thin client of the topics.
+
+Serves ``http://127.0.0.1:8080/`` (parameters ``host``, ``port``) with rescue_sim.station.server
+and pushes the scene at ``rate`` Hz: a stern view in the transverse plane (world y-z at the
+davit's x: the ship's section, the wave surface, boom, sling, boat and contact flashes) and
+the readouts. Reads /sim/status, /sling/state, /winch/state, /painter/state, /ship/pose,
+/boat/pose, /boom/nodes, /contact, /sea_state, /instructor/events and /assessment (all in
+``world``). Commands from the page are checked (rescue_sim.station.commands) and go out as
+the trainee's tools do: /winch/operator, /winch/brake and /boat/helm (topics);
+/winch/release, /winch/arm_on_load, /painter/release, /instructor/inject_fault,
+/instructor/clear_faults, /set_sea_state, /physics/pause and /physics/reset (services, whose
+answers the page shows). With ``host`` other than loopback every command needs ``token``
+(given, or generated and printed at start). ``bags`` is the folder whose recordings
+``/debrief`` lists.
+"""
+from __future__ import annotations
+
+from collections import deque
+import concurrent.futures
+import html
+import ipaddress
+import math
+from pathlib import Path
+import queue
+import secrets
+import sys
+import threading
+
+from geometry_msgs.msg import PoseArray, PoseStamped
+import numpy as np
+from rclpy.node import Node
+from rescue_msgs.msg import (Assessment, BoatHelm, ContactEvent, InstructorEvent, PainterState,
+                             SeaState, SimStatus, SlingState, WinchCommand, WinchState)
+from rescue_msgs.srv import InjectFault, SetSeaState
+from std_msgs.msg import Float64
+from std_srvs.srv import SetBool, Trigger
+
+from .common import describe, QOS, run_node
+from ..model import load_scenario, ScenarioError
+from ..model.faults import FAULT_TYPES
+from ..model.rotations import quat_to_matrix
+from ..model.waves import WaveComponents, WaveField
+from ..resources import default_scenario_path
+from ..station.commands import COMMANDS, Limits, parse, StationError
+from ..station.server import StationServer
+
+#: Points of the wave surface drawn across the view.
+SURFACE_POINTS = 121
+#: Event-log entries kept for late joiners.
+LOG_DEPTH = 500
+#: Contact flash on the page lasts this long [s of simulated time].
+FLASH = 0.6
+
+
+def is_loopback(host: str) -> bool:
+    """Return True for 127.0.0.0/8, ::1 and localhost."""
+    if host == 'localhost':
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return False
+
+
+def _pose(msg: PoseStamped) -> tuple[np.ndarray, np.ndarray]:
+    p, q = msg.pose.position, msg.pose.orientation
+    return np.array([p.x, p.y, p.z]), quat_to_matrix(np.array([q.w, q.x, q.y, q.z]))
+
+
+def _yz(points) -> list[list[float]]:
+    """World points -> [[y, z], ...] rounded to the millimetre (what the page draws)."""
+    return [[round(float(p[1]), 3), round(float(p[2]), 3)] for p in points]
+
+
+def _num(x: float, digits: int = 3) -> float | None:
+    """Round a number for the page; None for NaN or inf (never sent as NaN)."""
+    x = float(x)
+    return round(x, digits) if math.isfinite(x) else None
+
+
+def hull_section(sc, n_arc: int = 8) -> np.ndarray:
+    """Return the ship's transverse section in the ship frame (x = 0): sides, bilges, bottom."""
+    b, t, d, r = sc.ship.beam / 2, sc.ship.draft, sc.ship.depth, sc.ship.bilge_radius
+    deck = d - t
+    pts = [(b, deck)]
+    for a in np.linspace(0.0, math.pi / 2, n_arc):          # port bilge
+        pts.append((b - r + r * math.cos(a), -t + r - r * math.sin(a)))
+    for a in np.linspace(math.pi / 2, math.pi, n_arc):      # starboard bilge
+        pts.append((-b + r + r * math.cos(a), -t + r - r * math.sin(a)))
+    pts.append((-b, deck))
+    return np.array([[0.0, y, z] for y, z in pts])
+
+
+class StationNode(Node):
+    """Translate between the page's websocket and the simulator's topics and services."""
+
+    def __init__(self):
+        super().__init__('station')
+        path = self.declare_parameter('scenario', default_scenario_path(),
+                                      describe('scenario YAML file (geometry and limits)',
+                                               read_only=True)).value or default_scenario_path()
+        host = self.declare_parameter('host', '127.0.0.1', describe(
+            'address to listen on (loopback by default; another needs the token)',
+            read_only=True)).value
+        port = self.declare_parameter('port', 8080, describe(
+            'TCP port of the page (0 = any free port)', lo=0, hi=65535, integer=True,
+            read_only=True)).value
+        token = self.declare_parameter('token', '', describe(
+            'token every command must carry when host is not loopback (empty: generated)',
+            read_only=True)).value
+        rate = self.declare_parameter('rate', 25.0, describe(
+            'state pushes to the page per second [Hz]', lo=1.0, hi=60.0, read_only=True)).value
+        self.bags = Path(self.declare_parameter('bags', 'bags', describe(
+            'folder of recorded bags the debrief page lists', read_only=True)).value)
+        self.bag = self.declare_parameter('bag', '', describe(
+            'the bag being recorded now (shown on the debrief page)', read_only=True)).value
+        try:
+            self.scenario = load_scenario(path)
+        except (ScenarioError, OSError) as exc:
+            self.get_logger().fatal(f'cannot load scenario {path}: {exc}')
+            raise SystemExit(2) from None
+        sc = self.scenario
+        self.limits = Limits.from_scenario(sc)
+        self.hull = hull_section(sc)
+        self.view_x = float(sc.boom_root()[0])
+        side = sc.outboard()
+        edge = side * sc.ship.beam / 2
+        self.surface_y = np.linspace(edge - side * (sc.ship.beam / 2 + 6.0),
+                                     edge + side * 26.0, SURFACE_POINTS)
+        self.lock = threading.Lock()
+        self.latest: dict[str, object] = {}
+        self.field: WaveField | None = None
+        self.last_contact: tuple[float, list[float]] | None = None
+        self.log: deque[dict] = deque(maxlen=LOG_DEPTH)
+        self.seq = 0
+        self.commands: queue.Queue = queue.Queue()
+
+        sensor, reliable, events = QOS['sensor'], QOS['reliable'], QOS['events']
+        for topic, kind, qos in (('/sim/status', SimStatus, reliable),
+                                 ('/sling/state', SlingState, sensor),
+                                 ('/winch/state', WinchState, sensor),
+                                 ('/painter/state', PainterState, sensor),
+                                 ('/ship/pose', PoseStamped, sensor),
+                                 ('/boat/pose', PoseStamped, sensor),
+                                 ('/boom/nodes', PoseArray, sensor),
+                                 ('/assessment', Assessment, events)):
+            self.create_subscription(kind, topic, self._keeper(topic), qos)
+        self.create_subscription(ContactEvent, '/contact', self.on_contact, reliable)
+        self.create_subscription(InstructorEvent, '/instructor/events', self.on_event, events)
+        self.create_subscription(SeaState, '/sea_state', self.on_sea, QOS['latched'])
+        self.pub_operator = self.create_publisher(WinchCommand, '/winch/operator', reliable)
+        self.pub_brake = self.create_publisher(Float64, '/winch/brake', reliable)
+        self.pub_helm = self.create_publisher(BoatHelm, '/boat/helm', reliable)
+        self.srv_clients = {
+            'release': self.create_client(Trigger, '/winch/release'),
+            'arm_on_load': self.create_client(Trigger, '/winch/arm_on_load'),
+            'painter_release': self.create_client(Trigger, '/painter/release'),
+            'clear_faults': self.create_client(Trigger, '/instructor/clear_faults'),
+            'inject_fault': self.create_client(InjectFault, '/instructor/inject_fault'),
+            'sea': self.create_client(SetSeaState, '/set_sea_state'),
+            'pause': self.create_client(SetBool, '/physics/pause'),
+            'reset': self.create_client(Trigger, '/physics/reset'),
+        }
+        self.create_timer(0.02, self.drain)
+
+        if not is_loopback(host) and not token:
+            token = secrets.token_urlsafe(12)
+        self.server = StationServer(host, port, hello=self.hello, snapshot=self.snapshot,
+                                    log_since=self.log_since, handle=self.submit,
+                                    token='' if is_loopback(host) and not token else token,
+                                    rate=rate, debrief=self.debrief_page, files=self.bag_file)
+        try:
+            self.server.start()
+        except OSError as exc:
+            self.get_logger().fatal(f'station: cannot listen on {host}:{port}: {exc}')
+            raise SystemExit(2) from None
+        self.get_logger().info(f'station: open {self.server.url} (trainee view; instructor '
+                               f'panel on the same page)')
+        if not is_loopback(host):
+            self.get_logger().warning(f'station listens on {host}, not loopback: every '
+                                      'command needs the token in the URL above')
+
+    def destroy_node(self):
+        if getattr(self, 'server', None) is not None:
+            self.server.stop()
+        return super().destroy_node()
+
+    # -- from ROS --------------------------------------------------------------------------
+    def _keeper(self, topic: str):
+        def keep(msg):
+            with self.lock:
+                self.latest[topic] = msg
+        return keep
+
+    def add_log(self, t: float, source: str, text: str, level: str = 'info') -> None:
+        """Append an event-log entry (the page shows them newest first)."""
+        with self.lock:
+            self.seq += 1
+            self.log.append({'seq': self.seq, 't': _num(t, 2), 'source': source,
+                             'text': text, 'level': level})
+
+    def sim_time(self) -> float:
+        st = self.latest.get('/sim/status')
+        return float(st.sim_time) if st is not None else 0.0
+
+    def on_contact(self, msg: ContactEvent) -> None:
+        t = msg.header.stamp.sec + 1e-9 * msg.header.stamp.nanosec
+        if msg.phase == ContactEvent.COMPRESSION:
+            with self.lock:
+                self.last_contact = (t, _yz([[0.0, msg.point.y, msg.point.z]])[0])
+            self.add_log(t, 'contact', f'{msg.boat_point} touches the side at '
+                                       f'{msg.impact_velocity:.2f} m/s', 'warn')
+        elif msg.phase == ContactEvent.SEPARATED:
+            self.add_log(t, 'contact', f'{msg.boat_point} clear, peak force '
+                                       f'{msg.peak_force / 1e3:.1f} kN')
+
+    def on_event(self, msg: InstructorEvent) -> None:
+        t = msg.header.stamp.sec + 1e-9 * msg.header.stamp.nanosec
+        level = 'error' if msg.kind in ('consequence', 'refused') else 'info'
+        what = f'{msg.kind} {msg.fault}'.strip()
+        self.add_log(t, 'instructor', f'{what}: {msg.detail}', level)
+
+    def on_sea(self, msg: SeaState) -> None:
+        comps = WaveComponents(
+            np.array([c.amplitude for c in msg.components], dtype=float),
+            np.array([c.omega for c in msg.components], dtype=float),
+            np.array([c.wavenumber for c in msg.components], dtype=float),
+            np.array([c.phase for c in msg.components], dtype=float),
+            np.array([c.direction for c in msg.components], dtype=float))
+        with self.lock:
+            old = self.field
+            if old is None:      # the run's first sea ramps in as the scenario says
+                self.field = WaveField(comps, msg.depth, self.scenario.sea.ramp_time)
+            else:                # a later one is blended in from now, as the physics does
+                self.field = WaveField.blend(old, WaveField(comps, msg.depth), self.sim_time(),
+                                             msg.ramp_time)
+            self.latest['/sea_state'] = msg
+        self.add_log(self.sim_time(), 'sea', f'{msg.spectrum}, H {msg.height:.2f} m, T '
+                                             f'{msg.period:.2f} s, ramp {msg.ramp_time:.0f} s')
+
+    # -- to the page ---------------------------------------------------------------------
+    def hello(self) -> dict:
+        """Return the fixed part: limits, fault types, commands, the boat's size."""
+        sc = self.scenario
+        return {'faults': {k: v[0] for k, v in FAULT_TYPES.items()},
+                'commands': COMMANDS,
+                'limits': {'max_speed': self.limits.max_speed,
+                           'lowering_speed': self.limits.lowering_speed,
+                           'hoist_speed': self.limits.hoist_speed,
+                           'max_steering': self.limits.max_steering,
+                           'on_load_release': self.limits.on_load_release},
+                'boat': {'beam': sc.boat.beam, 'height': sc.boat.height},
+                'side': 'port' if sc.outboard() > 0 else 'starboard',
+                'frame': 'world y-z at x = %.1f m (stern view, looking forward)' % self.view_x}
+
+    def snapshot(self) -> dict:
+        """Return the live scene and readouts (called from the server thread)."""
+        with self.lock:
+            m = dict(self.latest)
+            field, contact = self.field, self.last_contact
+        st, sling = m.get('/sim/status'), m.get('/sling/state')
+        if st is None:
+            return {'connected': False}
+        t = float(st.sim_time)
+        out = {'connected': True, 't': _num(t), 'phase': st.phase,
+               'height': _num(st.height_above_water), 'clearance': _num(st.clearance),
+               'min_clearance': _num(st.min_clearance), 'contacts': int(st.contacts),
+               'rtf': _num(st.real_time_factor, 2), 'message': st.message}
+        if sling is not None:
+            out.update(tension=_num(sling.tension, 0), payout=_num(sling.payout_speed),
+                       wire=_num(sling.unstretched_length), hook=sling.hook_state,
+                       interlock=bool(sling.interlock_waterborne),
+                       override=bool(sling.override_armed), pin=bool(sling.safety_pin),
+                       hooked=bool(sling.hooked))
+        winch = m.get('/winch/state')
+        if winch is not None:
+            out.update(winch=winch.mode, lever=_num(winch.brake_lever, 2),
+                       faults=list(winch.active_faults), governor=bool(winch.governor_active),
+                       slipping=bool(winch.slipping))
+        painter = m.get('/painter/state')
+        if painter is not None:
+            out['painter'] = {'attached': bool(painter.attached),
+                              'tension': _num(painter.tension, 0)}
+        ship, boat, boom = m.get('/ship/pose'), m.get('/boat/pose'), m.get('/boom/nodes')
+        if ship is not None:
+            p, r = _pose(ship)
+            out['hull'] = _yz(p + self.hull @ r.T)
+        if boom is not None:
+            out['boom'] = _yz([[q.position.x, q.position.y, q.position.z] for q in boom.poses])
+        if boat is not None:
+            p, r = _pose(boat)
+            sc = self.scenario
+            hb, hh = sc.boat.beam / 2, sc.boat.height / 2
+            corners = np.array([[0, hb, -hh], [0, hb, hh], [0, -hb, hh], [0, -hb, -hh]])
+            out['boat'] = _yz(p + corners @ r.T)
+            out['hook_point'] = _yz([p + r @ np.array([0.0, 0.0, sc.boat.hook_offset])])[0]
+        if field is not None:
+            eta = field.elevation(np.full(SURFACE_POINTS, self.view_x), self.surface_y, t)
+            out['surface'] = [[round(float(y), 2), round(float(e), 3)]
+                              for y, e in zip(self.surface_y, eta)]
+        if contact is not None and 0.0 <= t - contact[0] < FLASH:
+            out['flash'] = contact[1]
+        res = m.get('/assessment')
+        if res is not None:
+            out['assessment'] = {
+                'score': _num(res.score, 1), 'passed': bool(res.passed), 'final': bool(res.final),
+                'criteria': [{'name': c.name, 'value': _num(c.value), 'limit': _num(c.limit),
+                              'unit': c.unit, 'measured': bool(c.measured),
+                              'passed': bool(c.passed), 'required': bool(c.required),
+                              'detail': c.detail} for c in res.criteria]}
+        return out
+
+    def log_since(self, seq: int) -> list[dict]:
+        with self.lock:
+            return [e for e in self.log if e['seq'] > seq]
+
+    # -- from the page -------------------------------------------------------------------
+    def submit(self, msg: dict) -> concurrent.futures.Future:
+        """Queue a page command for the ROS thread; the future gives (ok, message)."""
+        fut: concurrent.futures.Future = concurrent.futures.Future()
+        self.commands.put((msg, fut))
+        return fut
+
+    def drain(self) -> None:
+        while True:
+            try:
+                msg, fut = self.commands.get_nowait()
+            except queue.Empty:
+                return
+            try:
+                cmd, args = parse(msg, self.limits)
+            except StationError as exc:
+                self._answer(fut, msg.get('cmd'), False, str(exc))
+                continue
+            self.execute(cmd, args, fut)
+
+    def _answer(self, fut, cmd, ok: bool, message: str) -> None:
+        self.add_log(self.sim_time(), 'command', f'{cmd}: {message}',
+                     'info' if ok else 'error')
+        if not fut.done():
+            fut.set_result((ok, message))
+
+    def execute(self, cmd: str, args: dict, fut) -> None:
+        """Publish or call what the command asks (on the ROS thread)."""
+        if cmd in ('lower', 'hoist', 'hold'):
+            mode = {'lower': WinchCommand.LOWER, 'hoist': WinchCommand.HOIST,
+                    'hold': WinchCommand.HOLD}[cmd]
+            self.pub_operator.publish(WinchCommand(mode=mode, speed=args.get('speed', 0.0)))
+            speed = f' at {args["speed"]:.2f} m/s' if 'speed' in args else ''
+            self._answer(fut, cmd, True, f'winch {cmd}{speed}')
+            return
+        if cmd == 'brake':
+            self.pub_brake.publish(Float64(data=args['lever']))
+            self._answer(fut, cmd, True, f'brake lever at {args["lever"]:.2f}')
+            return
+        if cmd == 'helm':
+            self.pub_helm.publish(BoatHelm(throttle=args['throttle'], steering=args['steering']))
+            self._answer(fut, cmd, True, f'helm throttle {args["throttle"]:+.2f}, steering '
+                                         f'{args["steering"]:+.2f} rad')
+            return
+        client = self.srv_clients[cmd]
+        if not client.service_is_ready():
+            self._answer(fut, cmd, False, f'{cmd}: service {client.srv_name} not available')
+            return
+        request = client.srv_type.Request()
+        if cmd == 'inject_fault':
+            request.type, request.severity = args['type'], args['severity']
+            request.duration = args['duration']
+        elif cmd == 'pause':
+            request.data = args['paused']
+        elif cmd == 'sea':
+            sea = request.sea
+            sea.spectrum, sea.direction = args['spectrum'], args['direction']
+            sea.height, sea.period, sea.ramp_time = args['height'], args['period'], \
+                args['ramp_time']
+            sea.sea_state_code = 255 if args['sea_state'] is None else args['sea_state']
+        call = client.call_async(request)
+
+        def done(f):
+            res = f.result()
+            if res is None:
+                self._answer(fut, cmd, False, f'{cmd}: no answer')
+                return
+            ok = getattr(res, 'accepted', getattr(res, 'success', False))
+            self._answer(fut, cmd, bool(ok), res.message)
+        call.add_done_callback(done)
+
+    # -- debrief ---------------------------------------------------------------------------
+    def bag_file(self, name: str) -> Path | None:
+        """Return a file inside the bags folder (the debriefs), None for one outside it."""
+        root = self.bags.resolve()
+        path = (root / name).resolve()
+        return path if path.is_file() and root in path.parents else None
+
+    def debrief_page(self) -> str:
+        """HTML listing the recorded bags and their debrief reports."""
+        rows = []
+        if self.bags.is_dir():
+            for bag in sorted(self.bags.iterdir(), reverse=True):
+                if not (bag / 'metadata.yaml').exists():
+                    continue
+                rep = bag / 'report.html'
+                link = (f'<a href="/files/{html.escape(bag.name)}/report.html">debrief</a>'
+                        if rep.exists() else f'no report yet: <code>rescue-sim report '
+                        f'{html.escape(str(bag))}</code>')
+                rows.append(f'<li>{html.escape(bag.name)}: {link}</li>')
+        now = (f'<p>Recording now: <code>{html.escape(self.bag)}</code>; its debrief is '
+               'written when the run stops (<code>rescue-sim launch</code> writes it).</p>'
+               if self.bag else '')
+        listing = ''.join(rows) or '<li>no recorded bags yet</li>'
+        return (f'<!doctype html><html><head><meta charset="utf-8"><title>rescue_sim debrief'
+                f'</title><link rel="stylesheet" href="/static/station.css"></head><body>'
+                f'<h1>Debriefs</h1>{now}<p>Bags in <code>{html.escape(str(self.bags))}</code>:'
+                f'</p><ul>{listing}</ul><p><a href="/">back to the station</a></p></body></html>')
+
+
+def main(args=None) -> int:
+    """Run the station node."""
+    return run_node(StationNode, args)
+
+
+if __name__ == '__main__':
+    sys.exit(main(sys.argv))

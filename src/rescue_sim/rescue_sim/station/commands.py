@@ -1,0 +1,157 @@
+"""
+Commands of the stations (web page and terminal teleop), checked before they reach ROS.
+
+A command is a dict ``{"cmd": name, field: value, ...}``; :func:`parse` returns the command
+name and its checked fields, or raises :class:`StationError` naming the field and the reason.
+The rules are the model's own (winch.speed_error, winch.lever_error, propulsion.helm_error,
+faults.FAULT_TYPES), so a station refuses exactly what the physics would; what only the
+running simulation can judge (is the hook armed? may this fault act now?) the node serving
+the command answers, and the station shows that answer.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+import math
+
+from ..model.faults import FAULT_TYPES
+from ..model.propulsion import helm_error
+from ..model.winch import lever_error, speed_error
+
+
+class StationError(ValueError):
+    """A station command is refused; the message names the field and the reason."""
+
+
+@dataclass(frozen=True)
+class Limits:
+    """What the checks need from the scenario."""
+
+    max_speed: float            # winch.max_speed [m/s]
+    lowering_speed: float       # the scenario's lowering speed [m/s]
+    hoist_speed: float          # winch.hoist_speed [m/s]
+    max_steering: float         # boat.propulsion.max_steering [rad]
+    on_load_release: bool       # winch.on_load_release
+
+    @classmethod
+    def from_scenario(cls, sc) -> 'Limits':
+        return cls(float(sc.winch.max_speed), float(sc.lowering_speed()),
+                   float(sc.winch.hoist_speed), float(sc.boat.propulsion.max_steering),
+                   bool(sc.winch.on_load_release))
+
+
+#: Command name -> what it does (the teleop's help and the page's tooltips use this).
+COMMANDS = {
+    'lower': 'lower at speed [m/s] (0 = the scenario speed)',
+    'hold': 'hold the winch',
+    'hoist': 'hoist at speed [m/s] (0 = winch.hoist_speed)',
+    'brake': 'the brake lever at lever in [0, 1] (0 applied, 1 lifted)',
+    'release': 'operate the release handle (/winch/release)',
+    'arm_on_load': 'arm the on-load override, step one of an on-load release',
+    'helm': 'throttle in [-1, 1], steering [rad] (+ bow to port)',
+    'painter_release': 'let the painter go',
+    'inject_fault': 'type, severity in [0, 1], duration [s] (0 = until cleared)',
+    'clear_faults': "clear the instructor's faults",
+    'sea': 'sea_state (WMO code 0-9) or height [m] and period [s]; direction [rad], '
+           'spectrum, ramp_time [s]',
+    'pause': 'paused: true | false',
+    'reset': 'reset the simulation to t = 0',
+}
+
+SPECTRA = ('calm', 'regular', 'jonswap', 'pierson_moskowitz')
+
+
+def number(msg: dict, field: str, default: float | None = None) -> float:
+    """Return ``msg[field]`` as a finite float (a numeric string too), or raise."""
+    value = msg.get(field, default)
+    if value is None or value == '':
+        if default is None:
+            raise StationError(f'{field}: missing')
+        value = default
+    if isinstance(value, bool):
+        raise StationError(f'{field}: must be a number (got {value!r})')
+    if isinstance(value, str):
+        try:
+            value = float(value)
+        except ValueError:
+            raise StationError(f'{field}: must be a number (got {value!r})') from None
+    if not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise StationError(f'{field}: must be a finite number (got {value!r})')
+    return float(value)
+
+
+def _check(why: str) -> None:
+    if why:
+        raise StationError(why)
+
+
+def parse(msg: dict, limits: Limits) -> tuple[str, dict]:
+    """Return (command, checked fields) of a station command, or raise StationError."""
+    cmd = msg.get('cmd')
+    if cmd not in COMMANDS:
+        raise StationError(f'cmd: unknown command {cmd!r} (one of {", ".join(COMMANDS)})')
+    if cmd in ('lower', 'hoist'):
+        speed = number(msg, 'speed', 0.0)
+        _check(speed_error(speed, limits.max_speed))
+        if speed == 0.0:
+            speed = limits.lowering_speed if cmd == 'lower' else limits.hoist_speed
+        return cmd, {'speed': speed}
+    if cmd == 'brake':
+        lever = number(msg, 'lever')
+        _check(lever_error(lever))
+        return cmd, {'lever': lever}
+    if cmd == 'helm':
+        throttle, steering = number(msg, 'throttle', 0.0), number(msg, 'steering', 0.0)
+        _check(helm_error(throttle, steering, limits.max_steering))
+        return cmd, {'throttle': throttle, 'steering': steering}
+    if cmd == 'inject_fault':
+        kind = msg.get('type')
+        if kind not in FAULT_TYPES:
+            raise StationError(f'type: unknown fault {kind!r} (one of '
+                               f'{", ".join(FAULT_TYPES)})')
+        severity = number(msg, 'severity', 1.0)
+        if not 0.0 <= severity <= 1.0:
+            raise StationError(f'severity: must be in [0, 1] (got {severity})')
+        duration = number(msg, 'duration', 0.0)
+        if duration < 0:
+            raise StationError(f'duration: must be >= 0 s, 0 = until cleared (got {duration})')
+        return cmd, {'type': kind, 'severity': severity, 'duration': duration}
+    if cmd == 'sea':
+        return cmd, _sea(msg)
+    if cmd == 'pause':
+        paused = msg.get('paused')
+        if not isinstance(paused, bool):
+            raise StationError(f'paused: must be true or false (got {paused!r})')
+        return cmd, {'paused': paused}
+    return cmd, {}
+
+
+def _sea(msg: dict) -> dict:
+    """Check a new sea: a WMO code, or a spectrum with height and period."""
+    spectrum = msg.get('spectrum') or 'regular'
+    if spectrum not in SPECTRA:
+        raise StationError(f'spectrum: must be one of {", ".join(SPECTRA)} (got {spectrum!r})')
+    out = {'spectrum': spectrum, 'direction': number(msg, 'direction', -math.pi / 2),
+           'ramp_time': number(msg, 'ramp_time', 10.0), 'sea_state': None,
+           'height': 0.0, 'period': 0.0}
+    if out['ramp_time'] < 0:
+        raise StationError(f'ramp_time: must be >= 0 s (got {out["ramp_time"]})')
+    code = msg.get('sea_state')
+    if code not in (None, ''):
+        code = number(msg, 'sea_state')
+        if code != int(code) or not 0 <= code <= 9:
+            raise StationError(f'sea_state: must be a WMO code 0-9 (got {code:g})')
+        if spectrum == 'regular':
+            out['spectrum'] = 'jonswap'       # a code names an irregular sea
+        out['sea_state'] = int(code)
+        return out
+    if spectrum == 'calm':
+        return out
+    for field in ('height', 'period'):
+        value = number(msg, field)
+        if value <= 0:
+            raise StationError(f'{field}: must be > 0 (got {value})')
+        out[field] = value
+    return out
+
+
+__all__ = ['StationError', 'Limits', 'COMMANDS', 'SPECTRA', 'number', 'parse']

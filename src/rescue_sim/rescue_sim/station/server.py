@@ -1,0 +1,221 @@
+"""
+The station's web server: the page, its static files, and one websocket per browser (ROS-free).
+
+Served by aiohttp (one library for HTTP, static files and websockets on asyncio, running in a
+thread of its own beside the rclpy executor; no ASGI server to pair it with). The websocket
+(``/ws``) carries JSON both ways:
+
+- server -> page: ``{"type": "hello", ...}`` once (the scene's fixed geometry and the limits),
+  then ``{"type": "state", ...}`` at ``rate`` Hz and ``{"type": "log", "entries": [...]}``
+  when the event log grows, and ``{"type": "reply", "id": n, "ok": b, "message": s}`` for
+  each command;
+- page -> server: ``{"id": n, "cmd": "lower", ...}`` (see rescue_sim.station.commands).
+
+Everything the page loads comes from ``static/`` (no CDN). With a ``token`` every command must
+carry it (``"token": ...``); the page reads it from its own URL (``/?token=...``).
+"""
+from __future__ import annotations
+
+import asyncio
+import concurrent.futures
+import hmac
+import json
+import logging
+from pathlib import Path
+import threading
+from typing import Callable
+
+from aiohttp import web, WSMsgType
+
+STATIC = Path(__file__).resolve().parent / 'static'
+#: How long a command may take on the ROS side before the page is told it timed out [s].
+REPLY_TIMEOUT = 8.0
+
+
+class StationServer:
+    """
+    Serve the page and the websocket on ``host:port`` from a background thread.
+
+    Parameters
+    ----------
+    host, port : str, int
+        Where to listen (port 0: any free port; see :attr:`port` after :meth:`start`).
+    hello : callable () -> dict
+        The fixed part of the scene, sent once per connection.
+    snapshot : callable () -> dict
+        The live state, sent at ``rate`` Hz (called from the server thread: must be cheap and
+        thread-safe).
+    log_since : callable (seq) -> list[dict]
+        Event-log entries with ``seq`` greater than the argument.
+    handle : callable (dict) -> concurrent.futures.Future
+        Run one validated-or-not command; the future gives ``(ok, message)``.
+    token : str
+        '' = no token; else every command must carry it.
+    debrief : callable () -> str
+        HTML of the debrief page (``/debrief``).
+
+    """
+
+    def __init__(self, host: str, port: int, *, hello: Callable[[], dict],
+                 snapshot: Callable[[], dict], log_since: Callable[[int], list],
+                 handle: Callable[[dict], concurrent.futures.Future], token: str = '',
+                 rate: float = 25.0, debrief: Callable[[], str] | None = None,
+                 files: Callable[[str], Path | None] | None = None):
+        self.host, self.port = host, int(port)
+        self.hello, self.snapshot, self.log_since = hello, snapshot, log_since
+        self.handle, self.token, self.period = handle, token, 1.0 / rate
+        self.debrief, self.files = debrief, files
+        self._loop: asyncio.AbstractEventLoop | None = None
+        self._thread: threading.Thread | None = None
+        self._runner: web.AppRunner | None = None
+        self._started = threading.Event()
+        self._error: BaseException | None = None
+        self.clients = 0
+
+    # -- life cycle ----------------------------------------------------------------------
+    def start(self, timeout: float = 10.0) -> None:
+        """Start listening (raises OSError when the address is taken)."""
+        self._thread = threading.Thread(target=self._run, name='station-http', daemon=True)
+        self._thread.start()
+        self._started.wait(timeout)
+        if self._error is not None:
+            raise self._error
+        if not self._started.is_set():
+            raise OSError(f'station: server did not start on {self.host}:{self.port}')
+
+    def stop(self) -> None:
+        """Close every websocket and stop the server thread."""
+        if self._loop is None:
+            return
+        fut = asyncio.run_coroutine_threadsafe(self._shutdown(), self._loop)
+        try:
+            fut.result(timeout=5.0)
+        except (concurrent.futures.TimeoutError, RuntimeError):
+            pass
+        self._loop.call_soon_threadsafe(self._loop.stop)
+        if self._thread is not None:
+            self._thread.join(timeout=5.0)
+
+    @property
+    def url(self) -> str:
+        host = f'[{self.host}]' if ':' in self.host else self.host
+        query = f'?token={self.token}' if self.token else ''
+        return f'http://{host}:{self.port}/{query}'
+
+    def _run(self) -> None:
+        logging.getLogger('aiohttp.access').setLevel(logging.WARNING)
+        self._loop = asyncio.new_event_loop()
+        asyncio.set_event_loop(self._loop)
+        try:
+            self._loop.run_until_complete(self._serve())
+        except BaseException as exc:  # noqa: B902 - handed to the starting thread
+            self._error = exc
+            self._started.set()
+            return
+        self._started.set()
+        self._loop.run_forever()
+        self._loop.close()
+
+    async def _serve(self) -> None:
+        app = web.Application()
+        self.sockets: set[web.WebSocketResponse] = set()
+        app.router.add_get('/', self._page)
+        app.router.add_get('/instructor', self._page)
+        app.router.add_get('/ws', self._ws)
+        app.router.add_get('/debrief', self._debrief)
+        app.router.add_get('/files/{name:.+}', self._file)
+        app.router.add_static('/static/', STATIC, show_index=False)
+        self._runner = web.AppRunner(app, access_log=None)
+        await self._runner.setup()
+        site = web.TCPSite(self._runner, self.host, self.port)
+        await site.start()
+        if self.port == 0:
+            self.port = site._server.sockets[0].getsockname()[1]
+
+    async def _shutdown(self) -> None:
+        for ws in list(self.sockets):
+            await ws.close()
+        if self._runner is not None:
+            await self._runner.cleanup()
+
+    # -- routes --------------------------------------------------------------------------
+    async def _page(self, request: web.Request) -> web.StreamResponse:
+        return web.FileResponse(STATIC / 'index.html',
+                                headers={'Cache-Control': 'no-cache'})
+
+    async def _debrief(self, request: web.Request) -> web.Response:
+        html = self.debrief() if self.debrief else '<p>No recording configured.</p>'
+        return web.Response(text=html, content_type='text/html')
+
+    async def _file(self, request: web.Request) -> web.StreamResponse:
+        path = self.files(request.match_info['name']) if self.files else None
+        if path is None:
+            raise web.HTTPNotFound()
+        return web.FileResponse(path)
+
+    async def _ws(self, request: web.Request) -> web.WebSocketResponse:
+        ws = web.WebSocketResponse(heartbeat=10.0)
+        await ws.prepare(request)
+        self.sockets.add(ws)
+        self.clients += 1
+        pusher = asyncio.ensure_future(self._push(ws))
+        try:
+            await ws.send_str(json.dumps({'type': 'hello', **self.hello(),
+                                          'token_required': bool(self.token)}))
+            async for msg in ws:
+                if msg.type == WSMsgType.TEXT:
+                    asyncio.ensure_future(self._command(ws, msg.data))
+                elif msg.type == WSMsgType.ERROR:
+                    break
+        finally:
+            pusher.cancel()
+            self.sockets.discard(ws)
+            self.clients -= 1
+        return ws
+
+    async def _push(self, ws: web.WebSocketResponse) -> None:
+        seq = 0
+        while not ws.closed:
+            try:
+                state = self.snapshot()
+                if state:
+                    await ws.send_str(json.dumps({'type': 'state', **state}, allow_nan=False))
+                entries = self.log_since(seq)
+                if entries:
+                    seq = entries[-1]['seq']
+                    await ws.send_str(json.dumps({'type': 'log', 'entries': entries},
+                                                 allow_nan=False))
+            except (ConnectionResetError, RuntimeError):
+                return
+            except ValueError:      # a non-finite number: never sent; the next frame is
+                pass
+            await asyncio.sleep(self.period)
+
+    async def _command(self, ws: web.WebSocketResponse, text: str) -> None:
+        try:
+            msg = json.loads(text)
+            if not isinstance(msg, dict):
+                raise ValueError
+        except ValueError:
+            await self._reply(ws, None, False, 'command: not a JSON object')
+            return
+        cid = msg.get('id')
+        if self.token and not hmac.compare_digest(str(msg.get('token', '')), self.token):
+            await self._reply(ws, cid, False, 'token: missing or wrong (open the URL the '
+                                              'station printed, with its ?token=...)')
+            return
+        try:
+            ok, why = await asyncio.wait_for(asyncio.wrap_future(self.handle(msg)),
+                                             REPLY_TIMEOUT)
+        except asyncio.TimeoutError:
+            ok, why = False, f'{msg.get("cmd")}: no answer within {REPLY_TIMEOUT:g} s ' \
+                             '(is the node serving it running?)'
+        await self._reply(ws, cid, ok, why)
+
+    async def _reply(self, ws, cid, ok: bool, message: str) -> None:
+        if not ws.closed:
+            await ws.send_str(json.dumps({'type': 'reply', 'id': cid, 'ok': bool(ok),
+                                          'message': message}))
+
+
+__all__ = ['StationServer', 'STATIC', 'REPLY_TIMEOUT']
