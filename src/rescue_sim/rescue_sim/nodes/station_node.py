@@ -43,6 +43,7 @@ from ..model.rotations import quat_to_matrix
 from ..model.waves import WaveComponents, WaveField
 from ..resources import default_scenario_path
 from ..station.commands import COMMANDS, Limits, parse, StationError
+from ..station.scene import hull_section
 from ..station.server import StationServer
 
 #: Points of the wave surface drawn across the view.
@@ -77,19 +78,6 @@ def _num(x: float, digits: int = 3) -> float | None:
     """Round a number for the page; None for NaN or inf (never sent as NaN)."""
     x = float(x)
     return round(x, digits) if math.isfinite(x) else None
-
-
-def hull_section(sc, n_arc: int = 8) -> np.ndarray:
-    """Return the ship's transverse section in the ship frame (x = 0): sides, bilges, bottom."""
-    b, t, d, r = sc.ship.beam / 2, sc.ship.draft, sc.ship.depth, sc.ship.bilge_radius
-    deck = d - t
-    pts = [(b, deck)]
-    for a in np.linspace(0.0, math.pi / 2, n_arc):          # port bilge
-        pts.append((b - r + r * math.cos(a), -t + r - r * math.sin(a)))
-    for a in np.linspace(math.pi / 2, math.pi, n_arc):      # starboard bilge
-        pts.append((-b + r + r * math.cos(a), -t + r - r * math.sin(a)))
-    pts.append((-b, deck))
-    return np.array([[0.0, y, z] for y, z in pts])
 
 
 class StationNode(Node):
@@ -127,7 +115,7 @@ class StationNode(Node):
         side = sc.outboard()
         edge = side * sc.ship.beam / 2
         self.surface_y = np.linspace(edge - side * (sc.ship.beam / 2 + 6.0),
-                                     edge + side * 26.0, SURFACE_POINTS)
+                                     edge + side * 34.0, SURFACE_POINTS)
         self.lock = threading.Lock()
         self.latest: dict[str, object] = {}
         self.field: WaveField | None = None

@@ -1,0 +1,213 @@
+"""The station in a real browser (Playwright, headless Chromium) and the teleop, on live nodes.
+
+Physics, wave, winch and station run as processes on loopback DDS; Playwright drives Debian's
+chromium against the page on 127.0.0.1; an rclpy probe checks that what the page shows and
+sends is what the simulator publishes.
+"""
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import socket
+import subprocess
+import sys
+import time
+
+from conftest import executable, spin_until
+import pytest
+
+sync_api = pytest.importorskip('playwright.sync_api', reason='make test installs playwright')
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(('127.0.0.1', 0))
+        return s.getsockname()[1]
+
+
+def _number(text: str) -> float:
+    m = re.match(r'\s*([-+]?\d+(\.\d+)?)', text)
+    assert m, f'no number at the start of {text!r}'
+    return float(m.group(1))
+
+
+@pytest.fixture
+def browser():
+    path = shutil.which('chromium')
+    if path is None:
+        pytest.fail('chromium not found: make test installs it (apt-get install chromium)')
+    with sync_api.sync_playwright() as pw:
+        b = pw.chromium.launch(executable_path=path, headless=True, args=['--no-sandbox'])
+        yield b
+        b.close()
+
+
+@pytest.fixture
+def station(nodes):
+    port = _free_port()
+    nodes.start('physics', winch_mode='manual', real_time_factor=1.0, rate=50.0)
+    nodes.start('wave')
+    nodes.start('winch')
+    nodes.start('station', port=port)
+    url = f'http://127.0.0.1:{port}/'
+    deadline = time.monotonic() + 30.0
+    while time.monotonic() < deadline:
+        try:
+            socket.create_connection(('127.0.0.1', port), timeout=0.5).close()
+            return url
+        except OSError:
+            time.sleep(0.2)
+    pytest.fail(f'station did not listen on {url}:\n{nodes.log("station")}')
+
+
+def test_page_lowers_the_boat_and_the_instructor_injects_a_fault(station, browser, probe,
+                                                                  tmp_path):
+    from geometry_msgs.msg import PoseStamped
+    from rescue_msgs.msg import InstructorEvent
+
+    from rescue_sim.nodes.common import QOS
+    poses, events = [], []
+    probe.create_subscription(PoseStamped, '/boat/pose', poses.append, QOS['sensor'])
+    probe.create_subscription(InstructorEvent, '/instructor/events', events.append,
+                              QOS['events'])
+    page = browser.new_page(viewport={'width': 1280, 'height': 900})
+    errors = []
+    page.on('pageerror', lambda e: errors.append(str(e)))
+    page.goto(station)
+    assert page.title() == 'rescue_sim station'
+
+    def sim_time() -> float:
+        text = page.get_by_test_id('sim-time').inner_text()
+        return _number(text) if text != '-' else -1.0
+    # simulated time advances on the page
+    page.wait_for_function("document.querySelector('[data-testid=sim-time]').innerText "
+                           "!== '-'", timeout=30000)
+    t0 = sim_time()
+    time.sleep(1.5)
+    t1 = sim_time()
+    assert t1 > t0 + 0.5, f'sim time on the page went {t0} -> {t1}'
+    assert page.get_by_test_id('phase').inner_text() == 'hanging'
+
+    # Release while hanging is refused, with the interlock's reason on the page
+    page.get_by_role('button', name='Release', exact=True).click()
+    status = page.get_by_test_id('release-status')
+    sync_api.expect(status).to_contain_text('hydrostatic interlock', timeout=10000)
+
+    # Lower: the keel height falls on the page and on /boat/pose
+    assert spin_until(probe, lambda: len(poses) > 5, 20.0)
+    z0 = poses[-1].pose.position.z
+    h0 = _number(page.get_by_test_id('height').inner_text())
+    page.get_by_role('button', name='Lower', exact=True).click()
+    time.sleep(3.0)
+    h1 = _number(page.get_by_test_id('height').inner_text())
+    assert spin_until(probe, lambda: poses[-1].pose.position.z < z0 - 0.5, 20.0), \
+        f'/boat/pose z stayed near {z0}'
+    assert h1 < h0 - 0.5, f'keel height on the page went {h0} -> {h1}'
+    assert page.get_by_test_id('phase').inner_text() == 'lowering'
+    page.get_by_role('button', name='Hold', exact=True).click()
+    page.screenshot(path=str(tmp_path / 'trainee.png'))
+
+    # the instructor panel: inject a fault; it shows in the event log and on the topic
+    page.goto(station + '#instructor')
+    page.get_by_test_id('fault-type').select_option('brake_slip')
+    page.get_by_test_id('fault-severity').fill('0.4')
+    page.get_by_role('button', name='Inject fault', exact=True).click()
+    log = page.get_by_test_id('event-log')
+    sync_api.expect(log).to_contain_text('injected brake_slip', timeout=10000)
+    assert spin_until(probe, lambda: any(e.kind == 'injected' and e.fault == 'brake_slip'
+                                         for e in events), 10.0)
+    sync_api.expect(page.get_by_test_id('faults')).to_contain_text('brake_slip',
+                                                                   timeout=10000)
+
+    # an invalid value shows an error naming the field; the simulation keeps going
+    page.get_by_test_id('fault-severity').fill('2')
+    page.get_by_role('button', name='Inject fault', exact=True).click()
+    error = page.get_by_test_id('error')
+    sync_api.expect(error).to_be_visible(timeout=10000)
+    sync_api.expect(error).to_contain_text('severity')
+    page.get_by_test_id('sea-height').fill('-3')
+    page.get_by_role('button', name='Set sea', exact=True).click()
+    sync_api.expect(error).to_contain_text('height: must be > 0', timeout=10000)
+    t2 = sim_time()
+    time.sleep(1.0)
+    assert sim_time() > t2 + 0.3
+    page.screenshot(path=str(tmp_path / 'instructor.png'))
+    assert not errors, errors
+
+
+def test_page_drill_lower_release_and_drive_away(nodes, browser, probe):
+    """What a trainee does at the page: lower, release when waterborne, drive off the side."""
+    from geometry_msgs.msg import PoseStamped
+    from rescue_msgs.msg import SimStatus
+
+    from rescue_sim.nodes.common import QOS
+    port = _free_port()
+    nodes.start('physics', winch_mode='manual', real_time_factor=2.0, rate=50.0)
+    nodes.start('wave')
+    nodes.start('winch')
+    nodes.start('station', port=port)
+    status, poses = [], []
+    probe.create_subscription(SimStatus, '/sim/status', status.append, QOS['reliable'])
+    probe.create_subscription(PoseStamped, '/boat/pose', poses.append, QOS['sensor'])
+    assert spin_until(probe, lambda: len(status) > 3, 30.0)
+    page = browser.new_page(viewport={'width': 1280, 'height': 900})
+    for _ in range(150):
+        try:
+            page.goto(f'http://127.0.0.1:{port}/')
+            break
+        except sync_api.Error:
+            time.sleep(0.2)
+    phase = page.get_by_test_id('phase')
+    sync_api.expect(phase).to_have_text('hanging', timeout=30000)
+    page.get_by_test_id('speed').fill('1.0')
+    page.get_by_role('button', name='Lower', exact=True).click()
+    sync_api.expect(phase).to_have_text('waterborne', timeout=40000)
+    # the trainee waits for the interlock: the hook reads armed once the boat floats
+    sync_api.expect(page.get_by_test_id('hook')).to_contain_text('armed', timeout=20000)
+    page.get_by_role('button', name='Release', exact=True).click()
+    sync_api.expect(page.get_by_test_id('release-status')).to_have_text('hook released',
+                                                                         timeout=10000)
+    sync_api.expect(phase).to_have_text('released', timeout=10000)
+    assert spin_until(probe, lambda: status[-1].phase == 'released', 10.0)
+    assert spin_until(probe, lambda: len(poses) > 0, 10.0)
+    y0 = poses[-1].pose.position.y
+    # full ahead, helm to port: the bow turns away from the port side (+y)
+    page.get_by_test_id('throttle').fill('1')
+    page.get_by_test_id('steering').fill('0.4')
+    page.get_by_role('button', name='Helm', exact=True).click()
+    sync_api.expect(page.get_by_test_id('event-log')).to_contain_text('helm throttle +1.00')
+    assert spin_until(probe, lambda: poses[-1].pose.position.y > y0 + 5.0, 40.0), \
+        f'boat y {y0:.2f} -> {poses[-1].pose.position.y:.2f} m under full ahead'
+
+
+def test_teleop_drives_the_winch_from_stdin_lines(nodes, probe):
+    from rescue_msgs.msg import SlingState
+
+    from rescue_sim.nodes.common import QOS
+    nodes.start('physics', winch_mode='manual', real_time_factor=1.0, rate=50.0)
+    nodes.start('winch')
+    sling = []
+    probe.create_subscription(SlingState, '/sling/state', sling.append, QOS['sensor'])
+    assert spin_until(probe, lambda: len(sling) > 3, 30.0)
+    before = sling[-1].unstretched_length
+    env = dict(os.environ)
+    assert env['ROS_AUTOMATIC_DISCOVERY_RANGE'] == 'LOCALHOST'
+    out = subprocess.run([executable('teleop')], input='d\nwait 4\nspace\nr\nz\nq\n',
+                         capture_output=True, text=True, env=env, timeout=90)
+    assert out.returncode == 0, out.stderr
+    assert spin_until(probe, lambda: sling[-1].unstretched_length > before + 1.0, 10.0), \
+        f'wire paid out {sling[-1].unstretched_length - before:.2f} m'
+    text = out.stdout
+    assert 'winch lower at' in text and 'winch hold' in text
+    assert 'refused: boat not waterborne' in text          # r while hanging: the interlock
+    assert "key 'z': not bound" in text
+
+
+def test_teleop_help_lists_every_key():
+    out = subprocess.run([sys.executable, '-m', 'rescue_sim.cli.main', 'teleop', '--help'],
+                         capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0
+    from rescue_sim.cli.teleop import HELP
+    for key in ('d lower', 'u hoist', 'r operate the release', 'q quit'):
+        assert key in HELP
