@@ -1,0 +1,63 @@
+#!/usr/bin/env python3
+"""Regenerate docs/station_trainee.png and docs/station_instructor.png from live nodes.
+
+Run from the repository root after `make build` (`source ros2_ws/activate` first). Starts
+physics, wave, winch and station on loopback DDS (domain 91, port 8093), lowers the boat from
+the page, injects a fault from the instructor panel and takes both screenshots in headless
+Chromium.
+"""
+import os
+from pathlib import Path
+import shutil
+import subprocess
+import sys
+import time
+
+from playwright.sync_api import sync_playwright
+
+os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+os.environ.setdefault('ROS_DOMAIN_ID', '91')
+PORT = 8093
+DOCS = Path(__file__).resolve().parents[1] / 'docs'
+
+
+def main() -> int:
+    from rescue_sim.nodes.bringup import executable
+    procs = [subprocess.Popen([executable(n), '--ros-args', *args]) for n, args in (
+        ('physics', ['-p', 'winch_mode:=manual']), ('wave', []), ('winch', []),
+        ('station', ['-p', f'port:={PORT}']))]
+    try:
+        with sync_playwright() as pw:
+            b = pw.chromium.launch(executable_path=shutil.which('chromium'), headless=True,
+                                   args=['--no-sandbox'])
+            pg = b.new_page(viewport={'width': 1280, 'height': 860})
+            for _ in range(100):
+                try:
+                    pg.goto(f'http://127.0.0.1:{PORT}/')
+                    break
+                except Exception:  # noqa: BLE001 - not listening yet
+                    time.sleep(0.2)
+            pg.wait_for_function("document.querySelector('[data-testid=phase]').innerText "
+                                 "=== 'hanging'", timeout=30000)
+            time.sleep(2.0)
+            pg.get_by_role('button', name='Lower', exact=True).click()
+            time.sleep(5.0)
+            pg.screenshot(path=str(DOCS / 'station_trainee.png'), full_page=True)
+            pg.goto(f'http://127.0.0.1:{PORT}/#instructor')
+            pg.get_by_test_id('fault-type').select_option('brake_slip')
+            pg.get_by_test_id('fault-severity').fill('0.3')
+            pg.get_by_role('button', name='Inject fault', exact=True).click()
+            time.sleep(4.0)
+            pg.screenshot(path=str(DOCS / 'station_instructor.png'), full_page=True)
+            b.close()
+    finally:
+        for p in procs:
+            p.terminate()
+        for p in procs:
+            p.wait(timeout=10)
+    print(f'wrote {DOCS / "station_trainee.png"} and {DOCS / "station_instructor.png"}')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
