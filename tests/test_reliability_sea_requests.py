@@ -49,6 +49,8 @@ def test_set_sea_state_refuses_or_publishes_a_valid_sea(wave_node, spectrum, hei
         h, t = sc.sea_height_period()
         assert math.isfinite(h) and math.isfinite(t) and math.isfinite(ramp_time)
         assert sc.sea.spectrum == spectrum
+        # a negative value is refused, never read as "not given"
+        assert min(height, period, wavelength, depth, ramp) >= 0
     else:
         assert len(published) == before
         assert res.message.startswith(('sea.', 'seed')), res.message
