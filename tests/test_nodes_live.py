@@ -175,7 +175,8 @@ def test_lower_boat_is_strict_and_answers_while_a_goal_runs(nodes, probe):
         assert not goal.result().accepted, bad
     assert spin_until(probe, lambda: nodes.log('winch').count('LowerBoat goal rejected: speed')
                       >= 3, 15.0), nodes.log('winch')
-    assert 'must be finite' in nodes.log('winch') and 'must be >= 0' in nodes.log('winch')
+    log = nodes.log('winch')
+    assert 'speed: must be a finite number' in log and 'speed: must be >= 0' in log
 
     def send(speed):
         t0 = time.monotonic()

@@ -2,6 +2,7 @@
 import os
 from pathlib import Path
 import signal
+import socket
 import subprocess
 import sys
 
@@ -65,17 +66,25 @@ def test_launch_stops_its_nodes_on_sigterm(ros_domain, probe, tmp_path):
     status = []
     probe.create_subscription(SimStatus, '/sim/status', status.append, QOS['reliable'])
     bag = tmp_path / 'bag'
-    parent = _start([sys.executable, '-m', 'rescue_sim.cli.main', 'launch', '--bag', str(bag)],
-                    tmp_path, 'launch')
+    with socket.socket() as sock:                      # a free port for the station
+        sock.bind(('127.0.0.1', 0))
+        port = sock.getsockname()[1]
+    parent = _start([sys.executable, '-m', 'rescue_sim.cli.main', 'launch', '--bag', str(bag),
+                     '--station-port', str(port)], tmp_path, 'launch')
+    kids = []
     try:
         assert spin_until(probe, lambda: len(status) > 5, 60.0), \
             (tmp_path / 'launch.log').read_text()
         kids = _children(parent.pid)
-        assert len(kids) == 4, kids                    # physics, wave, winch, recorder
+        assert len(kids) == 5, kids          # physics, wave, winch, recorder, station
         parent.send_signal(signal.SIGTERM)
         assert parent.wait(timeout=30.0) == 130
         assert not [k for k in kids if _alive(k)]
         assert (bag / 'metadata.yaml').exists()        # the recorder closed its bag
     finally:
+        kids = kids or _children(parent.pid)
         if parent.poll() is None:
             parent.kill()
+        for k in kids:
+            if _alive(k):
+                os.kill(k, signal.SIGKILL)     # a failed check leaves no orphans behind

@@ -163,11 +163,18 @@ def test_page_drill_lower_release_and_drive_away(nodes, browser, probe):
     page.get_by_test_id('speed').fill('1.0')
     page.get_by_role('button', name='Lower', exact=True).click()
     sync_api.expect(phase).to_have_text('waterborne', timeout=40000)
-    # the trainee waits for the interlock: the hook reads armed once the boat floats
-    sync_api.expect(page.get_by_test_id('hook')).to_contain_text('armed', timeout=20000)
-    page.get_by_role('button', name='Release', exact=True).click()
-    sync_api.expect(page.get_by_test_id('release-status')).to_have_text('hook released',
-                                                                         timeout=10000)
+    # The trainee waits for the interlock (the hook reads armed once the boat floats) and
+    # tries again when a wave lifts the boat and the interlock drops back to hanging.
+    release_status = page.get_by_test_id('release-status')
+    for _ in range(8):
+        sync_api.expect(page.get_by_test_id('hook')).to_contain_text('armed', timeout=20000)
+        page.get_by_role('button', name='Release', exact=True).click()
+        page.wait_for_function("document.querySelector('[data-testid=release-status]')"
+                               ".innerText !== ''", timeout=10000)
+        if release_status.inner_text() == 'hook released':
+            break
+        page.evaluate("document.querySelector('[data-testid=release-status]').innerText = ''")
+    sync_api.expect(release_status).to_have_text('hook released', timeout=1000)
     sync_api.expect(phase).to_have_text('released', timeout=10000)
     assert spin_until(probe, lambda: status[-1].phase == 'released', 10.0)
     assert spin_until(probe, lambda: len(poses) > 0, 10.0)

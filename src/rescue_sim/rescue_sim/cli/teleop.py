@@ -161,6 +161,13 @@ def run(scenario: str) -> int:
             if time.monotonic() >= end:
                 return
 
+    def listened(pub, timeout: float = 3.0) -> bool:
+        """Spin until ``pub`` has a subscriber (discovery), at most ``timeout`` s."""
+        end = time.monotonic() + timeout
+        while pub.get_subscription_count() == 0 and time.monotonic() < end:
+            rclpy.spin_once(node, timeout_sec=0.05)
+        return pub.get_subscription_count() > 0
+
     def status_line() -> str:
         st, sl = latest.get('status'), latest.get('sling')
         if st is None:
@@ -202,6 +209,12 @@ def run(scenario: str) -> int:
                 name, args = parse(cmd, limits)
             except StationError as exc:
                 print(f'teleop: refused: {exc}')
+                continue
+            pub = {'lower': pub_winch, 'hoist': pub_winch, 'hold': pub_winch,
+                   'brake': pub_brake, 'helm': pub_helm}.get(name)
+            if pub is not None and not listened(pub):
+                print(f'teleop: {name}: nothing listens on {pub.topic_name} (is the '
+                      f'{"winch" if pub is pub_winch else "physics"} node running?)')
                 continue
             if name in ('lower', 'hoist', 'hold'):
                 mode = {'lower': WinchCommand.LOWER, 'hoist': WinchCommand.HOIST,

@@ -26,6 +26,7 @@ import queue
 import secrets
 import sys
 import threading
+import time
 
 from geometry_msgs.msg import PoseArray, PoseStamped
 import numpy as np
@@ -52,6 +53,8 @@ SURFACE_POINTS = 121
 LOG_DEPTH = 500
 #: Contact flash on the page lasts this long [s of simulated time].
 FLASH = 0.6
+#: A command waits this long [s] for its topic's subscriber or its service (discovery).
+DISCOVERY_WAIT = 3.0
 
 
 def is_loopback(host: str) -> bool:
@@ -123,6 +126,7 @@ class StationNode(Node):
         self.log: deque[dict] = deque(maxlen=LOG_DEPTH)
         self.seq = 0
         self.commands: queue.Queue = queue.Queue()
+        self.waiting: list[tuple] = []
 
         sensor, reliable, events = QOS['sensor'], QOS['reliable'], QOS['events']
         for topic, kind, qos in (('/sim/status', SimStatus, reliable),
@@ -311,17 +315,44 @@ class StationNode(Node):
         return fut
 
     def drain(self) -> None:
+        """
+        Run the queued page commands (a 50 Hz timer on the ROS thread).
+
+        A command whose topic has no subscriber yet, or whose service is not up, waits up to
+        DISCOVERY_WAIT s (discovery after a start or a node's restart) instead of being lost.
+        """
         while True:
             try:
                 msg, fut = self.commands.get_nowait()
             except queue.Empty:
-                return
+                break
             try:
                 cmd, args = parse(msg, self.limits)
             except StationError as exc:
                 self._answer(fut, msg.get('cmd'), False, str(exc))
                 continue
-            self.execute(cmd, args, fut)
+            self.waiting.append((cmd, args, fut, time.monotonic() + DISCOVERY_WAIT))
+        still = []
+        for cmd, args, fut, deadline in self.waiting:
+            where, ready = self.endpoint(cmd)
+            if ready:
+                self.execute(cmd, args, fut)
+            elif time.monotonic() < deadline:
+                still.append((cmd, args, fut, deadline))
+            else:
+                self._answer(fut, cmd, False, f'{cmd}: nothing serves {where} (is the node '
+                                              'that owns it running?)')
+        self.waiting = still
+
+    def endpoint(self, cmd: str) -> tuple[str, bool]:
+        """Return the topic or service a command goes to and whether someone is there."""
+        pub = {'lower': self.pub_operator, 'hoist': self.pub_operator,
+               'hold': self.pub_operator, 'brake': self.pub_brake,
+               'helm': self.pub_helm}.get(cmd)
+        if pub is not None:
+            return pub.topic_name, pub.get_subscription_count() > 0
+        client = self.srv_clients[cmd]
+        return client.srv_name, client.service_is_ready()
 
     def _answer(self, fut, cmd, ok: bool, message: str) -> None:
         self.add_log(self.sim_time(), 'command', f'{cmd}: {message}',
@@ -348,9 +379,6 @@ class StationNode(Node):
                                          f'{args["steering"]:+.2f} rad')
             return
         client = self.srv_clients[cmd]
-        if not client.service_is_ready():
-            self._answer(fut, cmd, False, f'{cmd}: service {client.srv_name} not available')
-            return
         request = client.srv_type.Request()
         if cmd == 'inject_fault':
             request.type, request.severity = args['type'], args['severity']
