@@ -88,3 +88,38 @@ def test_launch_stops_its_nodes_on_sigterm(ros_domain, probe, tmp_path):
         for k in kids:
             if _alive(k):
                 os.kill(k, signal.SIGKILL)     # a failed check leaves no orphans behind
+
+
+def test_manual_launch_ends_on_ctrl_c_with_its_summary(ros_domain, probe, tmp_path):
+    """`rescue-sim launch --manual` (make station) runs until SIGINT, then stops and sums up."""
+    from rescue_msgs.msg import SimStatus
+    from rescue_sim.nodes.common import QOS
+    status = []
+    probe.create_subscription(SimStatus, '/sim/status', status.append, QOS['reliable'])
+    bag = tmp_path / 'bag'
+    with socket.socket() as sock:
+        sock.bind(('127.0.0.1', 0))
+        port = sock.getsockname()[1]
+    parent = subprocess.Popen(
+        [sys.executable, '-m', 'rescue_sim.cli.main', 'launch', '--manual', '--bag', str(bag),
+         '--station-port', str(port)], stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT, text=True)
+    kids = []
+    try:
+        assert spin_until(probe, lambda: len(status) > 5, 60.0)
+        kids = _children(parent.pid)
+        assert len(kids) == 5, kids
+        parent.send_signal(signal.SIGINT)
+        out, _ = parent.communicate(timeout=60.0)
+        assert parent.returncode == 0, out
+        assert 'launch summary' in out and 'station at http://127.0.0.1:' in out
+        assert "'station': 0" in out
+        assert not [k for k in kids if _alive(k)]
+        assert (bag / 'metadata.yaml').exists() and (bag / 'report.html').exists()
+    finally:
+        kids = kids or _children(parent.pid)
+        if parent.poll() is None:
+            parent.kill()
+        for k in kids:
+            if _alive(k):
+                os.kill(k, signal.SIGKILL)

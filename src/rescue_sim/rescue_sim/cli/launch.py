@@ -57,6 +57,7 @@ def run_launch(scenario: str, bag: str | None, rtf: float, after: float,
 def _stay_up(status: dict, node, manual: bool) -> None:
     """Keep spinning (the nodes and the page up) until Ctrl-C or SIGTERM."""
     import rclpy
+    from rclpy.executors import ExternalShutdownException
     what = 'lower, release and drive the boat from the page or `rescue-sim teleop`' \
         if manual else 'drive the released boat away from the page (helm)'
     print(f'launch: the nodes stay up: {what}; Ctrl-C ends the run and writes the debrief',
@@ -71,7 +72,7 @@ def _stay_up(status: dict, node, manual: bool) -> None:
                 print(f'  t = {st.sim_time:6.1f} s  {st.phase:10s} keel '
                       f'{st.height_above_water:6.2f} m above water, contacts {st.contacts}',
                       flush=True)
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, ExternalShutdownException):   # rclpy's own SIGINT handler
         signal.signal(signal.SIGTERM, signal.SIG_IGN)     # stopping: no second interrupt
         signal.signal(signal.SIGINT, signal.SIG_IGN)
 
