@@ -1,4 +1,4 @@
-"""The start of a launch: the boat hanging from a loaded boom, at rest with the ship."""
+"""The start of a run: the boat hanging from a loaded boom, or afloat under it, at rest."""
 from __future__ import annotations
 
 import math
@@ -54,15 +54,73 @@ def hanging_start(sc, sysm: LaunchSystem) -> tuple[np.ndarray, np.ndarray, float
     quat = quat_from_euler(side * a, 0.0, 0.0)
     rot = quat_to_matrix(quat)
     r_g = hook - rot @ sysm.hook_b
+    q, u = _with_ship(sysm, ship, r_g, quat, nodes)
+    return q, u, payout
+
+
+def _with_ship(sysm: LaunchSystem, ship, r_g, quat, nodes) -> tuple[np.ndarray, np.ndarray]:
+    """Return (q, u): the boat at (r_g, quat), the boom nodes, all carried by the ship."""
+    rot = quat_to_matrix(quat)
     q = np.concatenate([r_g, quat, nodes[1:].ravel() if sysm.boom is not None else []])
-    # Velocities: carried rigidly by the ship.
     _, v_g, _ = ship.points(((r_g - ship.position) @ ship.rotation)[None, :])
     u_nodes = []
     if sysm.boom is not None:
         _, v_n, _ = ship.points((nodes[1:] - ship.position) @ ship.rotation)
         u_nodes = v_n.ravel()
     u = np.concatenate([v_g[0], rot.T @ ship.omega, u_nodes])
-    return q, u, payout
+    return q, u
 
 
-__all__ = ['hanging_start']
+def floating_height(sysm: LaunchSystem, x: float, y: float) -> float:
+    """
+    Return the CG height [m] at which the upright boat at (x, y) floats at rest at t = 0.
+
+    The root of buoyancy = m g with the water loads' own law (boat.hydro_loads, the sea at
+    t = 0): the box hull's design draft in calm water, shifted with the local surface.
+    """
+    from scipy.optimize import brentq
+
+    from .boat import hydro_loads
+    rot, zero = np.eye(3), np.zeros(3)
+    weight = sysm.mass * sysm.g
+
+    def excess(z: float) -> float:
+        loads = hydro_loads(sysm.hull, sysm.boat_cfg, np.array([x, y, z]), rot, zero, zero,
+                            sysm.waves, 0.0, g=sysm.g)
+        return loads.force[2] - weight
+    eta = float(sysm.waves.elevation(np.array([x]), np.array([y]), 0.0)[0])
+    kg = -sysm.hull.keel_z
+    lo, hi = eta - sysm.hull.height + kg, eta + kg + 0.01
+    return brentq(excess, lo, hi, xtol=1e-6)
+
+
+def waterborne_start(sc, sysm: LaunchSystem) -> tuple[np.ndarray, np.ndarray, float]:
+    """
+    Return (q, u, payout) of a recovery's start: the boat afloat under the davit head, hooked.
+
+    The boom in its unloaded static shape, the boat upright and floating at rest (its CG
+    under the boom tip, :func:`floating_height`), the wire ``initial.slack`` longer than the
+    tip-to-hook distance. Raises ScenarioError when the hook would be above the tip.
+    """
+    ship = sysm.ship.state(0.0)
+    p0, _, _, t0, _ = sysm.root_kinematics(ship)
+    if sysm.boom is not None:
+        nodes = sysm.boom.static_shape(p0, t0, np.zeros(3), g=sysm.g)
+        tip = nodes[-1]
+    else:
+        nodes = np.zeros((1, 3))
+        tip, _ = sysm.tip(np.zeros(sysm.nq), np.zeros(sysm.nu), ship)
+    quat = np.array([1.0, 0.0, 0.0, 0.0])
+    z = floating_height(sysm, float(tip[0]), float(tip[1]))
+    r_g = np.array([tip[0], tip[1], z])
+    hook = r_g + sysm.hook_b
+    taut = float(tip[2] - hook[2])
+    if taut < 0.05:
+        raise ScenarioError('initial.mode', sc.initial.mode,
+                            f'the afloat boat\'s hook is {-taut:.2f} m above the boom tip: no '
+                            'wire to hook on with (raise the davit)')
+    q, u = _with_ship(sysm, ship, r_g, quat, nodes)
+    return q, u, taut + sc.initial.slack
+
+
+__all__ = ['hanging_start', 'waterborne_start', 'floating_height']

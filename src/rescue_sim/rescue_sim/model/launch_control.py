@@ -2,7 +2,13 @@
 The launch controller: winch, release gear, propulsion, faults and phases, apart from the stepping.
 
 Phases: ``hanging`` (winch holding), ``lowering``, ``waterborne`` (the hydrostatic interlock
-reads waterborne), ``released``; the Simulation adds ``fault``. The autopilot
+reads waterborne), ``released``; the Simulation adds ``fault``. A recovery
+(``initial.mode: waterborne``) has ``waterborne_hooked``, ``lifting`` (hoisting while the
+interlock still reads waterborne), ``hoisting`` (clear of the water) and ``stowed``.
+``winch.mode: recover`` runs it: the fall held (or, with ``winch.tensioning:
+constant_tension``, kept at the setpoint and taken up) until ``winch.start_delay``, then with
+``lift_on_crest`` until the boat heaves upward, then hoisted at ``hoist_speed`` to
+``stow_payout`` and held. Every slack-to-taut event and the peak tension are counted. The autopilot
 (``winch.mode: autopilot``) starts lowering after ``winch.start_delay`` and releases when the
 interlock reads waterborne (``winch.release``); with ``boat.propulsion.autopilot`` it then
 drives away. The instructor's faults (faults module) act through the machines: the drum's
@@ -17,7 +23,10 @@ from .faults import check_fault, FaultBook, FaultError
 from .painter import Painter
 from .propulsion import Propulsion
 from .release_gear import ReleaseGear
-from .winch import ARM_ON_LOAD, CommandError, HOLD, LEVER, LOWER, RELEASE, Winch
+from .winch import ARM_ON_LOAD, CommandError, HOIST, HOLD, LEVER, LOWER, RELEASE, Winch
+
+#: A tensioned fall counts as taken up at this fraction of the setpoint.
+TAKEN_UP = 0.5
 
 
 class LaunchControl:
@@ -56,6 +65,15 @@ class LaunchControl:
         self._fall_from: float | None = None
         self._t = 0.0                   # the time of the step being taken [s]
         self._jam_logged = False        # a jammed hook's refusal is logged once per fault
+        # Recovery: the stage of winch.mode recover (wait, crest, lift, stowed) and the fall.
+        self.recovery = scenario.initial.mode == 'waterborne'
+        self.stage = 'wait'
+        self.peak_tension = 0.0
+        self.slack_taut = 0                # slack-to-taut events of the hooked fall
+        self._slack = True
+        self.heave_rate = 0.0              # the boat's vertical speed at the last update [m/s]
+        if scenario.winch.tensioning == 'constant_tension':
+            self.winch.hold_tension()
 
     # -- before each step ----------------------------------------------------------------
     def before_step(self, t: float) -> bool:
@@ -63,6 +81,8 @@ class LaunchControl:
         self._t = t
         opened = self._apply_faults(t)
         w = self.sc.winch
+        if w.mode == 'recover' and not self.gear.released:
+            self._recover(t)
         if w.mode == 'autopilot' and not self.gear.released:
             if not self.lowering_started and t >= w.start_delay:
                 self.winch.command(LOWER, self.sc.lowering_speed())
@@ -73,6 +93,27 @@ class LaunchControl:
                     self.winch.command(HOLD)
                     opened = True
         return opened
+
+    def _recover(self, t: float) -> None:
+        """Step the recovery of winch.mode recover (module doc)."""
+        w = self.sc.winch
+        if self.stage == 'wait' and t >= w.start_delay:
+            taken_up = self.winch.mode != LEVER and (
+                w.tensioning == 'off'
+                or self.tension >= TAKEN_UP * self.winch.tension_setpoint)
+            if taken_up:
+                self.stage = 'crest' if w.lift_on_crest else 'lift'
+        if self.stage == 'crest' and self.heave_rate > 0.0:
+            self.stage = 'lift'
+        if self.stage == 'lift':
+            if self.winch.mode != HOIST:
+                self.winch.command(HOIST, w.hoist_speed)
+                self.faults.log(t, 'action', '', f'recovery: hoisting from {t:.2f} s')
+            if self.winch.payout <= w.stow_payout:
+                self.winch.command(HOLD)
+                self.stage = 'stowed'
+                self.faults.log(t, 'action', '', f'recovery: stowed at {t:.2f} s, peak '
+                                f'tension {self.peak_tension / self.weight:.2f} x the weight')
 
     def _apply_faults(self, t: float) -> bool:
         book = self.faults
@@ -141,10 +182,17 @@ class LaunchControl:
                             f'{self.winch.speed:.2f} m/s')
         return speed
 
-    def update(self, t: float, buoyancy: float, keel: float, tension: float) -> str:
-        """Let the interlock read the buoyancy [N]; note keel [m] and tension [N]; phase."""
+    def update(self, t: float, buoyancy: float, keel: float, tension: float,
+               heave_rate: float = 0.0) -> str:
+        """Let the interlock read the buoyancy [N]; note keel, tension, heave; the phase."""
         self.gear.sense(buoyancy, self.weight)
-        self.keel, self.tension = keel, tension
+        self.keel, self.tension, self.heave_rate = keel, tension, heave_rate
+        if not self.gear.released:
+            taut = tension > 0.0
+            if taut and self._slack:
+                self.slack_taut += 1
+            self._slack = not taut
+            self.peak_tension = max(self.peak_tension, tension)
         if self.winch.faults.blocked:
             self._snag_peak = max(self._snag_peak, tension)
         if self._fall_from is not None and keel <= 0.0:
@@ -153,6 +201,13 @@ class LaunchControl:
             self._fall_from = None
         if self.gear.released:
             return 'released'
+        if self.recovery:
+            lifting = self.stage == 'lift'
+            if self.stage == 'stowed':
+                return 'stowed'
+            if self.gear.waterborne:
+                return 'lifting' if lifting else 'waterborne_hooked'
+            return 'hoisting' if lifting else 'waterborne_hooked'
         if self.gear.waterborne:
             return 'waterborne'
         if self.winch.speed > 1e-9 or self.winch.mode == LOWER:

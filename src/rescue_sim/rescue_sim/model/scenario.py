@@ -186,6 +186,10 @@ class InitialConfig:
                                    lo=0.0, hi=50.0)
     swing_angle: float = _p(0.0, "initial sling angle in the ship's transverse plane [rad], "
                             '+ outboard', lo=-1.2, hi=1.2)
+    mode: str = _p('hanging', 'hanging (a launch) | waterborne (a recovery: the boat afloat '
+                   'under the davit head, hooked on)', choices=('hanging', 'waterborne'))
+    slack: float = _p(0.5, 'waterborne: wire paid out beyond the taut length [m]', lo=0.0,
+                      hi=30.0)
 
 
 @dataclass
@@ -227,11 +231,33 @@ class SlingConfig:
 
 
 @dataclass
+class ShockAbsorberConfig:
+    """A spring and damper in series with the wire (shock-damping device of the fall)."""
+
+    stiffness: Optional[float] = _p(None, 'spring rate [N/m]; null = no absorber', lo=0.0,
+                                    hi=1.0e9, lo_open=True)
+    damping: float = _p(0.0, 'damper [N s/m]', lo=0.0, hi=1.0e8)
+    travel: float = _p(0.5, 'stroke of the spring [m] (solid beyond)', lo=0.0, hi=10.0,
+                       lo_open=True)
+
+
+@dataclass
 class WinchConfig:
     """Winch and release hook."""
 
-    mode: str = _p('autopilot', 'autopilot (lower and release) | hold | manual (commands)',
-                   choices=('autopilot', 'hold', 'manual'))
+    mode: str = _p('autopilot', 'autopilot (lower and release) | hold | manual (commands) | '
+                   'recover (take up the slack, lift off, hoist to stow_payout and hold)',
+                   choices=('autopilot', 'hold', 'manual', 'recover'))
+    tensioning: str = _p('off', 'off | constant_tension (the motor keeps the fall at '
+                         'tension_setpoint while the boat rides the waves)',
+                         choices=('off', 'constant_tension'))
+    tension_setpoint: Optional[float] = _p(None, 'constant-tension setpoint [N]; null = 0.2 '
+                                           'x the working load', lo=0.0, hi=1.0e7,
+                                           lo_open=True)
+    lift_on_crest: bool = _p(True, 'recover: lift off only while the boat heaves upward')
+    stow_payout: float = _p(1.0, 'recover: wire paid out at the stowed position [m]',
+                            lo=0.3, hi=100.0)
+    shock_absorber: ShockAbsorberConfig = field(default_factory=ShockAbsorberConfig)
     speed: Optional[float] = _p(None, 'lowering speed [m/s]; null = LSA Code minimum '
                                 '0.4 + 0.02 H (H = davit head above water)', lo=0.0,
                                 hi=5.0, lo_open=True)

@@ -20,7 +20,7 @@ import numpy as np
 
 from ._checks import check_finite_state, ScenarioError, SimulationFault
 from .contact import contact_substep, ContactEvent, ContactTracker
-from .initial_state import hanging_start
+from .initial_state import hanging_start, waterborne_start
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
 from .launch_control import LaunchControl
 from .release_gear import ReleaseGear
@@ -165,9 +165,14 @@ class Simulation:
         self._reset_schemes()
         self._active = None
         self.s = _State()
-        self.s.q, self.s.u, payout = hanging_start(self.sc, self.system)
+        start = waterborne_start if sc.initial.mode == 'waterborne' else hanging_start
+        self.s.q, self.s.u, payout = start(self.sc, self.system)
         self.control = LaunchControl(sc, payout, self.system.mass * self.system.g,
                                      self._tension_law())
+        if sc.initial.mode == 'hanging':      # the absorber starts at its static stroke
+            self.control.winch.settle_absorber(self.system.mass * self.system.g)
+        else:
+            self.s.phase = 'waterborne_hooked'
         self.system.propeller = self.control.engine.propeller
         self.system.painter = self.control.painter.pp
         self.last: Evaluation = self.system.evaluate(0.0, self.s.q, self.s.u, self._inputs(0.0))
@@ -200,6 +205,7 @@ class Simulation:
         self.s.q, self.s.u = q, u
         self._reset_schemes()
         self.last = self.system.evaluate(self.s.t, q, u, self._inputs(self.s.t))
+        self._wire = (self.last.wire_length, self.last.wire_rate)   # the drum's next step
         self._gap, self._rate = self._contact_gaps(self.last)
         self._gap_due = self.s.t
 
@@ -224,7 +230,8 @@ class Simulation:
         return self.s.phase
 
     def _inputs(self, t: float) -> Inputs:
-        return Inputs(self.winch.payout, self.winch.speed, not self.hook.released,
+        return Inputs(self.winch.wire_payout, self.winch.speed + self.winch.absorber_rate,
+                      not self.hook.released,
                       self.tracker.delta_max.copy(), t_ref=t)
 
     def _near_contact(self, dt: float) -> bool:
@@ -287,7 +294,7 @@ class Simulation:
             base = self.dt_contact if fine else scheme.step_size
             if self.winch.loads.slipping:         # the drum bounces against the boat
                 base = min(base, self.winch.stable_step(
-                    self.system.sling.stiffness(self.winch.payout), self.system.mass))
+                    self.system.sling.stiffness(self.winch.wire_payout), self.system.mass))
             remaining = t_end - s.t
             n = max(1, math.ceil(remaining / base - 1e-9))
             dt = remaining / n
@@ -296,7 +303,7 @@ class Simulation:
             if self.hook.released and self.sc.boat.propulsion.autopilot:
                 self.control.drive(euler_from_matrix(quat_to_matrix(s.q[3:7]))[2],
                                    float(self.last.ship.euler[2]))
-            p_start = self.winch.payout
+            p_start = self.winch.wire_payout
             speed = self.control.advance(s.t, dt, *self._wire)
             r = Inputs(p_start, speed, not self.hook.released, self.tracker.delta_max.copy(),
                        t_ref=s.t)
@@ -329,7 +336,8 @@ class Simulation:
                     if fine or self.tracker.any_active():
                         self.accel_samples.append(AccelSample(s.t, ev.udot[0:3].copy()))
             s.min_clearance = min(s.min_clearance, self._clearance_of(self._gap))
-            s.phase = self.control.update(s.t, ev.buoyancy, ev.keel_clearance, ev.tension)
+            s.phase = self.control.update(s.t, ev.buoyancy, ev.keel_clearance, ev.tension,
+                                          float(u[2]))
         if not full:
             self.last = self.free.outputs(s.t, s.q, s.u, self._inputs(s.t))
             if self._gap.size:

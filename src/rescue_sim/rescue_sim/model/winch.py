@@ -38,8 +38,10 @@ from typing import Callable
 HOLD, LOWER, HOIST, RELEASE, ARM_ON_LOAD = 0, 1, 2, 3, 4
 #: Internal mode: the brake lever in a trainee's hand (/winch/brake).
 LEVER = 10
+#: Internal mode: constant tension (``winch.tensioning``), the motor holding the setpoint.
+TENSION = 11
 MODE_NAMES = {HOLD: 'hold', LOWER: 'lower', HOIST: 'hoist', RELEASE: 'release',
-              ARM_ON_LOAD: 'arm_on_load', LEVER: 'lever'}
+              ARM_ON_LOAD: 'arm_on_load', LEVER: 'lever', TENSION: 'tension'}
 #: Shortest wire the winch hoists to [m].
 MIN_PAYOUT = 0.3
 #: Smallest step [s] the drum asks for while it slips (Winch.stable_step).
@@ -138,6 +140,12 @@ class Winch:
         self.motor_speed = cfg.motor_speed if cfg.motor_speed is not None else cfg.hoist_speed
         self.faults = DrumFaults()
         self.loads = DrumLoads()
+        setpoint = cfg.tension_setpoint
+        self.tension_setpoint = setpoint if setpoint is not None else 0.2 * self.working_load
+        # The shock absorber in series with the wire: its stroke x lets out wire (module doc).
+        self.absorber = cfg.shock_absorber
+        self.absorber_x = 0.0
+        self.absorber_rate = 0.0
 
     # -- commands ----------------------------------------------------------------------
     def command(self, mode: int, speed: float | None = None) -> None:
@@ -155,6 +163,26 @@ class Winch:
         self.mode = mode
         self.lever = 0.0
         self.target = {HOLD: 0.0, LOWER: float(speed), HOIST: -float(speed)}[mode]
+
+    def hold_tension(self) -> None:
+        """Run at constant tension: the motor pulls tension_setpoint, the brake is off."""
+        self.mode = TENSION
+        self.lever = 0.0
+        self.target = 0.0
+
+    @property
+    def wire_payout(self) -> float:
+        """Return the wire's unstretched length [m]: the drum's payout plus the absorber's."""
+        return self.payout + self.absorber_x
+
+    def settle_absorber(self, load: float) -> None:
+        """Start the absorber at its static stroke under ``load`` [N], the wire unchanged."""
+        k = self.absorber.stiffness
+        if k is None or load <= 0:
+            return
+        x = min(self.absorber.travel, load / k, max(0.0, self.payout - self.min_payout))
+        self.absorber_x = x
+        self.payout -= x
 
     def set_lever(self, lever: float) -> None:
         """Put the brake lever in a trainee's hand: 0 applied .. 1 fully lifted."""
@@ -205,7 +233,7 @@ class Winch:
         the boat is taken to keep that rate over the step. The payout grows by the trapezoid
         (v_start + v_end) dt / 2 exactly, the speed the step's Inputs carry.
         """
-        v0, l0 = self.speed, self.payout
+        v0, l0 = self.speed, self.payout + self.absorber_x
         m_h = self.drum_mass / dt
         wire, slope = 0.0, 0.0
         if hooked:
@@ -228,6 +256,14 @@ class Winch:
             slipping = abs(v1 - vt) > 1e-9
             if v1 > 0.0:                  # the motor cannot hold the load: the brake sets in
                 v1, brake = self._coulomb(a, b + motor, self.capacity)
+        elif self.mode == TENSION and self.faults.motor:
+            # m_d v' = T - T_set - G(v): the drum pays out above the setpoint, hauls in below,
+            # hauling no faster than the motor's top speed.
+            motor = -min(self.motor_pull, self.tension_setpoint)
+            v1 = (b + motor) / a
+            if v1 < -self.motor_speed:
+                v1 = -self.motor_speed
+                motor = max(-self.motor_pull, a * v1 - b)
         elif self.mode == LOWER:
             vt = self._ramp(v0, self.target, dt)
             cap = self.capacity
@@ -243,10 +279,58 @@ class Winch:
             v1 = 0.0
         mean = 0.5 * (v0 + v1)
         self.speed = v1
-        self.payout = max(self.min_payout, l0 + mean * dt)
+        self.payout = max(self.min_payout, self.payout + mean * dt)
         gov = g0 + g1 * (v1 - v0) if g0 > 0 else 0.0
         self.loads = DrumLoads(wire + slope * (v0 - v1), brake, gov, motor, slipping)
-        return mean
+        self.absorber_rate = self._absorb(dt, length + dt * rate, rate, self.payout, mean) \
+            if hooked and self.absorber.stiffness is not None else 0.0
+        return mean + self.absorber_rate
+
+    def _absorb(self, dt: float, length: float, rate: float, l0: float, l0_rate: float) -> float:
+        """
+        Move the absorber over dt; return its stroke rate [m/s] (the wire paid out by it).
+
+        length, rate: tip to hook at the step's end and its rate; l0, l0_rate: the drum's
+        payout at the step's end and its mean speed (the absorber's stroke comes on top).
+
+        The massless spring and damper carry the wire's tension: k x1 + c (x1 - x0) / dt =
+        T(l0 + x1, l0' + (x1 - x0) / dt), implicit in the stroke x1, solved on [0, travel]
+        by bracketed secant steps (the residual rises with x1; the wire law has a kink where
+        it goes slack, so a single linearization would overshoot). A spring bottomed out at
+        its travel is solid.
+        """
+        k, c, travel = self.absorber.stiffness, self.absorber.damping, self.absorber.travel
+        x0 = self.absorber_x
+
+        def residual(x: float) -> float:
+            xr = (x - x0) / dt
+            return k * x + c * xr - self.tension(length, rate, l0 + x, l0_rate + xr)
+        lo, hi = 0.0, travel
+        f_lo, f_hi = residual(lo), residual(hi)
+        if f_lo >= 0.0:
+            x1 = 0.0
+        elif f_hi <= 0.0:
+            x1 = travel
+        else:
+            x1 = lo
+            side = 0
+            for _ in range(60):             # Illinois regula falsi: a few steps at most
+                x1 = (lo * f_hi - hi * f_lo) / (f_hi - f_lo)
+                f = residual(x1)
+                if abs(f) <= 1e-6 * k * travel or hi - lo < 1e-12:
+                    break
+                if f < 0.0:
+                    lo, f_lo = x1, f
+                    if side == -1:
+                        f_hi *= 0.5
+                    side = -1
+                else:
+                    hi, f_hi = x1, f
+                    if side == 1:
+                        f_lo *= 0.5
+                    side = 1
+        self.absorber_x = x1
+        return (x1 - x0) / dt
 
     @staticmethod
     def _coulomb(a: float, b: float, cap: float) -> tuple[float, float]:
@@ -276,4 +360,4 @@ class Winch:
 
 __all__ = ['Winch', 'DrumLoads', 'DrumFaults', 'CommandError', 'speed_error', 'lever_error',
            'HOLD', 'LOWER', 'HOIST',
-           'RELEASE', 'ARM_ON_LOAD', 'LEVER', 'MODE_NAMES']
+           'RELEASE', 'ARM_ON_LOAD', 'LEVER', 'TENSION', 'MODE_NAMES']
