@@ -10,3 +10,7 @@ string hook_state                # "locked", "armed" (interlock reads waterborne
 bool interlock_waterborne        # what the hydrostatic interlock reads (buoyancy fraction >= winch.waterborne_fraction)
 bool override_armed              # the on-load override is armed (/winch/arm_on_load)
 bool safety_pin                  # the release handle's safety pin is still in
+float64 peak_tension             # [N] largest tension while hooked, so far (snatch loads)
+float64 peak_over_weight         # [-] peak_tension over the boat's weight
+uint32 slack_taut_events         # times the hooked fall went from slack to taut
+float64 absorber_stroke          # [m] shock absorber's stroke (winch.shock_absorber; 0 without)

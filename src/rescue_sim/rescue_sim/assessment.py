@@ -82,6 +82,8 @@ class Sample:
     hooked: bool
     winch_mode: str
     brake_lever: float
+    peak_tension: float = 0.0    # [N] the core's peak over every step so far (snatch loads)
+    slack_taut: int = 0          # slack-to-taut events of the hooked fall so far
 
     @classmethod
     def from_output(cls, out) -> 'Sample':
@@ -89,7 +91,8 @@ class Sample:
         a = out.boat_accel
         return cls(out.time, out.phase, out.payout_speed, out.keel_clearance,
                    float(out.boat_velocity[2]), math.sqrt(a[0] ** 2 + a[1] ** 2 + a[2] ** 2),
-                   out.tension, out.clearance, out.hooked, out.winch_mode, out.brake_lever)
+                   out.tension, out.clearance, out.hooked, out.winch_mode, out.brake_lever,
+                   out.peak_tension, out.slack_taut_events)
 
 
 @dataclass
@@ -129,6 +132,7 @@ class Assessor:
         self.max_accel = 0.0
         self.min_clear = math.inf
         self.peak_tension = 0.0
+        self.slack_taut = 0
         self.waterborne_at: float | None = None
         self.released_at: float | None = None
         self.released_afloat: bool | None = None
@@ -149,6 +153,8 @@ class Assessor:
         self.min_clear = min(self.min_clear, s.clearance)
         if s.hooked:
             self.peak_tension = max(self.peak_tension, s.tension)
+        self.peak_tension = max(self.peak_tension, s.peak_tension)
+        self.slack_taut = max(self.slack_taut, s.slack_taut)
         if s.phase == 'waterborne' and self.waterborne_at is None:
             self.waterborne_at = s.time
         if prev is not None:
@@ -286,7 +292,8 @@ class Assessor:
         lim = 2.0 if cfg.limit is None else cfg.limit
         v = self.peak_tension / self.lim.weight_n
         return (v, lim, '-', "a centre's choice (LSA dynamic winch test: 1.1 x)", v <= lim,
-                f'peak {self.peak_tension / 1e3:.1f} kN')
+                f'peak {self.peak_tension / 1e3:.1f} kN, {self.slack_taut} slack-taut '
+                'events')
 
     def _drive_away(self, cfg):
         lim = 60.0 if cfg.limit is None else cfg.limit
@@ -366,7 +373,8 @@ def assess_bag(path, scenario=None) -> dict:
                          tw.twist.linear.z, acc_n, sl.tension,
                          st.clearance if st.clearance >= 0 else math.inf, sl.hooked,
                          ws.mode if ws is not None else 'hold',
-                         ws.brake_lever if ws is not None else 0.0))
+                         ws.brake_lever if ws is not None else 0.0,
+                         getattr(sl, 'peak_tension', 0.0), getattr(sl, 'slack_taut_events', 0)))
         elif '/boat/accel' in m:
             acc = m['/boat/accel'].accel.linear
             a.add_accel(math.sqrt(acc.x ** 2 + acc.y ** 2 + acc.z ** 2))

@@ -117,7 +117,7 @@ def waterborne_start(sc, sysm: LaunchSystem) -> tuple[np.ndarray, np.ndarray, fl
     taut = float(tip[2] - hook[2])
     if taut < 0.05:
         raise ScenarioError('initial.mode', sc.initial.mode,
-                            f'the afloat boat\'s hook is {-taut:.2f} m above the boom tip: no '
+                            f"the afloat boat's hook is {-taut:.2f} m above the boom tip: no "
                             'wire to hook on with (raise the davit)')
     q, u = _with_ship(sysm, ship, r_g, quat, nodes)
     return q, u, taut + sc.initial.slack

@@ -27,6 +27,8 @@ from .winch import ARM_ON_LOAD, CommandError, HOIST, HOLD, LEVER, LOWER, RELEASE
 
 #: A tensioned fall counts as taken up at this fraction of the setpoint.
 TAKEN_UP = 0.5
+#: Slowest hoisting speed of the recovery's approach to the stow [m/s].
+STOW_CREEP = 0.02
 
 
 class LaunchControl:
@@ -107,9 +109,13 @@ class LaunchControl:
             self.stage = 'lift'
         if self.stage == 'lift':
             if self.winch.mode != HOIST:
-                self.winch.command(HOIST, w.hoist_speed)
                 self.faults.log(t, 'action', '', f'recovery: hoisting from {t:.2f} s')
-            if self.winch.payout <= w.stow_payout:
+            # Slow down to stop at the stow: v <= sqrt(2 a d) over the distance d left (the
+            # brake set at full speed would arrest the boat on a short, stiff wire).
+            left = self.winch.payout - w.stow_payout
+            speed = min(w.hoist_speed, math.sqrt(2.0 * w.acceleration * max(left, 0.0)))
+            self.winch.command(HOIST, max(speed, STOW_CREEP))
+            if left <= STOW_CREEP * 0.05:
                 self.winch.command(HOLD)
                 self.stage = 'stowed'
                 self.faults.log(t, 'action', '', f'recovery: stowed at {t:.2f} s, peak '

@@ -28,7 +28,7 @@ from .rotations import euler_from_matrix, quat_from_euler, quat_to_matrix
 from .schemes import create_schemes, stable_step
 from .sea import Sea
 from .sling import axial_tension
-from .winch import ARM_ON_LOAD, HOIST, HOLD, LOWER, MODE_NAMES, RELEASE, Winch
+from .winch import ARM_ON_LOAD, HOIST, HOLD, LOWER, MODE_NAMES, RELEASE, TENSION, Winch
 
 LOG = logging.getLogger(__name__)
 
@@ -92,6 +92,11 @@ class Output:
     max_contact_force: float
     min_clearance: float
     message: str = ''
+    peak_tension: float = 0.0         # [N] largest wire tension while hooked, so far
+    peak_over_weight: float = 0.0     # peak_tension / the boat's weight
+    slack_taut_events: int = 0        # times the hooked fall went from slack to taut
+    absorber_stroke: float = 0.0      # [m] shock absorber's stroke (0 without one)
+    tension_setpoint: float = 0.0     # [N] constant-tension winch's setpoint, 0 = off
 
 
 def _ship_quaternion(ship) -> np.ndarray:
@@ -292,7 +297,7 @@ class Simulation:
                 scheme.reset()
                 self._active = scheme
             base = self.dt_contact if fine else scheme.step_size
-            if self.winch.loads.slipping:         # the drum bounces against the boat
+            if self.winch.drum_free:              # the drum bounces against the boat
                 base = min(base, self.winch.stable_step(
                     self.system.sling.stiffness(self.winch.wire_payout), self.system.mass))
             remaining = t_end - s.t
@@ -470,7 +475,10 @@ class Simulation:
             buoyancy=ev.hydro.buoyancy, keel_clearance=ev.hydro.keel_clearance,
             clearance=self._clearance_of(self._gap), contacts=self.tracker.count,
             max_contact_force=self.tracker.max_force, min_clearance=s.min_clearance,
-            message=s.fault)
+            message=s.fault, peak_tension=self.control.peak_tension,
+            peak_over_weight=self.control.peak_tension / self.control.weight,
+            slack_taut_events=self.control.slack_taut, absorber_stroke=w.absorber_x,
+            tension_setpoint=w.tension_setpoint if w.mode == TENSION else 0.0)
 
     def take_events(self) -> list[ContactEvent]:
         """Return and clear the contact events since the last call."""

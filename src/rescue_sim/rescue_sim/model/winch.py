@@ -171,6 +171,11 @@ class Winch:
         self.target = 0.0
 
     @property
+    def drum_free(self) -> bool:
+        """Return True while the drum runs free against the wire (slipping, or tensioning)."""
+        return self.loads.slipping or (self.mode == TENSION and self.faults.motor)
+
+    @property
     def wire_payout(self) -> float:
         """Return the wire's unstretched length [m]: the drum's payout plus the absorber's."""
         return self.payout + self.absorber_x
