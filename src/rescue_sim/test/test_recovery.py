@@ -1,4 +1,5 @@
-"""Recovery in waves: the waterborne start, snatch loads, constant tension, the SS4 recovery.
+"""
+Recovery in waves: the waterborne start, snatch loads, constant tension, the SS4 recovery.
 
 Closed forms: hydrostatic rest (buoyancy = m g); a mass falling s onto an undamped spring k
 under gravity, m g (s + x) = k x^2 / 2, so F_peak = m g + sqrt((m g)^2 + 2 k m g s), with
