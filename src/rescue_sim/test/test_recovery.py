@@ -8,6 +8,7 @@ k the wire EA / l0 alone or in series with the absorber's spring.
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -124,3 +125,56 @@ def test_recovery_in_sea_state_4_with_and_without_tensioning():
           f'{peaks["constant_tension"]:.3f}')
     assert peaks['constant_tension'] < peaks['off']
     assert peaks['constant_tension'] < 1.5
+
+
+def _released_afloat(**winch):
+    base = load_scenario(default_scenario_path())
+    sc = with_overrides(base, {'sea': {'spectrum': 'calm'},
+                               'boat': {'propulsion': {'autopilot': False}},
+                               'winch': winch})
+    sim = Simulation(sc)
+    while sim.phase != 'released' and sim.time < 60.0:
+        sim.advance(0.1)
+    assert sim.phase == 'released'
+    return sim
+
+
+def test_hook_on_is_refused_out_of_reach_with_the_distance_then_recovers_to_the_stow():
+    from rescue_sim.model.winch import HOIST, HOLD, LOWER, RECOVER
+    sim = _released_afloat()
+    assert sim.command(RECOVER, 0.0, True)[1].startswith('refused: the hook is not on')
+    sim.command(LOWER, 1.0)                       # pay out 3 m of empty fall: out of reach
+    sim.advance(4.0)
+    sim.command(HOLD)
+    sim.advance(0.5)
+    ok, why = sim.hook_on()
+    assert not ok and re.search(r'the hook is \d+\.\d\d m from the boat', why) \
+        and 'winch.hook_reach 1.00 m' in why
+    sim.command(HOIST, 0.8)                       # haul the empty fall back up a little
+    sim.advance(3.6)
+    sim.command(HOLD)
+    sim.advance(0.5)
+    ok, why = sim.hook_on()
+    assert ok, why
+    o = sim.output()
+    assert o.hooked and o.phase == 'waterborne_hooked'
+    assert sim.command(RECOVER, 0.0, True)[0]
+    while sim.phase != 'stowed' and sim.time < 150.0:
+        o = sim.advance(0.5)
+    assert o.phase == 'stowed' and o.payout == pytest.approx(sim.sc.winch.stow_payout, abs=0.01)
+    assert o.keel_clearance > 3.0
+    details = [e.detail for e in sim.take_instructor_events()]
+    assert any('hook on: refused' in d for d in details)
+    assert any(d.startswith('hooked on at') for d in details)
+
+
+def test_headless_hook_on_at_connects_the_released_boat_once():
+    from rescue_sim.model.winch import HOLD, LOWER
+    sim = _released_afloat(hook_on_at=25.0, mode='autopilot')
+    sim.command(LOWER, 0.3)                       # some slack on the empty fall first
+    sim.advance(1.0)
+    sim.command(HOLD)
+    sim.advance(30.0 - sim.time)
+    o = sim.output()
+    assert o.hooked and o.hook_state == 'armed' and o.phase == 'waterborne_hooked'
+    assert sum('hooked on at 25.00 s' in e.detail for e in sim.take_instructor_events()) == 1

@@ -23,7 +23,8 @@ from .faults import check_fault, FaultBook, FaultError
 from .painter import Painter
 from .propulsion import Propulsion
 from .release_gear import ReleaseGear
-from .winch import ARM_ON_LOAD, CommandError, HOIST, HOLD, LEVER, LOWER, RELEASE, Winch
+from .winch import (ARM_ON_LOAD, CommandError, HOIST, HOLD, LEVER, LOWER, RECOVER, RELEASE,
+                    speed_error, Winch)
 
 #: A tensioned fall counts as taken up at this fraction of the setpoint.
 TAKEN_UP = 0.5
@@ -70,6 +71,12 @@ class LaunchControl:
         # Recovery: the stage of winch.mode recover (wait, crest, lift, stowed) and the fall.
         self.recovery = scenario.initial.mode == 'waterborne'
         self.stage = 'wait'
+        w = scenario.winch
+        # The recovery sequence: headless from winch.start_delay (winch.mode recover), live
+        # from a RECOVER command; None = not running.
+        self.recover_from: float | None = w.start_delay if w.mode == 'recover' else None
+        self.recover_speed = w.hoist_speed
+        self.lift_on_crest = w.lift_on_crest
         self.peak_tension = 0.0
         self.slack_taut = 0                # slack-to-taut events of the hooked fall
         self._slack = True
@@ -83,9 +90,9 @@ class LaunchControl:
         self._t = t
         opened = self._apply_faults(t)
         w = self.sc.winch
-        if w.mode == 'recover' and not self.gear.released:
+        if self.recover_from is not None and not self.gear.released:
             self._recover(t)
-        if w.mode == 'autopilot' and not self.gear.released:
+        if w.mode == 'autopilot' and not self.gear.released and not self.recovery:
             if not self.lowering_started and t >= w.start_delay:
                 self.winch.command(LOWER, self.sc.lowering_speed())
                 self.lowering_started = True
@@ -99,12 +106,12 @@ class LaunchControl:
     def _recover(self, t: float) -> None:
         """Step the recovery of winch.mode recover (module doc)."""
         w = self.sc.winch
-        if self.stage == 'wait' and t >= w.start_delay:
+        if self.stage == 'wait' and t >= self.recover_from:
             taken_up = self.winch.mode != LEVER and (
                 w.tensioning == 'off'
                 or self.tension >= TAKEN_UP * self.winch.tension_setpoint)
             if taken_up:
-                self.stage = 'crest' if w.lift_on_crest else 'lift'
+                self.stage = 'crest' if self.lift_on_crest else 'lift'
         if self.stage == 'crest' and self.heave_rate > 0.0:
             self.stage = 'lift'
         if self.stage == 'lift':
@@ -113,7 +120,7 @@ class LaunchControl:
             # Slow down to stop at the stow: v <= sqrt(2 a d) over the distance d left (the
             # brake set at full speed would arrest the boat on a short, stiff wire).
             left = self.winch.payout - w.stow_payout
-            speed = min(w.hoist_speed, math.sqrt(2.0 * w.acceleration * max(left, 0.0)))
+            speed = min(self.recover_speed, math.sqrt(2.0 * w.acceleration * max(left, 0.0)))
             self.winch.command(HOIST, max(speed, STOW_CREEP))
             if left <= STOW_CREEP * 0.05:
                 self.winch.command(HOLD)
@@ -226,25 +233,72 @@ class LaunchControl:
             self.engine.autopilot(yaw, ship_yaw)
 
     # -- commands ----------------------------------------------------------------------
-    def command(self, mode: int, speed: float | None = None,
-                t: float = 0.0) -> tuple[bool, str, bool]:
+    def start_recovery(self, t: float, speed: float | None,
+                       lift_on_crest: bool) -> tuple[bool, str]:
+        """Start the recovery sequence now (a RECOVER command); return (accepted, why)."""
+        if self.gear.released:
+            return False, 'refused: the hook is not on (hook on first: /winch/hook_on)'
+        if speed is None or speed == 0.0:
+            speed = self.sc.winch.hoist_speed
+        why = speed_error(speed, self.sc.winch.max_speed)
+        if why:
+            return False, why
+        if speed > self.winch.motor_speed + 1e-12:
+            return False, (f'speed: {speed} m/s exceeds the hoist motor speed '
+                           f'{self.winch.motor_speed} m/s (winch.motor_speed)')
+        self.recovery = True
+        self.recover_from, self.recover_speed = t, float(speed)
+        self.lift_on_crest = bool(lift_on_crest)
+        self.stage = 'wait'
+        self.faults.log(t, 'action', '', f'recovery started at {t:.2f} s (hoist {speed:.2f} m/s'
+                        f'{", lift on a crest" if lift_on_crest else ""})')
+        return True, f'recovery at {speed:.2f} m/s'
+
+    def hook_on(self, t: float, gap: float, short: float) -> tuple[bool, str]:
         """
-        Apply a WinchCommand (HOLD, LOWER, HOIST, RELEASE, ARM_ON_LOAD).
+        Connect the hook, dangling ``gap`` [m] from the boat's hook point; return (on, why).
+
+        ``short`` [m]: how much the wire lacks to reach the boat's hook point (<= 0: enough).
+        """
+        reach = self.sc.winch.hook_reach
+        if not self.gear.released:
+            return False, 'refused: the hook is already on'
+        if short > 0.0:
+            return False, (f"refused: the wire is {short:.2f} m short of the boat's hook "
+                           'point; pay out more')
+        if gap > reach:
+            return False, (f"refused: the hook is {gap:.2f} m from the boat's hook point, "
+                           f'beyond winch.hook_reach {reach:.2f} m')
+        self.gear.hook_on()
+        self.recovery = True
+        self.stage = 'wait'
+        self.recover_from = None if self.sc.winch.mode != 'recover' else t
+        self._slack = True
+        self.faults.log(t, 'action', '', f'hooked on at {t:.2f} s ({gap:.2f} m reach)')
+        return True, f'hooked on at {t:.2f} s'
+
+    def command(self, mode: int, speed: float | None = None, t: float = 0.0,
+                lift_on_crest: bool | None = None) -> tuple[bool, str, bool]:
+        """
+        Apply a WinchCommand (HOLD, LOWER, HOIST, RELEASE, ARM_ON_LOAD, RECOVER).
 
         Return (accepted, reason, released): released is True when the hook opened.
         """
         if mode == RELEASE:
             done, why = self._release(t)
             return done, why, done
+        if mode == RECOVER:
+            return (*self.start_recovery(t, speed, self.sc.winch.lift_on_crest
+                                         if lift_on_crest is None else lift_on_crest), False)
         if mode == ARM_ON_LOAD:
             done, why = self.gear.arm_on_load()
             if done:
                 self.faults.log(t, 'action', '', f'on-load override armed at {t:.2f} s')
             return done, why, False
-        if self.gear.released and mode == LOWER:
-            return False, 'refused: hook released', False
         try:
             self.winch.command(mode, speed)
+            if self.stage != 'stowed':
+                self.recover_from = None      # the operator takes the winch back
         except CommandError as exc:
             return False, str(exc), False
         self.lowering_started = True
@@ -257,6 +311,7 @@ class LaunchControl:
             self.winch.set_lever(lever)
         except CommandError as exc:
             return False, str(exc)
+        self.recover_from = None              # the trainee's lever ends an automatic recovery
         self.lowering_started = True
         return True, f'brake lever at {lever:.2f}'
 

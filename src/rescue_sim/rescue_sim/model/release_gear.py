@@ -77,6 +77,12 @@ class ReleaseGear:
         self.released = True
         return True, 'hook released' + ('' if self.afloat else ' on load')
 
+    def hook_on(self) -> None:
+        """Connect the hook again (recovery): locked, pin in, override off."""
+        self.released = False
+        self.pin_in = True
+        self.override = False
+
     def open_on_load(self) -> None:
         """Open the hook whatever the handle (a premature release)."""
         self.released = True

@@ -258,6 +258,11 @@ class WinchConfig:
     stow_payout: float = _p(1.0, 'recover: wire paid out at the stowed position [m]',
                             lo=0.3, hi=100.0)
     shock_absorber: ShockAbsorberConfig = field(default_factory=ShockAbsorberConfig)
+    hook_on_at: Optional[float] = _p(None, 'headless: the crew hooks on at this time [s] '
+                                     '(a released boat; refused when out of reach); null = '
+                                     'never', lo=0.0, hi=1.0e5)
+    hook_reach: float = _p(1.0, 'how far the crew reaches for the dangling hook [m]', lo=0.0,
+                           hi=10.0)
     speed: Optional[float] = _p(None, 'lowering speed [m/s]; null = LSA Code minimum '
                                 '0.4 + 0.02 H (H = davit head above water)', lo=0.0,
                                 hi=5.0, lo_open=True)

@@ -170,6 +170,7 @@ class Simulation:
         self._reset_schemes()
         self._active = None
         self.s = _State()
+        self._hook_on_due = sc.winch.hook_on_at
         start = waterborne_start if sc.initial.mode == 'waterborne' else hanging_start
         self.s.q, self.s.u, payout = start(self.sc, self.system)
         self.control = LaunchControl(sc, payout, self.system.mass * self.system.g,
@@ -303,6 +304,9 @@ class Simulation:
             remaining = t_end - s.t
             n = max(1, math.ceil(remaining / base - 1e-9))
             dt = remaining / n
+            if self._hook_on_due is not None and s.t >= self._hook_on_due - 1e-9:
+                self._hook_on_due = None          # winch.hook_on_at: the crew tries once
+                self.hook_on()
             if self.control.before_step(s.t):
                 self._reset_schemes()
             if self.hook.released and self.sc.boat.propulsion.autopilot:
@@ -384,18 +388,46 @@ class Simulation:
         """Return the launch controller's release gear (hook, interlock, override)."""
         return self.control.gear
 
-    def command(self, mode: int, speed: float | None = None) -> tuple[bool, str]:
+    def command(self, mode: int, speed: float | None = None,
+                lift_on_crest: bool | None = None) -> tuple[bool, str]:
         """
-        Apply a WinchCommand (HOLD, LOWER, HOIST, RELEASE, ARM_ON_LOAD).
+        Apply a WinchCommand (HOLD, LOWER, HOIST, RELEASE, ARM_ON_LOAD, RECOVER).
 
         Return (accepted, reason).
         """
         if self.s.fault:
             return False, f'refused: simulation in fault ({self.s.fault})'
-        accepted, why, released = self.control.command(mode, speed, self.s.t)
+        accepted, why, released = self.control.command(mode, speed, self.s.t, lift_on_crest)
         if released:
             self._reset_schemes()
         return accepted, why
+
+    def hook_on(self) -> tuple[bool, str]:
+        """
+        Connect the hook to a released boat when it dangles within winch.hook_reach of it.
+
+        The hook hangs the wire's unstretched length below the boom tip; the crew reaches for
+        it from the boat's hook point. Return (hooked, reason with the distance).
+        """
+        if self.s.fault:
+            return False, f'refused: simulation in fault ({self.s.fault})'
+        ev, sysm = self.last, self.system
+        tip = ev.boom_x[-1]
+        r_g, quat = self.s.q[0:3], self.s.q[3:7]
+        point = r_g + quat_to_matrix(quat) @ sysm.hook_b
+        dangling = tip - np.array([0.0, 0.0, self.winch.wire_payout])
+        gap = float(np.linalg.norm(dangling - point))
+        short = float(np.linalg.norm(point - tip)) - self.winch.wire_payout
+        ok, why = self.control.hook_on(self.s.t, gap, short)
+        if ok:
+            self._reset_schemes()
+            ev = self.last = sysm.evaluate(self.s.t, self.s.q, self.s.u, self._inputs(self.s.t))
+            self._wire = (ev.wire_length, ev.wire_rate)
+            self.s.phase = self.control.update(self.s.t, ev.buoyancy, ev.keel_clearance,
+                                               ev.tension, float(self.s.u[2]))
+        else:
+            self.control.faults.log(self.s.t, 'refused', '', f'hook on: {why}')
+        return ok, why
 
     def brake_lever(self, lever: float) -> tuple[bool, str]:
         """Put the winch's brake lever at ``lever`` (0 applied .. 1 lifted)."""

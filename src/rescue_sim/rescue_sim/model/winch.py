@@ -35,13 +35,14 @@ import math
 from typing import Callable
 
 #: WinchCommand modes (rescue_msgs/WinchCommand).
-HOLD, LOWER, HOIST, RELEASE, ARM_ON_LOAD = 0, 1, 2, 3, 4
+HOLD, LOWER, HOIST, RELEASE, ARM_ON_LOAD, RECOVER = 0, 1, 2, 3, 4, 5
 #: Internal mode: the brake lever in a trainee's hand (/winch/brake).
 LEVER = 10
 #: Internal mode: constant tension (``winch.tensioning``), the motor holding the setpoint.
 TENSION = 11
 MODE_NAMES = {HOLD: 'hold', LOWER: 'lower', HOIST: 'hoist', RELEASE: 'release',
-              ARM_ON_LOAD: 'arm_on_load', LEVER: 'lever', TENSION: 'tension'}
+              ARM_ON_LOAD: 'arm_on_load', RECOVER: 'recover', LEVER: 'lever',
+              TENSION: 'tension'}
 #: Shortest wire the winch hoists to [m].
 MIN_PAYOUT = 0.3
 #: Smallest step [s] the drum asks for while it slips (Winch.stable_step).
@@ -269,6 +270,8 @@ class Winch:
             if v1 < -self.motor_speed:
                 v1 = -self.motor_speed
                 motor = max(-self.motor_pull, a * v1 - b)
+        elif self.mode == LOWER and not hooked:
+            v1 = self._ramp(v0, self.target, dt)     # the hook block overhauls the empty fall
         elif self.mode == LOWER:
             vt = self._ramp(v0, self.target, dt)
             cap = self.capacity
@@ -365,4 +368,4 @@ class Winch:
 
 __all__ = ['Winch', 'DrumLoads', 'DrumFaults', 'CommandError', 'speed_error', 'lever_error',
            'HOLD', 'LOWER', 'HOIST',
-           'RELEASE', 'ARM_ON_LOAD', 'LEVER', 'TENSION', 'MODE_NAMES']
+           'RELEASE', 'ARM_ON_LOAD', 'RECOVER', 'LEVER', 'TENSION', 'MODE_NAMES']
