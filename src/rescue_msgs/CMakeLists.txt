@@ -22,6 +22,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "srv/SetSeaState.srv"
   "srv/InjectFault.srv"
   "action/LowerBoat.action"
+  "action/RecoverBoat.action"
   DEPENDENCIES std_msgs geometry_msgs action_msgs
 )
 

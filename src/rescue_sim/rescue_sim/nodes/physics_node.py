@@ -8,8 +8,9 @@ ship, boom_tip, boat) and /markers. Subscribes /winch/command, /winch/brake
 (std_msgs/Float64: the trainee's brake lever, 0 applied .. 1 lifted), /boat/helm
 (rescue_msgs/BoatHelm, boat frame) and /sea_state.
 Services ~/reset (std_srvs/Trigger), ~/pause (std_srvs/SetBool),
-/instructor/inject_fault (rescue_msgs/InjectFault), /instructor/clear_faults and
-/painter/release (std_srvs/Trigger); /painter/state (rescue_msgs/PainterState). A refused
+/instructor/inject_fault (rescue_msgs/InjectFault), /instructor/clear_faults,
+/painter/release and /winch/hook_on (std_srvs/Trigger: connect the hook to a released boat
+within winch.hook_reach, here because it needs the geometry); /painter/state (rescue_msgs/PainterState). A refused
 input is logged and put on /instructor/events; the simulation keeps stepping. The timer runs
 on the steady clock; messages are stamped with simulation time, which /clock publishes.
 /diagnostics once a second (wall clock): real-time factor, step cost p50/p99, overruns,
@@ -104,6 +105,7 @@ class PhysicsNode(Node):
         self.create_service(InjectFault, '/instructor/inject_fault', self.on_inject_fault)
         self.create_service(Trigger, '/instructor/clear_faults', self.on_clear_faults)
         self.create_service(Trigger, '/painter/release', self.on_painter_release)
+        self.create_service(Trigger, '/winch/hook_on', self.on_hook_on)
         self.create_service(Trigger, '~/reset', self.on_reset)
         self.create_service(SetBool, '~/pause', self.on_pause)
         self.add_on_set_parameters_callback(self.on_parameters)
@@ -261,11 +263,12 @@ class PhysicsNode(Node):
     # -- inputs ------------------------------------------------------------------------
     def on_winch_command(self, msg: WinchCommand) -> None:
         if msg.mode not in (WinchCommand.HOLD, WinchCommand.LOWER, WinchCommand.HOIST,
-                            WinchCommand.RELEASE, WinchCommand.ARM_ON_LOAD):
+                            WinchCommand.RELEASE, WinchCommand.ARM_ON_LOAD,
+                            WinchCommand.RECOVER):
             self.get_logger().warning(f'winch command refused: mode: unknown mode {msg.mode}')
             return
         speed = float(msg.speed)
-        key = (int(msg.mode), speed)
+        key = (int(msg.mode), speed, bool(msg.lift_on_crest))
         if self.sim.control.lever_mode and self._lever_since is not None:
             sent = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
             if sent < self._lever_since:
@@ -273,7 +276,8 @@ class PhysicsNode(Node):
         if key == self._last_command and msg.mode not in (WinchCommand.RELEASE,
                                                           WinchCommand.ARM_ON_LOAD):
             return                     # the winch node repeats its setpoint
-        ok, why = self.sim.command(int(msg.mode), speed if msg.mode in (1, 2) else None)
+        ok, why = self.sim.command(int(msg.mode), speed if msg.mode in (1, 2, 5) else None,
+                                   bool(msg.lift_on_crest) if msg.mode == 5 else None)
         if key != self._last_command:
             if ok:
                 self.get_logger().info(f'winch command: {why}')
@@ -338,6 +342,17 @@ class PhysicsNode(Node):
     def on_painter_release(self, request, response):
         ok, why = self.sim.release_painter()
         response.success, response.message = ok, why
+        self.publish_events()
+        return response
+
+    def on_hook_on(self, request, response):
+        ok, why = self.sim.hook_on()
+        response.success, response.message = ok, why
+        if ok:
+            self.get_logger().info(f'hook_on: {why}')
+            self._last_command = None      # the next winch command is a new one
+        else:
+            self.get_logger().warning(f'hook_on refused: {why}')
         self.publish_events()
         return response
 

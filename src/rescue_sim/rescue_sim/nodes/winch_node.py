@@ -8,6 +8,10 @@
   deliberate actions of an on-load release (refused unless ``winch.on_load_release``);
 - /winch/brake (std_msgs/Float64): a trainee on the brake lever; the node stops repeating its
   setpoint until the next command (the physics node reads the lever itself);
+- /recover_boat (rescue_msgs/action/RecoverBoat): recover a hooked-on boat (the core runs
+  take-up, lift-off on a crest when asked, hoist to winch.stow_payout, hold; the action
+  follows the phases to ``stowed`` and reports the peak tension); /winch/hook_on is served
+  by the physics node (it needs the geometry);
 - /lower_boat (rescue_msgs/action/LowerBoat): autopilot scripts; lowers to the water and
   optionally releases, with feedback and cancel. A goal whose speed is NaN, infinite,
   negative or over winch.max_speed is rejected (the log names the field; exactly 0 means the
@@ -29,7 +33,7 @@ from rclpy.clock import Clock, ClockType
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.task import Future
-from rescue_msgs.action import LowerBoat
+from rescue_msgs.action import LowerBoat, RecoverBoat
 from rescue_msgs.msg import ContactEvent, SimStatus, SlingState, WinchCommand
 from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
@@ -82,6 +86,10 @@ class WinchNode(Node):
                                    goal_callback=self.on_goal, cancel_callback=self.on_cancel,
                                    handle_accepted_callback=self.on_accepted,
                                    callback_group=group)
+        self.recover_action = ActionServer(
+            self, RecoverBoat, '/recover_boat', self.execute_recovery,
+            goal_callback=self.on_recover_goal, cancel_callback=self.on_cancel,
+            handle_accepted_callback=self.on_accepted, callback_group=group)
         self.active_goal = None      # the LowerBoat goal that owns the winch
         self.lock = threading.Lock()
         self.setpoint: tuple[int, float] | None = None
@@ -93,6 +101,7 @@ class WinchNode(Node):
 
     def destroy_node(self):
         self.action.destroy()
+        self.recover_action.destroy()
         return super().destroy_node()
 
     # -- state from the physics ----------------------------------------------------------
@@ -114,19 +123,19 @@ class WinchNode(Node):
     def check(self, mode: int, speed: float) -> str:
         """Return '' when the command is within limits, else the reason (naming the field)."""
         if mode not in (WinchCommand.HOLD, WinchCommand.LOWER, WinchCommand.HOIST,
-                        WinchCommand.RELEASE, WinchCommand.ARM_ON_LOAD):
+                        WinchCommand.RELEASE, WinchCommand.ARM_ON_LOAD, WinchCommand.RECOVER):
             return (f'mode: unknown mode {mode} (HOLD=0, LOWER=1, HOIST=2, RELEASE=3, '
-                    'ARM_ON_LOAD=4)')
+                    'ARM_ON_LOAD=4, RECOVER=5)')
         return speed_error(speed, self.cfg.max_speed)
 
-    def send(self, mode: int, speed: float = 0.0) -> None:
+    def send(self, mode: int, speed: float = 0.0, lift_on_crest: bool = False) -> None:
         """Make (mode, speed) the setpoint and publish it now (and every REPEAT s)."""
         with self.lock:
-            self.setpoint = (mode, float(speed))
-        self._publish(mode, speed)
+            self.setpoint = (mode, float(speed), bool(lift_on_crest))
+        self._publish(mode, speed, lift_on_crest)
 
-    def _publish(self, mode: int, speed: float) -> None:
-        msg = WinchCommand(mode=mode, speed=float(speed))
+    def _publish(self, mode: int, speed: float, lift_on_crest: bool = False) -> None:
+        msg = WinchCommand(mode=mode, speed=float(speed), lift_on_crest=bool(lift_on_crest))
         msg.header.stamp = self.get_clock().now().to_msg()
         self.cmd_pub.publish(msg)
 
@@ -141,7 +150,7 @@ class WinchNode(Node):
             sp, sling = self.setpoint, self.sling
             if sp is not None and sp[0] == WinchCommand.RELEASE and sling is not None \
                     and sling.hook_state == 'released':
-                sp = self.setpoint = (WinchCommand.HOLD, 0.0)
+                sp = self.setpoint = (WinchCommand.HOLD, 0.0, False)
         if sp is not None:
             self._publish(*sp)
 
@@ -155,7 +164,7 @@ class WinchNode(Node):
         if why:
             self.get_logger().warning(f'operator command refused: {why}')
             return
-        self.send(msg.mode, msg.speed)
+        self.send(msg.mode, msg.speed, msg.lift_on_crest)
 
     async def sleep(self, seconds: float) -> None:
         """Yield to the executor for ``seconds`` of wall time (a one-shot steady timer)."""
@@ -290,6 +299,75 @@ class WinchNode(Node):
                     break
             await self.sleep(POLL)
         result.contacts, result.max_contact_force = int(contacts), float(max_force)
+        return result
+
+
+    # -- recovery ----------------------------------------------------------------------
+    def on_recover_goal(self, goal) -> GoalResponse:
+        speed = goal.hoist_speed if goal.hoist_speed != 0.0 else self.cfg.hoist_speed
+        why = self.check(WinchCommand.RECOVER, speed)
+        if why:
+            self.get_logger().warning(f'RecoverBoat goal rejected: hoist_{why}')
+            return GoalResponse.REJECT
+        return GoalResponse.ACCEPT
+
+    async def execute_recovery(self, goal_handle):
+        """Send RECOVER (the core runs the sequence) and follow the phases to ``stowed``."""
+        goal = goal_handle.request
+        speed = goal.hoist_speed if goal.hoist_speed != 0.0 else self.cfg.hoist_speed
+        with self.lock:
+            t0 = self.status.sim_time if self.status else 0.0
+            hooked = self.sling is not None and self.sling.hooked
+        result = RecoverBoat.Result()
+        if not hooked:
+            goal_handle.abort()
+            result.success = False
+            result.message = 'the hook is not on: /winch/hook_on first'
+            return result
+        self.send(WinchCommand.RECOVER, speed, goal.lift_on_crest)
+        while rclpy.ok():
+            with self.lock:
+                status, sling = self.status, self.sling
+                preempted = self.active_goal is not goal_handle
+            if sling is not None:
+                result.peak_tension = sling.peak_tension
+                result.peak_over_weight = sling.peak_over_weight
+                result.slack_taut_events = sling.slack_taut_events
+            if preempted:
+                goal_handle.abort()
+                result.success, result.message = False, 'preempted by a newer goal'
+                break
+            if goal_handle.is_cancel_requested:
+                self.send(WinchCommand.HOLD)
+                goal_handle.canceled()
+                result.success, result.message = False, 'canceled; winch holding'
+                break
+            if status is not None:
+                goal_handle.publish_feedback(RecoverBoat.Feedback(
+                    height_above_water=status.height_above_water,
+                    tension=sling.tension if sling else 0.0, phase=status.phase))
+                result.duration = status.sim_time - t0
+                if status.phase == 'fault':
+                    goal_handle.abort()
+                    result.success, result.message = False, f'fault: {status.message}'
+                    break
+                if status.phase == 'stowed':
+                    self.send(WinchCommand.HOLD)
+                    goal_handle.succeed()
+                    result.success = True
+                    result.message = (f'boat stowed; peak tension {result.peak_over_weight:.2f}'
+                                      " x the boat's weight")
+                    break
+                if status.phase == 'released':
+                    goal_handle.abort()
+                    result.success, result.message = False, 'the hook opened'
+                    break
+                if status.sim_time - t0 > self.timeout:
+                    self.send(WinchCommand.HOLD)
+                    goal_handle.abort()
+                    result.success, result.message = False, 'timed out; winch holding'
+                    break
+            await self.sleep(POLL)
         return result
 
 
