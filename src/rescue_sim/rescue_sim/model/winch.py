@@ -25,6 +25,13 @@ with the brake lifted; a trainee's lever (:meth:`Winch.set_lever`, 0 applied .. 
 scales the brake's capacity by (1 - lever) and the boat lowers by gravity. Faults scale the
 capacity (``brake_scale``), remove the governor or the motor, or block the drum.
 
+Recovery (launch_control): TENSION (``winch.tensioning: constant_tension``) runs the drum free
+against the motor's pull T_set: m_d v' = T - T_set - G(v), hauling in no faster than the
+motor's top speed, so the fall stays at the setpoint while the boat rides the waves. A shock
+absorber (``winch.shock_absorber``) is a massless spring k and damper c in series with the
+wire: its stroke x lets out wire, k x + c x' = T(l0 + x), 0 <= x <= travel (series springs:
+a snatch meets 1 / (1 / k_w + 1 / k) instead of the wire's k_w = EA / l0).
+
 Lowering speed default: LSA Code 6.1.2, S >= 0.4 + 0.02 H m/s with H the davit head height
 above the waterline; the maximum is left to the Administration (configurable).
 """
