@@ -44,6 +44,8 @@ def limits(scenario):
     ({'cmd': 'sea', 'height': 2, 'period': 'inf'}, 'period: must be a finite number'),
     ({'cmd': 'sea', 'spectrum': 'choppy'}, 'spectrum: must be one of'),
     ({'cmd': 'pause', 'paused': 'yes'}, 'paused: must be true or false'),
+    ({'cmd': 'recover', 'speed': -1}, 'speed: must be >= 0'),
+    ({'cmd': 'recover', 'lift_on_crest': 'sometimes'}, 'lift_on_crest: must be true or false'),
     ({'cmd': 'launch_missiles'}, 'cmd: unknown command'),
 ])
 def test_a_bad_command_is_refused_naming_the_field(msg, field, limits):
@@ -80,7 +82,7 @@ def test_teleop_keys_step_and_stay_in_range(limits):
     assert helm['steering'] == pytest.approx(limits.max_steering)
     assert pad.command('k') == {'cmd': 'helm', 'throttle': 0.0, 'steering': 0.0}
     # whatever the keys did, every command they make passes the station's checks
-    for key in 'd u s + - b v 0 r o p i , j l k'.split() + [' ']:
+    for key in 'd u s + - b v 0 r o p c y i , j l k'.split() + [' ']:
         cmd = pad.command(key)
         if cmd['cmd'] not in ('info', 'help', 'quit'):
             parse(cmd, limits)

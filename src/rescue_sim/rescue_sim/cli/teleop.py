@@ -27,6 +27,7 @@ rescue_sim teleop: keys
   release  r operate the release   o arm the on-load override (step one of two)
   helm     i throttle +0.1   , throttle -0.1   j steer to port   l steer to starboard
            k stop (throttle 0, rudder amidships)   p let the painter go
+  recovery c hook on   y recover (hoist to the stow, lifting on a crest)
   other    h or ? this help   q quit
 """
 
@@ -69,6 +70,11 @@ class Teleop:
             return {'cmd': 'arm_on_load'}
         if key == 'p':
             return {'cmd': 'painter_release'}
+        if key == 'c':
+            return {'cmd': 'hook_on'}
+        if key == 'y':
+            return {'cmd': 'recover', 'speed': min(self.speed, lim.hoist_speed),
+                    'lift_on_crest': True}
         if key in 'i,jlk':
             if key == 'k':
                 self.throttle = self.steering = 0.0
@@ -151,7 +157,7 @@ def run(scenario: str) -> int:
     pub_brake = node.create_publisher(Float64, '/winch/brake', QOS['reliable'])
     pub_helm = node.create_publisher(BoatHelm, '/boat/helm', QOS['reliable'])
     services = {'release': '/winch/release', 'arm_on_load': '/winch/arm_on_load',
-                'painter_release': '/painter/release'}
+                'painter_release': '/painter/release', 'hook_on': '/winch/hook_on'}
     clients = {k: node.create_client(Trigger, v) for k, v in services.items()}
 
     def wait(seconds: float) -> None:
@@ -211,12 +217,16 @@ def run(scenario: str) -> int:
                 print(f'teleop: refused: {exc}')
                 continue
             pub = {'lower': pub_winch, 'hoist': pub_winch, 'hold': pub_winch,
-                   'brake': pub_brake, 'helm': pub_helm}.get(name)
+                   'recover': pub_winch, 'brake': pub_brake, 'helm': pub_helm}.get(name)
             if pub is not None and not listened(pub):
                 print(f'teleop: {name}: nothing listens on {pub.topic_name} (is the '
                       f'{"winch" if pub is pub_winch else "physics"} node running?)')
                 continue
-            if name in ('lower', 'hoist', 'hold'):
+            if name == 'recover':
+                pub_winch.publish(WinchCommand(mode=WinchCommand.RECOVER, speed=args['speed'],
+                                               lift_on_crest=args['lift_on_crest']))
+                said = f'recovery asked at {args["speed"]:.2f} m/s'
+            elif name in ('lower', 'hoist', 'hold'):
                 mode = {'lower': WinchCommand.LOWER, 'hoist': WinchCommand.HOIST,
                         'hold': WinchCommand.HOLD}[name]
                 pub_winch.publish(WinchCommand(mode=mode, speed=args.get('speed', 0.0)))

@@ -10,9 +10,10 @@ ship, boom_tip, boat) and /markers. Subscribes /winch/command, /winch/brake
 Services ~/reset (std_srvs/Trigger), ~/pause (std_srvs/SetBool),
 /instructor/inject_fault (rescue_msgs/InjectFault), /instructor/clear_faults,
 /painter/release and /winch/hook_on (std_srvs/Trigger: connect the hook to a released boat
-within winch.hook_reach, here because it needs the geometry); /painter/state (rescue_msgs/PainterState). A refused
-input is logged and put on /instructor/events; the simulation keeps stepping. The timer runs
-on the steady clock; messages are stamped with simulation time, which /clock publishes.
+within winch.hook_reach, here because it needs the geometry); /painter/state
+(rescue_msgs/PainterState). A refused input is logged and put on /instructor/events; the
+simulation keeps stepping. The timer runs on the steady clock; messages are stamped with
+simulation time, which /clock publishes.
 /diagnostics once a second (wall clock): real-time factor, step cost p50/p99, overruns,
 phase; WARN when real time lags more than 5 %, ERROR on a fault.
 """

@@ -148,6 +148,7 @@ class StationNode(Node):
             'release': self.create_client(Trigger, '/winch/release'),
             'arm_on_load': self.create_client(Trigger, '/winch/arm_on_load'),
             'painter_release': self.create_client(Trigger, '/painter/release'),
+            'hook_on': self.create_client(Trigger, '/winch/hook_on'),
             'clear_faults': self.create_client(Trigger, '/instructor/clear_faults'),
             'inject_fault': self.create_client(InjectFault, '/instructor/inject_fault'),
             'sea': self.create_client(SetSeaState, '/set_sea_state'),
@@ -347,7 +348,7 @@ class StationNode(Node):
     def endpoint(self, cmd: str) -> tuple[str, bool]:
         """Return the topic or service a command goes to and whether someone is there."""
         pub = {'lower': self.pub_operator, 'hoist': self.pub_operator,
-               'hold': self.pub_operator, 'brake': self.pub_brake,
+               'hold': self.pub_operator, 'recover': self.pub_operator, 'brake': self.pub_brake,
                'helm': self.pub_helm}.get(cmd)
         if pub is not None:
             return pub.topic_name, pub.get_subscription_count() > 0
@@ -368,6 +369,13 @@ class StationNode(Node):
             self.pub_operator.publish(WinchCommand(mode=mode, speed=args.get('speed', 0.0)))
             speed = f' at {args["speed"]:.2f} m/s' if 'speed' in args else ''
             self._answer(fut, cmd, True, f'winch {cmd}{speed}')
+            return
+        if cmd == 'recover':
+            self.pub_operator.publish(WinchCommand(mode=WinchCommand.RECOVER,
+                                                   speed=args['speed'],
+                                                   lift_on_crest=args['lift_on_crest']))
+            self._answer(fut, cmd, True, f'recovery asked at {args["speed"]:.2f} m/s'
+                         f'{", lift on a crest" if args["lift_on_crest"] else ""}')
             return
         if cmd == 'brake':
             self.pub_brake.publish(Float64(data=args['lever']))

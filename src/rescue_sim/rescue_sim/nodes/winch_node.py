@@ -262,15 +262,7 @@ class WinchNode(Node):
             with self.lock:
                 status, sling = self.status, self.sling
                 contacts, max_force = self.contacts - contacts0, self.max_force
-                preempted = self.active_goal is not goal_handle
-            if preempted:
-                goal_handle.abort()
-                result.success, result.message = False, 'preempted by a newer LowerBoat goal'
-                break
-            if goal_handle.is_cancel_requested:
-                self.send(WinchCommand.HOLD)
-                goal_handle.canceled()
-                result.success, result.message = False, 'canceled; winch holding'
+            if self._interrupted(goal_handle, result, status, t0):
                 break
             if status is not None:
                 fb = LowerBoat.Feedback(height_above_water=status.height_above_water,
@@ -278,10 +270,6 @@ class WinchNode(Node):
                                         phase=status.phase)
                 goal_handle.publish_feedback(fb)
                 result.duration = status.sim_time - t0
-                if status.phase == 'fault':
-                    goal_handle.abort()
-                    result.success, result.message = False, f'fault: {status.message}'
-                    break
                 if status.phase == 'waterborne' and goal.release_when_waterborne \
                         and not released_sent:
                     self.send(WinchCommand.RELEASE)
@@ -292,15 +280,9 @@ class WinchNode(Node):
                     result.success = True
                     result.message = f'boat {status.phase}'
                     break
-                if status.sim_time - t0 > self.timeout:
-                    self.send(WinchCommand.HOLD)
-                    goal_handle.abort()
-                    result.success, result.message = False, 'timed out; winch holding'
-                    break
             await self.sleep(POLL)
         result.contacts, result.max_contact_force = int(contacts), float(max_force)
         return result
-
 
     # -- recovery ----------------------------------------------------------------------
     def on_recover_goal(self, goal) -> GoalResponse:
@@ -328,29 +310,17 @@ class WinchNode(Node):
         while rclpy.ok():
             with self.lock:
                 status, sling = self.status, self.sling
-                preempted = self.active_goal is not goal_handle
             if sling is not None:
                 result.peak_tension = sling.peak_tension
                 result.peak_over_weight = sling.peak_over_weight
                 result.slack_taut_events = sling.slack_taut_events
-            if preempted:
-                goal_handle.abort()
-                result.success, result.message = False, 'preempted by a newer goal'
-                break
-            if goal_handle.is_cancel_requested:
-                self.send(WinchCommand.HOLD)
-                goal_handle.canceled()
-                result.success, result.message = False, 'canceled; winch holding'
+            if self._interrupted(goal_handle, result, status, t0):
                 break
             if status is not None:
                 goal_handle.publish_feedback(RecoverBoat.Feedback(
                     height_above_water=status.height_above_water,
                     tension=sling.tension if sling else 0.0, phase=status.phase))
                 result.duration = status.sim_time - t0
-                if status.phase == 'fault':
-                    goal_handle.abort()
-                    result.success, result.message = False, f'fault: {status.message}'
-                    break
                 if status.phase == 'stowed':
                     self.send(WinchCommand.HOLD)
                     goal_handle.succeed()
@@ -362,13 +332,31 @@ class WinchNode(Node):
                     goal_handle.abort()
                     result.success, result.message = False, 'the hook opened'
                     break
-                if status.sim_time - t0 > self.timeout:
-                    self.send(WinchCommand.HOLD)
-                    goal_handle.abort()
-                    result.success, result.message = False, 'timed out; winch holding'
-                    break
             await self.sleep(POLL)
         return result
+
+    def _interrupted(self, goal_handle, result, status, t0: float) -> bool:
+        """End a goal preempted, canceled, faulted or out of time; return True if it ended."""
+        with self.lock:
+            preempted = self.active_goal is not goal_handle
+        why = ''
+        if preempted:
+            goal_handle.abort()
+            why = 'preempted by a newer goal (LowerBoat or RecoverBoat)'
+        elif goal_handle.is_cancel_requested:
+            self.send(WinchCommand.HOLD)
+            goal_handle.canceled()
+            why = 'canceled; winch holding'
+        elif status is not None and status.phase == 'fault':
+            goal_handle.abort()
+            why = f'fault: {status.message}'
+        elif status is not None and status.sim_time - t0 > self.timeout:
+            self.send(WinchCommand.HOLD)
+            goal_handle.abort()
+            why = 'timed out; winch holding'
+        if why:
+            result.success, result.message = False, why
+        return bool(why)
 
 
 def main(args=None) -> int:

@@ -49,6 +49,9 @@ COMMANDS = {
     'arm_on_load': 'arm the on-load override, step one of an on-load release',
     'helm': 'throttle in [-1, 1], steering [rad] (+ bow to port)',
     'painter_release': 'let the painter go',
+    'hook_on': 'connect the hook to a released boat (/winch/hook_on)',
+    'recover': 'recover the hooked-on boat: hoist at speed [m/s] (0 = winch.hoist_speed), '
+               'lift_on_crest true | false',
     'inject_fault': 'type, severity in [0, 1], duration [s] (0 = until cleared)',
     'clear_faults': "clear the instructor's faults",
     'sea': 'sea_state (WMO code 0-9) or height [m] and period [s]; direction [rad], '
@@ -95,6 +98,13 @@ def parse(msg: dict, limits: Limits) -> tuple[str, dict]:
         if speed == 0.0:
             speed = limits.lowering_speed if cmd == 'lower' else limits.hoist_speed
         return cmd, {'speed': speed}
+    if cmd == 'recover':
+        speed = number(msg, 'speed', 0.0)
+        _check(speed_error(speed, limits.max_speed))
+        lift = msg.get('lift_on_crest', True)
+        if not isinstance(lift, bool):
+            raise StationError(f'lift_on_crest: must be true or false (got {lift!r})')
+        return cmd, {'speed': speed or limits.hoist_speed, 'lift_on_crest': lift}
     if cmd == 'brake':
         lever = number(msg, 'lever')
         _check(lever_error(lever))

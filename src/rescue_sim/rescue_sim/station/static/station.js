@@ -199,6 +199,10 @@ function wire() {
   $('throttle').oninput = helmOut; $('steering').oninput = helmOut;
   $('helm').onclick = () => send('helm', { throttle: +$('throttle').value, steering: +$('steering').value });
   $('painter').onclick = () => send('painter_release');
+  $('hook-on').onclick = () => send('hook_on', {}, (r) => { $('recovery-status').textContent = r.message; });
+  $('recover').onclick = () => send('recover', {
+    speed: Math.min(+$('speed').value, hello ? hello.limits.hoist_speed : 0.8), lift_on_crest: $('crest').checked,
+  }, (r) => { $('recovery-status').textContent = r.message; });
   $('set-sea').onclick = () => send('sea', {
     sea_state: num('sea-code'), spectrum: $('sea-spectrum').value, height: num('sea-height'),
     period: num('sea-period'), direction: num('sea-direction'), ramp_time: num('sea-ramp'),
