@@ -109,10 +109,21 @@ def study_figure(summary: list[dict], distances: list[float], path: str | Path) 
     from .study import dist_key
     fig, ax = plt.subplots(figsize=(8, 5), dpi=100)
     for s in summary:
-        p = [s['contact_probability'][dist_key(d)] for d in distances]
-        ax.plot(distances, p, marker='o', label=f'sea state {s["sea_state"]}')
-        if s['safe_distance_boat_widths'] is not None:
-            ax.axvline(s['safe_distance_boat_widths'], ls=':', color=ax.lines[-1].get_color())
+        p = np.array([s['contact_probability'][dist_key(d)] for d in distances])
+        line, = ax.plot(distances, p, marker='o', label=f'sea state {s["sea_state"]}')
+        ci = s.get('contact_probability_ci')
+        if ci:
+            lo = np.array([ci[dist_key(d)][0] for d in distances])
+            hi = np.array([ci[dist_key(d)][1] for d in distances])
+            ax.fill_between(distances, lo, hi, color=line.get_color(), alpha=0.15, lw=0)
+        safe = s.get('safe_distance', s['safe_distance_boat_widths'])
+        if safe is not None:
+            ax.axvline(safe, ls=':', color=line.get_color())
+    if summary and 'target' in summary[0]:
+        ax.axhline(summary[0]['target'], color='0.4', lw=0.8, ls='--')
+        ax.annotate(f'target {summary[0]["target"]:.0%} (upper 95 % bound below it: safe)',
+                    (distances[0], summary[0]['target']), textcoords='offset points',
+                    xytext=(2, 4), fontsize=8, color='0.3')
     for d, ss in ((2.0, 4), (2.5, 5)):
         ax.plot(d, 0, 'k^', ms=9)
         ax.annotate(f'paper SS{ss}', (d, 0), textcoords='offset points', xytext=(4, 8))

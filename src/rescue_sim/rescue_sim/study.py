@@ -6,16 +6,26 @@ every seed; a run "touches" when any part of the boat's hull reaches the ship's 
 the boat hangs, is lowered, is waterborne on the hook, or within AFTER_RELEASE seconds of the
 release. Later contacts are not the launch's: a released rescue boat motors away (and the
 model's Morison drag drifts an idle boat toward the ship in beam seas from the boat's side).
-The safe distance of a sea state is the smallest distance from which on no run touches (at
-that distance and every larger one swept). Runs are independent and
-deterministic, so a local process pool and a Dask cluster give identical results.
+Each distance's contact probability carries its 95 % Wilson score interval (Wilson 1927:
+centre (p + z^2/2n) / (1 + z^2/n), half-width z sqrt(p (1 - p)/n + z^2/4n^2) / (1 + z^2/n)).
+The safe distance follows a stated rule: the smallest distance from which the interval's
+upper bound stays below ``target`` at that distance and every larger one swept; its interval
+runs from the same rule on the lower bound (the most optimistic reading of the runs) to the
+rule itself. With ``adaptive`` seeds are added where an interval straddles the target, so the
+runs go where the answer is decided. ``safe_distance_boat_widths`` keeps the first rule of
+this study, the smallest distance from which no run touches. Runs are independent and
+deterministic, so a local process pool and a Dask cluster give identical results; each
+result can be streamed to a JSON-lines file as it arrives, and a study resumes from it.
 """
 from __future__ import annotations
 
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
+import hashlib
+import json
 import math
 import os
+from pathlib import Path
 
 import numpy as np
 
@@ -27,6 +37,10 @@ from .model import (scenario_from_dict, scenario_to_dict, ScenarioError, Simulat
 AFTER_RELEASE = 2.0
 #: The paper's safe initial distances [boat widths] by sea state.
 PAPER_SAFE = {4: 2.0, 5: 2.5}
+#: Two-sided 95 % normal quantile.
+Z95 = 1.959963984540054
+#: Default target contact probability of the safe-distance rule.
+TARGET = 0.05
 
 
 @dataclass(frozen=True)
@@ -61,7 +75,7 @@ def launch_outcome(task: Task) -> dict:
     except SimulationFault as exc:
         out, fault = sim.output(), str(exc)
     return {'sea_state': task.sea_state, 'distance': task.distance, 'seed': task.seed,
-            'contacts': int(out.contacts), 'min_clearance': float(out.min_clearance),
+            'duration': task.duration, 'contacts': int(out.contacts), 'min_clearance': float(out.min_clearance),
             'max_contact_force': float(out.max_contact_force), 'phase': out.phase,
             'released_at': released_at, 'fault': fault}
 
@@ -82,38 +96,199 @@ def make_tasks(sea_states: list[int], distances: list[float], seeds: list[int],
 
 
 def run_tasks(tasks: list[Task], *, dask: str | None = None, workers: int | None = None,
-              progress=None) -> list[dict]:
-    """Run every task on a process pool (default) or a Dask cluster at ``dask``."""
+              progress=None, on_result=None) -> list[dict]:
+    """
+    Run every task on a process pool (default) or Dask; return the results in task order.
+
+    ``dask``: a scheduler address, or ``local`` for a LocalCluster of ``workers`` processes
+    on 127.0.0.1. ``progress()`` is called and ``on_result(result)`` given each result as it
+    arrives (the stream a study resumes from).
+    """
+    def done(res: dict) -> None:
+        if on_result:
+            on_result(res)
+        if progress:
+            progress()
     if dask:
-        from distributed import as_completed, Client
-        with Client(dask) as client:
-            futures = client.map(launch_outcome, tasks, pure=True)
-            index = {f.key: i for i, f in enumerate(futures)}
-            results: list[dict | None] = [None] * len(tasks)
-            for fut in as_completed(futures):
-                results[index[fut.key]] = fut.result()
-                if progress:
-                    progress()
+        from distributed import as_completed, Client, LocalCluster
+        cluster = None
+        if dask == 'local':
+            cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1,
+                                   threads_per_worker=1, processes=True, host='127.0.0.1',
+                                   dashboard_address=None)
+        try:
+            with Client(cluster if cluster is not None else dask) as client:
+                futures = client.map(launch_outcome, tasks, pure=True)
+                index = {f.key: i for i, f in enumerate(futures)}
+                results: list[dict | None] = [None] * len(tasks)
+                for fut in as_completed(futures):
+                    results[index[fut.key]] = res = fut.result()
+                    done(res)
+        finally:
+            if cluster is not None:
+                cluster.close()
         return results  # type: ignore[return-value]
     workers = workers or os.cpu_count() or 1
     if workers == 1:
         out = []
         for t in tasks:
             out.append(launch_outcome(t))
-            if progress:
-                progress()
+            done(out[-1])
         return out
     with ProcessPoolExecutor(max_workers=workers) as pool:
         out = []
         for res in pool.map(launch_outcome, tasks, chunksize=1):
             out.append(res)
-            if progress:
-                progress()
+            done(res)
         return out
 
 
-def summarize(results: list[dict], distances: list[float]) -> list[dict]:
-    """Per sea state: contact probability per distance and the safe distance."""
+def wilson_interval(k: int, n: int, z: float = Z95) -> tuple[float, float]:
+    """Return the Wilson score interval of k successes in n trials (module doc)."""
+    if n <= 0:
+        return 0.0, 1.0
+    p = k / n
+    d = 1.0 + z * z / n
+    centre = (p + z * z / (2 * n)) / d
+    half = z * math.sqrt(p * (1.0 - p) / n + z * z / (4.0 * n * n)) / d
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def _smallest_from(distances: list[float], ok: dict[float, bool]) -> float | None:
+    """Return the smallest distance from which ``ok`` holds at it and every larger one."""
+    best = None
+    for d in sorted(distances, reverse=True):
+        if ok[d]:
+            best = d
+        else:
+            break
+    return best
+
+
+def safe_distance(counts: dict[float, tuple[int, int]], target: float = TARGET) -> dict:
+    """
+    Return the safe distance by the module's rule from {distance: (touching runs, runs)}.
+
+    ``safe``: the smallest distance from which the upper 95 % bound stays below ``target``;
+    ``interval``: [the same rule on the lower bound, safe] (None where no swept distance
+    qualifies).
+    """
+    ds = sorted(counts)
+    ci = {d: wilson_interval(*counts[d]) for d in ds}
+    safe = _smallest_from(ds, {d: ci[d][1] < target for d in ds})
+    optimistic = _smallest_from(ds, {d: ci[d][0] < target for d in ds})
+    return {'safe': safe, 'interval': [optimistic, safe], 'target': target}
+
+
+def straddling(counts: dict[float, tuple[int, int]], target: float = TARGET) -> list[float]:
+    """Return the distances whose 95 % interval contains ``target`` (undecided)."""
+    return [d for d, (k, n) in sorted(counts.items())
+            if wilson_interval(k, n)[0] <= target <= wilson_interval(k, n)[1]]
+
+
+def task_key(t: Task) -> tuple:
+    """Return the identity of a run inside a study file (the base scenario is the file's)."""
+    return (t.sea_state, float(t.distance), t.seed, float(t.duration))
+
+
+def base_digest(base: dict) -> str:
+    """Return a short digest of a base scenario (a study file names the base it ran)."""
+    return hashlib.sha256(json.dumps(base, sort_keys=True, default=str).encode()
+                          ).hexdigest()[:16]
+
+
+class RunStream:
+    """
+    A JSON-lines file of a study's runs: the base's digest, then one result a line.
+
+    Opened for resuming, it reads the results already there (refusing a file of another
+    base); every new result is appended and flushed at once, so an interrupted study loses at
+    most the runs in flight.
+    """
+
+    def __init__(self, path: str | Path, base: dict, resume: bool):
+        self.path = Path(path)
+        digest = base_digest(base)
+        self.done: dict[tuple, dict] = {}
+        if resume and self.path.exists():
+            lines = self.path.read_text().splitlines()
+            head = json.loads(lines[0]) if lines else {}
+            if head.get('base') != digest:
+                raise ValueError(f'{self.path}: a study of another base scenario '
+                                 f'(digest {head.get("base")} != {digest}); not resumed')
+            for line in lines[1:]:
+                try:
+                    r = json.loads(line)
+                except ValueError:
+                    continue                  # a line cut by the interruption
+                self.done[(r['sea_state'], float(r['distance']), r['seed'],
+                           float(r['duration']))] = r
+            self.fh = open(self.path, 'a')
+        else:
+            self.fh = open(self.path, 'w')
+            self.fh.write(json.dumps({'base': digest}) + '\n')
+            self.fh.flush()
+
+    def add(self, result: dict) -> None:
+        self.fh.write(json.dumps(result) + '\n')
+        self.fh.flush()
+
+    def close(self) -> None:
+        self.fh.close()
+
+
+def run_study(sea_states: list[int], distances: list[float], seeds: list[int],
+              duration: float, base: dict | None = None, *, target: float = TARGET,
+              adaptive: bool = False, batch: int = 20, max_seeds: int = 200,
+              dask: str | None = None, workers: int | None = None,
+              stream: RunStream | None = None, bar=None) -> list[dict]:
+    """
+    Run the sweep (and, with ``adaptive``, more seeds where an interval straddles target).
+
+    Every (sea state, distance) starts with ``seeds``; while adaptive, each undecided one gets
+    ``batch`` more (the next seed numbers) up to ``max_seeds``. Runs already in ``stream``
+    (a resumed study) are not run again. ``bar``: a tqdm bar whose total grows with the runs.
+    """
+    first = make_tasks(sea_states, distances, seeds, duration, base)
+    base = first[0].base if first else base
+    seeds_at = {(ss, float(d)): list(seeds) for ss in sea_states for d in distances}
+    results: dict[tuple, dict] = dict(stream.done) if stream is not None else {}
+    while True:
+        todo = [Task(ss, d, sd, float(duration), base) for (ss, d), sl in seeds_at.items()
+                for sd in sl if (ss, d, sd, float(duration)) not in results]
+        if bar is not None:
+            bar.total = sum(len(sl) for sl in seeds_at.values())
+            bar.n = sum(1 for k in results if (k[0], k[1]) in seeds_at)
+            bar.refresh()
+        if todo:
+            new = run_tasks(todo, dask=dask, workers=workers,
+                            progress=bar.update if bar is not None else None,
+                            on_result=stream.add if stream is not None else None)
+            results.update({task_key(t): r for t, r in zip(todo, new)})
+        if not adaptive:
+            break
+        grew = False
+        for ss in sea_states:
+            counts = {}
+            for d in distances:
+                runs = [results[(ss, float(d), sd, float(duration))]
+                        for sd in seeds_at[(ss, float(d))]]
+                counts[float(d)] = (sum(r['contacts'] > 0 for r in runs), len(runs))
+            for d in straddling(counts, target):
+                sl = seeds_at[(ss, d)]
+                room = max_seeds - len(sl)
+                if room > 0:
+                    sl.extend(range(max(sl) + 1, max(sl) + 1 + min(batch, room)))
+                    grew = True
+        if not grew:
+            break
+    return [results[(ss, float(d), sd, float(duration))] for (ss, d), sl in seeds_at.items()
+            for sd in sl]
+
+
+def summarize(results: list[dict], distances: list[float], target: float = TARGET
+              ) -> list[dict]:
+    """Per sea state: contact probability per distance with its interval; safe distances."""
     out = []
     for ss in sorted({r['sea_state'] for r in results}):
         rows = [r for r in results if r['sea_state'] == ss]
@@ -124,11 +299,19 @@ def summarize(results: list[dict], distances: list[float]) -> list[dict]:
                 safe = d
             else:
                 break
+        counts = {d: (sum(r['contacts'] > 0 for r in runs), len(runs))
+                  for d, runs in by_d.items() if runs}
+        rule = safe_distance(counts, target)
         out.append({
             'sea_state': ss, 'safe_distance_boat_widths': safe,
+            'safe_distance': rule['safe'], 'safe_distance_interval': rule['interval'],
+            'target': target,
             'contact_probability': {dist_key(d): float(np.mean([r['contacts'] > 0
                                                                 for r in runs]))
                                     for d, runs in by_d.items() if runs},
+            'contact_probability_ci': {dist_key(d): list(wilson_interval(*counts[d]))
+                                       for d in counts},
+            'seeds': {dist_key(d): counts[d][1] for d in counts},
             'min_clearance': {dist_key(d): float(min(r['min_clearance'] for r in runs))
                               for d, runs in by_d.items() if runs},
             'runs': len(rows), 'faults': sum(1 for r in rows if r['fault'])})
@@ -141,4 +324,7 @@ def dist_key(d: float) -> str:
     return text + '0' if text.endswith('.') else text
 
 
-__all__ = ['Task', 'launch_outcome', 'make_tasks', 'run_tasks', 'summarize', 'dist_key']
+__all__ = ['Task', 'launch_outcome', 'make_tasks', 'run_tasks', 'summarize', 'dist_key',
+           'wilson_interval', 'safe_distance', 'straddling', 'RunStream', 'task_key', 'TARGET',
+           'run_study',
+           'Z95']

@@ -18,6 +18,7 @@ def test_pool_and_dask_give_identical_results():
                                   host='127.0.0.1', dashboard_address=None) as cluster:
         dask = run_tasks(tasks, dask=cluster.scheduler_address)
     assert pool == dask
+    assert run_tasks(tasks, dask='local', workers=2) == pool    # --dask local --workers 2
     summary = summarize(pool, [0.5, 3.0])[0]
     assert summary['runs'] == 4
     # Close to the side the boat touches in sea state 5; far out it never does.
@@ -36,3 +37,52 @@ def test_bad_sweep_input_is_refused_before_any_work():
 
 def test_dist_keys():
     assert [dist_key(d) for d in (1.0, 1.25, 2.5, 3.0)] == ['1.0', '1.25', '2.5', '3.0']
+
+
+@pytest.mark.parametrize('k, n', [(0, 20), (10, 20), (20, 20), (3, 100), (1, 7)])
+def test_wilson_interval_matches_scipy(k, n):
+    from scipy.stats import binomtest
+
+    from rescue_sim.study import wilson_interval
+    ref = binomtest(k, n).proportion_ci(confidence_level=0.95, method='wilson')
+    lo, hi = wilson_interval(k, n)
+    assert lo == pytest.approx(ref.low, abs=1e-12) and hi == pytest.approx(ref.high, abs=1e-12)
+
+
+def test_safe_distance_rule_and_its_interval():
+    from rescue_sim.study import safe_distance, straddling
+    # 0/20 has an upper bound of 0.161: never below 5 %; 0/100 has 0.037.
+    counts = {1.0: (12, 20), 1.5: (2, 100), 2.0: (0, 100), 2.5: (0, 100), 3.0: (0, 20)}
+    rule = safe_distance(counts, 0.05)
+    assert rule['safe'] is None                     # 3.0 with 20 seeds cannot be shown safe
+    assert rule['interval'] == [1.5, None]
+    counts[3.0] = (0, 100)
+    rule = safe_distance(counts, 0.05)
+    assert rule['safe'] == 2.0 and rule['interval'] == [1.5, 2.0]
+    assert straddling(counts, 0.05) == [1.5]        # 2/100: [0.006, 0.070]
+
+
+def test_adaptive_study_adds_seeds_only_where_undecided_and_resumes(tmp_path):
+    from rescue_sim.study import RunStream, run_study
+    base = make_tasks([5], [0.5], [1], 14.0)[0].base
+    path = tmp_path / 'runs.jsonl'
+    stream = RunStream(path, base, resume=False)
+    full = run_study([5], [0.5, 3.0], [1], 14.0, base, adaptive=True, batch=1,
+                     max_seeds=3, workers=1, stream=stream)
+    stream.close()
+    seeds = {d: sorted(r['seed'] for r in full if r['distance'] == d) for d in (0.5, 3.0)}
+    # far out no run touches, and 0/n straddles 5 % until max_seeds
+    assert seeds[3.0] == [1, 2, 3]
+    assert path.read_text().count('\n') == 1 + len(full)
+    # an interrupted study: drop the last two runs from the file; a resume runs only those
+    lines = path.read_text().splitlines()
+    path.write_text('\n'.join(lines[:-2]) + '\n')
+    stream = RunStream(path, base, resume=True)
+    assert len(stream.done) == len(full) - 2
+    resumed = run_study([5], [0.5, 3.0], [1], 14.0, base, adaptive=True, batch=1,
+                        max_seeds=3, workers=1, stream=stream)
+    stream.close()
+    assert resumed == full
+    assert path.read_text().count('\n') == 1 + len(full)
+    with pytest.raises(ValueError, match='another base scenario'):
+        RunStream(path, {**base, 'seed': 99}, resume=True)

@@ -191,7 +191,7 @@ def cmd_study(args) -> int:
     from tqdm import tqdm
 
     from ..model import ScenarioError
-    from ..study import dist_key, make_tasks, PAPER_SAFE, run_tasks, summarize
+    from ..study import dist_key, PAPER_SAFE, run_study, RunStream, summarize
     distances = [round(float(d), 4) for d in np.arange(args.min_distance,
                                                        args.max_distance + 1e-9, args.step)]
     from ..model import scenario_from_dict, scenario_to_dict, with_overrides
@@ -202,24 +202,59 @@ def cmd_study(args) -> int:
         if args.scenario or ship:
             sc = _load(args.scenario) if args.scenario else scenario_from_dict({})
             base = scenario_to_dict(with_overrides(sc, {'ship': ship}) if ship else sc)
-        tasks = make_tasks(args.sea_state or [4, 5], distances, list(range(1, args.seeds + 1)),
-                           args.duration, base)
+        for name, value, ok in (('--target', args.target, 0.0 < args.target < 1.0),
+                                ('--seeds', args.seeds, args.seeds >= 1),
+                                ('--batch', args.batch, args.batch >= 1),
+                                ('--max-seeds', args.max_seeds, args.max_seeds >= args.seeds),
+                                ('--workers', args.workers,
+                                 args.workers is None or args.workers >= 1)):
+            if not ok:
+                print(f'rescue-sim study: {name} {value}: out of range (target in (0, 1), '
+                      'seeds, batch, workers >= 1, max-seeds >= seeds)', file=sys.stderr)
+                return 2
+        if args.resume and not args.runs:
+            print('rescue-sim study: --resume needs --runs FILE', file=sys.stderr)
+            return 2
+        base = base if base is not None else scenario_to_dict(scenario_from_dict({}))
+        stream = RunStream(args.runs, base, args.resume) if args.runs else None
+    except (ScenarioError, ValueError, OSError) as exc:
+        print(f'rescue-sim study: {exc}', file=sys.stderr)
+        return 2
+    if stream is not None and stream.done:
+        print(f'resuming: {len(stream.done)} runs already in {args.runs}', file=sys.stderr)
+    try:
+        with tqdm(total=0, unit='launch', file=sys.stderr) as bar:
+            results = run_study(args.sea_state or [4, 5], distances,
+                                list(range(1, args.seeds + 1)), args.duration, base,
+                                target=args.target, adaptive=args.adaptive, batch=args.batch,
+                                max_seeds=args.max_seeds, dask=args.dask,
+                                workers=args.workers, stream=stream, bar=bar)
     except ScenarioError as exc:
         print(f'rescue-sim study: {exc}', file=sys.stderr)
         return 2
-    with tqdm(total=len(tasks), unit='launch', file=sys.stderr) as bar:
-        results = run_tasks(tasks, dask=args.dask, workers=args.workers, progress=bar.update)
-    summary = summarize(results, distances)
-    print(f'safe-distance study: {args.seeds} seeds, {args.duration:.0f} s per launch, '
+    finally:
+        if stream is not None:
+            stream.close()
+    summary = summarize(results, distances, args.target)
+    print(f'safe-distance study: {args.seeds} seeds a distance'
+          f'{" (adaptive, up to " + str(args.max_seeds) + ")" if args.adaptive else ""}, '
+          f'{args.duration:.0f} s per launch, '
           f'{"dask " + args.dask if args.dask else "process pool"}')
-    print('contact probability per initial distance [boat widths]:')
-    print('  distance  ' + '  '.join(f'SS{s["sea_state"]:<4d}' for s in summary))
-    for d in distances:
-        cells = [f'{s["contact_probability"][dist_key(d)]:6.2f}' for s in summary]
-        print(f'  {d:8.2f}  ' + '  '.join(cells))
+    print('contact probability per initial distance [boat widths], 95 % Wilson interval, '
+          'runs:')
     for s in summary:
-        print(f'sea state {s["sea_state"]}: safe distance {s["safe_distance_boat_widths"]} '
-              f'boat widths (paper: {PAPER_SAFE.get(s["sea_state"], "-")})')
+        print(f'  sea state {s["sea_state"]}')
+        for d in distances:
+            k = dist_key(d)
+            lo, hi = s['contact_probability_ci'][k]
+            print(f'    {d:6.2f}  {s["contact_probability"][k]:5.2f}  [{lo:4.2f}, {hi:4.2f}]'
+                  f'  {s["seeds"][k]}')
+    for s in summary:
+        lo, hi = s['safe_distance_interval']
+        print(f'sea state {s["sea_state"]}: safe distance {s["safe_distance"]} boat widths '
+              f'(upper 95 % bound below {args.target:.0%}; interval [{lo}, {hi}]); no touch '
+              f'from {s["safe_distance_boat_widths"]}; paper '
+              f'{PAPER_SAFE.get(s["sea_state"], "-")}')
     if args.json:
         Path(args.json).write_text(json.dumps({'results': summary, 'runs': results}, indent=1))
     if args.csv:
@@ -326,7 +361,18 @@ def build_parser() -> argparse.ArgumentParser:
     sd.add_argument('--trim', type=float, help='ship.trim [rad], by the head positive')
     sd.add_argument('--speed', type=float, help='ship.speed, headway [m/s]')
     sd.add_argument('--workers', type=int, help='processes (default: all cores)')
-    sd.add_argument('--dask', metavar='ADDRESS', help='run on a Dask scheduler')
+    sd.add_argument('--dask', metavar='ADDRESS', help='run on a Dask scheduler; "local": a '
+                    'LocalCluster of --workers processes on 127.0.0.1')
+    sd.add_argument('--target', type=float, default=0.05,
+                    help='contact probability the safe distance keeps below (upper 95 %% '
+                    'bound)')
+    sd.add_argument('--adaptive', action='store_true',
+                    help='add seeds where an interval straddles the target')
+    sd.add_argument('--batch', type=int, default=20, help='adaptive: seeds added a round')
+    sd.add_argument('--max-seeds', type=int, default=200, help='adaptive: seeds at most')
+    sd.add_argument('--runs', help='stream every run to this JSON-lines file as it arrives')
+    sd.add_argument('--resume', action='store_true',
+                    help='skip the runs already in --runs (an interrupted study)')
     sd.add_argument('--json', help='write the results as JSON')
     sd.add_argument('--csv', help='write every run as CSV')
     sd.add_argument('--png', help='write the contact-probability figure')
