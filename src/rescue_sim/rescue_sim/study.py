@@ -75,7 +75,8 @@ def launch_outcome(task: Task) -> dict:
     except SimulationFault as exc:
         out, fault = sim.output(), str(exc)
     return {'sea_state': task.sea_state, 'distance': task.distance, 'seed': task.seed,
-            'duration': task.duration, 'contacts': int(out.contacts), 'min_clearance': float(out.min_clearance),
+            'duration': task.duration, 'contacts': int(out.contacts),
+            'min_clearance': float(out.min_clearance),
             'max_contact_force': float(out.max_contact_force), 'phase': out.phase,
             'released_at': released_at, 'fault': fault}
 
