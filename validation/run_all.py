@@ -577,11 +577,13 @@ def write_markdown(res: dict) -> None:
                   'the upper 95 % bound is 3.84 / (n + 3.84), below 5 % only from 73 runs. '
                   'The touches at 2.75 boat widths and beyond (5 of 800 runs, seeds 39 and 52 '
                   'in sea state 4, 28 in sea state 5) all come in the 2 s after the release: '
-                  'the released boat is carried some 6 m back onto the side at about 2.4 m/s '
-                  '(three contact spheres at once, peak 2 to 5 MN); they decide the rule at the '
-                  'far distances and are under investigation (the earlier 20-seed study, '
-                  '1.75 and 2.5 boat widths with the no-touch rule, did not draw those '
-                  'seeds).',
+                  'a wave group rolls the ship and sets the boat swinging inboard on the wire '
+                  '(3.8 m/s toward the side as the keel enters the water in seed 52, 3.0 '
+                  'boat widths), it lands swinging, is released 0.4 s later and, with nobody '
+                  'at the helm in the study, coasts about 4 m into the side at 1.7 to 2.4 m/s '
+                  '(three contact spheres at once, 2 to 5 MN). They decide the rule at the far '
+                  'distances; the earlier 20-seed study (1.75 and 2.5 boat widths by the '
+                  'no-touch rule) did not draw those seeds.',
                   '', '![safe distance](figures/safe_distance.png)', '']
     (DOCS / 'validation.md').write_text('\n'.join(lines))
 
