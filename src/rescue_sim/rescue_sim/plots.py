@@ -139,6 +139,76 @@ def study_figure(summary: list[dict], distances: list[float], path: str | Path) 
     return Path(path)
 
 
+def tornado_figure(res: dict, path: str | Path) -> Path:
+    """Safe distance at each open input's low and high, against the baseline, per sea state."""
+    from .study import PAPER_SAFE
+    sss = sorted({c['sea_state'] for c in res['cases']})
+    beyond = max(res['distances']) + 0.25          # where "none in the sweep" is drawn
+    fig, axes = plt.subplots(1, len(sss), figsize=(6 * len(sss), 5), dpi=100, squeeze=False)
+    for ax, ss in zip(axes[0], sss):
+        cases = [c for c in res['cases'] if c['sea_state'] == ss]
+        base = next(c['safe_distance'] for c in cases if c['level'] is None)
+        b = beyond if base is None else base
+        names = [c['input'] for c in cases if c['level'] == 'low']
+
+        def at(name, level):
+            d = next(c['safe_distance'] for c in cases
+                     if c['input'] == name and c['level'] == level)
+            return beyond if d is None else d
+        spans = sorted(names, key=lambda n: abs(at(n, 'high') - at(n, 'low')))
+        for i, name in enumerate(spans):
+            lo, hi = at(name, 'low'), at(name, 'high')
+            ax.barh(i, lo - b, left=b, color='tab:blue', alpha=0.7,
+                    label='low value' if i == 0 else None)
+            ax.barh(i, hi - b, left=b, color='tab:orange', alpha=0.7,
+                    label='high value' if i == 0 else None)
+        ax.set_yticks(range(len(spans)), spans)
+        ax.axvline(b, color='k', lw=1)
+        if ss in PAPER_SAFE:
+            ax.axvline(PAPER_SAFE[ss], color='tab:green', ls='--', label=f'paper {PAPER_SAFE[ss]}')
+        ax.axvline(beyond, color='0.6', ls=':', lw=1)
+        ax.set_xlabel('safe distance [boat widths] (dotted: none in the sweep)')
+        ax.set_title(f'sea state {ss}: baseline {"none" if base is None else base}')
+        ax.legend(loc='lower right', fontsize=8)
+        ax.grid(alpha=0.3, axis='x')
+    fig.suptitle(f'Sensitivity of the safe distance ({res["seeds"]} seeds a distance, observed '
+                 f'p <= {res["target"]:.0%})')
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    return Path(path)
+
+
+def envelope_figure(res: dict, path: str | Path) -> Path:
+    """Draw the launch-limit diagram: contact probability over Hs x Tp, the paper's points."""
+    from .model.scenario import SEA_STATE_TABLE
+    from .study import PAPER_SAFE
+    p = np.array([[c['contact_probability'] for c in row] for row in res['grid']])
+    fig, ax = plt.subplots(figsize=(7.5, 5.5), dpi=100)
+    hs, tp = res['heights'], res['periods']
+    im = ax.pcolormesh(tp, hs, p, shading='nearest', cmap='RdYlGn_r', vmin=0.0,
+                       vmax=max(0.3, float(p.max())))
+    for i, h in enumerate(hs):
+        for j, t in enumerate(tp):
+            c = res['grid'][i][j]
+            ax.text(t, h, f'{c["contact_probability"]:.2f}\n[{c["ci"][0]:.2f}, {c["ci"][1]:.2f}]',
+                    ha='center', va='center', fontsize=7)
+    for ss in PAPER_SAFE:
+        h, t = SEA_STATE_TABLE[ss]
+        ax.plot(t, h, 'k*', ms=12)
+        ax.annotate(f'SS{ss} (paper safe {PAPER_SAFE[ss]} bw)', (t, h), textcoords='offset '
+                    'points', xytext=(6, 6), fontsize=8)
+    fig.colorbar(im, ax=ax, label='probability of touching the ship [-]')
+    ax.set_xlabel('peak period Tp [s]')
+    ax.set_ylabel('significant wave height Hs [m]')
+    ax.set_title(f'Launch limit: contact probability from {res["distance"]} boat widths '
+                 f'({res["seeds"]} seas a cell, 95 % intervals)')
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    return Path(path)
+
+
 FIGURES = {'trajectory': trajectory, 'sling': sling, 'acceleration': acceleration,
            'ship': ship, 'boom': boom}
 

@@ -52,14 +52,17 @@ class Task:
     seed: int
     duration: float
     base: dict
+    height: float | None = None     # Hs [m]; None = the sea state's (WMO/Bales table)
+    period: float | None = None     # Tp [s]; None = the sea state's
 
 
 def launch_outcome(task: Task) -> dict:
     """Run one launch; return contacts, minimum clearance [m] and the final phase."""
     sc = with_overrides(scenario_from_dict(task.base), {
         'seed': task.seed, 'duration': task.duration,
-        'sea': {'spectrum': 'jonswap', 'sea_state': task.sea_state, 'height': None,
-                'period': None},
+        'sea': {'spectrum': 'jonswap',
+                'sea_state': task.sea_state if task.height is None else None,
+                'height': task.height, 'period': task.period},
         'initial': {'distance_boat_widths': task.distance}})
     sim = Simulation(sc)
     fault = ''
@@ -75,7 +78,8 @@ def launch_outcome(task: Task) -> dict:
     except SimulationFault as exc:
         out, fault = sim.output(), str(exc)
     return {'sea_state': task.sea_state, 'distance': task.distance, 'seed': task.seed,
-            'duration': task.duration, 'contacts': int(out.contacts),
+            'duration': task.duration, 'height': task.height, 'period': task.period,
+            'contacts': int(out.contacts),
             'min_clearance': float(out.min_clearance),
             'max_contact_force': float(out.max_contact_force), 'phase': out.phase,
             'released_at': released_at, 'fault': fault}
@@ -319,6 +323,125 @@ def summarize(results: list[dict], distances: list[float], target: float = TARGE
     return out
 
 
+#: Inputs the paper leaves open: name -> (scenario path, low, high, unit). The davit's x
+#: moves the boom root along the ship (its y and z stay at the deck edge).
+SENSITIVITY_INPUTS: dict[str, tuple[str, float, float, str]] = {
+    'ship GM': ('ship.gm', 1.0, 2.5, 'm'),
+    'roll damping': ('ship.roll_damping', 0.04, 0.16, '-'),
+    'davit position x': ('boom.root.x', -35.0, -5.0, 'm'),
+    'boom elevation': ('boom.elevation', math.radians(5.0), math.radians(25.0), 'rad'),
+    'lowering speed': ('winch.speed', 0.4, 1.0, 'm/s'),
+    'boat mass': ('boat.mass', 1800.0, 2500.0, 'kg'),
+    'JONSWAP gamma': ('sea.gamma', 1.0, 7.0, '-'),
+    'wave heading': ('sea.direction', -math.pi / 2 - math.radians(15.0),
+                     -math.pi / 2 + math.radians(15.0), 'rad'),
+}
+
+
+def with_input(base: dict, path: str, value: float) -> dict:
+    """Return a copy of a base scenario dict with one input of SENSITIVITY_INPUTS set."""
+    import copy
+    out = copy.deepcopy(base)
+    if path == 'boom.root.x':
+        root = scenario_from_dict(base).boom_root()
+        out.setdefault('boom', {})['root'] = [float(value), root[1], root[2]]
+        return out
+    block, key = path.split('.')
+    out.setdefault(block, {})[key] = float(value)
+    return out
+
+
+def point_safe_distance(counts: dict[float, tuple[int, int]], target: float = TARGET
+                        ) -> float | None:
+    """Return the smallest distance from which the observed probability stays <= target."""
+    return _smallest_from(sorted(counts), {d: k / n <= target if n else False
+                                           for d, (k, n) in counts.items()})
+
+
+def sensitivity(sea_states: list[int], distances: list[float], seeds: list[int],
+                duration: float, base: dict | None = None, *, target: float = TARGET,
+                inputs: dict | None = None, dask: str | None = None,
+                workers: int | None = None, bar=None) -> dict:
+    """
+    Return the safe distance per sea state at the baseline and at each input's low and high.
+
+    The rule here is the observed probability's (<= target from that distance on), since a
+    sensitivity sweep cannot afford the seeds the upper-bound rule needs; each case also
+    reports its contact probability per distance. All cases run as one task list.
+    """
+    base = base if base is not None else scenario_to_dict(scenario_from_dict({}))
+    inputs = SENSITIVITY_INPUTS if inputs is None else inputs
+    cases = [('baseline', None, None)] + [(name, 'low', lo) for name, (_, lo, _, _)
+                                          in inputs.items()] \
+        + [(name, 'high', hi) for name, (_, _, hi, _) in inputs.items()]
+    tasks, owner = [], []
+    for name, level, value in cases:
+        b = base if level is None else with_input(base, inputs[name][0], value)
+        scenario_from_dict(b)                       # refuse a bad case before any work
+        for t in make_tasks(sea_states, distances, seeds, duration, b):
+            tasks.append(t)
+            owner.append((name, level))
+    if bar is not None:
+        bar.total = len(tasks)
+        bar.refresh()
+    results = run_tasks(tasks, dask=dask, workers=workers,
+                        progress=bar.update if bar is not None else None)
+    out: dict = {'target': target, 'seeds': len(seeds), 'distances': list(distances),
+                 'rule': 'observed contact probability <= target from that distance on',
+                 'cases': []}
+    for name, level, value in cases:
+        for ss in sea_states:
+            runs = [r for r, o in zip(results, owner) if o == (name, level)
+                    and r['sea_state'] == ss]
+            counts = {float(d): (sum(r['contacts'] > 0 for r in runs if r['distance'] == d),
+                                 sum(1 for r in runs if r['distance'] == d))
+                      for d in distances}
+            out['cases'].append({
+                'input': name, 'level': level, 'value': value,
+                'path': None if level is None else inputs[name][0],
+                'unit': None if level is None else inputs[name][3], 'sea_state': ss,
+                'safe_distance': point_safe_distance(counts, target),
+                'contact_probability': {dist_key(d): k / n for d, (k, n) in counts.items()}})
+    return out
+
+
+def envelope(heights: list[float], periods: list[float], distance: float, seeds: list[int],
+             duration: float, base: dict | None = None, *, dask: str | None = None,
+             workers: int | None = None, bar=None) -> dict:
+    """
+    Return the contact probability (with its 95 % interval) over Hs x Tp at one distance.
+
+    The launch-limit diagram an operator reads: JONSWAP beam seas of each significant height
+    and peak period, ``seeds`` random seas each, the boat starting ``distance`` boat widths off.
+    """
+    base = base if base is not None else scenario_to_dict(scenario_from_dict({}))
+    for name, values in (('sea.height', heights), ('sea.period', periods)):
+        for v in values:
+            if not (math.isfinite(v) and v > 0):
+                raise ScenarioError(name, v, 'must be > 0')
+    if not (math.isfinite(distance) and distance >= 0):
+        raise ScenarioError('initial.distance_boat_widths', distance, 'must be >= 0')
+    tasks = [Task(4, float(distance), int(sd), float(duration), base, float(h), float(tp))
+             for h in heights for tp in periods for sd in seeds]
+    if bar is not None:
+        bar.total = len(tasks)
+        bar.refresh()
+    results = run_tasks(tasks, dask=dask, workers=workers,
+                        progress=bar.update if bar is not None else None)
+    grid = []
+    for h in heights:
+        row = []
+        for tp in periods:
+            runs = [r for r in results if r['height'] == h and r['period'] == tp]
+            k, n = sum(r['contacts'] > 0 for r in runs), len(runs)
+            row.append({'height': h, 'period': tp, 'contact_probability': k / n,
+                        'ci': list(wilson_interval(k, n)), 'runs': n,
+                        'faults': sum(1 for r in runs if r['fault'])})
+        grid.append(row)
+    return {'distance': distance, 'seeds': len(seeds), 'heights': list(heights),
+            'periods': list(periods), 'grid': grid}
+
+
 def dist_key(d: float) -> str:
     """JSON key of a distance: '1.0', '1.25', '2.5'."""
     text = f'{d:.2f}'.rstrip('0')
@@ -327,5 +450,6 @@ def dist_key(d: float) -> str:
 
 __all__ = ['Task', 'launch_outcome', 'make_tasks', 'run_tasks', 'summarize', 'dist_key',
            'wilson_interval', 'safe_distance', 'straddling', 'RunStream', 'task_key', 'TARGET',
-           'run_study',
+           'run_study', 'sensitivity', 'SENSITIVITY_INPUTS', 'with_input',
+           'point_safe_distance', 'envelope',
            'Z95']

@@ -86,3 +86,42 @@ def test_adaptive_study_adds_seeds_only_where_undecided_and_resumes(tmp_path):
     assert path.read_text().count('\n') == 1 + len(full)
     with pytest.raises(ValueError, match='another base scenario'):
         RunStream(path, {**base, 'seed': 99}, resume=True)
+
+
+def test_sensitivity_inputs_change_only_their_key(tmp_path):
+    from rescue_sim.model import scenario_from_dict
+    from rescue_sim.study import point_safe_distance, SENSITIVITY_INPUTS, with_input
+    base = make_tasks([4], [1.0], [1], 10.0)[0].base
+    ref = scenario_from_dict(base)
+    for name, (path, lo, hi, _) in SENSITIVITY_INPUTS.items():
+        for value in (lo, hi):
+            sc = scenario_from_dict(with_input(base, path, value))
+            if path == 'boom.root.x':
+                root = sc.boom_root()
+                assert root[0] == value and root[1:] == ref.boom_root()[1:]
+            else:
+                block, key = path.split('.')
+                assert getattr(getattr(sc, block), key) == pytest.approx(value), name
+    assert base == make_tasks([4], [1.0], [1], 10.0)[0].base       # the base is not touched
+    counts = {1.0: (5, 40), 1.5: (2, 40), 2.0: (3, 40), 2.5: (1, 40), 3.0: (0, 40)}
+    assert point_safe_distance(counts, 0.05) == 2.5                  # 3/40 = 7.5 % at 2.0
+    assert point_safe_distance({1.0: (1, 10)}, 0.05) is None
+
+
+def test_envelope_refuses_bad_seas_and_its_figures_draw(tmp_path):
+    from rescue_sim.model import ScenarioError
+    from rescue_sim.plots import envelope_figure, tornado_figure
+    from rescue_sim.study import envelope
+    with pytest.raises(ScenarioError, match='sea.height'):
+        envelope([-1.0], [8.0], 2.0, [1], 10.0)
+    with pytest.raises(ScenarioError, match='sea.period'):
+        envelope([2.0], [float('nan')], 2.0, [1], 10.0)
+    grid = {'distance': 2.0, 'seeds': 4, 'heights': [1.0, 2.0], 'periods': [8.0, 10.0],
+            'grid': [[{'contact_probability': 0.0, 'ci': [0.0, 0.6], 'runs': 4}] * 2,
+                     [{'contact_probability': 0.5, 'ci': [0.15, 0.85], 'runs': 4}] * 2]}
+    assert envelope_figure(grid, tmp_path / 'e.png').stat().st_size > 10_000
+    cases = [{'input': 'baseline', 'level': None, 'sea_state': 4, 'safe_distance': 2.0}]
+    cases += [{'input': 'ship GM', 'level': lv, 'sea_state': 4, 'safe_distance': d}
+              for lv, d in (('low', 1.5), ('high', None))]
+    res = {'cases': cases, 'distances': [1.0, 3.0], 'seeds': 4, 'target': 0.05}
+    assert tornado_figure(res, tmp_path / 't.png').stat().st_size > 10_000

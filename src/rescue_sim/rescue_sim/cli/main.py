@@ -77,6 +77,89 @@ def cmd_node(args) -> int:
     return mod.main([sys.argv[0]] + args.ros_args) or 0
 
 
+def cmd_sensitivity(args) -> int:
+    import json
+
+    import numpy as np
+    from tqdm import tqdm
+
+    from ..model import ScenarioError
+    from ..study import PAPER_SAFE, sensitivity
+    if not (0.0 < args.target < 1.0 and args.seeds >= 1 and args.step > 0
+            and args.max_distance >= args.min_distance):
+        print('rescue-sim study sensitivity: --target in (0, 1), --seeds >= 1, --step > 0, '
+              '--max-distance >= --min-distance', file=sys.stderr)
+        return 2
+    distances = [round(float(d), 4) for d in np.arange(args.min_distance,
+                                                       args.max_distance + 1e-9, args.step)]
+    try:
+        with tqdm(total=0, unit='launch', file=sys.stderr) as bar:
+            res = sensitivity(args.sea_state or [4, 5], distances,
+                              list(range(1, args.seeds + 1)), args.duration,
+                              target=args.target, dask=args.dask, workers=args.workers,
+                              bar=bar)
+    except ScenarioError as exc:
+        print(f'rescue-sim study sensitivity: {exc}', file=sys.stderr)
+        return 2
+    print(f'sensitivity: {args.seeds} seeds a distance, safe = observed contact probability '
+          f'<= {args.target:.0%} from that distance on (boat widths; - = none in the sweep)')
+    sss = sorted({c['sea_state'] for c in res['cases']})
+    print(f'  {"input":18s} {"low":>9s} {"high":>9s}  ' + '  '.join(
+        f'SS{ss} low/high' for ss in sss))
+    base = {c['sea_state']: c['safe_distance'] for c in res['cases'] if c['level'] is None}
+
+    def cell(d):
+        return '-' if d is None else f'{d:.2f}'
+    print(f'  {"baseline":18s} {"":9s} {"":9s}  ' + '  '.join(
+        f'{cell(base[ss]):>13s}' for ss in sss))
+    names = [c['input'] for c in res['cases'] if c['level'] == 'low' and c['sea_state'] == sss[0]]
+    for name in names:
+        row = {(c['level'], c['sea_state']): c for c in res['cases'] if c['input'] == name}
+        lo, hi = row[('low', sss[0])]['value'], row[('high', sss[0])]['value']
+        pairs = [cell(row[('low', ss)]['safe_distance']) + '/'
+                 + cell(row[('high', ss)]['safe_distance']) for ss in sss]
+        print(f'  {name:18s} {lo:9.3f} {hi:9.3f}  ' + '  '.join(f'{p:>13s}' for p in pairs))
+    print('paper: ' + ', '.join(f'SS{k} {v}' for k, v in PAPER_SAFE.items()))
+    if args.json:
+        Path(args.json).write_text(json.dumps(res, indent=1))
+    if args.png:
+        from ..plots import tornado_figure
+        print(f'figure        {tornado_figure(res, args.png)}')
+    return 0
+
+
+def cmd_envelope(args) -> int:
+    import json
+
+    from tqdm import tqdm
+
+    from ..model import ScenarioError
+    from ..study import envelope
+    if args.seeds < 1:
+        print('rescue-sim study envelope: --seeds must be >= 1', file=sys.stderr)
+        return 2
+    try:
+        with tqdm(total=0, unit='launch', file=sys.stderr) as bar:
+            res = envelope(args.hs, args.tp, args.distance, list(range(1, args.seeds + 1)),
+                           args.duration, dask=args.dask, workers=args.workers, bar=bar)
+    except ScenarioError as exc:
+        print(f'rescue-sim study envelope: {exc}', file=sys.stderr)
+        return 2
+    print(f'launch limit from {args.distance} boat widths, {args.seeds} seas a cell: contact '
+          'probability [95 % interval]')
+    print('  Hs \\ Tp ' + ''.join(f'{t:>20.1f}' for t in args.tp))
+    for row in res['grid']:
+        print(f'  {row[0]["height"]:7.2f} ' + ''.join(
+            f'{c["contact_probability"]:>8.2f} [{c["ci"][0]:.2f}, {c["ci"][1]:.2f}]'
+            for c in row))
+    if args.json:
+        Path(args.json).write_text(json.dumps(res, indent=1))
+    if args.png:
+        from ..plots import envelope_figure
+        print(f'figure        {envelope_figure(res, args.png)}')
+    return 0
+
+
 def cmd_teleop(args) -> int:
     from .teleop import run
     return run(args.scenario)
@@ -377,6 +460,35 @@ def build_parser() -> argparse.ArgumentParser:
     sd.add_argument('--csv', help='write every run as CSV')
     sd.add_argument('--png', help='write the contact-probability figure')
     sd.set_defaults(func=cmd_study)
+    sv = ss.add_parser('sensitivity', help='the safe distance as each open input moves',
+                       formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    sv.add_argument('--sea-state', type=int, action='append', help='WMO code (repeat)')
+    sv.add_argument('--seeds', type=int, default=40, help='random seas per distance and case')
+    sv.add_argument('--duration', type=float, default=25.0, help='simulated s per launch')
+    sv.add_argument('--min-distance', type=float, default=1.0)
+    sv.add_argument('--max-distance', type=float, default=3.0)
+    sv.add_argument('--step', type=float, default=0.5)
+    sv.add_argument('--target', type=float, default=0.05,
+                    help='observed contact probability the safe distance keeps to')
+    sv.add_argument('--workers', type=int, help='processes (default: all cores)')
+    sv.add_argument('--dask', metavar='ADDRESS', help='a Dask scheduler, or "local"')
+    sv.add_argument('--json', help='write the cases as JSON')
+    sv.add_argument('--png', help='write the tornado plot')
+    sv.set_defaults(func=cmd_sensitivity)
+    ev = ss.add_parser('envelope', help='contact probability over Hs x Tp (launch limit)',
+                       formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    ev.add_argument('--distance', type=float, default=2.0, help='initial distance [boat widths]')
+    ev.add_argument('--hs', type=float, nargs='+', default=[1.0, 2.0, 3.0, 4.0],
+                    help='significant heights [m]')
+    ev.add_argument('--tp', type=float, nargs='+', default=[6.0, 8.0, 10.0, 12.0],
+                    help='peak periods [s]')
+    ev.add_argument('--seeds', type=int, default=40, help='random seas a cell')
+    ev.add_argument('--duration', type=float, default=25.0, help='simulated s per launch')
+    ev.add_argument('--workers', type=int, help='processes (default: all cores)')
+    ev.add_argument('--dask', metavar='ADDRESS', help='a Dask scheduler, or "local"')
+    ev.add_argument('--json', help='write the grid as JSON')
+    ev.add_argument('--png', help='write the heat map')
+    ev.set_defaults(func=cmd_envelope)
     rc = sub.add_parser('recover', help='rebuild a bag from the segments of a crashed recorder')
     rc.add_argument('bag', help="the recorder's output folder")
     rc.set_defaults(func=cmd_recover)
