@@ -183,16 +183,18 @@ def envelope_figure(res: dict, path: str | Path) -> Path:
     """Draw the launch-limit diagram: contact probability over Hs x Tp, the paper's points."""
     from .model.scenario import SEA_STATE_TABLE
     from .study import PAPER_SAFE
-    p = np.array([[c['contact_probability'] for c in row] for row in res['grid']])
+    p = np.array([[np.nan if c['contact_probability'] is None else c['contact_probability']
+                   for c in row] for row in res['grid']], dtype=float)
     fig, ax = plt.subplots(figsize=(7.5, 5.5), dpi=100)
     hs, tp = res['heights'], res['periods']
     im = ax.pcolormesh(tp, hs, p, shading='nearest', cmap='RdYlGn_r', vmin=0.0,
-                       vmax=max(0.3, float(p.max())))
+                       vmax=max(0.3, float(np.nanmax(p)) if np.isfinite(p).any() else 0.3))
     for i, h in enumerate(hs):
         for j, t in enumerate(tp):
             c = res['grid'][i][j]
-            ax.text(t, h, f'{c["contact_probability"]:.2f}\n[{c["ci"][0]:.2f}, {c["ci"][1]:.2f}]',
-                    ha='center', va='center', fontsize=7)
+            text = 'refused' if c['contact_probability'] is None else \
+                f'{c["contact_probability"]:.2f}\n[{c["ci"][0]:.2f}, {c["ci"][1]:.2f}]'
+            ax.text(t, h, text, ha='center', va='center', fontsize=7)
     for ss in PAPER_SAFE:
         h, t = SEA_STATE_TABLE[ss]
         ax.plot(t, h, 'k*', ms=12)

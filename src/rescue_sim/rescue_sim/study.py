@@ -64,9 +64,15 @@ def launch_outcome(task: Task) -> dict:
                 'sea_state': task.sea_state if task.height is None else None,
                 'height': task.height, 'period': task.period},
         'initial': {'distance_boat_widths': task.distance}})
-    sim = Simulation(sc)
     fault = ''
     released_at = None
+    try:
+        sim = Simulation(sc)
+    except ScenarioError as exc:              # this case cannot start: recorded, not raised
+        return {'sea_state': task.sea_state, 'distance': task.distance, 'seed': task.seed,
+                'duration': task.duration, 'height': task.height, 'period': task.period,
+                'contacts': 0, 'min_clearance': None, 'max_contact_force': 0.0,
+                'phase': 'refused', 'released_at': None, 'fault': f'refused: {exc}'}
     out = sim.output()
     try:
         for _ in range(int(round(task.duration * sc.output_rate))):
@@ -75,7 +81,7 @@ def launch_outcome(task: Task) -> dict:
                 released_at = out.time
             if released_at is not None and out.time >= released_at + AFTER_RELEASE:
                 break
-    except SimulationFault as exc:
+    except (SimulationFault, ScenarioError) as exc:
         out, fault = sim.output(), str(exc)
     return {'sea_state': task.sea_state, 'distance': task.distance, 'seed': task.seed,
             'duration': task.duration, 'height': task.height, 'period': task.period,
@@ -146,6 +152,11 @@ def run_tasks(tasks: list[Task], *, dask: str | None = None, workers: int | None
             out.append(res)
             done(res)
         return out
+
+
+def counted(runs: list[dict]) -> list[dict]:
+    """Return the runs that ran: a case refused at set-up is neither a touch nor a miss."""
+    return [r for r in runs if r.get('phase') != 'refused']
 
 
 def wilson_interval(k: int, n: int, z: float = Z95) -> tuple[float, float]:
@@ -276,8 +287,8 @@ def run_study(sea_states: list[int], distances: list[float], seeds: list[int],
         for ss in sea_states:
             counts = {}
             for d in distances:
-                runs = [results[(ss, float(d), sd, float(duration))]
-                        for sd in seeds_at[(ss, float(d))]]
+                runs = counted([results[(ss, float(d), sd, float(duration))]
+                                for sd in seeds_at[(ss, float(d))]])
                 counts[float(d)] = (sum(r['contacts'] > 0 for r in runs), len(runs))
             for d in straddling(counts, target):
                 sl = seeds_at[(ss, d)]
@@ -297,7 +308,7 @@ def summarize(results: list[dict], distances: list[float], target: float = TARGE
     out = []
     for ss in sorted({r['sea_state'] for r in results}):
         rows = [r for r in results if r['sea_state'] == ss]
-        by_d = {d: [r for r in rows if r['distance'] == d] for d in distances}
+        by_d = {d: counted([r for r in rows if r['distance'] == d]) for d in distances}
         safe = None
         for d in sorted(distances, reverse=True):
             if by_d[d] and all(r['contacts'] == 0 for r in by_d[d]):
@@ -391,8 +402,8 @@ def sensitivity(sea_states: list[int], distances: list[float], seeds: list[int],
                  'cases': []}
     for name, level, value in cases:
         for ss in sea_states:
-            runs = [r for r, o in zip(results, owner) if o == (name, level)
-                    and r['sea_state'] == ss]
+            runs = counted([r for r, o in zip(results, owner) if o == (name, level)
+                            and r['sea_state'] == ss])
             counts = {float(d): (sum(r['contacts'] > 0 for r in runs if r['distance'] == d),
                                  sum(1 for r in runs if r['distance'] == d))
                       for d in distances}
@@ -401,7 +412,10 @@ def sensitivity(sea_states: list[int], distances: list[float], seeds: list[int],
                 'path': None if level is None else inputs[name][0],
                 'unit': None if level is None else inputs[name][3], 'sea_state': ss,
                 'safe_distance': point_safe_distance(counts, target),
-                'contact_probability': {dist_key(d): k / n for d, (k, n) in counts.items()}})
+                'refused': sum(1 for r, o in zip(results, owner) if o == (name, level)
+                               and r['sea_state'] == ss and r.get('phase') == 'refused'),
+                'contact_probability': {dist_key(d): k / n if n else None
+                                        for d, (k, n) in counts.items()}})
     return out
 
 
@@ -432,9 +446,10 @@ def envelope(heights: list[float], periods: list[float], distance: float, seeds:
     for h in heights:
         row = []
         for tp in periods:
-            runs = [r for r in results if r['height'] == h and r['period'] == tp]
+            runs = counted([r for r in results if r['height'] == h and r['period'] == tp])
             k, n = sum(r['contacts'] > 0 for r in runs), len(runs)
-            row.append({'height': h, 'period': tp, 'contact_probability': k / n,
+            row.append({'height': h, 'period': tp,
+                        'contact_probability': k / n if n else None,
                         'ci': list(wilson_interval(k, n)), 'runs': n,
                         'faults': sum(1 for r in runs if r['fault'])})
         grid.append(row)

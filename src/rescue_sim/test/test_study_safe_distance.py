@@ -125,3 +125,11 @@ def test_envelope_refuses_bad_seas_and_its_figures_draw(tmp_path):
               for lv, d in (('low', 1.5), ('high', None))]
     res = {'cases': cases, 'distances': [1.0, 3.0], 'seeds': 4, 'target': 0.05}
     assert tornado_figure(res, tmp_path / 't.png').stat().st_size > 10_000
+
+
+def test_scenario_error_survives_a_process_pool():
+    import pickle
+
+    from rescue_sim.model import ScenarioError
+    err = pickle.loads(pickle.dumps(ScenarioError('boom.length', 3.0, 'too short')))
+    assert isinstance(err, ScenarioError) and str(err) == 'boom.length: too short (got 3.0)'

@@ -150,6 +150,7 @@ def cmd_envelope(args) -> int:
     print('  Hs \\ Tp ' + ''.join(f'{t:>20.1f}' for t in args.tp))
     for row in res['grid']:
         print(f'  {row[0]["height"]:7.2f} ' + ''.join(
+            f'{"refused":>20s}' if c['contact_probability'] is None else
             f'{c["contact_probability"]:>8.2f} [{c["ci"][0]:.2f}, {c["ci"][1]:.2f}]'
             for c in row))
     if args.json:

@@ -18,6 +18,10 @@ class ScenarioError(ValueError):
         self.reason = reason
         super().__init__(f'{path}: {reason} (got {value!r})')
 
+    def __reduce__(self):
+        # Picklable with its three fields (a study's worker hands it back to the parent).
+        return (type(self), (self.path, self.value, self.reason))
+
 
 class SimulationFault(RuntimeError):
     """The integrated state became non-finite or diverged; the message names the part."""
