@@ -618,22 +618,45 @@ def _sensitivity_section() -> list[str]:
     for name in names:
         row = {(c['level'], c['sea_state']): c for c in res['cases'] if c['input'] == name}
         lo, hi = row[('low', sss[0])], row[('high', sss[0])]
-        out.append(f'| {name} | {lo["value"]:.3g} {lo["unit"]} | {hi["value"]:.3g} '
-                   f'{hi["unit"]} | ' + ' | '.join(
+        def val(c):
+            unit = '' if c['unit'] in ('-', None) else f' {c["unit"]}'
+            return f'{c["value"]:.4g}{unit}'
+        out.append(f'| {name} | {val(lo)} | {val(hi)} | ' + ' | '.join(
                        f'{cell(row[("low", ss)]["safe_distance"])} / '
                        f'{cell(row[("high", ss)]["safe_distance"])}' for ss in sss) + ' |')
-        spans[name] = sum(abs((row[('high', ss)]['safe_distance'] or beyond)
-                              - (row[('low', ss)]['safe_distance'] or beyond)) for ss in sss)
+        spans[name] = sum(max(abs((row[(lv, ss)]['safe_distance'] or beyond)
+                                  - (base[ss] or beyond)) for lv in ('low', 'high'))
+                          for ss in sss)
     ranking = sorted(spans, key=spans.get, reverse=True)
-    to_paper = [f'{c["input"]} at its {c["level"]} value ({c["value"]:.3g} {c["unit"]})'
-                for c in res['cases'] if c['sea_state'] == 4 and c['level'] is not None
+    movers = [f'{c["input"]} {c["level"]} ({cell(c["safe_distance"])})'
+              for c in res['cases'] if c['sea_state'] == 4 and c['level'] is not None
+              and c['safe_distance'] != base.get(4)]
+    to_paper = [f'{c["input"]} at its {c["level"]} value' for c in res['cases']
+                if c['sea_state'] == 4 and c['level'] is not None
                 and c['safe_distance'] == PAPER_SAFE[4]]
-    out += ['', 'Ranking by the swing of the safe distance (both sea states, "none" counted as '
-            f'{beyond} boat widths): ' + ', '.join(ranking) + '.', '',
-            ('The assumption that would bring sea state 4 to the paper\'s 2.0 boat widths: '
-             + '; '.join(to_paper) + '.') if to_paper else
-            ('No single input over these ranges brings sea state 4 to exactly the paper\'s '
-             '2.0 boat widths (the baseline gives ' + cell(base.get(4)) + ').'), '',
+    if base.get(4) == PAPER_SAFE[4]:
+        sentence = ('On this rule the baseline already gives the paper\'s 2.0 boat widths in '
+                    f'sea state 4 (and {cell(base.get(5))} in sea state 5, paper 2.5): what '
+                    'brings sea state 4 to the paper is the rule, the observed probability on '
+                    f'{res["seeds"]} seas rather than the upper 95 % bound of section 4 '
+                    '(3.25 boat widths). Over these ranges sea state 4 moves only with '
+                    + (', '.join(movers) if movers else 'none of the inputs') + '.')
+    elif to_paper:
+        sentence = ('The assumptions that would bring sea state 4 to the paper\'s 2.0 boat '
+                    'widths: ' + '; '.join(to_paper) + '.')
+    else:
+        sentence = ('No single input over these ranges brings sea state 4 to the paper\'s '
+                    '2.0 boat widths (the baseline gives ' + cell(base.get(4)) + ').')
+    refused = [f'{c["input"]} {c["level"]} in sea state {c["sea_state"]} ({c["refused"]})'
+               for c in res['cases'] if c.get('refused')]
+    out += ['', 'Ranking by the largest move of the safe distance from the baseline (summed '
+            f'over both sea states, "none" counted as {beyond} boat widths): '
+            + ', '.join(f'{n} ({spans[n]:.2f})' for n in ranking) + '.', '', sentence, '']
+    if refused:
+        out += ['Launches refused at set-up (the ship\'s roll at t = 0 put the boat inside '
+                'its side at the closest distance), counted neither as touches nor as misses: '
+                + ', '.join(refused) + '.', '']
+    out += [
             '![sensitivity](figures/sensitivity.png)', '']
     return out
 
