@@ -99,8 +99,12 @@ def test_page_lowers_the_boat_and_the_instructor_injects_a_fault(station, browse
     z0 = poses[-1].pose.position.z
     h0 = _number(page.get_by_test_id('height').inner_text())
     page.get_by_role('button', name='Lower', exact=True).click()
-    time.sleep(3.0)
+    # the keel falls on the page (within 20 s: the winch ramps up at 0.5 m/s^2) ...
+    page.wait_for_function(
+        "limit => parseFloat(document.querySelector('[data-testid=height]').innerText) < limit",
+        arg=h0 - 0.5, timeout=20000)
     h1 = _number(page.get_by_test_id('height').inner_text())
+    # ... and on /boat/pose
     assert spin_until(probe, lambda: poses[-1].pose.position.z < z0 - 0.5, 20.0), \
         f'/boat/pose z stayed near {z0}'
     assert h1 < h0 - 0.5, f'keel height on the page went {h0} -> {h1}'
