@@ -82,6 +82,7 @@ def _drive(scenario: str, bag: str, rtf: float, after: float, timeout: float, pr
     """Send the LowerBoat goal, follow it, stop the nodes and print the summary."""
     import rclpy
     from rclpy.action import ActionClient
+    from rclpy.executors import ExternalShutdownException
     from rclpy.node import Node
     from rescue_msgs.action import LowerBoat
     from rescue_msgs.msg import ContactEvent, SimStatus
@@ -101,7 +102,14 @@ def _drive(scenario: str, bag: str, rtf: float, after: float, timeout: float, pr
         if manual:
             _stay_up(status, node, manual=True)
         else:
-            result = _autopilot(node, client, status, scenario, rtf, after, timeout)
+            try:
+                result = _autopilot(node, client, status, scenario, rtf, after, timeout)
+            except ExternalShutdownException:
+                raise KeyboardInterrupt from None
+            if result is None and not rclpy.ok():
+                # rclpy's own SIGINT/SIGTERM handler shut the context down under the autopilot
+                # before ours raised: the same interruption.
+                raise KeyboardInterrupt
             code = 0 if result is not None and result.success else 1
             if stay and result is not None:
                 _stay_up(status, node, manual=False)
