@@ -106,7 +106,8 @@ def test_manual_launch_ends_on_ctrl_c_with_its_summary(ros_domain, probe, tmp_pa
         stderr=subprocess.STDOUT, text=True)
     kids = []
     try:
-        assert spin_until(probe, lambda: len(status) > 5, 60.0)
+        # a trainee's run of a few seconds (the recorder needs its discovery first)
+        assert spin_until(probe, lambda: len(status) > 200, 60.0)
         kids = _children(parent.pid)
         assert len(kids) == 5, kids
         parent.send_signal(signal.SIGINT)

@@ -297,6 +297,9 @@ class WinchNode(Node):
         """Send RECOVER (the core runs the sequence) and follow the phases to ``stowed``."""
         goal = goal_handle.request
         speed = goal.hoist_speed if goal.hoist_speed != 0.0 else self.cfg.hoist_speed
+        deadline = time.monotonic() + RELEASE_WAIT
+        while self.sling is None and time.monotonic() < deadline:
+            await self.sleep(POLL)                 # the first /sling/state after a start
         with self.lock:
             t0 = self.status.sim_time if self.status else 0.0
             hooked = self.sling is not None and self.sling.hooked
