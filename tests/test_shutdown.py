@@ -114,7 +114,7 @@ def test_manual_launch_ends_on_ctrl_c_with_its_summary(ros_domain, probe, tmp_pa
         out, _ = parent.communicate(timeout=60.0)
         assert parent.returncode == 0, out
         assert 'launch summary' in out and 'station at http://127.0.0.1:' in out
-        assert "'station': 0" in out
+        assert "'station': 0" in out, out[-1500:]
         assert not [k for k in kids if _alive(k)]
         assert (bag / 'metadata.yaml').exists() and (bag / 'report.html').exists()
     finally:

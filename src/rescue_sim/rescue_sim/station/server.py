@@ -87,12 +87,15 @@ class StationServer:
         """Close every websocket and stop the server thread."""
         if self._loop is None:
             return
-        fut = asyncio.run_coroutine_threadsafe(self._shutdown(), self._loop)
         try:
+            fut = asyncio.run_coroutine_threadsafe(self._shutdown(), self._loop)
             fut.result(timeout=5.0)
-        except (concurrent.futures.TimeoutError, RuntimeError):
+        except Exception:  # noqa: BLE001 - stopping anyway: a closed loop, a cancelled close
             pass
-        self._loop.call_soon_threadsafe(self._loop.stop)
+        try:
+            self._loop.call_soon_threadsafe(self._loop.stop)
+        except RuntimeError:                  # the loop is already closed
+            pass
         if self._thread is not None:
             self._thread.join(timeout=5.0)
 
