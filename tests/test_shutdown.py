@@ -33,6 +33,16 @@ def _alive(pid: int) -> bool:
     return state != 'Z'
 
 
+def _reap(parent, kids: list[int]) -> None:
+    """Kill the parent and its children still alive: a failed check leaves no orphans."""
+    kids = kids or _children(parent.pid)
+    if parent.poll() is None:
+        parent.kill()
+    for k in kids:
+        if _alive(k):
+            os.kill(k, signal.SIGKILL)
+
+
 def _start(args, tmp_path, name):
     env = dict(os.environ)
     assert env['ROS_AUTOMATIC_DISCOVERY_RANGE'] == 'LOCALHOST'
@@ -82,12 +92,7 @@ def test_launch_stops_its_nodes_on_sigterm(ros_domain, probe, tmp_path):
         assert not [k for k in kids if _alive(k)]
         assert (bag / 'metadata.yaml').exists()        # the recorder closed its bag
     finally:
-        kids = kids or _children(parent.pid)
-        if parent.poll() is None:
-            parent.kill()
-        for k in kids:
-            if _alive(k):
-                os.kill(k, signal.SIGKILL)     # a failed check leaves no orphans behind
+        _reap(parent, kids)
 
 
 def test_manual_launch_ends_on_ctrl_c_with_its_summary(ros_domain, probe, tmp_path):
@@ -118,9 +123,4 @@ def test_manual_launch_ends_on_ctrl_c_with_its_summary(ros_domain, probe, tmp_pa
         assert not [k for k in kids if _alive(k)]
         assert (bag / 'metadata.yaml').exists() and (bag / 'report.html').exists()
     finally:
-        kids = kids or _children(parent.pid)
-        if parent.poll() is None:
-            parent.kill()
-        for k in kids:
-            if _alive(k):
-                os.kill(k, signal.SIGKILL)
+        _reap(parent, kids)

@@ -78,8 +78,6 @@ def cmd_node(args) -> int:
 
 
 def cmd_sensitivity(args) -> int:
-    import json
-
     import numpy as np
     from tqdm import tqdm
 
@@ -120,17 +118,21 @@ def cmd_sensitivity(args) -> int:
                  + cell(row[('high', ss)]['safe_distance']) for ss in sss]
         print(f'  {name:18s} {lo:9.3f} {hi:9.3f}  ' + '  '.join(f'{p:>13s}' for p in pairs))
     print('paper: ' + ', '.join(f'SS{k} {v}' for k, v in PAPER_SAFE.items()))
+    return _write_study(args, res, 'tornado_figure')
+
+
+def _write_study(args, res: dict, figure: str) -> int:
+    """Write a study's --json and its --png (plots.<figure>); return 0."""
+    import json
     if args.json:
         Path(args.json).write_text(json.dumps(res, indent=1))
     if args.png:
-        from ..plots import tornado_figure
-        print(f'figure        {tornado_figure(res, args.png)}')
+        from .. import plots
+        print(f'figure        {getattr(plots, figure)(res, args.png)}')
     return 0
 
 
 def cmd_envelope(args) -> int:
-    import json
-
     from tqdm import tqdm
 
     from ..model import ScenarioError
@@ -153,12 +155,7 @@ def cmd_envelope(args) -> int:
             f'{"refused":>20s}' if c['contact_probability'] is None else
             f'{c["contact_probability"]:>8.2f} [{c["ci"][0]:.2f}, {c["ci"][1]:.2f}]'
             for c in row))
-    if args.json:
-        Path(args.json).write_text(json.dumps(res, indent=1))
-    if args.png:
-        from ..plots import envelope_figure
-        print(f'figure        {envelope_figure(res, args.png)}')
-    return 0
+    return _write_study(args, res, 'envelope_figure')
 
 
 def cmd_teleop(args) -> int:
