@@ -6,17 +6,26 @@ workspace is built (ament index), else the source tree next to this package.
 """
 from __future__ import annotations
 
+from collections import Counter
 import json
 import os
 from pathlib import Path
+import struct
 
 from rosbags.interfaces import (Qos, QosDurability, QosHistory, QosLiveliness, QosReliability,
                                 QosTime)
 from rosbags.rosbag2 import Reader, StoragePlugin, Writer
 from rosbags.typesys import get_types_from_msg, get_typestore, Stores
 
-from .cdr import Encoder
+from .cdr import Encoder, HEADER
 from .topics import TOPICS
+
+#: An MCAP Message record's opcode and header: opcode, record length, channel id, sequence,
+#: log time, publish time (mcap.dev/spec, "Message (op=0x05)").
+MCAP_MESSAGE = 0x05
+MCAP_MESSAGE_HEADER = 'BQHIQQ'
+#: rosbags' MCAP writer closes a chunk past this many bytes (its own rule, kept).
+MCAP_CHUNK_BYTES = 2 ** 20
 
 RESCUE_MSGS = ['WaveComponent', 'SeaState', 'ContactEvent', 'SlingState', 'WinchCommand',
                'SimStatus', 'WinchState', 'BoatHelm', 'InstructorEvent',
@@ -80,17 +89,106 @@ class BagWriter:
         for key, value in (metadata or {}).items():
             self.writer.set_custom_data(key, value if isinstance(value, str)
                                         else json.dumps(value))
-        self.counts = dict.fromkeys(self.conns, 0)
+        self._counts = dict.fromkeys(self.conns, 0)
         # One CDR encoding plan per topic's layout (cdr.Encoder), built once.
         self.encoders = {name: Encoder(self.ts, conn.msgtype) for name, conn in self.conns.items()}
+        # write_step appends to rosbags' MCAP chunk itself: only where it knows the writer.
+        storage = getattr(self.writer, 'storage', None)
+        needs = ('chunk', 'close_chunk', 'channel_stats', 'message_start_time',
+                 'message_end_time')
+        known = all(hasattr(storage, a) for a in needs)
+        self._mcap = storage if plugin == StoragePlugin.MCAP and known else None
+        self._steps: dict[tuple, tuple] = {}
+        self._step_counts: Counter = Counter()
 
     def write(self, topic: str, t_ns: int, data: dict) -> None:
         """Serialize and write one message given as a nested dict."""
         self.writer.write(self.conns[topic], t_ns, self.encoders[topic].encode(data))
-        self.counts[topic] += 1
+        self._counts[topic] += 1
+
+    @property
+    def counts(self) -> dict[str, int]:
+        """Return the messages written so far, per topic."""
+        out = dict(self._counts)
+        for topics, n in self._step_counts.items():
+            for topic in topics:
+                out[topic] += n
+        return out
+
+    def write_step(self, t_ns: int, messages: dict[str, dict]) -> None:
+        """
+        Write the messages of one instant (topic -> dict, all at t_ns), packed as one block.
+
+        On MCAP storage the messages and their MCAP record headers are one ``struct`` pack
+        per shape of the step (cdr.Encoder.values), appended to rosbags' open chunk with
+        the bookkeeping its own ``write`` does (message index, times; counts added on close).
+        Other storage gets one ``write`` per message.
+        """
+        storage = self._mcap
+        if storage is None:
+            for topic, data in messages.items():
+                self.write(topic, t_ns, data)
+            return
+        shapes = []
+        flat: list = []
+        for topic, data in messages.items():
+            shape, vals = self.encoders[topic].values(data)
+            shapes.append(shape)
+            flat.append(vals)
+        key = (tuple(messages), tuple(shapes))
+        plan = self._steps.get(key)
+        if plan is None:
+            plan = self._steps[key] = self._step_plan(key)
+        st, heads, index = plan
+        values: list = []
+        for head, vals in zip(heads, flat):
+            values.extend(head)
+            values.append(t_ns)
+            values.append(t_ns)
+            values.append(HEADER)
+            values.extend(vals)
+        chunk = storage.chunk
+        base = chunk.bio.tell()
+        chunk.bio.write(st.pack(*values))
+        for cid, offset in index:
+            chunk.msgs[cid].append((t_ns, base + offset))
+        chunk.message_start_time = min(t_ns, chunk.message_start_time)
+        chunk.message_end_time = max(t_ns, chunk.message_end_time)
+        storage.message_start_time = min(t_ns, storage.message_start_time)
+        storage.message_end_time = max(t_ns, storage.message_end_time)
+        self._step_counts[key[0]] += 1
+        if chunk.bio.tell() > MCAP_CHUNK_BYTES:
+            storage.close_chunk()
+
+    def _step_plan(self, key: tuple) -> tuple:
+        """Return (struct, record heads, [(channel id, offset)]) of one step's shape."""
+        fmt, heads, index, at = ['<'], [], [], 0
+        for topic, shape in zip(*key):
+            body, size = self.encoders[topic].body_format(shape)
+            cid = self.conns[topic].id
+            length = 2 + 4 + 8 + 8 + len(HEADER) + size     # the record's content
+            fmt.append(MCAP_MESSAGE_HEADER + f'{len(HEADER)}s' + body)
+            heads.append((MCAP_MESSAGE, length, cid, 0))
+            index.append((cid, at))
+            at += 1 + 8 + length
+        st = struct.Struct(''.join(fmt))
+        assert st.size == at, (st.size, at)
+        return st, heads, index
+
+    def _flush_step_counts(self) -> None:
+        """Add the messages written by write_step to rosbags' counts (metadata, summary)."""
+        for topics, n in self._step_counts.items():
+            for topic in topics:
+                cid = self.conns[topic].id
+                self._mcap.channel_stats[cid] += n
+                self.writer.counts[cid] += n
+                self._counts[topic] += n
+        self._step_counts.clear()
 
     def close(self) -> None:
         """Finish the bag (writes metadata.yaml)."""
+        if self._mcap is not None:
+            self._flush_step_counts()
         self.writer.close()
 
     def __enter__(self):

@@ -4,11 +4,19 @@ CDR (XCDR1, little endian) encoding of messages given as nested dicts, one encod
 The headless runner writes the same messages as the live node, built as nested dicts
 (rescue_sim.topics). Turning each dict into rosbags message objects and serializing those
 cost more than the physics step; here each message type's layout is read once from the
-rosbags typestore and turned into a plan: runs of fixed-size fields become one
-``struct.Struct`` (their padding included), strings and sequences are written in between.
-The bytes are those rosbags' own ``serialize_cdr`` gives (a test holds every topic to it).
+rosbags typestore and compiled into two pieces:
 
-Alignment is relative to the data after the 4-byte encapsulation header, as CDR defines it.
+- a *walker*, Python source generated for the layout and compiled once, that reads the
+  dict's fields in CDR order into one flat list (strings as bytes with their NUL) and notes
+  the length of every string and sequence: the message's *shape*;
+- one ``struct.Struct`` per shape (padding included, computed once), so a message is one
+  ``pack`` call. A message of a shape seen before costs no layout work at all.
+
+The bytes are those rosbags' own ``serialize_cdr`` gives (a test holds every topic to it).
+Alignment is relative to the data after the 4-byte encapsulation header, as CDR defines it;
+a body format never depends on where in a file the message lands, so the bag writer
+(bag.BagWriter.write_step) joins several messages and their MCAP record headers into one
+struct as well.
 """
 from __future__ import annotations
 
@@ -20,67 +28,186 @@ BASE = {'bool': ('?', 1), 'byte': ('B', 1), 'char': ('B', 1), 'int8': ('b', 1),
         'uint32': ('I', 4), 'int64': ('q', 8), 'uint64': ('Q', 8), 'float32': ('f', 4),
         'float64': ('d', 8)}
 HEADER = b'\x00\x01\x00\x00'
-_U32 = struct.Struct('<I')
 
 
-def _fields(ts, msgtype: str):
-    return ts.fielddefs[msgtype][1]
-
-
-def _flatten(ts, msgtype: str, path: tuple = ()):
+def _plan(ts, msgtype: str) -> list:
     """
-    Yield the leaves of a message layout in order.
+    Return the layout of msgtype as a list of nodes, in CDR order.
 
-    ('base', path, type), ('string', path), ('seq', path, element type, element kind) or
-    ('array', path, element type, element kind, length).
+    ('base', name, type), ('string', name), ('msg', name, plan), and for sequences
+    (``count`` None) and fixed arrays (``count`` n): ('seq_base', name, type, count),
+    ('seq_string', name, count), ('seq_msg', name, plan, count).
     """
-    for name, (kind, detail) in _fields(ts, msgtype):
-        p = path + (name,)
+    out = []
+    for name, (kind, detail) in ts.fielddefs[msgtype][1]:
         kind = int(kind)
         if kind == 1:                              # BASE
             typ = detail[0]
-            yield ('string', p) if typ == 'string' else ('base', p, typ)
+            out.append(('string', name) if typ == 'string' else ('base', name, typ))
         elif kind == 2:                            # nested message, inline
-            yield from _flatten(ts, detail, p)
-        elif kind == 4:                            # SEQUENCE
-            (ekind, edetail), _ = detail
-            yield ('seq', p, edetail, int(ekind))
-        elif kind == 3:                            # ARRAY of fixed length
+            out.append(('msg', name, _plan(ts, detail)))
+        elif kind in (3, 4):                       # ARRAY of fixed length, SEQUENCE
             (ekind, edetail), length = detail
-            yield ('array', p, edetail, int(ekind), length)
+            count = length if kind == 3 else None
+            if int(ekind) == 2:
+                out.append(('seq_msg', name, _plan(ts, edetail), count))
+            elif edetail[0] == 'string':
+                out.append(('seq_string', name, count))
+            else:
+                out.append(('seq_base', name, edetail[0], count))
         else:
             raise ValueError(f'{msgtype}.{name}: field kind {kind} not supported')
+    return out
 
 
-def _get(data, path, default=0):
-    """Return the value at path; a field the dict leaves out has its default (0, '', [])."""
-    for key in path:
-        if key not in data:
-            return default
-        data = data[key]
-    return data
+def _walker_source(plan: list, lenient: bool = False) -> tuple[str, dict]:
+    """
+    Return (Python source of ``walk(d, a, ext, k)``, the constants it reads).
+
+    The walker puts the values into a/ext and the shape's lengths into k. A strict walker
+    reads every field by subscript; a lenient one gives a field the dict leaves out its
+    default (0, '', an empty sequence, a fixed array of zeros).
+    """
+    lines = ['def walk(d, a, ext, k):']
+    counter = [0]
+    consts: dict = {}
+
+    def field(src, node):
+        name = node[1]
+        if not lenient:
+            return f'{src}[{name!r}]'
+        default = _default(node)
+        if isinstance(default, (dict, list)) and default:
+            key = f'D{len(consts)}'
+            consts[key] = default
+            default = key
+        else:
+            default = repr(default) if not isinstance(default, list) else '()'
+        return f'{src}.get({name!r}, {default})'
+
+    def var() -> str:
+        counter[0] += 1
+        return f'v{counter[0]}'
+
+    def emit(plan, src, ind):
+        run = []
+
+        def flush():
+            if run:
+                lines.append(f'{ind}ext(({", ".join(run)},))')
+                run.clear()
+        for node in plan:
+            kind = node[0]
+            expr = field(src, node)
+            if kind == 'base':
+                run.append(expr)
+                continue
+            flush()
+            if kind == 'string':
+                s = var()
+                lines.extend([f'{ind}{s} = {expr}.encode() + b"\\x00"', f'{ind}k(len({s}))',
+                              f'{ind}a(len({s}))', f'{ind}a({s})'])
+            elif kind == 'msg':
+                sub = var()
+                lines.append(f'{ind}{sub} = {expr}')
+                emit(node[2], sub, ind)
+            else:
+                seq, item = var(), var()
+                lines.append(f'{ind}{seq} = {expr}')
+                count = node[-1]
+                lines.append(f'{ind}k(len({seq}))')
+                if count is None:
+                    lines.append(f'{ind}a(len({seq}))')
+                if kind == 'seq_base':
+                    lines.append(f'{ind}ext({seq})')
+                elif kind == 'seq_string':
+                    lines.extend([f'{ind}for {item} in {seq}:',
+                                  f'{ind}    {item} = {item}.encode() + b"\\x00"',
+                                  f'{ind}    k(len({item}))', f'{ind}    a(len({item}))',
+                                  f'{ind}    a({item})'])
+                else:
+                    lines.append(f'{ind}for {item} in {seq}:')
+                    mark = len(lines)
+                    emit(node[2], item, ind + '    ')
+                    if len(lines) == mark:
+                        lines.append(f'{ind}    pass')
+        flush()
+    emit(plan, 'd', '    ')
+    return '\n'.join(lines) + '\n', consts
 
 
-class _Fixed:
-    """A run of primitive fields: one struct.Struct per start position modulo 8."""
+def _body_format(plan: list, shape, pos: int = 0) -> tuple[str, int]:
+    """
+    Return (struct format without byte order, end position) of a message of this shape.
 
-    def __init__(self, paths: list, types: list):
-        self.paths = paths
-        self.types = types
-        self.structs: dict[int, struct.Struct] = {}
+    shape: an iterator over the lengths the walker noted; pos: where the body starts,
+    relative to the data after the encapsulation header.
+    """
+    fmt = []
 
-    def packer(self, pos: int) -> struct.Struct:
-        mod = pos % 8
-        st = self.structs.get(mod)
-        if st is None:
-            fmt, at = '<', mod
-            for typ in self.types:
-                code, size = BASE[typ]
-                pad = (-at) % size
-                fmt += f'{pad}x' * (pad > 0) + code
-                at += pad + size
-            st = self.structs[mod] = struct.Struct(fmt)
-        return st
+    def align(size):
+        nonlocal pos
+        pad = (-pos) % size
+        if pad:
+            fmt.append(f'{pad}x')
+            pos += pad
+
+    def string():
+        nonlocal pos
+        n = next(shape)
+        align(4)
+        fmt.append(f'I{n}s')
+        pos += 4 + n
+
+    for node in plan:
+        kind = node[0]
+        if kind == 'base':
+            code, size = BASE[node[2]]
+            align(size)
+            fmt.append(code)
+            pos += size
+        elif kind == 'string':
+            string()
+        elif kind == 'msg':
+            sub, pos = _body_format(node[2], shape, pos)
+            fmt.append(sub)
+        else:
+            n = next(shape)
+            if node[-1] is None:                   # a sequence: its length first
+                align(4)
+                fmt.append('I')
+                pos += 4
+            if kind == 'seq_base':
+                code, size = BASE[node[2]]
+                if n:
+                    align(size)
+                    fmt.append(f'{n}{code}')
+                    pos += n * size
+            elif kind == 'seq_string':
+                for _ in range(n):
+                    string()
+            else:
+                for _ in range(n):
+                    sub, pos = _body_format(node[2], shape, pos)
+                    fmt.append(sub)
+    return ''.join(fmt), pos
+
+
+def _default(node):
+    """Return the default of a plan node's field (0, False, '', [], {} = a default message)."""
+    kind = node[0]
+    if kind == 'base':
+        return False if node[2] == 'bool' else 0.0 if node[2].startswith('float') else 0
+    if kind == 'string':
+        return ''
+    if kind == 'msg':
+        return {}                                 # its fields take their defaults
+    count = node[-1]
+    if count is None:
+        return []
+    if kind == 'seq_msg':
+        return [{} for _ in range(count)]
+    return [''] * count if kind == 'seq_string' else [0] * count
 
 
 class Encoder:
@@ -88,64 +215,43 @@ class Encoder:
 
     def __init__(self, ts, msgtype: str):
         self.msgtype = msgtype
-        self.plan: list = []
-        run_paths, run_types = [], []
-        for leaf in _flatten(ts, msgtype):
-            if leaf[0] == 'base':
-                run_paths.append(leaf[1])
-                run_types.append(leaf[2])
-                continue
-            if run_paths:
-                self.plan.append(_Fixed(run_paths, run_types))
-                run_paths, run_types = [], []
-            if leaf[0] == 'string':
-                self.plan.append(('string', leaf[1]))
-            else:
-                elem = Encoder(ts, leaf[2]) if leaf[3] == 2 else leaf[2]
-                if isinstance(elem, tuple):          # ('string', bound) of a string sequence
-                    elem = elem[0]
-                self.plan.append((leaf[0], leaf[1], elem))
-        if run_paths:
-            self.plan.append(_Fixed(run_paths, run_types))
+        self.plan = _plan(ts, msgtype)
+        self._walk = self._compile(False)
+        self._walk_lenient = self._compile(True)
+        self._formats: dict[tuple, tuple[str, int]] = {}
+        self._structs: dict[tuple, struct.Struct] = {}
+
+    def _compile(self, lenient: bool):
+        source, scope = _walker_source(self.plan, lenient)
+        exec(compile(source, f'<cdr walker {self.msgtype}>', 'exec'), scope)
+        return scope['walk']
+
+    def values(self, data: dict) -> tuple[tuple, list]:
+        """Return (shape, flat values) of one message; fields left out take their defaults."""
+        vals: list = []
+        shape: list = []
+        try:
+            self._walk(data, vals.append, vals.extend, shape.append)
+        except KeyError:
+            vals.clear()
+            shape.clear()
+            self._walk_lenient(data, vals.append, vals.extend, shape.append)
+        return tuple(shape), vals
+
+    def body_format(self, shape: tuple) -> tuple[str, int]:
+        """Return (struct format without byte order, size [bytes]) of the body of a shape."""
+        got = self._formats.get(shape)
+        if got is None:
+            got = self._formats[shape] = _body_format(self.plan, iter(shape))
+        return got
 
     def encode(self, data: dict) -> bytes:
         """Return the CDR bytes (with the encapsulation header) of one message."""
-        out = bytearray(HEADER)
-        self.write(out, data)
-        return bytes(out)
-
-    def write(self, out: bytearray, data: dict) -> None:
-        """Append the message's fields to out (alignment relative to out[4:])."""
-        for step in self.plan:
-            if isinstance(step, _Fixed):
-                st = step.packer(len(out) - 4)
-                out.extend(st.pack(*[_get(data, p) for p in step.paths]))
-                continue
-            kind, path = step[0], step[1]
-            value = _get(data, path, '' if kind == 'string' else [])
-            if kind == 'string':
-                raw = value.encode() + b'\x00'
-                out.extend(b'\x00' * ((-(len(out) - 4)) % 4))
-                out.extend(_U32.pack(len(raw)))
-                out.extend(raw)
-                continue
-            if kind == 'seq':
-                out.extend(b'\x00' * ((-(len(out) - 4)) % 4))
-                out.extend(_U32.pack(len(value)))
-            elem = step[2]
-            if isinstance(elem, Encoder):
-                for item in value:
-                    elem.write(out, item)
-            elif elem == 'string':
-                for item in value:
-                    raw = item.encode() + b'\x00'
-                    out.extend(b'\x00' * ((-(len(out) - 4)) % 4))
-                    out.extend(_U32.pack(len(raw)))
-                    out.extend(raw)
-            elif len(value):
-                code, size = BASE[elem]
-                out.extend(b'\x00' * ((-(len(out) - 4)) % size))
-                out.extend(struct.pack(f'<{len(value)}{code}', *value))
+        shape, vals = self.values(data)
+        st = self._structs.get(shape)
+        if st is None:
+            st = self._structs[shape] = struct.Struct('<4s' + self.body_format(shape)[0])
+        return st.pack(HEADER, *vals)
 
 
 __all__ = ['Encoder', 'BASE', 'HEADER']

@@ -160,9 +160,7 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
 
 
 def _write_state(writer, out) -> None:
-    t_ns = int(round(out.time * 1e9))
-    for topic, data in state_messages(out).items():
-        writer.write(topic, t_ns, data)
+    writer.write_step(int(round(out.time * 1e9)), state_messages(out))
 
 
 __all__ = ['run_headless', 'RunSummary']

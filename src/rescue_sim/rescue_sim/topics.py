@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 import math
+import operator
 
 import numpy as np
 
@@ -99,6 +100,50 @@ def _quat(q) -> dict:
     return {'x': _finite(q[1]), 'y': _finite(q[2]), 'z': _finite(q[3]), 'w': _finite(q[0])}
 
 
+def _xyz(v) -> dict:
+    """Return a Vector3/Point of values already checked finite (:func:`check_output`)."""
+    x, y, z = v.tolist()
+    return {'x': x, 'y': y, 'z': z}
+
+
+def _wxyz(q) -> dict:
+    """Return the Quaternion of a core [w, x, y, z] already checked finite."""
+    w, x, y, z = q.tolist()
+    return {'x': x, 'y': y, 'z': z, 'w': w}
+
+
+#: Output fields no state message carries as they are (inf = no plate in reach, sent as -1).
+_UNCHECKED = ('clearance', 'min_clearance')
+_OUTPUT_FIELDS: tuple | None = None
+
+
+def check_output(out) -> None:
+    """
+    Raise ValueError naming the field when a number of a core Output is NaN or infinite.
+
+    The last net before any message is built: one sum over every float and array of the
+    output (NaN and inf survive a sum), the field searched for only when it fails.
+    """
+    global _OUTPUT_FIELDS
+    if _OUTPUT_FIELDS is None:
+        import dataclasses
+        fields = [f for f in dataclasses.fields(out) if f.name not in _UNCHECKED]
+        scalars = [f.name for f in fields if f.type in ('float', float)]
+        arrays = [f.name for f in fields if f.type in ('np.ndarray', np.ndarray)]
+        _OUTPUT_FIELDS = (scalars, arrays, operator.attrgetter(*scalars),
+                          operator.attrgetter(*arrays))
+    scalars, arrays, get_s, get_a = _OUTPUT_FIELDS
+    total = sum(get_s(out)) + float(np.add.reduce(np.concatenate(
+        [a.ravel() for a in get_a(out)])))
+    if math.isfinite(total):
+        return
+    for name in scalars + arrays:
+        if not np.all(np.isfinite(getattr(out, name))):
+            raise ValueError(f'non-finite value in an outgoing message: {name} = '
+                             f'{getattr(out, name)!r}')
+    raise ValueError('non-finite value in an outgoing message (a sum overflowed)')
+
+
 def pose_stamped(t: float, position, quaternion) -> dict:
     """geometry_msgs/PoseStamped in world."""
     return {'header': header(t), 'pose': {'position': _vec(position),
@@ -106,63 +151,73 @@ def pose_stamped(t: float, position, quaternion) -> dict:
 
 
 def state_messages(out) -> dict[str, dict]:
-    """Messages of one core Output, keyed by topic (all but /contact and /sea_state)."""
+    """
+    Messages of one core Output, keyed by topic (all but /contact and /sea_state).
+
+    Every number is checked once (:func:`check_output`); a non-finite one raises ValueError
+    naming the field, and nothing is built.
+    """
+    check_output(out)
     t = out.time
-    nodes = [{'position': _vec(p), 'orientation': {'x': 0.0, 'y': 0.0, 'z': 0.0, 'w': 1.0}}
-             for p in out.boom_nodes]
+    hd = header(t)
+    unit = {'x': 0.0, 'y': 0.0, 'z': 0.0, 'w': 1.0}
+    nodes = [{'position': {'x': x, 'y': y, 'z': z}, 'orientation': unit}
+             for x, y, z in out.boom_nodes.tolist()]
+    ship_pose = {'position': _xyz(out.ship_position), 'orientation': _wxyz(out.ship_quaternion)}
+    boat_pose = {'position': _xyz(out.boat_position), 'orientation': _wxyz(out.boat_quaternion)}
     return {
-        '/ship/pose': pose_stamped(t, out.ship_position, out.ship_quaternion),
-        '/boat/pose': pose_stamped(t, out.boat_position, out.boat_quaternion),
-        '/boat/twist': {'header': header(t), 'twist': {'linear': _vec(out.boat_velocity),
-                                                       'angular': _vec(out.boat_omega)}},
-        '/boat/accel': accel_message(t, out.boat_accel, out.boat_alpha),
-        '/boom/nodes': {'header': header(t), 'poses': nodes},
-        '/sling/state': {'header': header(t), 'unstretched_length': _finite(out.payout),
-                         'length': _finite(out.sling_length), 'tension': _finite(out.tension),
-                         'payout_speed': _finite(out.payout_speed), 'slack': bool(out.slack),
+        '/ship/pose': {'header': hd, 'pose': ship_pose},
+        '/boat/pose': {'header': hd, 'pose': boat_pose},
+        '/boat/twist': {'header': hd, 'twist': {'linear': _xyz(out.boat_velocity),
+                                                'angular': _xyz(out.boat_omega)}},
+        '/boat/accel': {'header': hd, 'accel': {'linear': _xyz(out.boat_accel),
+                                                'angular': _xyz(out.boat_alpha)}},
+        '/boom/nodes': {'header': hd, 'poses': nodes},
+        '/sling/state': {'header': hd, 'unstretched_length': out.payout,
+                         'length': out.sling_length, 'tension': out.tension,
+                         'payout_speed': out.payout_speed, 'slack': bool(out.slack),
                          'hooked': bool(out.hooked), 'hook_state': out.hook_state,
                          'interlock_waterborne': bool(out.interlock_waterborne),
                          'override_armed': bool(out.override_armed),
                          'safety_pin': bool(out.safety_pin),
-                         'peak_tension': _finite(out.peak_tension),
-                         'peak_over_weight': _finite(out.peak_over_weight),
+                         'peak_tension': out.peak_tension,
+                         'peak_over_weight': out.peak_over_weight,
                          'slack_taut_events': int(out.slack_taut_events),
-                         'absorber_stroke': _finite(out.absorber_stroke)},
-        '/winch/state': {'header': header(t), 'mode': out.winch_mode,
-                         'payout': _finite(out.payout), 'payout_speed': _finite(out.payout_speed),
-                         'drum_speed': _finite(out.drum_speed),
-                         'brake_lever': _finite(out.brake_lever),
-                         'brake_torque': _finite(out.brake_torque),
-                         'governor_torque': _finite(out.governor_torque),
-                         'motor_torque': _finite(out.motor_torque),
+                         'absorber_stroke': out.absorber_stroke},
+        '/winch/state': {'header': hd, 'mode': out.winch_mode,
+                         'payout': out.payout, 'payout_speed': out.payout_speed,
+                         'drum_speed': out.drum_speed,
+                         'brake_lever': out.brake_lever,
+                         'brake_torque': out.brake_torque,
+                         'governor_torque': out.governor_torque,
+                         'motor_torque': out.motor_torque,
                          'governor_active': bool(out.governor_active),
                          'motor_on': bool(out.motor_on), 'slipping': bool(out.winch_slipping),
                          'active_faults': list(out.active_faults),
-                         'tension_setpoint': _finite(out.tension_setpoint),
-                         'peak_over_weight': _finite(out.peak_over_weight)},
-        '/painter/state': {'header': header(t), 'length': _finite(out.painter_length),
-                           'unstretched_length': _finite(out.painter_unstretched),
-                           'tension': _finite(out.painter_tension),
+                         'tension_setpoint': out.tension_setpoint,
+                         'peak_over_weight': out.peak_over_weight},
+        '/painter/state': {'header': hd, 'length': out.painter_length,
+                           'unstretched_length': out.painter_unstretched,
+                           'tension': out.painter_tension,
                            'slack': bool(out.painter_slack),
                            'attached': bool(out.painter_attached)},
         '/sim/status': status_message(out),
-        '/clock': {'clock': stamp(t)},
-        '/tf': tf_message(out),
+        '/clock': {'clock': hd['stamp']},
+        '/tf': {'transforms': [
+            {'header': hd, 'child_frame_id': 'ship',
+             'transform': {'translation': ship_pose['position'],
+                           'rotation': ship_pose['orientation']}},
+            {'header': hd, 'child_frame_id': 'boom_tip',
+             'transform': {'translation': nodes[-1]['position'], 'rotation': unit}},
+            {'header': hd, 'child_frame_id': 'boat',
+             'transform': {'translation': boat_pose['position'],
+                           'rotation': boat_pose['orientation']}}]},
     }
 
 
 def _transform(t: float, parent: str, child: str, pos, quat) -> dict:
     return {'header': header(t, parent), 'child_frame_id': child,
             'transform': {'translation': _vec(pos), 'rotation': _quat(quat)}}
-
-
-def tf_message(out) -> dict:
-    """tf2_msgs/TFMessage: world -> ship, boom_tip, boat (the bodies' reference points)."""
-    t = out.time
-    return {'transforms': [
-        _transform(t, WORLD, 'ship', out.ship_position, out.ship_quaternion),
-        _transform(t, WORLD, 'boom_tip', out.boom_nodes[-1], (1.0, 0.0, 0.0, 0.0)),
-        _transform(t, WORLD, 'boat', out.boat_position, out.boat_quaternion)]}
 
 
 def tf_static_message(sc) -> dict:

@@ -1,0 +1,66 @@
+"""The bag writer's packed steps: the messages one write each gives, read by two readers."""
+from pathlib import Path
+
+import pytest
+
+rosbags = pytest.importorskip('rosbags')
+mcap_reader = pytest.importorskip('mcap.reader')
+
+from rescue_sim.bag import BagWriter, read_messages  # noqa: E402
+from rescue_sim.model import load_scenario, Simulation, with_overrides  # noqa: E402
+from rescue_sim.resources import default_scenario_path  # noqa: E402
+from rescue_sim.runner import run_headless  # noqa: E402
+from rescue_sim.topics import state_messages, TOPICS  # noqa: E402
+
+
+def _raw(path: Path) -> list[tuple[str, int, bytes]]:
+    """(topic, log time, payload) of every message, read with the MCAP reference reader."""
+    (mcap_file,) = path.glob('*.mcap')
+    with mcap_file.open('rb') as fh:
+        reader = mcap_reader.make_reader(fh)
+        return [(channel.topic, message.log_time, bytes(message.data))
+                for _, channel, message in reader.iter_messages(log_time_order=False)]
+
+
+def test_packed_steps_equal_one_write_per_message(tmp_path):
+    sc = with_overrides(load_scenario(default_scenario_path()), {'winch': {'mode': 'hold'}})
+    sim = Simulation(sc)
+    outs = [sim.advance() for _ in range(40)]
+    outs[20].phase, outs[20].message = 'fault', 'odd length'      # a new shape mid-run
+    outs[30].active_faults = ['brake_slip', 'wire_snag']
+    topics = [t for t in TOPICS if t in state_messages(outs[0])]
+    with BagWriter(tmp_path / 'packed', topics=topics) as w:
+        assert w._mcap is not None                   # the fast path is taken on MCAP
+        for out in outs:
+            w.write_step(int(round(out.time * 1e9)), state_messages(out))
+        assert w.counts == dict.fromkeys(topics, len(outs))
+    with BagWriter(tmp_path / 'single', topics=topics) as w:
+        for out in outs:
+            for topic, data in state_messages(out).items():
+                w.write(topic, int(round(out.time * 1e9)), data)
+    packed, single = _raw(tmp_path / 'packed'), _raw(tmp_path / 'single')
+    assert len(packed) == len(outs) * len(topics)
+    assert packed == single
+    # rosbags reads the same bag, in time order, with its counts in the metadata.
+    got = list(read_messages(tmp_path / 'packed'))
+    assert len(got) == len(packed)
+    assert [t for _, t, _ in got] == sorted(t for _, t, _ in got)
+    status = [m for topic, _, m in got if topic == '/sim/status']
+    assert status[20].phase == 'fault' and status[20].message == 'odd length'
+    winch = [m for topic, _, m in got if topic == '/winch/state']
+    assert list(winch[30].active_faults) == ['brake_slip', 'wire_snag']
+    poses = [m for topic, _, m in got if topic == '/boat/pose']
+    assert poses[-1].pose.position.z == pytest.approx(outs[-1].boat_position[2], abs=0.0)
+
+
+def test_headless_bag_reads_alike_with_both_readers(tmp_path):
+    sc = load_scenario(default_scenario_path())
+    summary = run_headless(sc, bag=tmp_path / 'bag', duration=3.0)
+    raw = _raw(tmp_path / 'bag')
+    via_rosbags = list(read_messages(tmp_path / 'bag'))
+    assert len(raw) == len(via_rosbags) == sum(summary.messages.values())
+    n_out = int(round(3.0 * sc.output_rate)) + 1
+    for topic in ('/boat/pose', '/boom/nodes', '/tf', '/sim/status', '/clock'):
+        assert sum(1 for t, _, _ in raw if t == topic) == n_out, topic
+    meta = (tmp_path / 'bag' / 'metadata.yaml').read_text()
+    assert f'message_count: {len(raw)}' in meta
