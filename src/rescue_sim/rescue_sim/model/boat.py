@@ -37,7 +37,8 @@ import numpy as np
 from ._jit import njit
 from .constants import G, RHO_AIR, RHO_WATER
 from .rotations import cross_into
-from .waves import grid_phases, wave_eta, wave_point, WaveField
+from .waves import (grid_phases, WAVE_COEF_ROWS, wave_coefficients, wave_eta, wave_point,
+                    WaveField)
 
 #: The propeller input of a boat without thrust (Water.propeller).
 NO_THRUST = np.zeros(5)
@@ -220,6 +221,7 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
     ec = np.empty((0, 0))
     es = np.empty((0, 0))
     gamma = np.empty(0)
+    wcoef = np.empty((0, 0))
     if bw[low, 2] > max_eta + 1e-3:
         skip = True
         keel_clear = bw[low, 2] - wave_eta(bw[low, 0], bw[low, 1], t, amp, omega, kx, ky, phase)
@@ -234,6 +236,8 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
         gamma = np.empty(m)
         grid_phases(r_g, rot, cols, int(geo[14]), keel_z, t, omega, kx, ky, phase, ec, es,
                     gamma)
+        wcoef = np.empty((WAVE_COEF_ROWS, m))
+        wave_coefficients(amp, omega, k, cb, sb, depth, wcoef)
         for i in range(nc):
             e = 0.0
             for j in range(m):
@@ -278,7 +282,7 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
         for r in range(3):
             vw[r] = v_g[r] + rot[r, 0] * wxc[0] + rot[r, 1] * wxc[1] + rot[r, 2] * wxc[2]
         if volume > 0:
-            wave_point(r_g[2] + arm[2], ec[i], es[i], s[i] / 2, gamma, amp, omega, k, cb, sb,
+            wave_point(r_g[2] + arm[2], ec[i], es[i], s[i] / 2, gamma, amp, omega, k, wcoef,
                        depth, cs, wp)
             vw[0] -= wp[2]
             vw[1] -= wp[3]

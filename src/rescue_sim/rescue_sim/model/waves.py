@@ -282,11 +282,12 @@ class WaveField:
         out = np.empty(8)
         res = np.empty((n, 8))
         ec, es, cs, gamma = np.empty(m), np.empty(m), np.empty((2, m)), np.zeros(m)
+        coef = np.empty((WAVE_COEF_ROWS, m))
+        wave_coefficients(amp, omega, k, cb, sb, self.depth, coef)
         for i in range(n):
             theta = kx * pts[i, 0] + ky * pts[i, 1] - omega * t + phase
             ec[:], es[:] = np.cos(theta), np.sin(theta)
-            wave_point(pts[i, 2], ec, es, 0.0, gamma, amp, omega, k, cb, sb, self.depth, cs,
-                       out)
+            wave_point(pts[i, 2], ec, es, 0.0, gamma, amp, omega, k, coef, self.depth, cs, out)
             res[i] = out
         return WaveKinematics(res[:, 0].copy(), res[:, 2:5].copy(), res[:, 5:8].copy(),
                               res[:, 1].copy())
@@ -301,37 +302,77 @@ def wave_eta(x, y, t, amp, omega, kx, ky, phase):
     return eta
 
 
-@njit(cache=True)
-def small_sincos(d):
-    """Return (cos d, sin d): a Taylor series below |d| = 0.05 (error < 1e-16), else libm."""
-    if abs(d) >= 0.05:
-        return math.cos(d), math.sin(d)
-    d2 = d * d
-    c = 1 - d2 / 2 * (1 - d2 / 12 * (1 - d2 / 30 * (1 - d2 / 56)))
-    sn = d * (1 - d2 / 6 * (1 - d2 / 20 * (1 - d2 / 42 * (1 - d2 / 72))))
-    return c, sn
+#: Below this phase shift [rad] cos and sin are their Taylor series to d^8, d^9 (error
+#: below 1e-16), in :func:`wave_point`.
+SMALL_ANGLE = 0.05
+_C6, _C12, _C20, _C30, _C42, _C56, _C72 = (1 / 6, 1 / 12, 1 / 20, 1 / 30, 1 / 42, 1 / 56,
+                                           1 / 72)
+
+
+#: Rows of :func:`wave_coefficients`: a w cos(dir), a w sin(dir), a w, a w^2 cos(dir),
+#: a w^2 sin(dir), a w^2, exp(-2 k h) (0 in deep water), 1 / (1 - exp(-2 k h)).
+WAVE_COEF_ROWS = 8
+#: Beyond this k h a component counts as in deep water (exp(-2 k h) below 1e-300).
+DEEP_KH = 345.0
 
 
 @njit(cache=True)
-def wave_point(z, ec, es, shift, gamma, amp, omega, k, cb, sb, depth, cs, out):
+def wave_coefficients(amp, omega, k, cb, sb, depth, out):
+    """
+    Fill out (WAVE_COEF_ROWS, M) with each component's factors of :func:`wave_point`.
+
+    Amplitude x omega (x direction cosines) for the velocities, x omega^2 for the
+    accelerations, and the finite-depth factors: cosh k(z+h) / sinh kh =
+    (e^{kz} + e^{-2kh} e^{-kz}) / (1 - e^{-2kh}) (DNV-RP-C205 3.2.2).
+    """
+    for j in range(amp.shape[0]):
+        aw = amp[j] * omega[j]
+        aw2 = aw * omega[j]
+        out[0, j] = aw * cb[j]
+        out[1, j] = aw * sb[j]
+        out[2, j] = aw
+        out[3, j] = aw2 * cb[j]
+        out[4, j] = aw2 * sb[j]
+        out[5, j] = aw2
+        kh = k[j] * depth
+        e2 = math.exp(-2 * kh) if depth > 0 and kh < DEEP_KH else 0.0
+        out[6, j] = e2
+        out[7, j] = 1.0 / (1.0 - e2)
+
+
+@njit(cache=True)
+def wave_point(z, ec, es, shift, gamma, amp, omega, k, coef, depth, cs, out):
     """
     Elevation, its rate and Wheeler-stretched kinematics at one point (see waves.py).
 
     The phase of component j at the point is that of a nearby point, cos/sin in ec, es,
     advanced by shift * gamma[j] (small: the wet centroid above its column's bottom point).
-    cs (2, M): scratch for the cosines and sines. out: eta, eta_rate, vx, vy, vz, ax, ay, az.
+    coef: :func:`wave_coefficients`; cs (2, M): scratch for the cosines and sines.
+    out: eta, eta_rate, vx, vy, vz, ax, ay, az.
     """
     m = amp.shape[0]
+    g_max = 0.0
+    for j in range(m):
+        g_max = max(g_max, abs(gamma[j]))
+    if abs(shift) * g_max < SMALL_ANGLE:
+        for j in range(m):                        # branch-free, so it vectorizes
+            d = shift * gamma[j]
+            d2 = d * d
+            cd = 1 - d2 * 0.5 * (1 - d2 * _C12 * (1 - d2 * _C30 * (1 - d2 * _C56)))
+            sd = d * (1 - d2 * _C6 * (1 - d2 * _C20 * (1 - d2 * _C42 * (1 - d2 * _C72))))
+            cs[0, j] = ec[j] * cd - es[j] * sd
+            cs[1, j] = es[j] * cd + ec[j] * sd
+    else:
+        for j in range(m):
+            d = shift * gamma[j]
+            cd, sd = math.cos(d), math.sin(d)
+            cs[0, j] = ec[j] * cd - es[j] * sd
+            cs[1, j] = es[j] * cd + ec[j] * sd
     eta = 0.0
     rate = 0.0
     for j in range(m):
-        cd, sd = small_sincos(shift * gamma[j])
-        c = ec[j] * cd - es[j] * sd
-        s = es[j] * cd + ec[j] * sd
-        cs[0, j] = c
-        cs[1, j] = s
-        eta += amp[j] * c
-        rate += amp[j] * omega[j] * s
+        eta += amp[j] * cs[0, j]
+        rate += coef[2, j] * cs[1, j]
     out[0] = eta
     out[1] = rate
     if depth > 0:
@@ -341,25 +382,43 @@ def wave_point(z, ec, es, shift, gamma, amp, omega, k, cb, sb, depth, cs, out):
     if zs > 0.0:
         zs = 0.0
     vx = vy = vz = ax = ay = az = 0.0
-    for j in range(m):
-        c, s = cs[0, j], cs[1, j]
-        ekz = math.exp(k[j] * zs)
-        if depth > 0:
-            ebot = math.exp(-k[j] * (zs + 2 * depth))
-            e2 = math.exp(-2 * k[j] * depth)
-            fc = (ekz + ebot) / (1 - e2)
-            fs = (ekz - ebot) / (1 - e2)
-        else:
-            fc = fs = ekz
-        aw = amp[j] * omega[j]
-        aw2 = aw * omega[j]
-        vx += fc * c * aw * cb[j]
-        vy += fc * c * aw * sb[j]
-        vz += fs * s * aw
-        ax += fc * s * aw2 * cb[j]
-        ay += fc * s * aw2 * sb[j]
-        az -= fs * c * aw2
+    if depth <= 0:
+        for j in range(m):
+            ekz = math.exp(k[j] * zs)
+            fcc = ekz * cs[0, j]
+            fcs = ekz * cs[1, j]
+            vx += fcc * coef[0, j]
+            vy += fcc * coef[1, j]
+            vz += fcs * coef[2, j]
+            ax += fcs * coef[3, j]
+            ay += fcs * coef[4, j]
+            az -= fcc * coef[5, j]
+    else:
+        for j in range(m):
+            ekz = math.exp(k[j] * zs)
+            e2 = coef[6, j]
+            if e2 == 0.0:
+                fc = fs = ekz
+            else:                                 # e^{-k(z+2h)} = e^{-2kh} / e^{kz}
+                ebot = e2 / ekz
+                fc = (ekz + ebot) * coef[7, j]
+                fs = (ekz - ebot) * coef[7, j]
+            fcc = fc * cs[0, j]
+            fcs = fc * cs[1, j]
+            vx += fcc * coef[0, j]
+            vy += fcc * coef[1, j]
+            vz += fs * cs[1, j] * coef[2, j]
+            ax += fcs * coef[3, j]
+            ay += fcs * coef[4, j]
+            az -= fs * cs[0, j] * coef[5, j]
     out[2], out[3], out[4], out[5], out[6], out[7] = vx, vy, vz, ax, ay, az
+
+
+@njit(cache=True)
+def _mirror(values, i, n):
+    """Return True when values[n - 1 - i] = -values[i] and it is already computed (i later)."""
+    j = n - 1 - i
+    return j < i and abs(values[i] + values[j]) <= 1e-12 * (1.0 + abs(values[i]))
 
 
 @njit(cache=True)
@@ -370,13 +429,22 @@ def grid_phases(r_g, rot, cols, ny, keel_z, t, omega, kx, ky, phase, ec, es, gam
     The bottom points r_G + R (a_m, b_n, keel_z) form a tensor grid in the boat frame, so
     exp(i theta) = exp(i theta_0) exp(i a_m alpha) exp(i b_n beta) with alpha = k . R e_x,
     beta = k . R e_y (horizontal parts): 1 + nx + ny sines and cosines per component instead
-    of nx ny. gamma (M) receives k . R e_z, the phase per metre along the boat's z axis.
+    of nx ny, and a coordinate mirrored about the CG (-a of a, as Gauss points are) reuses
+    the conjugate. gamma (M) receives k . R e_z, the phase per metre along the boat's z axis.
     """
     nc = cols.shape[0]
     nx = nc // ny
     m = omega.shape[0]
+    xs = np.empty(nx)
+    ys = np.empty(ny)
+    for mx in range(nx):
+        xs[mx] = cols[mx * ny, 0]
+    for n in range(ny):
+        ys[n] = cols[n, 1]
     cy = np.empty(ny)
     sy = np.empty(ny)
+    cx = np.empty(nx)
+    sx = np.empty(nx)
     for j in range(m):
         th0 = kx[j] * (r_g[0] + rot[0, 2] * keel_z) + ky[j] * (r_g[1] + rot[1, 2] * keel_z) \
             - omega[j] * t + phase[j]
@@ -385,11 +453,17 @@ def grid_phases(r_g, rot, cols, ny, keel_z, t, omega, kx, ky, phase, ec, es, gam
         be = kx[j] * rot[0, 1] + ky[j] * rot[1, 1]
         gamma[j] = kx[j] * rot[0, 2] + ky[j] * rot[1, 2]
         for n in range(ny):
-            cy[n] = math.cos(cols[n, 1] * be)
-            sy[n] = math.sin(cols[n, 1] * be)
+            if _mirror(ys, n, ny):
+                cy[n], sy[n] = cy[ny - 1 - n], -sy[ny - 1 - n]
+            else:
+                cy[n], sy[n] = math.cos(ys[n] * be), math.sin(ys[n] * be)
         for mx in range(nx):
-            ca, sa = math.cos(cols[mx * ny, 0] * al), math.sin(cols[mx * ny, 0] * al)
-            c1, s1 = c0 * ca - s0 * sa, s0 * ca + c0 * sa
+            if _mirror(xs, mx, nx):
+                cx[mx], sx[mx] = cx[nx - 1 - mx], -sx[nx - 1 - mx]
+            else:
+                cx[mx], sx[mx] = math.cos(xs[mx] * al), math.sin(xs[mx] * al)
+        for mx in range(nx):
+            c1, s1 = c0 * cx[mx] - s0 * sx[mx], s0 * cx[mx] + c0 * sx[mx]
             for n in range(ny):
                 i = mx * ny + n
                 ec[i, j] = c1 * cy[n] - s1 * sy[n]
@@ -397,6 +471,6 @@ def grid_phases(r_g, rot, cols, ny, keel_z, t, omega, kx, ky, phase, ec, es, gam
 
 
 __all__ = ['dispersion_k', 'dispersion_omega', 'pierson_moskowitz', 'jonswap', 'wave_eta',
-           'wave_point', 'grid_phases',
+           'wave_point', 'wave_coefficients', 'grid_phases', 'WAVE_COEF_ROWS',
            'WaveComponents', 'WaveField', 'WaveKinematics', 'calm', 'regular', 'irregular',
            'components_from_sea', 'half_cosine_ramp']
