@@ -37,12 +37,13 @@ from std_srvs.srv import SetBool, Trigger
 from . import diagnostics as diag
 from .common import describe, msg_class, QOS, run_node
 from ..assessment import Assessor, Sample
+from ..cdr import Encoder
 from ..model import (load_scenario, ScenarioError, Sea, Simulation, SimulationFault,
                      WaveComponents, with_overrides)
 from ..resources import default_scenario_path
 from ..topics import (accel_message, assessment_message, contact_message,
                       instructor_event_message, MARKER_RATE, markers_message, state_messages,
-                      status_message, tf_static_message, to_rclpy, TOPICS)
+                      status_message, tf_static_message, TOPICS)
 
 
 class PhysicsNode(Node):
@@ -94,7 +95,11 @@ class PhysicsNode(Node):
                 else QOS[kind]
         self.pubs = {name: self.create_publisher(msg_class(t.msgtype), name, qos(t.qos))
                      for name, t in TOPICS.items() if name != '/sea_state'}
-        self.msg_types = {name: msg_class(t.msgtype) for name, t in TOPICS.items()}
+        # Messages go out as CDR bytes from the bag's encoders (cdr.Encoder, one plan per
+        # layout): an rclpy message object per field cost ten times the step.
+        from ..bag import typestore
+        ts = typestore()
+        self.encoders = {name: Encoder(ts, t.msgtype) for name, t in TOPICS.items()}
         self.create_subscription(WinchCommand, '/winch/command', self.on_winch_command,
                                  QOS['reliable'])
         self.create_subscription(SeaState, '/sea_state', self.on_sea_state, QOS['latched'])
@@ -121,8 +126,7 @@ class PhysicsNode(Node):
         self.create_timer(diag.PERIOD, self.publish_diagnostics,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
         self._new_assessor()
-        self.pubs['/tf_static'].publish(to_rclpy(self.msg_types['/tf_static'],
-                                                 tf_static_message(self.scenario)))
+        self.send('/tf_static', tf_static_message(self.scenario))
         self.create_timer(1.0, self.publish_assessment,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.publish(self.sim.output())
@@ -182,14 +186,11 @@ class PhysicsNode(Node):
         contacts = self.sim.take_events()
         news = self.assessor.add_contacts(contacts)
         for ev in contacts:
-            self.pubs['/contact'].publish(to_rclpy(self.msg_types['/contact'],
-                                                   contact_message(ev)))
+            self.send('/contact', contact_message(ev))
         for smp in self.sim.take_accel_samples():
             if abs(smp.time - out.time) > 1e-9:
                 self.assessor.add_accel(float(np.linalg.norm(smp.accel)))
-                self.pubs['/boat/accel'].publish(to_rclpy(
-                    self.msg_types['/boat/accel'],
-                    accel_message(smp.time, smp.accel, np.zeros(3))))
+                self.send('/boat/accel', accel_message(smp.time, smp.accel, np.zeros(3)))
         self.publish(out)
         if news:
             self.publish_assessment()
@@ -204,10 +205,8 @@ class PhysicsNode(Node):
 
     def publish_assessment(self, final: bool = False) -> None:
         """Put the running assessment on /assessment (1 Hz, on events, final at the end)."""
-        self.pubs['/assessment'].publish(to_rclpy(self.msg_types['/assessment'],
-                                                  assessment_message(self.sim.time,
-                                                                     self.assessor.result(),
-                                                                     final)))
+        self.send('/assessment', assessment_message(self.sim.time, self.assessor.result(),
+                                                    final))
 
     def publish_diagnostics(self) -> None:
         """Real-time factor, step cost p50/p99, overruns and fault state on /diagnostics."""
@@ -237,10 +236,13 @@ class PhysicsNode(Node):
         events = self.sim.take_instructor_events()
         for ev in events:
             self.assessor.add_event(ev.time, ev.kind, ev.fault)
-            self.pubs['/instructor/events'].publish(to_rclpy(
-                self.msg_types['/instructor/events'], instructor_event_message(ev)))
+            self.send('/instructor/events', instructor_event_message(ev))
         if events:
             self.publish_assessment()
+
+    def send(self, topic: str, data: dict) -> None:
+        """Publish one message given as a nested dict (topics module), serialized once."""
+        self.pubs[topic].publish(self.encoders[topic].encode(data))
 
     def publish(self, out) -> None:
         self.publish_events()
@@ -251,15 +253,13 @@ class PhysicsNode(Node):
         msgs = state_messages(out)
         msgs['/sim/status'] = status_message(out, self._rtf_measured)
         for topic, data in msgs.items():
-            self.pubs[topic].publish(to_rclpy(self.msg_types[topic], data))
+            self.send(topic, data)
         if out.time - self._last_marker >= 1.0 / MARKER_RATE - 1e-9:
             self._last_marker = out.time
-            self.pubs['/markers'].publish(to_rclpy(self.msg_types['/markers'],
-                                                   markers_message(out, self.scenario)))
+            self.send('/markers', markers_message(out, self.scenario))
 
     def _publish_status(self, out) -> None:
-        self.pubs['/sim/status'].publish(to_rclpy(self.msg_types['/sim/status'],
-                                                  status_message(out, 0.0)))
+        self.send('/sim/status', status_message(out, 0.0))
 
     # -- inputs ------------------------------------------------------------------------
     def on_winch_command(self, msg: WinchCommand) -> None:
