@@ -28,6 +28,7 @@ import numpy as np
 from rcl_interfaces.msg import SetParametersResult
 import rclpy
 from rclpy.clock import Clock, ClockType
+from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.node import Node
 from rescue_msgs.msg import BoatHelm, SeaState, WinchCommand
 from rescue_msgs.srv import InjectFault
@@ -93,7 +94,12 @@ class PhysicsNode(Node):
         def qos(kind):
             return QOS['reliable_state'] if kind == 'sensor' and state_qos == 'reliable' \
                 else QOS[kind]
-        self.pubs = {name: self.create_publisher(msg_class(t.msgtype), name, qos(t.qos))
+        # No QoS event handlers on the state publishers: rclpy puts two a publisher into the
+        # wait set of every spin (a third of the node's executor time at 500 Hz); a mismatched
+        # subscriber still reports the incompatible QoS on its side.
+        quiet = PublisherEventCallbacks(use_default_callbacks=False)
+        self.pubs = {name: self.create_publisher(msg_class(t.msgtype), name, qos(t.qos),
+                                                 event_callbacks=quiet)
                      for name, t in TOPICS.items() if name != '/sea_state'}
         # Messages go out as CDR bytes from the bag's encoders (cdr.Encoder, one plan per
         # layout): an rclpy message object per field cost ten times the step.
