@@ -218,6 +218,7 @@ class Encoder:
         self.plan = _plan(ts, msgtype)
         self._walk = self._compile(False)
         self._walk_lenient = self._compile(True)
+        self._strict = True           # False once a message left a field out
         self._formats: dict[tuple, tuple[str, int]] = {}
         self._structs: dict[tuple, struct.Struct] = {}
 
@@ -230,12 +231,15 @@ class Encoder:
         """Return (shape, flat values) of one message; fields left out take their defaults."""
         vals: list = []
         shape: list = []
-        try:
-            self._walk(data, vals.append, vals.extend, shape.append)
-        except KeyError:
-            vals.clear()
-            shape.clear()
-            self._walk_lenient(data, vals.append, vals.extend, shape.append)
+        if self._strict:
+            try:
+                self._walk(data, vals.append, vals.extend, shape.append)
+                return tuple(shape), vals
+            except KeyError:              # builders of this type leave fields out
+                self._strict = False
+                vals.clear()
+                shape.clear()
+        self._walk_lenient(data, vals.append, vals.extend, shape.append)
         return tuple(shape), vals
 
     def body_format(self, shape: tuple) -> tuple[str, int]:

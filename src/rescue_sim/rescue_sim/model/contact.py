@@ -171,6 +171,15 @@ class ShipSide:
         return ContactGeometry(-gap, rate, point, normal, v_rel, point - r_g)
 
 
+@njit(cache=True)
+def any_near(gap, rate, horizon, margin):
+    """Return True when a gap is below its closing over ``horizon`` [s] plus ``margin`` [m]."""
+    for i in range(gap.shape[0]):
+        if gap[i] < max(rate[i], 0.0) * horizon + margin:
+            return True
+    return False
+
+
 def contact_forces(geo: ContactGeometry, delta_max: np.ndarray, k: float, e: float,
                    mu: float) -> tuple[np.ndarray, np.ndarray]:
     """World forces (P, 3) on the boat at the contact points, and normal forces (P,)."""
@@ -329,7 +338,8 @@ def sphere_contacts(points_b, radius, r_g, rot, v_g, w_b, ship_rows, ship_rot, s
         rate[i] = closing
 
 
-__all__ = ['effective_modulus', 'hertz_stiffness', 'hertz_max_penetration', 'hertz_contact_time',
+__all__ = ['any_near', 'effective_modulus', 'hertz_stiffness', 'hertz_max_penetration',
+           'hertz_contact_time',
            'contact_substep', 'normal_force', 'ShipSide', 'ContactGeometry', 'contact_forces',
            'section_distance', 'sphere_contacts',
            'ContactTracker', 'ContactEvent', 'COMPRESSION', 'RESTITUTION', 'SEPARATED']

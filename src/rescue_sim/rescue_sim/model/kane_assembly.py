@@ -268,7 +268,8 @@ class LaunchSystem:
                   ) -> tuple[np.ndarray, np.ndarray]:
         """Boom positions and velocities (N+1, 3), root first (rigid boom: root and tip)."""
         if self.n_nodes:
-            return np.vstack([root[0], nodes]), np.vstack([root[1], v_nodes])
+            return (np.concatenate((root[0:1], nodes)),
+                    np.concatenate((root[1:2], v_nodes)))
         ship_root = root[0]
         tip = ship_root + self.boom_length * root[4]
         v_tip = root[1] + self.boom_length * root[5]

@@ -94,14 +94,17 @@ class ShipState:
     acceleration: np.ndarray
     alpha: np.ndarray
     euler: np.ndarray
+    packed: np.ndarray | None = None      # the rows the fields are views of (from_rows)
 
     @classmethod
     def from_rows(cls, rows: np.ndarray, rotation: np.ndarray) -> 'ShipState':
         """Build the state held in :func:`ship_state_kernel`'s rows (7, 3), as views of them."""
-        return cls(rows[0], rotation, rows[1], rows[3], rows[2], rows[4], rows[5])
+        return cls(rows[0], rotation, rows[1], rows[3], rows[2], rows[4], rows[5], rows)
 
     def rows(self) -> np.ndarray:
         """Return the state laid out as :func:`ship_state_kernel`'s 7 x 3 (last one unused)."""
+        if self.packed is not None:
+            return self.packed
         return np.array([self.position, self.velocity, self.acceleration, self.omega,
                          self.alpha, self.euler, np.zeros(3)])
 

@@ -19,7 +19,7 @@ import math
 import numpy as np
 
 from ._checks import check_finite_state, ScenarioError, SimulationFault
-from .contact import contact_substep, ContactEvent, ContactTracker
+from .contact import any_near, contact_substep, ContactEvent, ContactTracker
 from .initial_state import hanging_start, waterborne_start
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
 from .launch_control import LaunchControl
@@ -37,6 +37,9 @@ DIVERGED_SPEED = 200.0
 DIVERGED_DEPTH = 100.0
 #: Bound on the speed of the ship's side plating in waves [m/s] (clearance scheduling).
 SIDE_SPEED = 3.0
+#: A sphere this close to the side [m] (besides what it closes in four steps) hands the
+#: stepping to the contact scheme.
+NEAR_MARGIN = 2e-3
 
 
 @dataclass
@@ -243,15 +246,12 @@ class Simulation:
     def _near_contact(self, dt: float) -> bool:
         if not self.system.contact_enabled or self._gap.size == 0:
             return False
-        if self.tracker.any_active():
-            return True
         key = self._near_key           # the gaps change only where they are recomputed
         if key is not None and key[0] is self._gap and key[1] == dt:
-            return key[2]
-        closing = np.maximum(self._rate, 0.0)
-        near = bool(np.any(self._gap < closing * dt * 4 + 2e-3))
+            return key[2] or self.tracker.any_active()
+        near = any_near(self._gap, self._rate, 4 * dt, NEAR_MARGIN)
         self._near_key = (self._gap, dt, near)
-        return near
+        return near or self.tracker.any_active()
 
     def _contact_gaps(self, ev: Evaluation) -> tuple[np.ndarray, np.ndarray]:
         if ev.contact is None:
