@@ -71,21 +71,32 @@ def _case(args) -> dict:
         jac = sim.free.carry.info[2] / (sim_time + sim.output_interval)
     traj = np.array([o.boat_position for o in outs])
     np.save(args.save, traj) if args.save else None
-    return {'real_time_factor': sim_time / wall, 'wall_s': wall, 'sim_s': sim_time,
+    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    block_rtf = None
+    if args.block and not args.fine:
+        # The issue's in-process figure: one advance(block) after a 1 s warm-up.
+        blk = Simulation(sc)
+        blk.advance(1.0)
+        t2 = time.perf_counter()
+        blk.advance(args.block)
+        block_rtf = args.block / (time.perf_counter() - t2)
+    return {'real_time_factor': sim_time / wall, 'block_real_time_factor': block_rtf,
+            'wall_s': wall, 'sim_s': sim_time,
             'us_per_step': wall / steps * 1e6, 'rhs_us': rhs_us, 'fast_rhs_us': fast_rhs_us,
             'steps_per_sim_s': steps / sim_time, 'chain_steps_per_sim_s': chain_steps,
             'jacobians_per_sim_s': jac,
-            'peak_rss_mb': resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+            'peak_rss_mb': rss,
             'phase': outs[-1].phase}
 
 
 def run_case(scenario: Path, integrator: str, nodes: int | None, duration: float,
-             repeats: int, save: str | None = None, fine: bool = False) -> dict:
+             repeats: int, save: str | None = None, fine: bool = False,
+             block: float = 0.0) -> dict:
     """Median figures of ``repeats`` subprocess runs of one case."""
     runs = []
     for i in range(repeats):
         cmd = [sys.executable, __file__, '--case', '--scenario', str(scenario),
-               '--integrator', integrator, '--duration', str(duration)]
+               '--integrator', integrator, '--duration', str(duration), '--block', str(block)]
         if nodes:
             cmd += ['--nodes', str(nodes)]
         if fine:
@@ -253,6 +264,10 @@ def main() -> int:
     p.add_argument('--fine', action='store_true', help=argparse.SUPPRESS)
     p.add_argument('--repeats', type=int, default=3)
     p.add_argument('--live-seconds', type=float, default=10.0)
+    p.add_argument('--block', type=float, default=120.0,
+                   help='simulated seconds of the one-call Simulation.advance figure')
+    p.add_argument('--headless-duration', type=float, default=600.0,
+                   help='simulated seconds of the headless process runs')
     p.add_argument('--quick', action='store_true', help='short runs, one repeat')
     args = p.parse_args()
     if args.case:
@@ -260,6 +275,7 @@ def main() -> int:
         return 0
     if args.quick:
         args.duration, args.repeats, args.live_seconds = 5.0, 1, 4.0
+        args.block, args.headless_duration = 20.0, 60.0
     import numpy as np
     results = {'machine': {'cpus': os.cpu_count(), 'python': sys.version.split()[0]},
                'duration_sim_s': args.duration, 'repeats': args.repeats, 'cases': {}}
@@ -276,13 +292,17 @@ def main() -> int:
         save = None
         if name.startswith('default') and n is None:
             save = str(tmp / f'bench_{"fine" if fine else integ}.npy')
-        res = run_case(sc, integ, n, dur, 1 if fine else args.repeats, save, fine)
+        block = args.block if integ == 'multirate' and not fine else 0.0
+        res = run_case(sc, integ, n, dur, 1 if fine else args.repeats, save, fine, block)
         results['cases'][name] = res
         rows.append((name, res))
         chain, fast_rhs = res['chain_steps_per_sim_s'], res['fast_rhs_us']
         chain = f'{chain:5.0f}' if chain is not None else '    -'
         fast_rhs = f'{fast_rhs:4.1f} us' if fast_rhs is not None else '   -   '
-        print(f'{name:30s} RTF {res["real_time_factor"]:7.2f}  {res["us_per_step"]:7.0f} us/step'
+        blk = res['block_real_time_factor']
+        blk = f'{blk:6.1f}' if blk else '     -'
+        print(f'{name:30s} RTF {res["real_time_factor"]:7.2f} (one advance: {blk})  '
+              f'{res["us_per_step"]:5.0f} us/step'
               f'  steps/s {res["steps_per_sim_s"]:6.0f}  chain steps/s {chain}  rhs numpy '
               f'{res["rhs_us"]:4.0f} us, compiled {fast_rhs}  peak {res["peak_rss_mb"]:4.0f} MB',
               flush=True)
@@ -308,7 +328,7 @@ def main() -> int:
     results['bringup'] = [live_rate(r, args.live_seconds, 'bringup', ('--executor', ex))
                           for r in (50.0, 200.0, 500.0) for ex in ('split', 'multi')]
     # What users run: the headless run as a whole process, its bag against no bag.
-    hd = 5 * args.duration
+    hd = args.headless_duration
     results['headless'] = {'with_bag': headless_process(hd, True, args.repeats),
                            'without_bag': headless_process(hd, False, args.repeats)}
     results['recorder'] = recorder_throughput(200.0, args.live_seconds)
@@ -336,11 +356,27 @@ def main() -> int:
     rc = results['recorder']
     print(f'recorder at {rc["rate_hz"]:.0f} Hz (reliable state QoS): {rc["recorded"]} poses '
           f'of {rc["expected_in_span"]} published in its span ({100 * rc["kept_ratio"]:.1f} %)')
+    split = [b for b in results['bringup'] if b['node'].endswith('split')]
+    b200 = next(b for b in split if b['rate_hz'] == 200.0)
+    c10, c40 = results['cases']['default N=10'], results['cases']['default N=40']
     targets = {'RTF >= 100 (default, N=10)': fast >= 100,
-               'RTF >= 30 (N=40)': results['cases']['default N=40']['real_time_factor'] >= 30,
+               'RTF >= 30 (N=40)': c40['real_time_factor'] >= 30,
                '200 Hz held, p99 < 2 ms': results['live'][1]['achieved_ratio'] >= 0.95
                and (results['live'][1]['jitter_p99_ms'] or 99) < 2.0,
-               'cost no worse than linear in N': results['cost_ratio_N40_over_N5'] <= 8.0}
+               'cost no worse than linear in N': results['cost_ratio_N40_over_N5'] <= 8.0,
+               # Issue 14, what users run:
+               f'headless {hd:.0f} s with its bag, whole process, RTF >= 150':
+               hb['real_time_factor'] >= 150,
+               'recording under 20 % of the run': hb['wall_s'] / hn['wall_s'] - 1 < 0.20,
+               f'one advance({args.block:.0f} s) >= 250 x real time (N=10)':
+               (c10['block_real_time_factor'] or 0) >= 250,
+               f'one advance({args.block:.0f} s) >= 150 x real time (N=40)':
+               (c40['block_real_time_factor'] or 0) >= 150,
+               'bringup 50/200/500 Hz: sim within 2 % of wall, >= 95 % of the poses': all(
+                   abs((b['sim_over_wall'] or 0) - 1) <= 0.02 and b['achieved_ratio'] >= 0.95
+                   for b in split),
+               'bringup 200 Hz jitter p99 < 2 ms': (b200['jitter_p99_ms'] or 99) < 2.0,
+               'recorder keeps every message at 200 Hz': rc['kept_ratio'] >= 1.0}
     results['targets'] = targets
     print('targets: ' + ', '.join(f'{k}: {"met" if v else "NOT met"}' for k, v in targets.items()))
     (HERE / 'results.json').write_text(json.dumps(results, indent=2))
