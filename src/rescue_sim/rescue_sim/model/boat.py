@@ -216,7 +216,7 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
         if bw[i, 2] < bw[low, 2]:
             low = i
     wp = np.empty(8)
-    cs = np.empty((2, amp.shape[0]))
+    cs = np.empty((4, amp.shape[0]))
     eta = np.empty(nc)
     ec = np.empty((0, 0))
     es = np.empty((0, 0))

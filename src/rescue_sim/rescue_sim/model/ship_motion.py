@@ -41,6 +41,7 @@ import numpy as np
 
 from ._jit import njit
 from .constants import G, RHO_WATER
+from .elementary import sincos_into
 from .rotations import cross, cross_into
 from .waves import WaveField
 
@@ -299,8 +300,14 @@ def ship_state_kernel(t, rao, rows, rot):
     x = np.zeros(6)
     xd = np.zeros(6)
     xdd = np.zeros(6)
+    wt = np.empty(m)
+    cwt = np.empty(m)
+    swt = np.empty(m)
     for j in range(m):
-        c, s = math.cos(omega[j] * t), math.sin(omega[j] * t)
+        wt[j] = omega[j] * t
+    sincos_into(wt, cwt, swt)
+    for j in range(m):
+        c, s = cwt[j], swt[j]
         w = omega[j]
         for d in range(6):
             # Re(A e^{-i w t}), Re(-i w A e^{-i w t}), Re(-w^2 A e^{-i w t}).

@@ -23,6 +23,7 @@ import numpy as np
 
 from ._jit import njit
 from .constants import G, RHO_WATER
+from .elementary import exp_into, sincos_into
 
 #: Range of synthesized frequencies around the peak, as multiples of omega_p.
 SPECTRUM_RANGE = (0.5, 4.0)
@@ -281,7 +282,7 @@ class WaveField:
         m = amp.size
         out = np.empty(8)
         res = np.empty((n, 8))
-        ec, es, cs, gamma = np.empty(m), np.empty(m), np.empty((2, m)), np.zeros(m)
+        ec, es, cs, gamma = np.empty(m), np.empty(m), np.empty((4, m)), np.zeros(m)
         coef = np.empty((WAVE_COEF_ROWS, m))
         wave_coefficients(amp, omega, k, cb, sb, self.depth, coef)
         for i in range(n):
@@ -347,7 +348,8 @@ def wave_point(z, ec, es, shift, gamma, amp, omega, k, coef, depth, cs, out):
 
     The phase of component j at the point is that of a nearby point, cos/sin in ec, es,
     advanced by shift * gamma[j] (small: the wet centroid above its column's bottom point).
-    coef: :func:`wave_coefficients`; cs (2, M): scratch for the cosines and sines.
+    coef: :func:`wave_coefficients`; cs (4, M): scratch for the cosines, sines, exponents
+    and exponentials.
     out: eta, eta_rate, vx, vy, vz, ax, ay, az.
     """
     m = amp.shape[0]
@@ -382,9 +384,14 @@ def wave_point(z, ec, es, shift, gamma, amp, omega, k, coef, depth, cs, out):
     if zs > 0.0:
         zs = 0.0
     vx = vy = vz = ax = ay = az = 0.0
+    kz = cs[2]
+    ekz_all = cs[3]
+    for j in range(m):
+        kz[j] = k[j] * zs
+    exp_into(kz, ekz_all)
     if depth <= 0:
         for j in range(m):
-            ekz = math.exp(k[j] * zs)
+            ekz = ekz_all[j]
             fcc = ekz * cs[0, j]
             fcs = ekz * cs[1, j]
             vx += fcc * coef[0, j]
@@ -395,7 +402,7 @@ def wave_point(z, ec, es, shift, gamma, amp, omega, k, coef, depth, cs, out):
             az -= fcc * coef[5, j]
     else:
         for j in range(m):
-            ekz = math.exp(k[j] * zs)
+            ekz = ekz_all[j]
             e2 = coef[6, j]
             if e2 == 0.0:
                 fc = fs = ekz
@@ -415,10 +422,15 @@ def wave_point(z, ec, es, shift, gamma, amp, omega, k, coef, depth, cs, out):
 
 
 @njit(cache=True)
-def _mirror(values, i, n):
-    """Return True when values[n - 1 - i] = -values[i] and it is already computed (i later)."""
-    j = n - 1 - i
-    return j < i and abs(values[i] + values[j]) <= 1e-12 * (1.0 + abs(values[i]))
+def _mirror(values, i, stride, n):
+    """
+    Return True when grid coordinate k = i / stride has its mirror -values[i] at n - 1 - k.
+
+    Only the later one of a pair answers True (the earlier is computed first).
+    """
+    k = i // stride
+    j = (n - 1 - k) * stride
+    return n - 1 - k < k and abs(values[i] + values[j]) <= 1e-12 * (1.0 + abs(values[i]))
 
 
 @njit(cache=True)
@@ -431,43 +443,57 @@ def grid_phases(r_g, rot, cols, ny, keel_z, t, omega, kx, ky, phase, ec, es, gam
     beta = k . R e_y (horizontal parts): 1 + nx + ny sines and cosines per component instead
     of nx ny, and a coordinate mirrored about the CG (-a of a, as Gauss points are) reuses
     the conjugate. gamma (M) receives k . R e_z, the phase per metre along the boat's z axis.
+    The sines and cosines are taken a whole component list at a time (elementary.sincos_into).
     """
     nc = cols.shape[0]
     nx = nc // ny
     m = omega.shape[0]
-    xs = np.empty(nx)
-    ys = np.empty(ny)
-    for mx in range(nx):
-        xs[mx] = cols[mx * ny, 0]
-    for n in range(ny):
-        ys[n] = cols[n, 1]
-    cy = np.empty(ny)
-    sy = np.empty(ny)
-    cx = np.empty(nx)
-    sx = np.empty(nx)
+    bx = r_g[0] + rot[0, 2] * keel_z
+    by = r_g[1] + rot[1, 2] * keel_z
+    arg = np.empty(m)
+    al = np.empty(m)
+    be = np.empty(m)
     for j in range(m):
-        th0 = kx[j] * (r_g[0] + rot[0, 2] * keel_z) + ky[j] * (r_g[1] + rot[1, 2] * keel_z) \
-            - omega[j] * t + phase[j]
-        c0, s0 = math.cos(th0), math.sin(th0)
-        al = kx[j] * rot[0, 0] + ky[j] * rot[1, 0]
-        be = kx[j] * rot[0, 1] + ky[j] * rot[1, 1]
+        arg[j] = kx[j] * bx + ky[j] * by - omega[j] * t + phase[j]
+        al[j] = kx[j] * rot[0, 0] + ky[j] * rot[1, 0]
+        be[j] = kx[j] * rot[0, 1] + ky[j] * rot[1, 1]
         gamma[j] = kx[j] * rot[0, 2] + ky[j] * rot[1, 2]
+    c0 = np.empty(m)
+    s0 = np.empty(m)
+    sincos_into(arg, c0, s0)
+    cx = np.empty((nx, m))
+    sx = np.empty((nx, m))
+    cy = np.empty((ny, m))
+    sy = np.empty((ny, m))
+    for mx in range(nx):
+        a = cols[mx * ny, 0]
+        if _mirror(cols[:, 0], mx * ny, ny, nx):
+            cx[mx] = cx[nx - 1 - mx]
+            sx[mx] = -sx[nx - 1 - mx]
+        else:
+            for j in range(m):
+                arg[j] = a * al[j]
+            sincos_into(arg, cx[mx], sx[mx])
+    for n in range(ny):
+        b = cols[n, 1]
+        if _mirror(cols[:, 1], n, 1, ny):
+            cy[n] = cy[ny - 1 - n]
+            sy[n] = -sy[ny - 1 - n]
+        else:
+            for j in range(m):
+                arg[j] = b * be[j]
+            sincos_into(arg, cy[n], sy[n])
+    c1 = np.empty(m)
+    s1 = np.empty(m)
+    for mx in range(nx):
+        for j in range(m):
+            c1[j] = c0[j] * cx[mx, j] - s0[j] * sx[mx, j]
+            s1[j] = s0[j] * cx[mx, j] + c0[j] * sx[mx, j]
         for n in range(ny):
-            if _mirror(ys, n, ny):
-                cy[n], sy[n] = cy[ny - 1 - n], -sy[ny - 1 - n]
-            else:
-                cy[n], sy[n] = math.cos(ys[n] * be), math.sin(ys[n] * be)
-        for mx in range(nx):
-            if _mirror(xs, mx, nx):
-                cx[mx], sx[mx] = cx[nx - 1 - mx], -sx[nx - 1 - mx]
-            else:
-                cx[mx], sx[mx] = math.cos(xs[mx] * al), math.sin(xs[mx] * al)
-        for mx in range(nx):
-            c1, s1 = c0 * cx[mx] - s0 * sx[mx], s0 * cx[mx] + c0 * sx[mx]
-            for n in range(ny):
-                i = mx * ny + n
-                ec[i, j] = c1 * cy[n] - s1 * sy[n]
-                es[i, j] = s1 * cy[n] + c1 * sy[n]
+            i = mx * ny + n
+            for j in range(m):
+                ec[i, j] = c1[j] * cy[n, j] - s1[j] * sy[n, j]
+                es[i, j] = s1[j] * cy[n, j] + c1[j] * sy[n, j]
 
 
 __all__ = ['dispersion_k', 'dispersion_omega', 'pierson_moskowitz', 'jonswap', 'wave_eta',
