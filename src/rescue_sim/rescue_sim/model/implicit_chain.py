@@ -103,18 +103,37 @@ def band_lu(a, b):
 
 @njit(cache=True)
 def band_solve(lu, b, rhs):
-    """Solve (L U) z = rhs in place with the factors from :func:`band_lu`."""
+    """
+    Solve (L U) z = rhs in place with the factors from :func:`band_lu`.
+
+    Each row's sum runs in two interleaved partial sums: the serial chain of one row's
+    multiply-adds, not the arithmetic, bounds the speed.
+    """
     n = lu.shape[0]
     for i in range(n):
-        acc = rhs[i]
-        for j in range(max(0, i - b), i):
-            acc -= lu[i, j] * rhs[j]
-        rhs[i] = acc
+        a0 = rhs[i]
+        a1 = 0.0
+        lo = max(0, i - b)
+        j = lo
+        while j + 1 < i:
+            a0 -= lu[i, j] * rhs[j]
+            a1 -= lu[i, j + 1] * rhs[j + 1]
+            j += 2
+        if j < i:
+            a0 -= lu[i, j] * rhs[j]
+        rhs[i] = a0 + a1
     for i in range(n - 1, -1, -1):
-        acc = rhs[i]
-        for j in range(i + 1, min(n, i + b + 1)):
-            acc -= lu[i, j] * rhs[j]
-        rhs[i] = acc / lu[i, i]
+        a0 = rhs[i]
+        a1 = 0.0
+        hi = min(n, i + b + 1)
+        j = i + 1
+        while j + 1 < hi:
+            a0 -= lu[i, j] * rhs[j]
+            a1 -= lu[i, j + 1] * rhs[j + 1]
+            j += 2
+        if j < hi:
+            a0 -= lu[i, j] * rhs[j]
+        rhs[i] = (a0 + a1) / lu[i, i]
 
 
 @njit(cache=True)
