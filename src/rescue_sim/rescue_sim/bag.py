@@ -99,6 +99,8 @@ class BagWriter:
         known = all(hasattr(storage, a) for a in needs)
         self._mcap = storage if plugin == StoragePlugin.MCAP and known else None
         self._steps: dict[tuple, tuple] = {}
+        # Each record's head: opcode, length (set per shape), channel id, sequence.
+        self._heads = {name: (MCAP_MESSAGE, 0, conn.id, 0) for name, conn in self.conns.items()}
         self._step_counts: Counter = Counter()
 
     def write(self, topic: str, t_ns: int, data: dict) -> None:
@@ -120,8 +122,9 @@ class BagWriter:
         Write the messages of one instant (topic -> dict, all at t_ns), packed as one block.
 
         On MCAP storage the messages and their MCAP record headers are one ``struct`` pack
-        per shape of the step (cdr.Encoder.values), appended to rosbags' open chunk with
-        the bookkeeping its own ``write`` does (message index, times; counts added on close).
+        per shape of the step (the encoders' walkers fill one list), appended to rosbags'
+        open chunk with the bookkeeping its own ``write`` does (message index, times; counts
+        added on close).
         Other storage gets one ``write`` per message.
         """
         storage = self._mcap
@@ -129,24 +132,30 @@ class BagWriter:
             for topic, data in messages.items():
                 self.write(topic, t_ns, data)
             return
-        shapes = []
-        flat: list = []
+        vals: list = []
+        shape: list = []
+        put, extend, note = vals.append, vals.extend, shape.append
+        starts = []
         for topic, data in messages.items():
-            shape, vals = self.encoders[topic].values(data)
-            shapes.append(shape)
-            flat.append(vals)
-        key = (tuple(messages), tuple(shapes))
+            starts.append(len(vals))
+            extend(self._heads[topic])          # the record's length is set below
+            put(t_ns)
+            put(t_ns)
+            put(HEADER)
+            enc = self.encoders[topic]
+            try:
+                enc.walk(data, put, extend, note)
+            except KeyError:                    # this builder leaves fields out
+                enc.lenient()
+                return self.write_step(t_ns, messages)
+        key = (tuple(messages), tuple(shape))
         plan = self._steps.get(key)
         if plan is None:
             plan = self._steps[key] = self._step_plan(key)
-        st, heads, index = plan
-        values: list = []
-        for head, vals in zip(heads, flat):
-            values.extend(head)
-            values.append(t_ns)
-            values.append(t_ns)
-            values.append(HEADER)
-            values.extend(vals)
+        st, lengths, index = plan
+        for at, length in zip(starts, lengths):
+            vals[at + 1] = length
+        values = vals
         chunk = storage.chunk
         base = chunk.bio.tell()
         chunk.bio.write(st.pack(*values))
@@ -161,19 +170,19 @@ class BagWriter:
             storage.close_chunk()
 
     def _step_plan(self, key: tuple) -> tuple:
-        """Return (struct, record heads, [(channel id, offset)]) of one step's shape."""
-        fmt, heads, index, at = ['<'], [], [], 0
-        for topic, shape in zip(*key):
-            body, size = self.encoders[topic].body_format(shape)
-            cid = self.conns[topic].id
+        """Return (struct, record lengths, [(channel id, offset)]) of one step's shape."""
+        fmt, lengths, index, at = ['<'], [], [], 0
+        shape = iter(key[1])
+        for topic in key[0]:
+            body, size = self.encoders[topic].shape_format(shape)
             length = 2 + 4 + 8 + 8 + len(HEADER) + size     # the record's content
             fmt.append(MCAP_MESSAGE_HEADER + f'{len(HEADER)}s' + body)
-            heads.append((MCAP_MESSAGE, length, cid, 0))
-            index.append((cid, at))
+            lengths.append(length)
+            index.append((self.conns[topic].id, at))
             at += 1 + 8 + length
         st = struct.Struct(''.join(fmt))
         assert st.size == at, (st.size, at)
-        return st, heads, index
+        return st, lengths, index
 
     def _flush_step_counts(self) -> None:
         """Add the messages written by write_step to rosbags' counts (metadata, summary)."""

@@ -216,9 +216,11 @@ class Encoder:
     def __init__(self, ts, msgtype: str):
         self.msgtype = msgtype
         self.plan = _plan(ts, msgtype)
-        self._walk = self._compile(False)
+        self._walk_strict = self._compile(False)
         self._walk_lenient = self._compile(True)
-        self._strict = True           # False once a message left a field out
+        #: walk(data, append, extend, shape_append): the strict walker until a message of
+        #: this type leaves a field out (KeyError), then the lenient one (:meth:`lenient`).
+        self.walk = self._walk_strict
         self._formats: dict[tuple, tuple[str, int]] = {}
         self._structs: dict[tuple, struct.Struct] = {}
 
@@ -227,20 +229,26 @@ class Encoder:
         exec(compile(source, f'<cdr walker {self.msgtype}>', 'exec'), scope)
         return scope['walk']
 
+    def lenient(self) -> None:
+        """Walk with defaults for the fields left out from now on (builders leave some out)."""
+        self.walk = self._walk_lenient
+
     def values(self, data: dict) -> tuple[tuple, list]:
         """Return (shape, flat values) of one message; fields left out take their defaults."""
         vals: list = []
         shape: list = []
-        if self._strict:
-            try:
-                self._walk(data, vals.append, vals.extend, shape.append)
-                return tuple(shape), vals
-            except KeyError:              # builders of this type leave fields out
-                self._strict = False
-                vals.clear()
-                shape.clear()
-        self._walk_lenient(data, vals.append, vals.extend, shape.append)
+        try:
+            self.walk(data, vals.append, vals.extend, shape.append)
+        except KeyError:
+            self.lenient()
+            vals.clear()
+            shape.clear()
+            self.walk(data, vals.append, vals.extend, shape.append)
         return tuple(shape), vals
+
+    def shape_format(self, shape) -> tuple[str, int]:
+        """Return (body format, size) of one message whose lengths come from iterator shape."""
+        return _body_format(self.plan, shape)
 
     def body_format(self, shape: tuple) -> tuple[str, int]:
         """Return (struct format without byte order, size [bytes]) of the body of a shape."""
