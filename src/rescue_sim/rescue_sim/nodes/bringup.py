@@ -18,6 +18,8 @@ import sys
 import time
 
 NODES = ['physics', 'wave', 'winch']
+#: In one process, the nodes beside the physics run at most one callback this often [s].
+REST_PERIOD = 0.002
 
 
 def executable(name: str) -> str:
@@ -140,7 +142,9 @@ def run_in_process(names: list[str], ros_args: list[str], executor: str = 'split
         for name, n in nodes.items():
             if not (executor == 'split' and name == 'physics'):
                 rest.add_node(n)
-        spin_until_shutdown(rest)
+        # The physics thread steps at up to 1000 Hz; the others take at most one callback
+        # every REST_PERIOD so their rclpy executor does not take the GIL from it each step.
+        spin_until_shutdown(rest, REST_PERIOD if executor == 'split' else 0.0)
     except KeyboardInterrupt:
         pass
     finally:

@@ -38,6 +38,13 @@ QOS = {
 }
 
 
+#: The same profiles keeping only the newest message: for a subscriber that wants the
+#: latest state, not every step.
+LATEST = {name: QoSProfile(depth=1, reliability=q.reliability, durability=q.durability,
+                           history=HistoryPolicy.KEEP_LAST)
+          for name, q in QOS.items()}
+
+
 def msg_class(msgtype: str):
     """Return the rclpy class of 'pkg/msg/Name'."""
     pkg, kind, name = msgtype.split('/')
@@ -57,17 +64,29 @@ def describe(text: str, *, lo: float | None = None, hi: float | None = None,
     return d
 
 
-def spin_until_shutdown(executor) -> None:
+def spin_until_shutdown(executor, min_period: float = 0.0) -> None:
     """
     Spin an executor until Ctrl-C or SIGTERM.
 
-    A SIGTERM or SIGINT can shut the context down while the executor builds its next wait
-    set or takes a message; rclpy then raises RCLError (or, from take_message, a pybind
-    RuntimeError) instead of ExternalShutdownException. On a context that is no longer valid
-    that is the same shutdown; on a valid one it is an error and is raised.
+    min_period > 0: run at most one callback a period [s] (each costs rclpy a trip through
+    its executor; subscriptions that want the newest state use LATEST, so nothing piles up
+    and the rest waits at most a few periods). A SIGTERM or SIGINT can shut the context
+    down while the executor builds its next wait set or takes a message; rclpy then raises
+    RCLError (or, from take_message, a pybind RuntimeError) instead of
+    ExternalShutdownException. On a context that is no longer valid that is the same
+    shutdown; on a valid one it is an error and is raised.
     """
+    import time
     try:
-        executor.spin()
+        if min_period <= 0:
+            executor.spin()
+            return
+        while executor.context.ok():
+            start = time.monotonic()
+            executor.spin_once(timeout_sec=min_period)
+            rest = min_period - (time.monotonic() - start)
+            if rest > 0:
+                time.sleep(rest)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except (_rclpy.RCLError, RuntimeError):

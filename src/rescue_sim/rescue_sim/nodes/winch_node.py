@@ -30,15 +30,17 @@ import rclpy
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.clock import Clock, ClockType
+from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
+from rclpy.serialization import deserialize_message
 from rclpy.task import Future
 from rescue_msgs.action import LowerBoat, RecoverBoat
 from rescue_msgs.msg import ContactEvent, SimStatus, SlingState, WinchCommand
 from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
 
-from .common import describe, QOS, spin_until_shutdown
+from .common import describe, LATEST, QOS, spin_until_shutdown
 from ..model import load_scenario, ScenarioError
 from ..model.winch import speed_error
 from ..resources import default_scenario_path
@@ -70,10 +72,15 @@ class WinchNode(Node):
         self.cmd_pub = self.create_publisher(WinchCommand, '/winch/command', QOS['reliable'])
         self.create_subscription(WinchCommand, '/winch/operator', self.on_operator,
                                  QOS['reliable'], callback_group=group)
-        self.create_subscription(SimStatus, '/sim/status', self.on_status, QOS['reliable'],
-                                 callback_group=group)
-        self.create_subscription(SlingState, '/sling/state', self.on_sling, QOS['sensor'],
-                                 callback_group=group)
+        # The physics' state arrives every step (500 a second at 500 Hz) and is read a few
+        # times a second: taken as bytes, deserialized when read (status, sling below).
+        # Only the newest matters (depth 1): an executor that wakes less often than the
+        # physics steps takes one message a wake, not a backlog.
+        quiet = SubscriptionEventCallbacks(use_default_callbacks=False)
+        self.create_subscription(SimStatus, '/sim/status', self.on_status, LATEST['reliable'],
+                                 callback_group=group, raw=True, event_callbacks=quiet)
+        self.create_subscription(SlingState, '/sling/state', self.on_sling, LATEST['sensor'],
+                                 callback_group=group, raw=True, event_callbacks=quiet)
         self.create_subscription(ContactEvent, '/contact', self.on_contact, QOS['reliable'],
                                  callback_group=group)
         self.create_service(Trigger, '/winch/release', self.on_release, callback_group=group)
@@ -94,8 +101,10 @@ class WinchNode(Node):
         self.lock = threading.Lock()
         self.setpoint: tuple[int, float] | None = None
         self.create_timer(REPEAT, self.repeat, callback_group=group)
-        self.status: SimStatus | None = None
-        self.sling: SlingState | None = None
+        self._status_raw: bytes | None = None
+        self._status: SimStatus | None = None
+        self._sling_raw: bytes | None = None
+        self._sling: SlingState | None = None
         self.contacts = 0
         self.max_force = 0.0
 
@@ -105,13 +114,27 @@ class WinchNode(Node):
         return super().destroy_node()
 
     # -- state from the physics ----------------------------------------------------------
-    def on_status(self, msg: SimStatus) -> None:
+    def on_status(self, raw: bytes) -> None:
         with self.lock:
-            self.status = msg
+            self._status_raw, self._status = raw, None
 
-    def on_sling(self, msg: SlingState) -> None:
+    def on_sling(self, raw: bytes) -> None:
         with self.lock:
-            self.sling = msg
+            self._sling_raw, self._sling = raw, None
+
+    @property
+    def status(self) -> SimStatus | None:
+        """Return the last SimStatus (None before the first), deserialized when read."""
+        if self._status is None and self._status_raw is not None:
+            self._status = deserialize_message(self._status_raw, SimStatus)
+        return self._status
+
+    @property
+    def sling(self) -> SlingState | None:
+        """Return the last SlingState (None before the first), deserialized when read."""
+        if self._sling is None and self._sling_raw is not None:
+            self._sling = deserialize_message(self._sling_raw, SlingState)
+        return self._sling
 
     def on_contact(self, msg: ContactEvent) -> None:
         with self.lock:
