@@ -117,45 +117,36 @@ class BagWriter:
                 out[topic] += n
         return out
 
-    def write_step(self, t_ns: int, messages: dict[str, dict]) -> None:
+    def write_step(self, t_ns: int, records: dict[str, tuple[tuple, list]]) -> None:
         """
-        Write the messages of one instant (topic -> dict, all at t_ns), packed as one block.
+        Write the state messages of one instant, all at t_ns, packed as one block.
 
-        On MCAP storage the messages and their MCAP record headers are one ``struct`` pack
-        per shape of the step (the encoders' walkers fill one list), appended to rosbags'
-        open chunk with the bookkeeping its own ``write`` does (message index, times; counts
-        added on close).
-        Other storage gets one ``write`` per message.
+        records: topic -> (shape, values), topics.state_records. On MCAP storage the
+        messages and their MCAP record headers are one ``struct`` pack per shape of the step,
+        appended to rosbags' open chunk with the bookkeeping its own ``write`` does (message
+        index, times; counts added on close). Other storage gets one ``write`` per message.
         """
         storage = self._mcap
         if storage is None:
-            for topic, data in messages.items():
-                self.write(topic, t_ns, data)
+            for topic, (shape, values) in records.items():
+                self.writer.write(self.conns[topic], t_ns,
+                                  self.encoders[topic].pack(shape, values))
+                self._counts[topic] += 1
             return
-        vals: list = []
-        shape: list = []
-        put, extend, note = vals.append, vals.extend, shape.append
-        starts = []
-        for topic, data in messages.items():
-            starts.append(len(vals))
-            extend(self._heads[topic])          # the record's length is set below
-            put(t_ns)
-            put(t_ns)
-            put(HEADER)
-            enc = self.encoders[topic]
-            try:
-                enc.walk(data, put, extend, note)
-            except KeyError:                    # this builder leaves fields out
-                enc.lenient()
-                return self.write_step(t_ns, messages)
-        key = (tuple(messages), tuple(shape))
+        values: list = []
+        shapes = []
+        for topic, (shape, vals) in records.items():
+            values += self._heads[topic]           # the record's length is set below
+            values += (t_ns, t_ns, HEADER)
+            values += vals
+            shapes.append(shape)
+        key = (tuple(records), tuple(shapes))
         plan = self._steps.get(key)
         if plan is None:
             plan = self._steps[key] = self._step_plan(key)
-        st, lengths, index = plan
+        st, lengths, index, starts = plan
         for at, length in zip(starts, lengths):
-            vals[at + 1] = length
-        values = vals
+            values[at] = length
         chunk = storage.chunk
         base = chunk.bio.tell()
         chunk.bio.write(st.pack(*values))
@@ -170,19 +161,26 @@ class BagWriter:
             storage.close_chunk()
 
     def _step_plan(self, key: tuple) -> tuple:
-        """Return (struct, record lengths, [(channel id, offset)]) of one step's shape."""
-        fmt, lengths, index, at = ['<'], [], [], 0
-        shape = iter(key[1])
-        for topic in key[0]:
-            body, size = self.encoders[topic].shape_format(shape)
+        """
+        Return the packing of one step's shape.
+
+        (struct, record lengths, [(channel id, offset)], where each length goes in the
+        values): the records' heads, times and encapsulation headers in front of each
+        message's values, as write_step lays them out.
+        """
+        fmt, lengths, index, starts, at, pos = ['<'], [], [], [], 0, 0
+        for topic, shape in zip(*key):
+            body, size = self.encoders[topic].body_format(shape)
             length = 2 + 4 + 8 + 8 + len(HEADER) + size     # the record's content
             fmt.append(MCAP_MESSAGE_HEADER + f'{len(HEADER)}s' + body)
             lengths.append(length)
             index.append((self.conns[topic].id, at))
+            starts.append(pos + 1)
             at += 1 + 8 + length
+            pos += len(self._heads[topic]) + 3 + _count_values(body)
         st = struct.Struct(''.join(fmt))
         assert st.size == at, (st.size, at)
-        return st, lengths, index
+        return st, lengths, index, starts
 
     def _flush_step_counts(self) -> None:
         """Add the messages written by write_step to rosbags' counts (metadata, summary)."""
@@ -205,6 +203,17 @@ class BagWriter:
 
     def __exit__(self, *exc):
         self.close()
+
+
+def _count_values(fmt: str) -> int:
+    """Return how many values a struct format without byte order packs (pad bytes take none)."""
+    import re
+    n = 0
+    for count, code in re.findall(r'(\d*)([a-zA-Z?])', fmt):
+        if code == 'x':
+            continue
+        n += 1 if code == 's' or not count else int(count)
+    return n
 
 
 def read_messages(path: str | os.PathLike, topics: list[str] | None = None):

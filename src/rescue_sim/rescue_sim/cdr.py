@@ -259,11 +259,14 @@ class Encoder:
 
     def encode(self, data: dict) -> bytes:
         """Return the CDR bytes (with the encapsulation header) of one message."""
-        shape, vals = self.values(data)
+        return self.pack(*self.values(data))
+
+    def pack(self, shape: tuple, values: list) -> bytes:
+        """Return the CDR bytes of a message given flat (shape, values) (topics.state_records)."""
         st = self._structs.get(shape)
         if st is None:
             st = self._structs[shape] = struct.Struct('<4s' + self.body_format(shape)[0])
-        return st.pack(HEADER, *vals)
+        return st.pack(HEADER, *values)
 
 
 __all__ = ['Encoder', 'BASE', 'HEADER']

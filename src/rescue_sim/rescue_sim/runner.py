@@ -13,7 +13,7 @@ from .assessment import Assessor, Sample
 from .model import scenario_to_dict, Simulation, SimulationFault
 from .topics import (accel_message, assessment_message, contact_message,
                      instructor_event_message, MARKER_RATE, markers_message, sea_state_message,
-                     state_messages, tf_static_message)
+                     state_records, tf_static_message)
 
 
 @dataclass
@@ -160,7 +160,7 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
 
 
 def _write_state(writer, out) -> None:
-    writer.write_step(int(round(out.time * 1e9)), state_messages(out))
+    writer.write_step(int(round(out.time * 1e9)), state_records(out))
 
 
 __all__ = ['run_headless', 'RunSummary']

@@ -1,10 +1,12 @@
 """
 The topics rescue_sim publishes and records, and the one translation from the core to them.
 
-The same builders feed the live physics node (rclpy messages) and the headless runner
-(rosbags messages), so a bag and a live run of the same scenario carry the same numbers.
-Messages are first built as plain nested dicts (field name -> value), then turned into either
-library's classes by :func:`to_rclpy` or :func:`to_rosbags`.
+The same builders feed the live physics node and the headless runner, so a bag and a live
+run of the same scenario carry the same numbers. The state messages of every step are flat
+field lists in CDR order (:func:`state_records`); the occasional ones (contacts, events, the
+sea, the assessment, markers) are plain nested dicts (field name -> value). Both become CDR
+bytes through cdr.Encoder; :func:`to_rclpy` and :func:`to_rosbags` fill either library's
+classes from a dict.
 
 Frames (REP-103): ``world`` is inertial, origin at the ship's midship on the still waterline,
 x toward the bow, y to port, z up. Every topic below is in ``world``; /tf also carries the
@@ -63,7 +65,7 @@ TOPICS: dict[str, Topic] = {t.name: t for t in [
           'hull, boom, sling, boat for RViz and Foxglove (10 Hz)'),
 ]}
 
-#: The topics the state builders publish at a lower rate or once (not in state_messages).
+#: The topics the state builders publish at a lower rate or once (not in state_records).
 SCENE_TOPICS = ('/tf_static', '/markers')
 #: Rate of /markers [Hz].
 MARKER_RATE = 10.0
@@ -98,18 +100,6 @@ def _vec(v) -> dict:
 def _quat(q) -> dict:
     # Core quaternions are [w, x, y, z].
     return {'x': _finite(q[1]), 'y': _finite(q[2]), 'z': _finite(q[3]), 'w': _finite(q[0])}
-
-
-def _xyz(v) -> dict:
-    """Return a Vector3/Point of values already checked finite (:func:`check_output`)."""
-    x, y, z = v.tolist()
-    return {'x': x, 'y': y, 'z': z}
-
-
-def _wxyz(q) -> dict:
-    """Return the Quaternion of a core [w, x, y, z] already checked finite."""
-    w, x, y, z = q.tolist()
-    return {'x': x, 'y': y, 'z': z, 'w': w}
 
 
 #: Output fields no state message carries as they are (inf = no plate in reach, sent as -1).
@@ -150,68 +140,88 @@ def pose_stamped(t: float, position, quaternion) -> dict:
                                           'orientation': _quat(quaternion)}}
 
 
-def state_messages(out) -> dict[str, dict]:
-    """
-    Messages of one core Output, keyed by topic (all but /contact and /sea_state).
+def _text(x: str) -> bytes:
+    """Return a CDR string's bytes: UTF-8 and the terminating NUL."""
+    return x.encode() + b'\x00'
 
-    Every number is checked once (:func:`check_output`); a non-finite one raises ValueError
-    naming the field, and nothing is built.
+
+_WORLD = _text(WORLD)
+_TF_CHILDREN = (_text('ship'), _text('boom_tip'), _text('boat'))
+#: Shapes (the length of every string and sequence, cdr.Encoder) that never change.
+_HEADED = (len(_WORLD),)
+_TF_SHAPE = (3, *(n for c in _TF_CHILDREN for n in (len(_WORLD), len(c))))
+
+
+def _no_inf(x: float) -> float:
+    """Return x, or -1 for the +inf of a clearance with no plate in reach."""
+    return float(x) if math.isfinite(x) else -1.0
+
+
+def state_records(out, real_time_factor: float = 0.0) -> dict[str, tuple[tuple, list]]:
+    """
+    Return the state messages of one core Output: topic -> (shape, values in CDR order).
+
+    The one translation from the core to the state topics (every topic but /contact,
+    /sea_state and the scene's): the values of each message's fields in the order of its
+    .msg layout, strings as their CDR bytes after their length, sequences as their count
+    then their elements; ``shape`` lists the length of every string and sequence
+    (cdr.Encoder.pack turns both into the message's bytes, bag.BagWriter.write_step into
+    MCAP records). No object per field is built: a step's eleven messages are eleven flat
+    lists. ``real_time_factor`` goes into /sim/status (live nodes measure it). Every number
+    is checked once first (:func:`check_output`): a non-finite one raises ValueError naming
+    the field, and nothing is built. A test decodes every record with rosbags and holds its
+    fields to the Output's by name.
     """
     check_output(out)
-    t = out.time
-    hd = header(t)
-    unit = {'x': 0.0, 'y': 0.0, 'z': 0.0, 'w': 1.0}
-    nodes = [{'position': {'x': x, 'y': y, 'z': z}, 'orientation': unit}
-             for x, y, z in out.boom_nodes.tolist()]
-    ship_pose = {'position': _xyz(out.ship_position), 'orientation': _wxyz(out.ship_quaternion)}
-    boat_pose = {'position': _xyz(out.boat_position), 'orientation': _wxyz(out.boat_quaternion)}
+    ns = int(round(out.time * 1e9))
+    sec, nsec = divmod(ns, 1_000_000_000)
+    head = (sec, nsec, len(_WORLD), _WORLD)                # std_msgs/Header
+    sp = out.ship_position.tolist()
+    sw, sx, sy, sz = out.ship_quaternion.tolist()          # core quaternions are [w, x, y, z]
+    bp = out.boat_position.tolist()
+    bw, bx, by, bz = out.boat_quaternion.tolist()
+    nodes = out.boom_nodes.tolist()
+    poses: list = []
+    for x, y, z in nodes:
+        poses += (x, y, z, 0.0, 0.0, 0.0, 1.0)
+    hook = _text(out.hook_state)
+    mode = _text(out.winch_mode)
+    faults = [_text(f) for f in out.active_faults]
+    fault_values: list = []
+    for f in faults:
+        fault_values += (len(f), f)
+    phase, message = _text(out.phase), _text(out.message)
+    tf: list = [3]
+    for child, pos, rot in zip(_TF_CHILDREN, (sp, nodes[-1], bp),
+                               ((sx, sy, sz, sw), (0.0, 0.0, 0.0, 1.0), (bx, by, bz, bw))):
+        tf += (sec, nsec, len(_WORLD), _WORLD, len(child), child, *pos, *rot)
     return {
-        '/ship/pose': {'header': hd, 'pose': ship_pose},
-        '/boat/pose': {'header': hd, 'pose': boat_pose},
-        '/boat/twist': {'header': hd, 'twist': {'linear': _xyz(out.boat_velocity),
-                                                'angular': _xyz(out.boat_omega)}},
-        '/boat/accel': {'header': hd, 'accel': {'linear': _xyz(out.boat_accel),
-                                                'angular': _xyz(out.boat_alpha)}},
-        '/boom/nodes': {'header': hd, 'poses': nodes},
-        '/sling/state': {'header': hd, 'unstretched_length': out.payout,
-                         'length': out.sling_length, 'tension': out.tension,
-                         'payout_speed': out.payout_speed, 'slack': bool(out.slack),
-                         'hooked': bool(out.hooked), 'hook_state': out.hook_state,
-                         'interlock_waterborne': bool(out.interlock_waterborne),
-                         'override_armed': bool(out.override_armed),
-                         'safety_pin': bool(out.safety_pin),
-                         'peak_tension': out.peak_tension,
-                         'peak_over_weight': out.peak_over_weight,
-                         'slack_taut_events': int(out.slack_taut_events),
-                         'absorber_stroke': out.absorber_stroke},
-        '/winch/state': {'header': hd, 'mode': out.winch_mode,
-                         'payout': out.payout, 'payout_speed': out.payout_speed,
-                         'drum_speed': out.drum_speed,
-                         'brake_lever': out.brake_lever,
-                         'brake_torque': out.brake_torque,
-                         'governor_torque': out.governor_torque,
-                         'motor_torque': out.motor_torque,
-                         'governor_active': bool(out.governor_active),
-                         'motor_on': bool(out.motor_on), 'slipping': bool(out.winch_slipping),
-                         'active_faults': list(out.active_faults),
-                         'tension_setpoint': out.tension_setpoint,
-                         'peak_over_weight': out.peak_over_weight},
-        '/painter/state': {'header': hd, 'length': out.painter_length,
-                           'unstretched_length': out.painter_unstretched,
-                           'tension': out.painter_tension,
-                           'slack': bool(out.painter_slack),
-                           'attached': bool(out.painter_attached)},
-        '/sim/status': status_message(out),
-        '/clock': {'clock': hd['stamp']},
-        '/tf': {'transforms': [
-            {'header': hd, 'child_frame_id': 'ship',
-             'transform': {'translation': ship_pose['position'],
-                           'rotation': ship_pose['orientation']}},
-            {'header': hd, 'child_frame_id': 'boom_tip',
-             'transform': {'translation': nodes[-1]['position'], 'rotation': unit}},
-            {'header': hd, 'child_frame_id': 'boat',
-             'transform': {'translation': boat_pose['position'],
-                           'rotation': boat_pose['orientation']}}]},
+        '/ship/pose': (_HEADED, [*head, *sp, sx, sy, sz, sw]),
+        '/boat/pose': (_HEADED, [*head, *bp, bx, by, bz, bw]),
+        '/boat/twist': (_HEADED, [*head, *out.boat_velocity.tolist(),
+                                  *out.boat_omega.tolist()]),
+        '/boat/accel': (_HEADED, [*head, *out.boat_accel.tolist(), *out.boat_alpha.tolist()]),
+        '/boom/nodes': ((len(_WORLD), len(nodes)), [*head, len(nodes), *poses]),
+        '/sling/state': ((len(_WORLD), len(hook)), [
+            *head, out.payout, out.sling_length, out.tension, out.payout_speed,
+            bool(out.slack), bool(out.hooked), len(hook), hook,
+            bool(out.interlock_waterborne), bool(out.override_armed), bool(out.safety_pin),
+            out.peak_tension, out.peak_over_weight, int(out.slack_taut_events),
+            out.absorber_stroke]),
+        '/winch/state': ((len(_WORLD), len(mode), len(faults), *(len(f) for f in faults)), [
+            *head, len(mode), mode, out.payout, out.payout_speed, out.drum_speed,
+            out.brake_lever, out.brake_torque, out.governor_torque, out.motor_torque,
+            bool(out.governor_active), bool(out.motor_on), bool(out.winch_slipping),
+            len(faults), *fault_values, out.tension_setpoint, out.peak_over_weight]),
+        '/painter/state': (_HEADED, [
+            *head, out.painter_length, out.painter_unstretched, out.painter_tension,
+            bool(out.painter_slack), bool(out.painter_attached)]),
+        '/sim/status': ((len(_WORLD), len(phase), len(message)), [
+            *head, out.time, float(real_time_factor), len(phase), phase, int(out.steps),
+            int(out.contacts), out.max_contact_force, out.keel_clearance, out.buoyancy,
+            _no_inf(out.min_clearance), _no_inf(out.clearance), len(message), message]),
+        '/clock': ((), [sec, nsec]),
+        '/tf': (_TF_SHAPE, tf),
     }
 
 
@@ -259,20 +269,6 @@ def markers_message(out, sc) -> dict:
 def accel_message(t: float, accel, alpha) -> dict:
     """geometry_msgs/AccelStamped in world."""
     return {'header': header(t), 'accel': {'linear': _vec(accel), 'angular': _vec(alpha)}}
-
-
-def status_message(out, real_time_factor: float = 0.0) -> dict:
-    """rescue_msgs/SimStatus."""
-    clearance = out.min_clearance if math.isfinite(out.min_clearance) else -1.0
-    return {'header': header(out.time), 'sim_time': _finite(out.time),
-            'real_time_factor': float(real_time_factor), 'phase': out.phase,
-            'steps': int(out.steps), 'contacts': int(out.contacts),
-            'max_contact_force': _finite(out.max_contact_force),
-            'height_above_water': _finite(out.keel_clearance),
-            'buoyancy': _finite(out.buoyancy),
-            'min_clearance': float(clearance),
-            'clearance': float(out.clearance) if math.isfinite(out.clearance) else -1.0,
-            'message': out.message}
 
 
 def contact_message(ev) -> dict:

@@ -1,4 +1,4 @@
-"""The bag writer's packed steps: the messages one write each gives, read by two readers."""
+"""The bag writer's packed steps: the bytes one write a message gives, read by two readers."""
 from pathlib import Path
 
 import pytest
@@ -10,7 +10,7 @@ from rescue_sim.bag import BagWriter, read_messages  # noqa: E402
 from rescue_sim.model import load_scenario, Simulation, with_overrides  # noqa: E402
 from rescue_sim.resources import default_scenario_path  # noqa: E402
 from rescue_sim.runner import run_headless  # noqa: E402
-from rescue_sim.topics import state_messages, TOPICS  # noqa: E402
+from rescue_sim.topics import state_records  # noqa: E402
 
 
 def _raw(path: Path) -> list[tuple[str, int, bytes]]:
@@ -28,16 +28,17 @@ def test_packed_steps_equal_one_write_per_message(tmp_path):
     outs = [sim.advance() for _ in range(40)]
     outs[20].phase, outs[20].message = 'fault', 'odd length'      # a new shape mid-run
     outs[30].active_faults = ['brake_slip', 'wire_snag']
-    topics = [t for t in TOPICS if t in state_messages(outs[0])]
+    topics = list(state_records(outs[0]))
     with BagWriter(tmp_path / 'packed', topics=topics) as w:
         assert w._mcap is not None                   # the fast path is taken on MCAP
         for out in outs:
-            w.write_step(int(round(out.time * 1e9)), state_messages(out))
+            w.write_step(int(round(out.time * 1e9)), state_records(out))
         assert w.counts == dict.fromkeys(topics, len(outs))
     with BagWriter(tmp_path / 'single', topics=topics) as w:
         for out in outs:
-            for topic, data in state_messages(out).items():
-                w.write(topic, int(round(out.time * 1e9)), data)
+            for topic, (shape, values) in state_records(out).items():
+                w.writer.write(w.conns[topic], int(round(out.time * 1e9)),
+                               w.encoders[topic].pack(shape, values))
     packed, single = _raw(tmp_path / 'packed'), _raw(tmp_path / 'single')
     assert len(packed) == len(outs) * len(topics)
     assert packed == single

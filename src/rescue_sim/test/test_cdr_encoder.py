@@ -10,7 +10,7 @@ from rescue_sim.model import load_scenario, Simulation, with_overrides  # noqa: 
 from rescue_sim.model.faults import InstructorEvent  # noqa: E402
 from rescue_sim.resources import default_scenario_path  # noqa: E402
 from rescue_sim.topics import (accel_message, assessment_message, contact_message,  # noqa: E402
-                               instructor_event_message, sea_state_message, state_messages,
+                               instructor_event_message, sea_state_message, state_records,
                                to_rosbags, TOPICS)
 
 
@@ -20,6 +20,78 @@ def _same(ts, msgtype, data):
     return ref
 
 
+def _record(ts, topic, out, rtf=0.0):
+    """Pack a state record, hold its bytes to rosbags' own and return the decoded message."""
+    shape, values = state_records(out, rtf)[topic]
+    msgtype = TOPICS[topic].msgtype
+    raw = Encoder(ts, msgtype).pack(shape, values)
+    msg = ts.deserialize_cdr(raw, msgtype)
+    assert ts.serialize_cdr(msg, msgtype) == raw, topic
+    return msg
+
+
+def _xyz(v):
+    return [v.x, v.y, v.z]
+
+
+def _pose(p):
+    return _xyz(p.position) + [p.orientation.w, p.orientation.x, p.orientation.y,
+                               p.orientation.z]
+
+
+def _check_fields(ts, out, rtf):
+    """Every field of every state message, by name, against the Output it came from."""
+    t = round(out.time * 1e9)
+    stamp = [t // 10 ** 9, t % 10 ** 9]
+    got = {topic: _record(ts, topic, out, rtf) for topic in state_records(out)}
+    for topic in ('/ship/pose', '/boat/pose', '/boat/twist', '/boat/accel', '/boom/nodes',
+                  '/sling/state', '/winch/state', '/painter/state', '/sim/status'):
+        h = got[topic].header
+        assert [h.stamp.sec, h.stamp.nanosec] == stamp and h.frame_id == 'world', topic
+    assert _pose(got['/ship/pose'].pose) == [*out.ship_position, *out.ship_quaternion]
+    assert _pose(got['/boat/pose'].pose) == [*out.boat_position, *out.boat_quaternion]
+    tw, ac = got['/boat/twist'].twist, got['/boat/accel'].accel
+    assert _xyz(tw.linear) + _xyz(tw.angular) == [*out.boat_velocity, *out.boat_omega]
+    assert _xyz(ac.linear) + _xyz(ac.angular) == [*out.boat_accel, *out.boat_alpha]
+    poses = got['/boom/nodes'].poses
+    assert [_pose(p) for p in poses] == [[*n, 1.0, 0.0, 0.0, 0.0] for n in out.boom_nodes]
+    sl = got['/sling/state']
+    assert [sl.unstretched_length, sl.length, sl.tension, sl.payout_speed, sl.slack, sl.hooked,
+            sl.hook_state, sl.interlock_waterborne, sl.override_armed, sl.safety_pin,
+            sl.peak_tension, sl.peak_over_weight, sl.slack_taut_events, sl.absorber_stroke] == [
+        out.payout, out.sling_length, out.tension, out.payout_speed, out.slack, out.hooked,
+        out.hook_state, out.interlock_waterborne, out.override_armed, out.safety_pin,
+        out.peak_tension, out.peak_over_weight, out.slack_taut_events, out.absorber_stroke]
+    w = got['/winch/state']
+    assert [w.mode, w.payout, w.payout_speed, w.drum_speed, w.brake_lever, w.brake_torque,
+            w.governor_torque, w.motor_torque, w.governor_active, w.motor_on, w.slipping,
+            list(w.active_faults), w.tension_setpoint, w.peak_over_weight] == [
+        out.winch_mode, out.payout, out.payout_speed, out.drum_speed, out.brake_lever,
+        out.brake_torque, out.governor_torque, out.motor_torque, out.governor_active,
+        out.motor_on, out.winch_slipping, list(out.active_faults), out.tension_setpoint,
+        out.peak_over_weight]
+    pa = got['/painter/state']
+    assert [pa.length, pa.unstretched_length, pa.tension, pa.slack, pa.attached] == [
+        out.painter_length, out.painter_unstretched, out.painter_tension, out.painter_slack,
+        out.painter_attached]
+    st = got['/sim/status']
+    no_inf = [x if np.isfinite(x) else -1.0 for x in (out.min_clearance, out.clearance)]
+    assert [st.sim_time, st.real_time_factor, st.phase, st.steps, st.contacts,
+            st.max_contact_force, st.height_above_water, st.buoyancy, st.min_clearance,
+            st.clearance, st.message] == [
+        out.time, rtf, out.phase, out.steps, out.contacts, out.max_contact_force,
+        out.keel_clearance, out.buoyancy, *no_inf, out.message]
+    assert [got['/clock'].clock.sec, got['/clock'].clock.nanosec] == stamp
+    tf = got['/tf'].transforms
+    assert [(x.header.frame_id, x.child_frame_id) for x in tf] == [
+        ('world', 'ship'), ('world', 'boom_tip'), ('world', 'boat')]
+    assert all([x.header.stamp.sec, x.header.stamp.nanosec] == stamp for x in tf)
+    rot = [[r.w, r.x, r.y, r.z] for r in (x.transform.rotation for x in tf)]
+    assert [_xyz(x.transform.translation) for x in tf] == [
+        list(out.ship_position), list(out.boom_nodes[-1]), list(out.boat_position)]
+    assert rot == [list(out.ship_quaternion), [1.0, 0.0, 0.0, 0.0], list(out.boat_quaternion)]
+
+
 def test_every_recorded_message_encodes_like_rosbags():
     ts = typestore()
     sc = with_overrides(load_scenario(default_scenario_path()), {
@@ -27,13 +99,10 @@ def test_every_recorded_message_encodes_like_rosbags():
         'initial': {'distance_boat_widths': 0.5, 'height_above_water': 2.0,
                     'swing_angle': 0.3}})
     sim = Simulation(sc)
-    seen = set()
     events = []
     for _ in range(150):                         # through an impact with the side
         out = sim.advance()
-        for topic, data in state_messages(out).items():
-            _same(ts, TOPICS[topic].msgtype, data)
-            seen.add(topic)
+        _check_fields(ts, out, 0.5)
         events += sim.take_events()
     assert events
     for ev in events:
@@ -44,12 +113,12 @@ def test_every_recorded_message_encodes_like_rosbags():
     h, tp = sea.sea_height_period()
     _same(ts, TOPICS['/sea_state'].msgtype, sea_state_message(
         0.0, sea.sea, h, tp, sim.sea.waves.components, sea.seed))
-    # A status with odd string lengths (alignment after a string) and a fault message.
-    out.phase, out.message = 'fault', 'diverged: x'
-    _same(ts, TOPICS['/sim/status'].msgtype, state_messages(out)['/sim/status'])
-    # A winch with faults (a sequence of strings) and the instructor's log.
+    # Odd string lengths (alignment after a string), a fault message, a winch with faults (a
+    # sequence of strings), no plate in reach (the clearances go out as -1).
+    out.phase, out.message, out.hook_state = 'fault', 'diverged: x', 'open'
     out.active_faults = ['brake_slip', 'wire_snag', 'x']
-    _same(ts, TOPICS['/winch/state'].msgtype, state_messages(out)['/winch/state'])
+    out.clearance = out.min_clearance = np.inf
+    _check_fields(ts, out, 0.0)
     _same(ts, TOPICS['/instructor/events'].msgtype, instructor_event_message(
         InstructorEvent(3.02, 'consequence', 'premature_release',
                         'hook opened on load at 3.02 s, keel 4.1 m above water')))
@@ -62,5 +131,5 @@ def test_every_recorded_message_encodes_like_rosbags():
     from rescue_sim.topics import markers_message, tf_static_message
     _same(ts, TOPICS['/markers'].msgtype, markers_message(out, sc))
     _same(ts, TOPICS['/tf_static'].msgtype, tf_static_message(sc))
-    assert seen == set(TOPICS) - {'/contact', '/sea_state', '/instructor/events', '/assessment',
-                                  '/tf_static', '/markers'}
+    assert set(state_records(out)) == set(TOPICS) - {
+        '/contact', '/sea_state', '/instructor/events', '/assessment', '/tf_static', '/markers'}

@@ -86,12 +86,17 @@ def test_diverging_state_is_a_fault_and_reset_recovers():
 
 
 def test_nan_never_reaches_a_message():
-    from rescue_sim.topics import state_messages
+    from rescue_sim.topics import state_records
     sim = Simulation(isolated())
     out = sim.output()
     out.boat_position = np.array([0.0, math.nan, 1.0])
-    with pytest.raises(ValueError, match='non-finite'):
-        state_messages(out)
+    with pytest.raises(ValueError, match='non-finite value in an outgoing message: '
+                                         'boat_position'):
+        state_records(out)
+    out.boat_position = np.zeros(3)
+    out.tension = math.inf
+    with pytest.raises(ValueError, match='tension'):
+        state_records(out)
 
 
 def test_same_seed_gives_byte_identical_bags(tmp_path):

@@ -43,8 +43,8 @@ from ..model import (load_scenario, ScenarioError, Sea, Simulation, SimulationFa
                      WaveComponents, with_overrides)
 from ..resources import default_scenario_path
 from ..topics import (accel_message, assessment_message, contact_message,
-                      instructor_event_message, MARKER_RATE, markers_message, state_messages,
-                      status_message, tf_static_message, TOPICS)
+                      instructor_event_message, MARKER_RATE, markers_message, state_records,
+                      tf_static_message, TOPICS)
 
 
 class PhysicsNode(Node):
@@ -256,16 +256,15 @@ class PhysicsNode(Node):
         if now - self._wall_mark >= 1.0:
             self._rtf_measured = (out.time - self._sim_mark) / (now - self._wall_mark)
             self._wall_mark, self._sim_mark = now, out.time
-        msgs = state_messages(out)
-        msgs['/sim/status'] = status_message(out, self._rtf_measured)
-        for topic, data in msgs.items():
-            self.send(topic, data)
+        for topic, (shape, values) in state_records(out, self._rtf_measured).items():
+            self.pubs[topic].publish(self.encoders[topic].pack(shape, values))
         if out.time - self._last_marker >= 1.0 / MARKER_RATE - 1e-9:
             self._last_marker = out.time
             self.send('/markers', markers_message(out, self.scenario))
 
     def _publish_status(self, out) -> None:
-        self.send('/sim/status', status_message(out, 0.0))
+        shape, values = state_records(out)['/sim/status']
+        self.pubs['/sim/status'].publish(self.encoders['/sim/status'].pack(shape, values))
 
     # -- inputs ------------------------------------------------------------------------
     def on_winch_command(self, msg: WinchCommand) -> None:
