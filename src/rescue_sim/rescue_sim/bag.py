@@ -73,7 +73,7 @@ def qos_for(kind: str) -> list:
 
 
 class BagWriter:
-    """Write core messages (nested dicts) into a rosbag2 bag, MCAP by default."""
+    """Write core messages (nested dicts, or state records) into a rosbag2 bag, MCAP default."""
 
     def __init__(self, path: str | os.PathLike, *, storage: str = 'mcap',
                  metadata: dict | None = None, topics: list[str] | None = None):

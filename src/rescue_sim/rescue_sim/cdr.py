@@ -1,16 +1,17 @@
 """
-CDR (XCDR1, little endian) encoding of messages given as nested dicts, one encoder a layout.
+CDR (XCDR1, little endian) encoding of messages, one encoder a layout.
 
-The headless runner writes the same messages as the live node, built as nested dicts
-(rescue_sim.topics). Turning each dict into rosbags message objects and serializing those
-cost more than the physics step; here each message type's layout is read once from the
-rosbags typestore and compiled into two pieces:
+The headless runner and the live node write the same messages (rescue_sim.topics): the state
+of every step as flat field lists in CDR order with their *shape* (the length of every
+string and sequence), the occasional messages as nested dicts. Turning either into rosbags
+or rclpy message objects cost more than the physics step; here each message type's layout
+is read once from the rosbags typestore and compiled into two pieces:
 
-- a *walker*, Python source generated for the layout and compiled once, that reads the
-  dict's fields in CDR order into one flat list (strings as bytes with their NUL) and notes
-  the length of every string and sequence: the message's *shape*;
+- a *walker*, Python source generated for the layout and compiled once, that reads a dict's
+  fields in CDR order into one flat list (strings as bytes with their NUL) and notes the
+  shape (:meth:`Encoder.values`); the state builders write that list themselves;
 - one ``struct.Struct`` per shape (padding included, computed once), so a message is one
-  ``pack`` call. A message of a shape seen before costs no layout work at all.
+  ``pack`` call (:meth:`Encoder.pack`). A shape seen before costs no layout work at all.
 
 The bytes are those rosbags' own ``serialize_cdr`` gives (a test holds every topic to it).
 Alignment is relative to the data after the 4-byte encapsulation header, as CDR defines it;
