@@ -422,15 +422,23 @@ def wave_point(z, ec, es, shift, gamma, amp, omega, k, coef, depth, cs, out):
 
 
 @njit(cache=True)
-def _mirror(values, i, stride, n):
+def _axis_phases(values, stride, n, rate, arg, c, s):
     """
-    Return True when grid coordinate k = i / stride has its mirror -values[i] at n - 1 - k.
+    Put cos and sin of a_k rate_j into c[k], s[k] (n, M) for the n grid coordinates a_k.
 
-    Only the later one of a pair answers True (the earlier is computed first).
+    a_k = values[k * stride]; a coordinate whose mirror -a_k came before reuses its
+    conjugate. arg (M): scratch.
     """
-    k = i // stride
-    j = (n - 1 - k) * stride
-    return n - 1 - k < k and abs(values[i] + values[j]) <= 1e-12 * (1.0 + abs(values[i]))
+    for k in range(n):
+        i, j = k * stride, (n - 1 - k) * stride
+        a = values[i]
+        if n - 1 - k < k and abs(a + values[j]) <= 1e-12 * (1.0 + abs(a)):
+            c[k] = c[n - 1 - k]
+            s[k] = -s[n - 1 - k]
+            continue
+        for m in range(rate.shape[0]):
+            arg[m] = a * rate[m]
+        sincos_into(arg, c[k], s[k])
 
 
 @njit(cache=True)
@@ -465,24 +473,8 @@ def grid_phases(r_g, rot, cols, ny, keel_z, t, omega, kx, ky, phase, ec, es, gam
     sx = np.empty((nx, m))
     cy = np.empty((ny, m))
     sy = np.empty((ny, m))
-    for mx in range(nx):
-        a = cols[mx * ny, 0]
-        if _mirror(cols[:, 0], mx * ny, ny, nx):
-            cx[mx] = cx[nx - 1 - mx]
-            sx[mx] = -sx[nx - 1 - mx]
-        else:
-            for j in range(m):
-                arg[j] = a * al[j]
-            sincos_into(arg, cx[mx], sx[mx])
-    for n in range(ny):
-        b = cols[n, 1]
-        if _mirror(cols[:, 1], n, 1, ny):
-            cy[n] = cy[ny - 1 - n]
-            sy[n] = -sy[ny - 1 - n]
-        else:
-            for j in range(m):
-                arg[j] = b * be[j]
-            sincos_into(arg, cy[n], sy[n])
+    _axis_phases(cols[:, 0], ny, nx, al, arg, cx, sx)
+    _axis_phases(cols[:, 1], 1, ny, be, arg, cy, sy)
     c1 = np.empty(m)
     s1 = np.empty(m)
     for mx in range(nx):
