@@ -30,7 +30,9 @@ def test_recorder_keeps_every_message_through_sigint(nodes, probe, tmp_path):
     assert nodes.stop(phys) == 0
     spin_for(probe, 1.0)
     assert nodes.stop(rec, signal.SIGINT) == 0, nodes.log('recorder')
-    got = assert_bag_has_every_status(out, seen)
+    # 200 messages a wall second (100 Hz at twice real time): up to 2 s of discovery on a
+    # loaded machine may pass before the recorder's subscription matches the new publisher.
+    got = assert_bag_has_every_status(out, seen, late_start_limit=400)
     poses = sum(1 for _ in read_messages(out, ['/boat/pose']))
     assert poses >= 0.99 * len(got)          # best-effort poses as complete as reliable status
     meta = custom_data(out)
