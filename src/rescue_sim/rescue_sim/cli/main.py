@@ -370,6 +370,25 @@ def cmd_keys(args) -> int:
     return 0
 
 
+def _launch_pool_args(p: argparse.ArgumentParser) -> None:
+    """Add the arguments every study shares: launch length and where the launches run."""
+    p.add_argument('--duration', type=float, default=25.0, help='simulated s per launch')
+    p.add_argument('--workers', type=int, help='processes (default: all cores)')
+    p.add_argument('--dask', metavar='ADDRESS', help='run on a Dask scheduler; "local": a '
+                   'LocalCluster of --workers processes on 127.0.0.1')
+
+
+def _distance_sweep_args(p: argparse.ArgumentParser, *, seeds: int, per: str,
+                         max_distance: float, step: float) -> None:
+    """Add the arguments of a study that sweeps the initial distance over random seas."""
+    p.add_argument('--sea-state', type=int, action='append', help='WMO code (repeat)')
+    p.add_argument('--seeds', type=int, default=seeds, help=f'random seas per {per}')
+    p.add_argument('--min-distance', type=float, default=1.0)
+    p.add_argument('--max-distance', type=float, default=max_distance)
+    p.add_argument('--step', type=float, default=step)
+    _launch_pool_args(p)
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog='rescue-sim', description=__doc__,
                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
@@ -431,19 +450,11 @@ def build_parser() -> argparse.ArgumentParser:
     ss = st.add_subparsers(dest='study', required=True)
     sd = ss.add_parser('safe-distance', help='smallest initial distance with no contact',
                        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
-    sd.add_argument('--sea-state', type=int, action='append', help='WMO code (repeat)')
-    sd.add_argument('--seeds', type=int, default=20, help='random seas per distance')
-    sd.add_argument('--duration', type=float, default=25.0, help='simulated s per launch')
-    sd.add_argument('--min-distance', type=float, default=1.0)
-    sd.add_argument('--max-distance', type=float, default=3.5)
-    sd.add_argument('--step', type=float, default=0.25)
+    _distance_sweep_args(sd, seeds=20, per='distance', max_distance=3.5, step=0.25)
     sd.add_argument('--scenario', help='base scenario (default: built-in defaults)')
     sd.add_argument('--list', type=float, help='ship.list [rad], heel to port positive')
     sd.add_argument('--trim', type=float, help='ship.trim [rad], by the head positive')
     sd.add_argument('--speed', type=float, help='ship.speed, headway [m/s]')
-    sd.add_argument('--workers', type=int, help='processes (default: all cores)')
-    sd.add_argument('--dask', metavar='ADDRESS', help='run on a Dask scheduler; "local": a '
-                    'LocalCluster of --workers processes on 127.0.0.1')
     sd.add_argument('--target', type=float, default=0.05,
                     help='contact probability the safe distance keeps below (upper 95 %% '
                     'bound)')
@@ -460,16 +471,9 @@ def build_parser() -> argparse.ArgumentParser:
     sd.set_defaults(func=cmd_study)
     sv = ss.add_parser('sensitivity', help='the safe distance as each open input moves',
                        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
-    sv.add_argument('--sea-state', type=int, action='append', help='WMO code (repeat)')
-    sv.add_argument('--seeds', type=int, default=40, help='random seas per distance and case')
-    sv.add_argument('--duration', type=float, default=25.0, help='simulated s per launch')
-    sv.add_argument('--min-distance', type=float, default=1.0)
-    sv.add_argument('--max-distance', type=float, default=3.0)
-    sv.add_argument('--step', type=float, default=0.5)
+    _distance_sweep_args(sv, seeds=40, per='distance and case', max_distance=3.0, step=0.5)
     sv.add_argument('--target', type=float, default=0.05,
                     help='observed contact probability the safe distance keeps to')
-    sv.add_argument('--workers', type=int, help='processes (default: all cores)')
-    sv.add_argument('--dask', metavar='ADDRESS', help='a Dask scheduler, or "local"')
     sv.add_argument('--json', help='write the cases as JSON')
     sv.add_argument('--png', help='write the tornado plot')
     sv.set_defaults(func=cmd_sensitivity)
@@ -481,9 +485,7 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument('--tp', type=float, nargs='+', default=[6.0, 8.0, 10.0, 12.0],
                     help='peak periods [s]')
     ev.add_argument('--seeds', type=int, default=40, help='random seas a cell')
-    ev.add_argument('--duration', type=float, default=25.0, help='simulated s per launch')
-    ev.add_argument('--workers', type=int, help='processes (default: all cores)')
-    ev.add_argument('--dask', metavar='ADDRESS', help='a Dask scheduler, or "local"')
+    _launch_pool_args(ev)
     ev.add_argument('--json', help='write the grid as JSON')
     ev.add_argument('--png', help='write the heat map')
     ev.set_defaults(func=cmd_envelope)
