@@ -105,7 +105,11 @@ class BagWriter:
 
     def write(self, topic: str, t_ns: int, data: dict) -> None:
         """Serialize and write one message given as a nested dict."""
-        self.writer.write(self.conns[topic], t_ns, self.encoders[topic].encode(data))
+        self._write_raw(topic, t_ns, self.encoders[topic].encode(data))
+
+    def _write_raw(self, topic: str, t_ns: int, raw: bytes) -> None:
+        """Write one serialized message through rosbags' own writer."""
+        self.writer.write(self.conns[topic], t_ns, raw)
         self._counts[topic] += 1
 
     @property
@@ -129,9 +133,7 @@ class BagWriter:
         storage = self._mcap
         if storage is None:
             for topic, (shape, values) in records.items():
-                self.writer.write(self.conns[topic], t_ns,
-                                  self.encoders[topic].pack(shape, values))
-                self._counts[topic] += 1
+                self._write_raw(topic, t_ns, self.encoders[topic].pack(shape, values))
             return
         values: list = []
         shapes = []
@@ -143,7 +145,7 @@ class BagWriter:
         key = (tuple(records), tuple(shapes))
         plan = self._steps.get(key)
         if plan is None:
-            plan = self._steps[key] = self._step_plan(key)
+            plan = self._steps[key] = self._step_plan(key, [len(v) for _, v in records.values()])
         st, lengths, index, starts = plan
         for at, length in zip(starts, lengths):
             values[at] = length
@@ -160,16 +162,17 @@ class BagWriter:
         if chunk.bio.tell() > MCAP_CHUNK_BYTES:
             storage.close_chunk()
 
-    def _step_plan(self, key: tuple) -> tuple:
+    def _step_plan(self, key: tuple, counts: list[int]) -> tuple:
         """
         Return the packing of one step's shape.
 
         (struct, record lengths, [(channel id, offset)], where each length goes in the
         values): the records' heads, times and encapsulation headers in front of each
-        message's values, as write_step lays them out.
+        message's values, as write_step lays them out; counts: how many values each
+        message has (fixed by its shape).
         """
         fmt, lengths, index, starts, at, pos = ['<'], [], [], [], 0, 0
-        for topic, shape in zip(*key):
+        for topic, shape, count in zip(*key, counts):
             body, size = self.encoders[topic].body_format(shape)
             length = 2 + 4 + 8 + 8 + len(HEADER) + size     # the record's content
             fmt.append(MCAP_MESSAGE_HEADER + f'{len(HEADER)}s' + body)
@@ -177,7 +180,7 @@ class BagWriter:
             index.append((self.conns[topic].id, at))
             starts.append(pos + 1)
             at += 1 + 8 + length
-            pos += len(self._heads[topic]) + 3 + _count_values(body)
+            pos += len(self._heads[topic]) + 3 + count
         st = struct.Struct(''.join(fmt))
         assert st.size == at, (st.size, at)
         return st, lengths, index, starts
@@ -203,17 +206,6 @@ class BagWriter:
 
     def __exit__(self, *exc):
         self.close()
-
-
-def _count_values(fmt: str) -> int:
-    """Return how many values a struct format without byte order packs (pad bytes take none)."""
-    import re
-    n = 0
-    for count, code in re.findall(r'(\d*)([a-zA-Z?])', fmt):
-        if code == 'x':
-            continue
-        n += 1 if code == 's' or not count else int(count)
-    return n
 
 
 def read_messages(path: str | os.PathLike, topics: list[str] | None = None):

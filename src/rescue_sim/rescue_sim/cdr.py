@@ -31,6 +31,11 @@ BASE = {'bool': ('?', 1), 'byte': ('B', 1), 'char': ('B', 1), 'int8': ('b', 1),
 HEADER = b'\x00\x01\x00\x00'
 
 
+def string_bytes(text: str) -> bytes:
+    """Return a CDR string's bytes after its length: UTF-8 and the terminating NUL."""
+    return text.encode() + b'\x00'
+
+
 def _plan(ts, msgtype: str) -> list:
     """
     Return the layout of msgtype as a list of nodes, in CDR order.
@@ -71,7 +76,7 @@ def _walker_source(plan: list, lenient: bool = False) -> tuple[str, dict]:
     """
     lines = ['def walk(d, a, ext, k):']
     counter = [0]
-    consts: dict = {}
+    consts: dict = {'S': string_bytes}
 
     def field(src, node):
         name = node[1]
@@ -106,7 +111,7 @@ def _walker_source(plan: list, lenient: bool = False) -> tuple[str, dict]:
             flush()
             if kind == 'string':
                 s = var()
-                lines.extend([f'{ind}{s} = {expr}.encode() + b"\\x00"', f'{ind}k(len({s}))',
+                lines.extend([f'{ind}{s} = S({expr})', f'{ind}k(len({s}))',
                               f'{ind}a(len({s}))', f'{ind}a({s})'])
             elif kind == 'msg':
                 sub = var()
@@ -123,7 +128,7 @@ def _walker_source(plan: list, lenient: bool = False) -> tuple[str, dict]:
                     lines.append(f'{ind}ext({seq})')
                 elif kind == 'seq_string':
                     lines.extend([f'{ind}for {item} in {seq}:',
-                                  f'{ind}    {item} = {item}.encode() + b"\\x00"',
+                                  f'{ind}    {item} = S({item})',
                                   f'{ind}    k(len({item}))', f'{ind}    a(len({item}))',
                                   f'{ind}    a({item})'])
                 else:
@@ -217,11 +222,10 @@ class Encoder:
     def __init__(self, ts, msgtype: str):
         self.msgtype = msgtype
         self.plan = _plan(ts, msgtype)
-        self._walk_strict = self._compile(False)
-        self._walk_lenient = self._compile(True)
-        #: walk(data, append, extend, shape_append): the strict walker until a message of
-        #: this type leaves a field out (KeyError), then the lenient one (:meth:`lenient`).
-        self.walk = self._walk_strict
+        # walk(data, append, extend, shape_append): the strict walker until a message of
+        # this type leaves a field out (KeyError), then the lenient one from then on.
+        self._walk = self._compile(False)
+        self._lenient = False
         self._formats: dict[tuple, tuple[str, int]] = {}
         self._structs: dict[tuple, struct.Struct] = {}
 
@@ -230,26 +234,20 @@ class Encoder:
         exec(compile(source, f'<cdr walker {self.msgtype}>', 'exec'), scope)
         return scope['walk']
 
-    def lenient(self) -> None:
-        """Walk with defaults for the fields left out from now on (builders leave some out)."""
-        self.walk = self._walk_lenient
-
     def values(self, data: dict) -> tuple[tuple, list]:
         """Return (shape, flat values) of one message; fields left out take their defaults."""
         vals: list = []
         shape: list = []
         try:
-            self.walk(data, vals.append, vals.extend, shape.append)
+            self._walk(data, vals.append, vals.extend, shape.append)
         except KeyError:
-            self.lenient()
+            if self._lenient:
+                raise
+            self._walk, self._lenient = self._compile(True), True
             vals.clear()
             shape.clear()
-            self.walk(data, vals.append, vals.extend, shape.append)
+            self._walk(data, vals.append, vals.extend, shape.append)
         return tuple(shape), vals
-
-    def shape_format(self, shape) -> tuple[str, int]:
-        """Return (body format, size) of one message whose lengths come from iterator shape."""
-        return _body_format(self.plan, shape)
 
     def body_format(self, shape: tuple) -> tuple[str, int]:
         """Return (struct format without byte order, size [bytes]) of the body of a shape."""
@@ -270,4 +268,4 @@ class Encoder:
         return st.pack(HEADER, *values)
 
 
-__all__ = ['Encoder', 'BASE', 'HEADER']
+__all__ = ['Encoder', 'BASE', 'HEADER', 'string_bytes']

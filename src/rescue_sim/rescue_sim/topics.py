@@ -20,6 +20,8 @@ import operator
 
 import numpy as np
 
+from .cdr import string_bytes
+
 WORLD = 'world'
 
 
@@ -74,10 +76,15 @@ MARKER_RATE = 10.0
 BAG_TOPICS = list(TOPICS)
 
 
+def _sec_nanosec(t: float) -> tuple[int, int]:
+    """Return builtin_interfaces/Time's (sec, nanosec) of t [s], the nanoseconds rounded."""
+    return divmod(int(round(t * 1e9)), 1_000_000_000)
+
+
 def stamp(t: float) -> dict:
     """builtin_interfaces/Time of t [s] (nanosecond resolution, rounded)."""
-    ns = int(round(t * 1e9))
-    return {'sec': ns // 1_000_000_000, 'nanosec': ns % 1_000_000_000}
+    sec, nanosec = _sec_nanosec(t)
+    return {'sec': sec, 'nanosec': nanosec}
 
 
 def header(t: float, frame: str = WORLD) -> dict:
@@ -134,19 +141,8 @@ def check_output(out) -> None:
     raise ValueError('non-finite value in an outgoing message (a sum overflowed)')
 
 
-def pose_stamped(t: float, position, quaternion) -> dict:
-    """geometry_msgs/PoseStamped in world."""
-    return {'header': header(t), 'pose': {'position': _vec(position),
-                                          'orientation': _quat(quaternion)}}
-
-
-def _text(x: str) -> bytes:
-    """Return a CDR string's bytes: UTF-8 and the terminating NUL."""
-    return x.encode() + b'\x00'
-
-
-_WORLD = _text(WORLD)
-_TF_CHILDREN = (_text('ship'), _text('boom_tip'), _text('boat'))
+_WORLD = string_bytes(WORLD)
+_TF_CHILDREN = (string_bytes('ship'), string_bytes('boom_tip'), string_bytes('boat'))
 #: Shapes (the length of every string and sequence, cdr.Encoder) that never change.
 _HEADED = (len(_WORLD),)
 _TF_SHAPE = (3, *(n for c in _TF_CHILDREN for n in (len(_WORLD), len(c))))
@@ -173,8 +169,7 @@ def state_records(out, real_time_factor: float = 0.0) -> dict[str, tuple[tuple, 
     fields to the Output's by name.
     """
     check_output(out)
-    ns = int(round(out.time * 1e9))
-    sec, nsec = divmod(ns, 1_000_000_000)
+    sec, nsec = _sec_nanosec(out.time)
     head = (sec, nsec, len(_WORLD), _WORLD)                # std_msgs/Header
     sp = out.ship_position.tolist()
     sw, sx, sy, sz = out.ship_quaternion.tolist()          # core quaternions are [w, x, y, z]
@@ -184,13 +179,13 @@ def state_records(out, real_time_factor: float = 0.0) -> dict[str, tuple[tuple, 
     poses: list = []
     for x, y, z in nodes:
         poses += (x, y, z, 0.0, 0.0, 0.0, 1.0)
-    hook = _text(out.hook_state)
-    mode = _text(out.winch_mode)
-    faults = [_text(f) for f in out.active_faults]
+    hook = string_bytes(out.hook_state)
+    mode = string_bytes(out.winch_mode)
+    faults = [string_bytes(f) for f in out.active_faults]
     fault_values: list = []
     for f in faults:
         fault_values += (len(f), f)
-    phase, message = _text(out.phase), _text(out.message)
+    phase, message = string_bytes(out.phase), string_bytes(out.message)
     tf: list = [3]
     for child, pos, rot in zip(_TF_CHILDREN, (sp, nodes[-1], bp),
                                ((sx, sy, sz, sw), (0.0, 0.0, 0.0, 1.0), (bx, by, bz, bw))):

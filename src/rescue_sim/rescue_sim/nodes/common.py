@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import importlib
+import time
 
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 import rclpy
@@ -76,7 +77,6 @@ def spin_until_shutdown(executor, min_period: float = 0.0) -> None:
     ExternalShutdownException. On a context that is no longer valid that is the same
     shutdown; on a valid one it is an error and is raised.
     """
-    import time
     try:
         if min_period <= 0:
             executor.spin()

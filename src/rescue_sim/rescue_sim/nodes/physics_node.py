@@ -250,21 +250,24 @@ class PhysicsNode(Node):
         """Publish one message given as a nested dict (topics module), serialized once."""
         self.pubs[topic].publish(self.encoders[topic].encode(data))
 
+    def send_record(self, topic: str, record: tuple[tuple, list]) -> None:
+        """Publish one state record (shape, values) of topics.state_records."""
+        self.pubs[topic].publish(self.encoders[topic].pack(*record))
+
     def publish(self, out) -> None:
         self.publish_events()
         now = time.monotonic()
         if now - self._wall_mark >= 1.0:
             self._rtf_measured = (out.time - self._sim_mark) / (now - self._wall_mark)
             self._wall_mark, self._sim_mark = now, out.time
-        for topic, (shape, values) in state_records(out, self._rtf_measured).items():
-            self.pubs[topic].publish(self.encoders[topic].pack(shape, values))
+        for topic, record in state_records(out, self._rtf_measured).items():
+            self.send_record(topic, record)
         if out.time - self._last_marker >= 1.0 / MARKER_RATE - 1e-9:
             self._last_marker = out.time
             self.send('/markers', markers_message(out, self.scenario))
 
     def _publish_status(self, out) -> None:
-        shape, values = state_records(out)['/sim/status']
-        self.pubs['/sim/status'].publish(self.encoders['/sim/status'].pack(shape, values))
+        self.send_record('/sim/status', state_records(out)['/sim/status'])
 
     # -- inputs ------------------------------------------------------------------------
     def on_winch_command(self, msg: WinchCommand) -> None:
