@@ -106,6 +106,14 @@ def _drive(scenario: str, bag: str, rtf: float, after: float, timeout: float, pr
                 result = _autopilot(node, client, status, scenario, rtf, after, timeout)
             except ExternalShutdownException:
                 raise KeyboardInterrupt from None
+            except Exception:
+                # A SIGTERM or SIGINT shut the context down while rclpy took a message (it
+                # raises RCLError, RuntimeError or a pybind TypeError then): on a context that
+                # is no longer valid that is the same interruption, as in
+                # common.spin_until_shutdown; on a valid one it is an error.
+                if rclpy.ok():
+                    raise
+                raise KeyboardInterrupt from None
             if result is None and not rclpy.ok():
                 # rclpy's own SIGINT/SIGTERM handler shut the context down under the autopilot
                 # before ours raised: the same interruption.
