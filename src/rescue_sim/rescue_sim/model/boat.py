@@ -37,7 +37,7 @@ import numpy as np
 from ._jit import njit
 from .constants import G, RHO_AIR, RHO_WATER
 from .rotations import cross_into
-from .waves import (grid_phases, WAVE_COEF_ROWS, wave_coefficients, wave_eta, wave_point,
+from .waves import (grid_phases, WAVE_COEF_ROWS, wave_coefficients, wave_eta, wave_points,
                     WaveField)
 
 #: The propeller input of a boat without thrust (Water.propeller).
@@ -215,8 +215,6 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
     for i in range(nc):
         if bw[i, 2] < bw[low, 2]:
             low = i
-    wp = np.empty(8)
-    cs = np.empty((4, amp.shape[0]))
     eta = np.empty(nc)
     ec = np.empty((0, 0))
     es = np.empty((0, 0))
@@ -231,18 +229,19 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
         skip = False
         keel_clear = np.inf
         m = amp.shape[0]
-        ec = np.empty((nc, m))
-        es = np.empty((nc, m))
+        ec = np.empty((m, nc))
+        es = np.empty((m, nc))
         gamma = np.empty(m)
         grid_phases(r_g, rot, cols, int(geo[14]), keel_z, t, omega, kx, ky, phase, ec, es,
                     gamma)
         wcoef = np.empty((WAVE_COEF_ROWS, m))
         wave_coefficients(amp, omega, k, cb, sb, depth, wcoef)
         for i in range(nc):
-            e = 0.0
-            for j in range(m):
-                e += amp[j] * ec[i, j]
-            eta[i] = e
+            eta[i] = 0.0
+        for j in range(m):                # each column's sum in component order
+            for i in range(nc):
+                eta[i] += amp[j] * ec[j, i]
+        for i in range(nc):
             keel_clear = min(keel_clear, bw[i, 2] - eta[i])
     s = np.empty(nc)
     volume = 0.0
@@ -264,6 +263,15 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
     fd = np.empty(3)
     fa = np.empty(3)
     tq = np.empty(3)
+    wp = np.empty((nc, 8))
+    if volume > 0:                        # the water at every column's wet centroid
+        z_wet = np.empty(nc)
+        shift = np.empty(nc)
+        for i in range(nc):
+            shift[i] = s[i] / 2
+            z_wet[i] = r_g[2] + (rot[2, 0] * bottom[i, 0] + rot[2, 1] * bottom[i, 1]
+                                 + rot[2, 2] * (bottom[i, 2] + s[i] / 2))
+        wave_points(z_wet, ec, es, shift, gamma, amp, omega, k, wcoef, depth, wp)
     for i in range(nc):
         frac = area[i] / lb
         wet = s[i] / height
@@ -282,13 +290,11 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
         for r in range(3):
             vw[r] = v_g[r] + rot[r, 0] * wxc[0] + rot[r, 1] * wxc[1] + rot[r, 2] * wxc[2]
         if volume > 0:
-            wave_point(r_g[2] + arm[2], ec[i], es[i], s[i] / 2, gamma, amp, omega, k, wcoef,
-                       depth, cs, wp)
-            vw[0] -= wp[2]
-            vw[1] -= wp[3]
-            vw[2] -= wp[4]
-            acc_all[i, 0], acc_all[i, 1], acc_all[i, 2] = wp[5], wp[6], wp[7]
-            rate_all[i] = wp[1]
+            vw[0] -= wp[i, 2]
+            vw[1] -= wp[i, 3]
+            vw[2] -= wp[i, 4]
+            acc_all[i, 0], acc_all[i, 1], acc_all[i, 2] = wp[i, 5], wp[i, 6], wp[i, 7]
+            rate_all[i] = wp[i, 1]
         v_wet_all[i] = vw
         vb0 = rot[0, 0] * vw[0] + rot[1, 0] * vw[1] + rot[2, 0] * vw[2]
         vb1 = rot[0, 1] * vw[0] + rot[1, 1] * vw[1] + rot[2, 1] * vw[2]

@@ -4,9 +4,11 @@ Sine, cosine and exponential over arrays, in loops the compiler vectorizes.
 The wave sums evaluate thousands of cosines and exponentials a step (120 components at 24
 hull columns). numba calls libm for ``math.cos`` and ``math.exp`` one element at a time;
 the loops here are plain arithmetic, so LLVM turns them into SIMD code (about four times
-faster for sincos, three for exp). Both are the textbook algorithms (Muller, *Elementary
-Functions*, 3rd ed. 2016, ch. 11): Cody-Waite reduction by a constant split into parts
-whose products with the quotient are exact, then the Taylor series on the reduced range:
+faster for sincos, five for exp: the polynomials use fused multiply-adds, numba's fastmath
+``contract`` alone, no reassociation, NaN and inf kept; 2^n is built from its bits, no
+table). Both are the textbook algorithms (Muller, *Elementary Functions*, 3rd ed. 2016,
+ch. 11): Cody-Waite reduction by a constant split into parts whose products with the
+quotient are exact, then the Taylor series on the reduced range:
 
 .. math:: x = n \tfrac{\pi}{2} + r,\ |r| \le \tfrac{\pi}{4}:\quad
           \sin r = \sum_{k \le 8} \tfrac{(-1)^k r^{2k+1}}{(2k+1)!},\quad
@@ -54,12 +56,10 @@ _TWO_OVER_PI = float(2 / _PI)
 _L1, _L2, _ = _split(_LN2, 32)
 _L2 = float(_LN2 - Decimal(_L1))
 _INV_LN2 = float(1 / _LN2)
-#: 2^i, i = -1074 .. 1023 (the exponential's scale), at index i + 1074.
-_POW2 = np.array([math.ldexp(1.0, i) for i in range(-1074, 1024)])
 #: Below this |x| [rad] the reduction is exact to 2 ulp; above it libm takes over.
 SINCOS_EXACT_BELOW = 1.0e6
-#: e^x of x below EXP_LOWEST is taken as e^EXP_LOWEST (about 3e-308, negligible); above
-#: EXP_HIGHEST (e^709 = 8e307) it is inf.
+#: e^x of x below EXP_LOWEST is taken as e^EXP_LOWEST (about 3e-308, negligible; 2^n stays a
+#: normal number, built from its bits); above EXP_HIGHEST (e^709 = 8e307) it is inf.
 EXP_LOWEST = -708.0
 EXP_HIGHEST = 709.0
 
@@ -72,7 +72,7 @@ _E1, _E2, _E3, _E4, _E5, _E6, _E7 = _F[1:8]
 _E8, _E9, _E10, _E11, _E12, _E13 = _F[8:14]
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath={'contract'})
 def sincos_into(x, c, s):
     """Put cos x and sin x of every element of x (M,) into c and s (M,)."""
     m = x.shape[0]
@@ -101,9 +101,11 @@ def sincos_into(x, c, s):
         s[j] = -sq if q >= 2 else sq
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath={'contract'})
 def exp_into(x, out):
     """Put e^x of every element of x (M,) into out (M,); NaN stays NaN."""
+    scale = np.empty(x.shape[0], dtype=np.int64)   # 2^n: the bits (n + 1023) << 52
+    two_n = scale.view(np.float64)
     for j in range(x.shape[0]):
         xj = x[j]
         xc = xj if xj >= EXP_LOWEST else EXP_LOWEST      # NaN too (restored below)
@@ -112,7 +114,8 @@ def exp_into(x, out):
         r = (xc - n * _L1) - n * _L2
         p = 1.0 + r * (_E1 + r * (_E2 + r * (_E3 + r * (_E4 + r * (_E5 + r * (_E6 + r * (
             _E7 + r * (_E8 + r * (_E9 + r * (_E10 + r * (_E11 + r * (_E12 + r * _E13))))))))))))
-        v = p * _POW2[int(n) + 1074]
+        scale[j] = (np.int64(n) + 1023) << 52
+        v = p * two_n[j]
         v = v if xj <= EXP_HIGHEST else math.inf
         out[j] = v if xj == xj else xj
 

@@ -272,7 +272,7 @@ class WaveField:
         """
         Water velocity and acceleration, elevation and its rate at world points (N, 3).
 
-        The compiled law the boat's loads use (:func:`wave_point`): points above the local
+        The compiled law the boat's loads use (:func:`wave_points`): points above the local
         surface get the surface values (Wheeler stretching maps the instantaneous surface to
         z = 0: z' = (z - eta) h / (h + eta), deep: z' = z - eta).
         """
@@ -280,16 +280,13 @@ class WaveField:
         n = pts.shape[0]
         amp, omega, kx, ky, k, cb, sb, phase = self.kernel_arrays(t)
         m = amp.size
-        out = np.empty(8)
         res = np.empty((n, 8))
-        ec, es, cs, gamma = np.empty(m), np.empty(m), np.empty((4, m)), np.zeros(m)
         coef = np.empty((WAVE_COEF_ROWS, m))
         wave_coefficients(amp, omega, k, cb, sb, self.depth, coef)
-        for i in range(n):
-            theta = kx * pts[i, 0] + ky * pts[i, 1] - omega * t + phase
-            ec[:], es[:] = np.cos(theta), np.sin(theta)
-            wave_point(pts[i, 2], ec, es, 0.0, gamma, amp, omega, k, coef, self.depth, cs, out)
-            res[i] = out
+        theta = (kx[:, None] * pts[None, :, 0] + ky[:, None] * pts[None, :, 1]
+                 - omega[:, None] * t + phase[:, None])
+        wave_points(np.ascontiguousarray(pts[:, 2]), np.cos(theta), np.sin(theta), np.zeros(n),
+                    np.zeros(m), amp, omega, k, coef, self.depth, res)
         return WaveKinematics(res[:, 0].copy(), res[:, 2:5].copy(), res[:, 5:8].copy(),
                               res[:, 1].copy())
 
@@ -304,7 +301,7 @@ def wave_eta(x, y, t, amp, omega, kx, ky, phase):
 
 
 #: Below this phase shift [rad] cos and sin are their Taylor series to d^8, d^9 (error
-#: below 1e-16), in :func:`wave_point`.
+#: below 1e-16), in :func:`wave_points`.
 SMALL_ANGLE = 0.05
 _C6, _C12, _C20, _C30, _C42, _C56, _C72 = (1 / 6, 1 / 12, 1 / 20, 1 / 30, 1 / 42, 1 / 56,
                                            1 / 72)
@@ -320,7 +317,7 @@ DEEP_KH = 345.0
 @njit(cache=True)
 def wave_coefficients(amp, omega, k, cb, sb, depth, out):
     """
-    Fill out (WAVE_COEF_ROWS, M) with each component's factors of :func:`wave_point`.
+    Fill out (WAVE_COEF_ROWS, M) with each component's factors of :func:`wave_points`.
 
     Amplitude x omega (x direction cosines) for the velocities, x omega^2 for the
     accelerations, and the finite-depth factors: cosh k(z+h) / sinh kh =
@@ -342,83 +339,95 @@ def wave_coefficients(amp, omega, k, cb, sb, depth, out):
 
 
 @njit(cache=True)
-def wave_point(z, ec, es, shift, gamma, amp, omega, k, coef, depth, cs, out):
+def wave_points(z, ec, es, shift, gamma, amp, omega, k, coef, depth, out):
     """
-    Elevation, its rate and Wheeler-stretched kinematics at one point (see waves.py).
+    Elevation, its rate and Wheeler-stretched kinematics at n points (see waves.py).
 
-    The phase of component j at the point is that of a nearby point, cos/sin in ec, es,
-    advanced by shift * gamma[j] (small: the wet centroid above its column's bottom point).
-    coef: :func:`wave_coefficients`; cs (4, M): scratch for the cosines, sines, exponents
-    and exponentials.
-    out: eta, eta_rate, vx, vy, vz, ax, ay, az.
+    The phase of component j at point i is that of a nearby point, its cosine and sine in
+    ec[j, i], es[j, i] (M, n), advanced by shift[i] * gamma[j] (small: a wet centroid above
+    its column's bottom point). coef: :func:`wave_coefficients`. out (n, 8): eta, eta_rate,
+    vx, vy, vz, ax, ay, az. The loops run over the points innermost: each point's sums add the
+    components in order (the same numbers as one point at a time) and the compiler
+    vectorizes across the points.
     """
+    n = z.shape[0]
     m = amp.shape[0]
+    c, s = np.empty(m * n), np.empty(m * n)      # cosine and sine at the point (j-major)
+    kz, ekz = np.empty(m * n), np.empty(m * n)
+    acc = np.empty(8 * n)                         # the sums, out's columns one after another
     g_max = 0.0
     for j in range(m):
         g_max = max(g_max, abs(gamma[j]))
-    if abs(shift) * g_max < SMALL_ANGLE:
-        for j in range(m):                        # branch-free, so it vectorizes
-            d = shift * gamma[j]
+    for j in range(m):                            # branch-free, so it vectorizes
+        for i in range(n):
+            d = shift[i] * gamma[j]
             d2 = d * d
             cd = 1 - d2 * 0.5 * (1 - d2 * _C12 * (1 - d2 * _C30 * (1 - d2 * _C56)))
             sd = d * (1 - d2 * _C6 * (1 - d2 * _C20 * (1 - d2 * _C42 * (1 - d2 * _C72))))
-            cs[0, j] = ec[j] * cd - es[j] * sd
-            cs[1, j] = es[j] * cd + ec[j] * sd
-    else:
-        for j in range(m):
-            d = shift * gamma[j]
-            cd, sd = math.cos(d), math.sin(d)
-            cs[0, j] = ec[j] * cd - es[j] * sd
-            cs[1, j] = es[j] * cd + ec[j] * sd
-    eta = 0.0
-    rate = 0.0
+            p = j * n + i
+            c[p] = ec[j, i] * cd - es[j, i] * sd
+            s[p] = es[j, i] * cd + ec[j, i] * sd
+    for i in range(n):                            # shifts beyond the series: libm
+        if not abs(shift[i]) * g_max < SMALL_ANGLE:
+            for j in range(m):
+                d = shift[i] * gamma[j]
+                cd, sd = math.cos(d), math.sin(d)
+                p = j * n + i
+                c[p] = ec[j, i] * cd - es[j, i] * sd
+                s[p] = es[j, i] * cd + ec[j, i] * sd
+    for r in range(8 * n):
+        acc[r] = 0.0
     for j in range(m):
-        eta += amp[j] * cs[0, j]
-        rate += coef[2, j] * cs[1, j]
-    out[0] = eta
-    out[1] = rate
-    if depth > 0:
-        zs = (z - eta) * depth / max(depth + eta, 1e-6)
-    else:
-        zs = z - eta
-    if zs > 0.0:
-        zs = 0.0
-    vx = vy = vz = ax = ay = az = 0.0
-    kz = cs[2]
-    ekz_all = cs[3]
+        aj, rj = amp[j], coef[2, j]
+        for i in range(n):
+            acc[i] += aj * c[j * n + i]
+            acc[n + i] += rj * s[j * n + i]
+    zs = np.empty(n)
+    for i in range(n):
+        eta = acc[i]
+        if depth > 0:
+            zi = (z[i] - eta) * depth / max(depth + eta, 1e-6)
+        else:
+            zi = z[i] - eta
+        zs[i] = zi if zi < 0.0 else 0.0
     for j in range(m):
-        kz[j] = k[j] * zs
-    exp_into(kz, ekz_all)
-    if depth <= 0:
-        for j in range(m):
-            ekz = ekz_all[j]
-            fcc = ekz * cs[0, j]
-            fcs = ekz * cs[1, j]
-            vx += fcc * coef[0, j]
-            vy += fcc * coef[1, j]
-            vz += fcs * coef[2, j]
-            ax += fcs * coef[3, j]
-            ay += fcs * coef[4, j]
-            az -= fcc * coef[5, j]
-    else:
-        for j in range(m):
-            ekz = ekz_all[j]
-            e2 = coef[6, j]
-            if e2 == 0.0:
-                fc = fs = ekz
-            else:                                 # e^{-k(z+2h)} = e^{-2kh} / e^{kz}
-                ebot = e2 / ekz
-                fc = (ekz + ebot) * coef[7, j]
-                fs = (ekz - ebot) * coef[7, j]
-            fcc = fc * cs[0, j]
-            fcs = fc * cs[1, j]
-            vx += fcc * coef[0, j]
-            vy += fcc * coef[1, j]
-            vz += fs * cs[1, j] * coef[2, j]
-            ax += fcs * coef[3, j]
-            ay += fcs * coef[4, j]
-            az -= fs * cs[0, j] * coef[5, j]
-    out[2], out[3], out[4], out[5], out[6], out[7] = vx, vy, vz, ax, ay, az
+        for i in range(n):
+            kz[j * n + i] = k[j] * zs[i]
+    exp_into(kz, ekz)
+    for j in range(m):
+        c0, c1, c2, c3, c4, c5 = coef[0, j], coef[1, j], coef[2, j], coef[3, j], coef[4, j], \
+            coef[5, j]
+        e2, inv = coef[6, j], coef[7, j]
+        if e2 == 0.0:                             # deep water (coef row 6)
+            for i in range(n):
+                p = j * n + i
+                ez = ekz[p]
+                fcc = ez * c[p]
+                fcs = ez * s[p]
+                acc[2 * n + i] += fcc * c0
+                acc[3 * n + i] += fcc * c1
+                acc[4 * n + i] += fcs * c2
+                acc[5 * n + i] += fcs * c3
+                acc[6 * n + i] += fcs * c4
+                acc[7 * n + i] -= fcc * c5
+        else:
+            for i in range(n):                    # e^{-k(z+2h)} = e^{-2kh} / e^{kz}
+                p = j * n + i
+                ez = ekz[p]
+                ebot = e2 / ez
+                fc = (ez + ebot) * inv
+                fs = (ez - ebot) * inv
+                fcc = fc * c[p]
+                fcs = fc * s[p]
+                acc[2 * n + i] += fcc * c0
+                acc[3 * n + i] += fcc * c1
+                acc[4 * n + i] += fs * s[p] * c2
+                acc[5 * n + i] += fcs * c3
+                acc[6 * n + i] += fcs * c4
+                acc[7 * n + i] -= fs * c[p] * c5
+    for i in range(n):
+        for r in range(8):
+            out[i, r] = acc[r * n + i]
 
 
 @njit(cache=True)
@@ -445,6 +454,8 @@ def _axis_phases(values, stride, n, rate, arg, c, s):
 def grid_phases(r_g, rot, cols, ny, keel_z, t, omega, kx, ky, phase, ec, es, gamma):
     """
     Put the cosine and sine of each component's phase at each column's bottom point in ec, es.
+
+    ec, es: (M, columns), component-major.
 
     The bottom points r_G + R (a_m, b_n, keel_z) form a tensor grid in the boat frame, so
     exp(i theta) = exp(i theta_0) exp(i a_m alpha) exp(i b_n beta) with alpha = k . R e_x,
@@ -475,20 +486,17 @@ def grid_phases(r_g, rot, cols, ny, keel_z, t, omega, kx, ky, phase, ec, es, gam
     sy = np.empty((ny, m))
     _axis_phases(cols[:, 0], ny, nx, al, arg, cx, sx)
     _axis_phases(cols[:, 1], 1, ny, be, arg, cy, sy)
-    c1 = np.empty(m)
-    s1 = np.empty(m)
-    for mx in range(nx):
-        for j in range(m):
-            c1[j] = c0[j] * cx[mx, j] - s0[j] * sx[mx, j]
-            s1[j] = s0[j] * cx[mx, j] + c0[j] * sx[mx, j]
-        for n in range(ny):
-            i = mx * ny + n
-            for j in range(m):
-                ec[i, j] = c1[j] * cy[n, j] - s1[j] * sy[n, j]
-                es[i, j] = s1[j] * cy[n, j] + c1[j] * sy[n, j]
+    for j in range(m):
+        for mx in range(nx):
+            c1 = c0[j] * cx[mx, j] - s0[j] * sx[mx, j]
+            s1 = s0[j] * cx[mx, j] + c0[j] * sx[mx, j]
+            for n in range(ny):
+                i = mx * ny + n
+                ec[j, i] = c1 * cy[n, j] - s1 * sy[n, j]
+                es[j, i] = s1 * cy[n, j] + c1 * sy[n, j]
 
 
 __all__ = ['dispersion_k', 'dispersion_omega', 'pierson_moskowitz', 'jonswap', 'wave_eta',
-           'wave_point', 'wave_coefficients', 'grid_phases', 'WAVE_COEF_ROWS',
+           'wave_points', 'wave_coefficients', 'grid_phases', 'WAVE_COEF_ROWS',
            'WaveComponents', 'WaveField', 'WaveKinematics', 'calm', 'regular', 'irregular',
            'components_from_sea', 'half_cosine_ramp']
