@@ -226,6 +226,7 @@ class ContactTracker:
     next_id: int = 1
     count: int = 0
     max_force: float = 0.0
+    touching: bool = False          # any sphere in contact (kept by update)
 
     def __post_init__(self):
         p = self.n_points
@@ -239,7 +240,7 @@ class ContactTracker:
 
     def any_active(self) -> bool:
         """Return True while any sphere is in contact."""
-        return bool(self.active.any())
+        return self.touching
 
     def update(self, t: float, geo: ContactGeometry, fn: np.ndarray) -> list[ContactEvent]:
         """Advance the memory after an accepted step; return the events it produced."""
@@ -271,6 +272,7 @@ class ContactTracker:
                 self.delta_max[i] = 0.0
             self.last_rate[i] = float(geo.rate[i])
             self.max_force = max(self.max_force, float(fn[i]))
+        self.touching = bool(self.active.any())
         return events
 
     def _event(self, t: float, i: int, phase: int, geo: ContactGeometry,

@@ -106,6 +106,7 @@ class FaultBook:
         self.cleared_at = -math.inf
         self.events: list[InstructorEvent] = []
         self._was: set[int] = set()
+        self.steady_until = -math.inf   # no fault starts or ends before this time [s]
 
     def inject(self, t: float, type_: str, severity: float, duration: float) -> Fault:
         """Add a fault from now; duration <= 0 means until cleared. Raise FaultError."""
@@ -117,6 +118,7 @@ class FaultBook:
             self.log(t, 'refused', str(type_), str(exc))
             raise
         self.faults.append(fault)
+        self.steady_until = -math.inf
         return fault
 
     def clear(self, t: float) -> int:
@@ -125,6 +127,7 @@ class FaultBook:
         self.faults = [f for f in self.faults if f.at > t]
         self.cleared_at = t
         self._was = set()
+        self.steady_until = -math.inf
         self.log(t, 'cleared', '', f'{n} fault(s) cleared')
         return n
 
@@ -149,6 +152,11 @@ class FaultBook:
             if i < len(self.faults):
                 self.log(t, 'ended', self.faults[i].type, f'{self.faults[i].type} ended')
         self._was = now
+        # The next start or end of a fault (Fault.active's 1e-9 s margin), +inf if none.
+        ahead = [f.at - 1e-9 for f in self.faults if f.at - 1e-9 > t]
+        ahead += [f.at + f.duration - 1e-9 for f in self.faults
+                  if f.duration is not None and f.at + f.duration - 1e-9 > t]
+        self.steady_until = min(ahead, default=math.inf)
         return started
 
     def log(self, t: float, kind: str, fault: str, detail: str) -> None:

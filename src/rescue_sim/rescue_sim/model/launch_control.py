@@ -130,6 +130,8 @@ class LaunchControl:
 
     def _apply_faults(self, t: float) -> bool:
         book = self.faults
+        if t < book.steady_until:         # the same faults act as at the last update
+            return False
         opened = False
         for f in book.update(t):
             if f.type == 'premature_release' and not self.gear.released:

@@ -55,15 +55,16 @@ def root_rows(ship_a, rot_a, ship_b, rot_b, root_ship, tangent_ship, dt, out):
     out[14, 2] = 0.0
 
 
-class ChainState(NamedTuple):
-    """The state the outer step advances in place (views of q and u; kane_assembly layout)."""
+@njit(cache=True)
+def split_state(q, u):
+    """
+    Return views of the state (kane_assembly layout): rg, quat, x (N, 3); vg, wb, v (N, 3).
 
-    rg: np.ndarray       # (3,) boat CG, world [m]
-    quat: np.ndarray     # (4,) boat attitude
-    x: np.ndarray        # (N, 3) free boom nodes, world [m]
-    vg: np.ndarray       # (3,) CG velocity [m/s]
-    wb: np.ndarray       # (3,) body angular velocity, boat frame [rad/s]
-    v: np.ndarray        # (N, 3) node velocities [m/s]
+    q = [r_G (3, world), attitude quaternion (4), boom nodes (3N, world)],
+    u = [v_G (3, world), body angular velocity (3, boat frame), node velocities (3N)].
+    """
+    n = (q.shape[0] - 7) // 3
+    return q[0:3], q[3:7], q[7:].reshape((n, 3)), u[0:3], u[3:6], u[6:].reshape((n, 3))
 
 
 class CarryArrays(NamedTuple):
@@ -85,19 +86,19 @@ class CarryArrays(NamedTuple):
 
 
 @njit(cache=True)
-def multirate_step(dt, n_fast, state, p, rao, root_ship, tangent_ship, water, pp, mass, inertia,
+def multirate_step(dt, n_fast, q, u, p, rao, root_ship, tangent_ship, water, pp, mass, inertia,
                    c):
     """
-    One outer step of dt (state in place); False when the chain's Newton failed.
+    One outer step of dt (the state q, u in place); False when the chain's Newton failed.
 
-    state: a :class:`ChainState`; p: the params vector (its I_TOT receives the new added
+    q, u: the state (:func:`split_state`); p: the params vector (its I_TOT receives the new added
     inertia); rao: ship_motion.ShipRao at t1, the end of the step; root_ship, tangent_ship:
     the boom root and its tangent in the ship frame; water: boat.Water at t1; pp: the
     painter's vector (painter module); mass, inertia:
     the boat's; c: :class:`CarryArrays` (c.ship[0], c.ship_rot[0]: the ship at the start; out:
     the ship at t1, the step's root rows, the end-of-step outputs).
     """
-    rg, quat, x, vg, wb, v = state
+    rg, quat, x, vg, wb, v = split_state(q, u)
     a, i_tot = c.a, c.i_tot
     ship_state_kernel(water.t, rao, c.ship[1], c.ship_rot[1])
     root_rows(c.ship[0], c.ship_rot[0], c.ship[1], c.ship_rot[1], root_ship, tangent_ship, dt,
@@ -181,4 +182,4 @@ class Carry:
         return float(self.end[8])
 
 
-__all__ = ['multirate_step', 'root_rows', 'Carry', 'CarryArrays', 'ChainState']
+__all__ = ['multirate_step', 'root_rows', 'split_state', 'Carry', 'CarryArrays']

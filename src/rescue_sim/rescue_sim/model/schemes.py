@@ -28,7 +28,7 @@ import numpy as np
 from .boat import loads_from_array
 from .forces import slow_loads
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
-from .multirate_kernel import Carry, ChainState, multirate_step
+from .multirate_kernel import Carry, multirate_step
 
 #: Fraction of the stability bound used as the explicit free-flight step.
 STEP_SAFETY = 0.8
@@ -151,30 +151,32 @@ class MultiRate(Scheme):
     def step(self, t: float, q: np.ndarray, u: np.ndarray, dt: float, r: Inputs):
         """Advance (q, u) over the outer step dt in one compiled call; return (q, u, carry)."""
         sys, c = self.system, self.carry
-        n_sub = max(1, int(np.ceil(dt / self.substep - 1e-9)))
+        n_sub = max(1, math.ceil(dt / self.substep - 1e-9))
         h = dt / n_sub
         if abs(h - self._h) > 1e-6 * h:    # the chain's Jacobian belongs to its step
             c.info[0] = 0.0
             self._h = h
         q1, u1 = q.copy(), u.copy()
-        rg, quat, x, vg, wb, v = sys.split(q1, u1)
         if not c.slow_valid:
             st = sys.ship.state(t)
             c.ship[0], c.ship_rot[0] = st.rows(), st.rotation
-            slow_loads(rg, quat, vg, wb, sys.water(t), c.ship[0], c.ship_rot[0], sys.painter,
-                       c.painter, sys.mass, sys.inertia, c.hydro, c.a, c.m_t, c.m_t_inv, c.i_tot)
+            slow_loads(q1[0:3], q1[3:7], u1[0:3], u1[3:6], sys.water(t), c.ship[0],
+                       c.ship_rot[0], sys.painter, c.painter, sys.mass, sys.inertia, c.hydro,
+                       c.a, c.m_t, c.m_t_inv, c.i_tot)
             c.slow_valid = True
         params = sys.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, c.i_tot)
-        ok = multirate_step(dt, n_sub, ChainState(rg, quat, x, vg, wb, v), params,
-                            sys.ship.kernel_arrays(t + dt), sys.root_ship, sys.tangent_ship,
-                            sys.water(t + dt), sys.painter, sys.mass, sys.inertia, c.arrays)
+        t1 = t + dt
+        ship = sys.ship
+        ok = multirate_step(dt, n_sub, q1, u1, params, ship.kernel_arrays(t1), sys.root_ship,
+                            sys.tangent_ship, sys.water(t1), sys.painter, sys.mass,
+                            sys.inertia, c.arrays)
         if not ok:
             c.invalidate()
             raise FloatingPointError('implicit boom step: Newton did not converge')
-        sys.ship.remember(t + dt, c.ship[1], c.ship_rot[1])
+        ship.remember(t1, c.ship[1], c.ship_rot[1])
         c.ship[0] = c.ship[1]
         c.ship_rot[0] = c.ship_rot[1]
-        c.end_t = t + dt
+        c.end_t = t1
         return q1, u1, c
 
     def outputs(self, t: float, q: np.ndarray, u: np.ndarray, r: Inputs) -> Evaluation:

@@ -174,7 +174,8 @@ class ShipMotion:
         self._amplitudes = self._response_amplitudes()
         self._amp_re = np.ascontiguousarray(self._amplitudes.real)
         self._amp_im = np.ascontiguousarray(self._amplitudes.imag)
-        self._cache: tuple[float, ShipState] | None = None
+        self._cache: tuple | None = None       # (t, ShipState) or (t, None, rows, rotation)
+        self._rao_held: tuple | None = None    # (the weights, their ShipRao)
 
     def raos(self, omega: np.ndarray, k: np.ndarray, direction: np.ndarray) -> np.ndarray:
         """
@@ -236,12 +237,16 @@ class ShipMotion:
         ship._amp_re = np.ascontiguousarray(ship._amplitudes.real)
         ship._amp_im = np.ascontiguousarray(ship._amplitudes.imag)
         ship._cache = None
+        ship._rao_held = None
         return ship
 
     def state(self, t: float) -> ShipState:
         """Return the ship's pose and motion at time t [s] (the last one is cached)."""
-        if self._cache is not None and self._cache[0] == t:
-            return self._cache[1]
+        cache = self._cache
+        if cache is not None and cache[0] == t:
+            if cache[1] is None:               # remembered rows, not yet a ShipState
+                self._cache = cache = (t, ShipState.from_rows(cache[2], cache[3]))
+            return cache[1]
         rows = np.empty((7, 3))
         rot = np.empty((3, 3))
         ship_state_kernel(t, self.kernel_arrays(t), rows, rot)
@@ -252,17 +257,22 @@ class ShipMotion:
     def kernel_arrays(self, t: float) -> ShipRao:
         """Return the :class:`ShipRao` of :func:`ship_state_kernel` at time t."""
         cols = self._columns
-        w, w1, w2 = self.waves.weights(t)
+        weights = self.waves.weights(t)
+        held = self._rao_held
+        if held is not None and held[0] is weights:  # a ramped-in sea: the same arrays
+            return held[1]
+        w, w1, w2 = weights
         if cols.size == w.size:               # this ship responds to every component
-            return ShipRao(self._amp_re, self._amp_im, self._omega_e, w, w1, w2, self.static)
-        return ShipRao(self._amp_re, self._amp_im, self._omega_e, w[cols], w1[cols], w2[cols],
-                       self.static)
+            rao = ShipRao(self._amp_re, self._amp_im, self._omega_e, w, w1, w2, self.static)
+        else:
+            rao = ShipRao(self._amp_re, self._amp_im, self._omega_e, w[cols], w1[cols],
+                          w2[cols], self.static)
+        self._rao_held = (weights, rao)
+        return rao
 
-    def remember(self, t: float, rows: np.ndarray, rot: np.ndarray) -> ShipState:
-        """Cache (and return) the state at t that compiled code found with ship_state_kernel."""
-        st = ShipState.from_rows(rows.copy(), rot.copy())
-        self._cache = (t, st)
-        return st
+    def remember(self, t: float, rows: np.ndarray, rot: np.ndarray) -> None:
+        """Cache the state at t that compiled code found with ship_state_kernel (copies)."""
+        self._cache = (t, None, rows.copy(), rot.copy())
 
 
 @njit(cache=True)

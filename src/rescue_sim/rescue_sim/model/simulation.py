@@ -314,8 +314,10 @@ class Simulation:
                                    float(self.last.ship.euler[2]))
             p_start = self.winch.wire_payout
             speed = self.control.advance(s.t, dt, *self._wire)
-            r = Inputs(p_start, speed, not self.hook.released, self.tracker.delta_max.copy(),
-                       t_ref=s.t)
+            # (a scheme that steps contact keeps the contact memory of its step's start)
+            delta = self.tracker.delta_max
+            r = Inputs(p_start, speed, not self.hook.released,
+                       delta.copy() if scheme.resolves_contact else delta, t_ref=s.t)
             try:
                 q, u, ev = scheme.step(s.t, s.q, s.u, dt, r)
                 self._check(q, u)
@@ -334,6 +336,7 @@ class Simulation:
                 if s.t >= self._gap_due and t_end - s.t > 1e-12:
                     self._gap, self._rate = self.system.clearance(s.t, q, u)
                     self._schedule_gap_check(u)
+                    s.min_clearance = min(s.min_clearance, self._clearance_of(self._gap))
             else:
                 full = True
                 self.last = ev
@@ -344,7 +347,7 @@ class Simulation:
                     self.events.extend(new)
                     if fine or self.tracker.any_active():
                         self.accel_samples.append(AccelSample(s.t, ev.udot[0:3].copy()))
-            s.min_clearance = min(s.min_clearance, self._clearance_of(self._gap))
+                s.min_clearance = min(s.min_clearance, self._clearance_of(self._gap))
             s.phase = self.control.update(s.t, ev.buoyancy, ev.keel_clearance, ev.tension,
                                           float(u[2]))
         if not full:
@@ -361,6 +364,10 @@ class Simulation:
         return [self.advance() for _ in range(n)]
 
     def _check(self, q: np.ndarray, u: np.ndarray) -> None:
+        # Quick pass: |u|^2 bounds every speed, and a NaN or inf makes either sum non-finite.
+        uu, qq = float(u.dot(u)), float(q.dot(q))
+        if uu <= DIVERGED_SPEED ** 2 and q[2] >= -DIVERGED_DEPTH and math.isfinite(qq):
+            return
         speed = float(np.abs(u).max())        # NaN if any speed is NaN
         if speed <= DIVERGED_SPEED and q[2] >= -DIVERGED_DEPTH and np.isfinite(q).all():
             return
