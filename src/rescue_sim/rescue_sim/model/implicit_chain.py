@@ -16,7 +16,8 @@ force depends only on nodes within two of it (a bending joint spans three nodes)
 banded (half-bandwidth 8) and is built from 15 force evaluations by colouring (nodes i and
 i + 5 are perturbed together; Curtis, Powell & Reid 1974) and factorized by a banded LU in
 O(N): the cost is linear in the number of boom nodes. J is kept from step to step and
-rebuilt when Newton slows down (a simplified Newton method).
+rebuilt when Newton slows down (a simplified Newton method). Newton starts from the mid-step
+speeds the last step's mean acceleration predicts.
 
 The boat's attitude is split off (Strang): half a velocity-Verlet flow of the rotation
 under the wire's torque and the gyroscopic term, the chain's translation over the full step
@@ -43,8 +44,11 @@ JAC_DELTA = 1e-6
 #: Newton converged when the largest mid-step speed correction is below this [m/s]; what
 #: remains is the contraction (below SLOW_CONTRACTION, typically 1e-3) times this.
 NEWTON_TOL = 1e-6
-#: The Jacobian is rebuilt when an iteration shrinks the correction by less than this.
+#: The Jacobian is rebuilt when an iteration shrinks the correction by less than this, while
+#: the correction is above REBUILD_ABOVE [m/s] (closer in, one more iteration on the old
+#: Jacobian is cheaper than the 16 residuals of a new one).
 SLOW_CONTRACTION = 0.02
+REBUILD_ABOVE = 100 * NEWTON_TOL
 #: Most Newton iterations, and Jacobian rebuilds, allowed in a step (a jump in the imposed
 #: motion or the wire can take a few full Newton iterations).
 MAX_ITER = 25
@@ -208,11 +212,12 @@ def _newton_step(s0, h, rg, quat, x, vg, wb, v, p, root, m_t, jac, info, mass, w
     One implicit-midpoint chain step of h from local time s0 (state in place).
 
     Returns the Newton iterations it took, or -1 when Newton did not converge (the state is
-    then undefined: the caller restores it). work: scratch arrays (x0, v0, vm, xm, f).
+    then undefined: the caller restores it). work: scratch arrays (x0, v0, vm, xm, f) and
+    the last step's mean acceleration (NaN in [5, 0, 0] before the first step).
     """
     n = x.shape[0]
     nc = n + 1
-    x0, v0, vm, xm, f = work[0], work[1], work[2], work[3], work[4]
+    x0, v0, vm, xm, f, acc = work[0], work[1], work[2], work[3], work[4], work[5]
     res = np.empty(3 * nc)
     rot = np.empty((3, 3))
     ev = np.empty(3)
@@ -225,7 +230,13 @@ def _newton_step(s0, h, rg, quat, x, vg, wb, v, p, root, m_t, jac, info, mass, w
     for k in range(3):
         x0[n, k] = rg[k]
         v0[n, k] = vg[k]
-    vm[:, :] = v0             # predictor: no acceleration (the light nodes ring)
+    # Predictor: the mid-step speeds at the last step's mean acceleration (none at first).
+    if acc[0, 0] == acc[0, 0]:
+        for i in range(nc):
+            for k in range(3):
+                vm[i, k] = v0[i, k] + 0.5 * h * acc[i, k]
+    else:
+        vm[:, :] = v0
     sm = s0 + 0.5 * h
     it = 0
     rebuilds = 0
@@ -251,7 +262,7 @@ def _newton_step(s0, h, rg, quat, x, vg, wb, v, p, root, m_t, jac, info, mass, w
         if not (big == big) or it >= MAX_ITER or (big > prev and rebuilds >= MAX_REBUILDS):
             info[0] = 0.0
             return -1
-        if big > SLOW_CONTRACTION * prev and rebuilds < MAX_REBUILDS:
+        if big > SLOW_CONTRACTION * prev and big > REBUILD_ABOVE and rebuilds < MAX_REBUILDS:
             info[0] = 0.0
         prev = big
     for i in range(n):
@@ -261,6 +272,9 @@ def _newton_step(s0, h, rg, quat, x, vg, wb, v, p, root, m_t, jac, info, mass, w
     for k in range(3):
         rg[k] = x0[n, k] + h * vm[n, k]
         vg[k] = 2 * vm[n, k] - v0[n, k]
+    for i in range(nc):
+        for k in range(3):
+            acc[i, k] = 2 * (vm[i, k] - v0[i, k]) / h      # (u_1 - u_0) / h
     _rotation_half(sm, 0.5 * h, rg, quat, wb, x[n - 1], vg, v[n - 1], p, rot, ev, tq)
     return it
 
@@ -281,7 +295,8 @@ def chain_steps(n_steps, h, rg, quat, x, vg, wb, v, p, root, m_t, jac, info):
     n = x.shape[0]
     nc = n + 1
     mass = p[NODES + 2 * n:NODES + 3 * n]
-    work = np.empty((5, nc, 3))
+    work = np.empty((6, nc, 3))
+    work[5, 0, 0] = np.nan            # no step yet: the predictor starts from rest
     save_x = np.empty((n, 3))
     save_v = np.empty((n, 3))
     save_b = np.empty(13)             # rg, quat, vg, wb
