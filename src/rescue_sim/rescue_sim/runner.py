@@ -128,8 +128,7 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
             if out.phase not in summary.phase_times:
                 summary.phase_times[out.phase] = out.time
             summary.max_tension = max(summary.max_tension, out.tension)
-            summary.max_boat_accel = max(summary.max_boat_accel,
-                                         float(np.linalg.norm(out.boat_accel)))
+            summary.max_boat_accel = max(summary.max_boat_accel, math.hypot(*out.boat_accel))
             if writer:
                 _write_state(writer, out)
                 if out.time >= next_marker - 1e-9:

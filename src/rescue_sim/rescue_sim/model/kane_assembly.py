@@ -29,12 +29,13 @@ import numpy as np
 from .boat import Hull, HydroLoads, kernel_inputs, loads_from_array
 from .boom import Boom
 from .constants import G
-from .contact import contact_forces, ContactGeometry, effective_modulus, hertz_stiffness, ShipSide
+from .contact import (contact_forces, ContactGeometry, effective_modulus, hertz_stiffness,
+                      ShipSide, sphere_contacts)
 from .forces import end_outputs, slow_loads
 from .multirate_kernel import root_rows
 from .painter import NO_PAINTER
 from .params import DAMPING, pack_params, set_inputs
-from .rotations import cross, quat_rate, quat_step, quat_to_matrix
+from .rotations import cross, quat_matrix_into, quat_rate, quat_step, quat_to_matrix
 from .ship_motion import ShipMotion, ShipState
 from .sling import Sling, SlingForce
 from .waves import WaveField
@@ -162,6 +163,9 @@ class LaunchSystem:
         self.contact_enabled = c.enabled
         self.side = ShipSide(scenario.ship, side)
         self.contact_points = np.ascontiguousarray(np.reshape(c.points, (-1, 3)), dtype=float)
+        n_points = len(self.contact_points)     # clearance's scratch: R, point, normal, v_rel
+        self._clearance_scratch = (np.empty((3, 3)), np.empty((n_points, 3)),
+                                   np.empty((n_points, 3)), np.empty((n_points, 3)))
         self.e_star = effective_modulus(c.youngs_modulus_boat, c.poisson_boat,
                                         c.youngs_modulus_ship, c.poisson_ship)
         self.k_hertz = hertz_stiffness(self.e_star, c.radius)
@@ -295,9 +299,15 @@ class LaunchSystem:
 
     def clearance(self, t: float, q: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Gap [m] of each contact sphere to the ship's side and its closing rate [m/s]."""
-        geo = self.side.geometry(self.contact_points, self.sc.contact.radius, q[0:3],
-                                 quat_to_matrix(q[3:7]), u[0:3], u[3:6], self.ship.state(t))
-        return -geo.delta, geo.rate
+        p = len(self.contact_points)
+        gap, rate = np.empty(p), np.empty(p)
+        rot, point, normal, v_rel = self._clearance_scratch
+        quat_matrix_into(q[3:7], rot)
+        ship = self.ship.state(t)
+        sphere_contacts(self.contact_points, self.sc.contact.radius, q[0:3], rot, u[0:3],
+                        u[3:6], ship.rows(), ship.rotation, self.side.params, gap, rate, point,
+                        normal, v_rel)
+        return gap, rate
 
     # -- kinematics --------------------------------------------------------------------
     def qdot(self, q: np.ndarray, u: np.ndarray) -> np.ndarray:

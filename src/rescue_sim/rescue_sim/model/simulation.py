@@ -193,13 +193,13 @@ class Simulation:
                                 f'shorter than the {start:.2f} m from its ship point to the '
                                 'boat point at the start (the line would start overloaded)')
         self._wire = (self.last.wire_length, self.last.wire_rate)
-        self._gap, self._rate = self._contact_gaps(self.last)
+        self._set_gaps(*self._contact_gaps(self.last))
         self._gap_due = 0.0
         if self._gap.size and np.any(self._gap < 0):
             raise ScenarioError('initial.swing_angle', sc.initial.swing_angle,
                                 f'the boat would start {-np.min(self._gap):.3f} m inside the '
                                 "ship's side; increase initial.distance_boat_widths")
-        self.s.min_clearance = self._clearance_of(self._gap)
+        self.s.min_clearance = self._clearance
 
     def set_boat_state(self, position, quaternion=(1.0, 0.0, 0.0, 0.0), velocity=(0, 0, 0),
                        omega_body=(0, 0, 0), *, hooked: bool | None = None) -> None:
@@ -215,7 +215,7 @@ class Simulation:
         self._reset_schemes()
         self.last = self.system.evaluate(self.s.t, q, u, self._inputs(self.s.t))
         self._wire = (self.last.wire_length, self.last.wire_rate)   # the drum's next step
-        self._gap, self._rate = self._contact_gaps(self.last)
+        self._set_gaps(*self._contact_gaps(self.last))
         self._gap_due = self.s.t
 
     def _tension_law(self):
@@ -265,7 +265,7 @@ class Simulation:
         The gap cannot close by more than half in the meantime (boat speed plus a bound on
         the side's speed and swing).
         """
-        gap = self._clearance_of(self._gap)
+        gap = self._clearance
         if not math.isfinite(gap) or gap <= 0:
             self._gap_due = self.s.t
             return
@@ -273,9 +273,10 @@ class Simulation:
             u[3] * u[3] + u[4] * u[4] + u[5] * u[5]) + SIDE_SPEED
         self._gap_due = self.s.t + 0.5 * gap / speed
 
-    @staticmethod
-    def _clearance_of(gaps: np.ndarray) -> float:
-        return float(gaps.min()) if gaps.size else math.inf     # +inf: beyond the plate
+    def _set_gaps(self, gap: np.ndarray, rate: np.ndarray) -> None:
+        """Keep the spheres' gaps and closing rates, and the clearance: the least gap."""
+        self._gap, self._rate = gap, rate
+        self._clearance = float(gap.min()) if gap.size else math.inf   # +inf: beyond the plate
 
     def advance(self, duration: float | None = None) -> Output:
         """
@@ -334,28 +335,28 @@ class Simulation:
                 full = False
                 # (after the last step of the interval the gaps are refreshed below anyway)
                 if s.t >= self._gap_due and t_end - s.t > 1e-12:
-                    self._gap, self._rate = self.system.clearance(s.t, q, u)
+                    self._set_gaps(*self.system.clearance(s.t, q, u))
                     self._schedule_gap_check(u)
-                    s.min_clearance = min(s.min_clearance, self._clearance_of(self._gap))
+                    s.min_clearance = min(s.min_clearance, self._clearance)
             else:
                 full = True
                 self.last = ev
-                self._gap, self._rate = self._contact_gaps(ev)
+                self._set_gaps(*self._contact_gaps(ev))
                 self._gap_due = s.t
                 if ev.contact is not None and self.system.contact_enabled:
                     new = self.tracker.update(s.t, ev.contact, ev.contact_normal_force)
                     self.events.extend(new)
                     if fine or self.tracker.any_active():
                         self.accel_samples.append(AccelSample(s.t, ev.udot[0:3].copy()))
-                s.min_clearance = min(s.min_clearance, self._clearance_of(self._gap))
+                s.min_clearance = min(s.min_clearance, self._clearance)
             s.phase = self.control.update(s.t, ev.buoyancy, ev.keel_clearance, ev.tension,
                                           float(u[2]))
         if not full:
             self.last = self.free.outputs(s.t, s.q, s.u, self._inputs(s.t))
             if self._gap.size:
-                self._gap, self._rate = self.system.clearance(s.t, s.q, s.u)
+                self._set_gaps(*self.system.clearance(s.t, s.q, s.u))
                 self._schedule_gap_check(s.u)
-                s.min_clearance = min(s.min_clearance, self._clearance_of(self._gap))
+                s.min_clearance = min(s.min_clearance, self._clearance)
         return self.output()
 
     def run(self, duration: float) -> list[Output]:
@@ -484,16 +485,17 @@ class Simulation:
     # -- outputs -------------------------------------------------------------------------
     def output(self) -> Output:
         """Return the state now, as plain arrays."""
-        s, ev, sysm, w = self.s, self.last, self.system, self.winch
-        r_g, quat, _, v_g, w_b, _ = sysm.split(s.q, s.u)
-        rot = quat_to_matrix(quat)
+        s, ev, w = self.s, self.last, self.winch
+        boat = s.q[0:7].copy()                # r_G, attitude (fields are views of copies)
+        v_g, w_b = s.u[0:3].copy(), s.u[3:6]
+        rot = quat_to_matrix(boat[3:7])
         ship = ev.ship
+        rows = ship.rows().copy()             # ship_state_kernel's layout
         return Output(
             time=s.t, steps=s.steps, phase=s.phase,
-            ship_position=ship.position.copy(), ship_quaternion=_ship_quaternion(ship),
-            ship_velocity=ship.velocity.copy(), ship_omega=ship.omega.copy(),
-            ship_euler=ship.euler.copy(),
-            boat_position=r_g.copy(), boat_quaternion=quat.copy(), boat_velocity=v_g.copy(),
+            ship_position=rows[0], ship_quaternion=_ship_quaternion(ship),
+            ship_velocity=rows[1], ship_omega=rows[3], ship_euler=rows[5],
+            boat_position=boat[0:3], boat_quaternion=boat[3:7], boat_velocity=v_g,
             boat_omega=rot @ w_b, boat_accel=ev.udot[0:3].copy(),
             boat_alpha=rot @ ev.udot[3:6], boom_nodes=ev.boom_x.copy(),
             payout=self.winch.payout, payout_speed=self.winch.speed,
@@ -512,7 +514,7 @@ class Simulation:
             painter_unstretched=self.control.painter.length,
             painter_slack=bool(ev.painter[0] <= 0.0),
             buoyancy=ev.hydro.buoyancy, keel_clearance=ev.hydro.keel_clearance,
-            clearance=self._clearance_of(self._gap), contacts=self.tracker.count,
+            clearance=self._clearance, contacts=self.tracker.count,
             max_contact_force=self.tracker.max_force, min_clearance=s.min_clearance,
             message=s.fault, peak_tension=self.control.peak_tension,
             peak_over_weight=self.control.peak_tension / self.control.weight,
