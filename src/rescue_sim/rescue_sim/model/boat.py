@@ -181,8 +181,9 @@ def kernel_inputs(hull, boat, waves, t, rho_w: float = RHO_WATER, rho_a: float =
 
 def loads_from_array(out: np.ndarray) -> HydroLoads:
     """Return the HydroLoads held in the 16 outputs of :func:`hydro_kernel`."""
-    return HydroLoads(out[0:3].copy(), out[3:6].copy(), out[6:12].copy(), float(out[12]),
-                      float(out[13]), float(out[14]), float(out[15]))
+    held = out[0:12].copy()               # force, torque, added mass: views of one copy
+    b, v, k, f = out[12:16].tolist()
+    return HydroLoads(held[0:3], held[3:6], held[6:12], b, v, k, f)
 
 
 @njit(cache=True)

@@ -192,11 +192,12 @@ class MultiRate(Scheme):
             ev = sys.evaluate(t, q, u, r)
             ev.contact = None
             return ev
-        _, _, nodes, _, _, v_nodes = sys.split(q, u)
+        n = sys.n_nodes
         udot = np.empty(sys.nu)
         udot[0:6] = c.end[0:6]
-        udot[6:] = (c.f_end / sys.boom.mass[:, None]).ravel()
-        bx, bv = sys.boom_rows(c.root[2:4], nodes, v_nodes)   # the root at the step's end
+        np.divide(c.f_end, sys.boom.mass[:, None], out=udot[6:].reshape(n, 3))
+        # (the root at the step's end)
+        bx, bv = sys.boom_rows(c.root[2:4], q[7:].reshape(n, 3), u[6:].reshape(n, 3))
         return Evaluation(udot, sys.ship.state(t), sys.sling_output(c.end, r, t),
                           loads_from_array(c.hydro), None, np.zeros(len(sys.contact_points)),
                           bx, bv, c.painter.copy())
