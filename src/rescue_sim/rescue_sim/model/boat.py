@@ -169,7 +169,7 @@ def kernel_inputs(hull, boat, waves, t, rho_w: float = RHO_WATER, rho_a: float =
     if getattr(hull, '_kernel_key', None) != key:
         hull._geo = np.concatenate([[hull.keel_z, hull.height, hull.length, hull.beam,
                                      hull.design_draft], hull.cross_section_areas,
-                                    hull.added_mass, [boat.hull_columns[1]]])
+                                    hull.added_mass])
         hull._coef = np.array([0.5 * rho_w * boat.drag_coefficient_water,
                                0.5 * rho_a * boat.drag_coefficient_air,
                                rho_w * boat.lift_coefficient, rho_w, g, PLAN_WET_DEPTH])
@@ -192,8 +192,7 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
     Compute the loads of the module doc on the boat at (r_g, rot, v_g, w_b) in ``water``.
 
     water: a :class:`Water` (its time is the instant of the loads).
-    geo: keel_z, height, length, beam, design_draft, A_x, A_y, A_z, added (6), and the
-    number of columns across the beam (the columns are a tensor grid, x-major);
+    geo: keel_z, height, length, beam, design_draft, A_x, A_y, A_z, added (6);
     coef: 1/2 rho_w C_Dw, 1/2 rho_a C_Da, rho_w C_L, rho_w, g, plan_wet_depth.
     out (16): force (3, world), torque (3, boat), added mass (6), buoyancy, volume,
     keel clearance, wetted fraction. ``amp`` already carries the ramp.
@@ -233,8 +232,7 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
         ec = np.empty((m, nc))
         es = np.empty((m, nc))
         gamma = np.empty(m)
-        grid_phases(r_g, rot, cols, int(geo[14]), keel_z, t, omega, kx, ky, phase, ec, es,
-                    gamma)
+        grid_phases(r_g, rot, cols, keel_z, t, omega, kx, ky, phase, ec, es, gamma)
         wcoef = np.empty((WAVE_COEF_ROWS, m))
         wave_coefficients(amp, omega, k, cb, sb, depth, wcoef)
         for i in range(nc):

@@ -431,69 +431,30 @@ def wave_points(z, ec, es, shift, gamma, amp, omega, k, coef, depth, out):
 
 
 @njit(cache=True)
-def _axis_phases(values, stride, n, rate, arg, c, s):
-    """
-    Put cos and sin of a_k rate_j into c[k], s[k] (n, M) for the n grid coordinates a_k.
-
-    a_k = values[k * stride]; a coordinate whose mirror -a_k came before reuses its
-    conjugate. arg (M): scratch.
-    """
-    for k in range(n):
-        i, j = k * stride, (n - 1 - k) * stride
-        a = values[i]
-        if n - 1 - k < k and abs(a + values[j]) <= 1e-12 * (1.0 + abs(a)):
-            c[k] = c[n - 1 - k]
-            s[k] = -s[n - 1 - k]
-            continue
-        for m in range(rate.shape[0]):
-            arg[m] = a * rate[m]
-        sincos_into(arg, c[k], s[k])
-
-
-@njit(cache=True)
-def grid_phases(r_g, rot, cols, ny, keel_z, t, omega, kx, ky, phase, ec, es, gamma):
+def grid_phases(r_g, rot, cols, keel_z, t, omega, kx, ky, phase, ec, es, gamma):
     """
     Put the cosine and sine of each component's phase at each column's bottom point in ec, es.
 
-    ec, es: (M, columns), component-major.
-
-    The bottom points r_G + R (a_m, b_n, keel_z) form a tensor grid in the boat frame, so
-    exp(i theta) = exp(i theta_0) exp(i a_m alpha) exp(i b_n beta) with alpha = k . R e_x,
-    beta = k . R e_y (horizontal parts): 1 + nx + ny sines and cosines per component instead
-    of nx ny, and a coordinate mirrored about the CG (-a of a, as Gauss points are) reuses
-    the conjugate. gamma (M) receives k . R e_z, the phase per metre along the boat's z axis.
-    The sines and cosines are taken a whole component list at a time (elementary.sincos_into).
+    ec, es: (M, columns), component-major. The bottom point of column i is
+    r_G + R (a_i, b_i, keel_z), so its phase is theta_0 + a_i alpha + b_i beta with
+    alpha = k . R e_x and beta = k . R e_y (horizontal parts): theta_0 once per component,
+    then two multiply-adds a column, and one vectorized sincos of all of them
+    (elementary.sincos_into). gamma (M) receives k . R e_z, the phase per metre along the
+    boat's z axis.
     """
     nc = cols.shape[0]
-    nx = nc // ny
     m = omega.shape[0]
     bx = r_g[0] + rot[0, 2] * keel_z
     by = r_g[1] + rot[1, 2] * keel_z
-    arg = np.empty(m)
-    al = np.empty(m)
-    be = np.empty(m)
+    theta = np.empty(m * nc)
     for j in range(m):
-        arg[j] = kx[j] * bx + ky[j] * by - omega[j] * t + phase[j]
-        al[j] = kx[j] * rot[0, 0] + ky[j] * rot[1, 0]
-        be[j] = kx[j] * rot[0, 1] + ky[j] * rot[1, 1]
+        t0 = kx[j] * bx + ky[j] * by - omega[j] * t + phase[j]
+        al = kx[j] * rot[0, 0] + ky[j] * rot[1, 0]
+        be = kx[j] * rot[0, 1] + ky[j] * rot[1, 1]
         gamma[j] = kx[j] * rot[0, 2] + ky[j] * rot[1, 2]
-    c0 = np.empty(m)
-    s0 = np.empty(m)
-    sincos_into(arg, c0, s0)
-    cx = np.empty((nx, m))
-    sx = np.empty((nx, m))
-    cy = np.empty((ny, m))
-    sy = np.empty((ny, m))
-    _axis_phases(cols[:, 0], ny, nx, al, arg, cx, sx)
-    _axis_phases(cols[:, 1], 1, ny, be, arg, cy, sy)
-    for j in range(m):
-        for mx in range(nx):
-            c1 = c0[j] * cx[mx, j] - s0[j] * sx[mx, j]
-            s1 = s0[j] * cx[mx, j] + c0[j] * sx[mx, j]
-            for n in range(ny):
-                i = mx * ny + n
-                ec[j, i] = c1 * cy[n, j] - s1 * sy[n, j]
-                es[j, i] = s1 * cy[n, j] + c1 * sy[n, j]
+        for i in range(nc):
+            theta[j * nc + i] = t0 + cols[i, 0] * al + cols[i, 1] * be
+    sincos_into(theta, ec.reshape(m * nc), es.reshape(m * nc))
 
 
 __all__ = ['dispersion_k', 'dispersion_omega', 'pierson_moskowitz', 'jonswap', 'wave_eta',
