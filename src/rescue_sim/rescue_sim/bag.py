@@ -107,6 +107,10 @@ class BagWriter:
         """Serialize and write one message given as a nested dict."""
         self._write_raw(topic, t_ns, self.encoders[topic].encode(data))
 
+    def write_record(self, topic: str, t_ns: int, record: tuple[tuple, list]) -> None:
+        """Write one message given as a record (shape, values), topics.markers_records."""
+        self._write_raw(topic, t_ns, self.encoders[topic].pack(*record))
+
     def _write_raw(self, topic: str, t_ns: int, raw: bytes) -> None:
         """Write one serialized message through rosbags' own writer."""
         self.writer.write(self.conns[topic], t_ns, raw)

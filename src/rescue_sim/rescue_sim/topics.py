@@ -130,8 +130,7 @@ def check_output(out) -> None:
         _OUTPUT_FIELDS = (scalars, arrays, operator.attrgetter(*scalars),
                           operator.attrgetter(*arrays))
     scalars, arrays, get_s, get_a = _OUTPUT_FIELDS
-    total = sum(get_s(out)) + float(np.add.reduce(np.concatenate(
-        [a.ravel() for a in get_a(out)])))
+    total = sum(get_s(out)) + float(np.add.reduce(np.concatenate(get_a(out), axis=None)))
     if math.isfinite(total):
         return
     for name in scalars + arrays:
@@ -233,32 +232,60 @@ def tf_static_message(sc) -> dict:
         _transform(0.0, 'boat', 'hook', (0.0, 0.0, sc.boat.hook_offset), one)]}
 
 
-def markers_message(out, sc) -> dict:
-    """visualization_msgs/MarkerArray: hull, boom, sling, boat (world)."""
-    from .model.rotations import quat_to_matrix
-    t = out.time
-    cube, strip, lines = 1, 4, 5          # Marker.CUBE, LINE_STRIP, LINE_LIST
+#: Marker.type of the scene's markers: CUBE, LINE_STRIP, LINE_LIST.
+_CUBE, _STRIP, _LINES = 1, 4, 5
+_NO_TEXT = string_bytes('')
+#: A Marker's fields after its points, all empty: colors, texture_resource, texture (stamp,
+#: frame, format, data), uv_coordinates, text, mesh_resource, mesh_file (name, data),
+#: mesh_use_embedded_materials; and their lengths in the shape.
+_MARKER_TAIL = (0, 1, _NO_TEXT, 0, 0, 1, _NO_TEXT, 1, _NO_TEXT, 0, 0, 1, _NO_TEXT, 1, _NO_TEXT,
+                1, _NO_TEXT, 0, False)
+_MARKER_TAIL_SHAPE = (0, 1, 1, 1, 0, 0, 1, 1, 1, 0)
+_SCENE_NS = tuple(string_bytes(n) for n in ('ship', 'boom', 'sling', 'boat'))
 
-    def marker(mid, kind, ns, rgba, pos=(0.0, 0.0, 0.0), quat=(1.0, 0.0, 0.0, 0.0),
-               scale=(1.0, 1.0, 1.0), points=()):
-        return {'header': header(t), 'ns': ns, 'id': mid, 'type': kind, 'action': 0,
-                'pose': {'position': _vec(pos), 'orientation': _quat(quat)},
-                'scale': _vec(scale),
-                'color': {'r': rgba[0], 'g': rgba[1], 'b': rgba[2], 'a': rgba[3]},
-                'points': [_vec(p) for p in points]}
-    centre = np.array([0.0, 0.0, (sc.ship.depth - 2 * sc.ship.draft) / 2])
-    hull_pos = out.ship_position + quat_to_matrix(out.ship_quaternion) @ centre
-    hook = out.boat_position + quat_to_matrix(out.boat_quaternion) @ np.array(
-        [0.0, 0.0, sc.boat.hook_offset])
-    return {'markers': [
-        marker(0, cube, 'ship', (0.6, 0.6, 0.65, 0.6), hull_pos, out.ship_quaternion,
-               (sc.ship.length_waterline, sc.ship.beam, sc.ship.depth)),
-        marker(1, strip, 'boom', (0.9, 0.5, 0.1, 1.0), scale=(0.15, 0.0, 0.0),
-               points=list(out.boom_nodes)),
-        marker(2, lines, 'sling', (0.1, 0.1, 0.1, 1.0), scale=(0.03, 0.0, 0.0),
-               points=[out.boom_nodes[-1], hook] if out.hooked else []),
-        marker(3, cube, 'boat', (1.0, 0.4, 0.0, 0.9), out.boat_position, out.boat_quaternion,
-               (sc.boat.length, sc.boat.beam, sc.boat.height))]}
+
+def markers_records(out, sc) -> tuple[tuple, list]:
+    """
+    Return visualization_msgs/MarkerArray of the scene (world) as (shape, values in CDR order).
+
+    Four markers for RViz and Foxglove: the ship's hull (a box), the boom (a line through
+    its nodes), the sling (tip to hook while hooked) and the boat (a box); the flat form of
+    :func:`state_records` (cdr.Encoder.pack makes the bytes). A test decodes it with rosbags,
+    holds its bytes to rosbags' serializer and its fields to the Output's.
+    """
+    from .model.rotations import quat_to_matrix
+    check_output(out)
+    sec, nsec = _sec_nanosec(out.time)
+    ship, boat = sc.ship, sc.boat
+    centre = np.array([0.0, 0.0, (ship.depth - 2 * ship.draft) / 2])
+    hull = (out.ship_position + quat_to_matrix(out.ship_quaternion) @ centre).tolist()
+    sw, sx, sy, sz = out.ship_quaternion.tolist()          # core quaternions are [w, x, y, z]
+    bw, bx, by, bz = out.boat_quaternion.tolist()
+    nodes = out.boom_nodes.tolist()
+    sling: list = []
+    if out.hooked:
+        hook = out.boat_position + quat_to_matrix(out.boat_quaternion) @ np.array(
+            [0.0, 0.0, boat.hook_offset])
+        sling = [nodes[-1], hook.tolist()]
+    origin, upright = (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0)
+    scene = (
+        (_CUBE, (0.6, 0.6, 0.65, 0.6), hull, (sx, sy, sz, sw),
+         (ship.length_waterline, ship.beam, ship.depth), ()),
+        (_STRIP, (0.9, 0.5, 0.1, 1.0), origin, upright, (0.15, 0.0, 0.0), nodes),
+        (_LINES, (0.1, 0.1, 0.1, 1.0), origin, upright, (0.03, 0.0, 0.0), sling),
+        (_CUBE, (1.0, 0.4, 0.0, 0.9), out.boat_position.tolist(), (bx, by, bz, bw),
+         (boat.length, boat.beam, boat.height), ()))
+    shape: list = [len(scene)]
+    values: list = [len(scene)]
+    for mid, (kind, rgba, pos, quat, scale, points) in enumerate(scene):
+        ns = _SCENE_NS[mid]
+        shape += (len(_WORLD), len(ns), len(points), *_MARKER_TAIL_SHAPE)
+        values += (sec, nsec, len(_WORLD), _WORLD, len(ns), ns, mid, kind, 0, *pos, *quat,
+                   *scale, *rgba, 0, 0, False, len(points))
+        for point in points:
+            values += point
+        values += _MARKER_TAIL
+    return tuple(shape), values
 
 
 def accel_message(t: float, accel, alpha) -> dict:

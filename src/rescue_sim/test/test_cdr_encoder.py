@@ -39,6 +39,38 @@ def _pose(p):
                                p.orientation.z]
 
 
+def _check_markers(ts, out, sc):
+    """Hold the scene's MarkerArray record to rosbags' bytes, and its fields by name."""
+    from rescue_sim.model.rotations import quat_to_matrix
+    from rescue_sim.topics import markers_records
+    msgtype = TOPICS['/markers'].msgtype
+    raw = Encoder(ts, msgtype).pack(*markers_records(out, sc))
+    msg = ts.deserialize_cdr(raw, msgtype)
+    assert ts.serialize_cdr(msg, msgtype) == raw
+    hull, boom, sling, boat = msg.markers
+    t = round(out.time * 1e9)
+    for i, m in enumerate(msg.markers):
+        assert [m.header.stamp.sec, m.header.stamp.nanosec] == [t // 10 ** 9, t % 10 ** 9]
+        assert (m.header.frame_id, m.id, m.action, m.text, len(m.colors)) == ('world', i, 0, '', 0)
+    assert [m.ns for m in msg.markers] == ['ship', 'boom', 'sling', 'boat']
+    assert [m.type for m in msg.markers] == [1, 4, 5, 1]
+    centre = [0.0, 0.0, (sc.ship.depth - 2 * sc.ship.draft) / 2]
+    hull_at = out.ship_position + quat_to_matrix(out.ship_quaternion) @ centre
+    assert np.allclose(_pose(hull.pose), [*hull_at, *out.ship_quaternion], rtol=0, atol=1e-12)
+    assert _xyz(hull.scale) == [sc.ship.length_waterline, sc.ship.beam, sc.ship.depth]
+    assert _pose(boat.pose) == [*out.boat_position, *out.boat_quaternion]
+    assert _xyz(boat.scale) == [sc.boat.length, sc.boat.beam, sc.boat.height]
+    assert [_xyz(p) for p in boom.points] == out.boom_nodes.tolist()
+    if out.hooked:
+        hook = out.boat_position + quat_to_matrix(out.boat_quaternion) @ [
+            0.0, 0.0, sc.boat.hook_offset]
+        assert np.allclose([_xyz(p) for p in sling.points], [out.boom_nodes[-1], hook])
+    else:
+        assert len(sling.points) == 0
+    assert np.allclose([boom.color.r, boom.color.g, boom.color.b, boom.color.a],
+                       [0.9, 0.5, 0.1, 1.0])
+
+
 def _check_fields(ts, out, rtf):
     """Every field of every state message, by name, against the Output it came from."""
     t = round(out.time * 1e9)
@@ -127,9 +159,11 @@ def test_every_recorded_message_encodes_like_rosbags():
     a = Assessor.for_scenario(sc)
     a.add(Sample.from_output(out))
     _same(ts, TOPICS['/assessment'].msgtype, assessment_message(1.0, a.result(), final=True))
-    # The scene for Foxglove: markers (fields left out take their defaults) and static frames.
-    from rescue_sim.topics import markers_message, tf_static_message
-    _same(ts, TOPICS['/markers'].msgtype, markers_message(out, sc))
+    # The scene for Foxglove: markers (a record, like the state) and static frames.
+    from rescue_sim.topics import tf_static_message
+    _check_markers(ts, out, sc)
+    out.hooked = False                            # released: the sling marker has no points
+    _check_markers(ts, out, sc)
     _same(ts, TOPICS['/tf_static'].msgtype, tf_static_message(sc))
     assert set(state_records(out)) == set(TOPICS) - {
         '/contact', '/sea_state', '/instructor/events', '/assessment', '/tf_static', '/markers'}

@@ -43,7 +43,7 @@ from ..model import (load_scenario, ScenarioError, Sea, Simulation, SimulationFa
                      WaveComponents, with_overrides)
 from ..resources import default_scenario_path
 from ..topics import (accel_message, assessment_message, contact_message,
-                      instructor_event_message, MARKER_RATE, markers_message, state_records,
+                      instructor_event_message, MARKER_RATE, markers_records, state_records,
                       tf_static_message, TOPICS)
 
 
@@ -264,7 +264,7 @@ class PhysicsNode(Node):
             self.send_record(topic, record)
         if out.time - self._last_marker >= 1.0 / MARKER_RATE - 1e-9:
             self._last_marker = out.time
-            self.send('/markers', markers_message(out, self.scenario))
+            self.send_record('/markers', markers_records(out, self.scenario))
 
     def _publish_status(self, out) -> None:
         self.send_record('/sim/status', state_records(out)['/sim/status'])
