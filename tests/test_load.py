@@ -82,4 +82,6 @@ def test_rate_and_recording_hold_under_load(nodes, probe, tmp_path):
     assert nodes.stop(rec) == 0
     got = assert_bag_has_every_status(out, status)
     poses = sum(1 for _ in read_messages(out, ['/boat/pose']))
-    assert poses >= 0.99 * len(got)
+    # Best-effort poses under this load: the live bar of issue 14, 95 % of them (the reliable
+    # status above must all be there).
+    assert poses >= 0.95 * len(got), f'{poses} poses for {len(got)} status messages'
