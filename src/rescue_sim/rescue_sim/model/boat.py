@@ -133,7 +133,9 @@ class Water(NamedTuple):
     """
     What :func:`hydro_kernel` reads besides the boat's state: hull, coefficients, the sea at t.
 
-    cols (C, 2), area (C,): Gauss columns (x, y, boat frame) and their plan areas; geo, coef:
+    The layout of the plain tuple :func:`kernel_inputs` hands the compiled code (numba types
+    a plain tuple in half a namedtuple's time, every outer step). cols (C, 2), area (C,):
+    Gauss columns (x, y, boat frame) and their plan areas; geo, coef:
     the layouts of :func:`hydro_kernel`'s doc; amp ... phase (M,): the components (amplitude
     already weighted, omega, kx, ky, k, cos and sin of the direction, phase); depth [m]; t [s];
     max_eta: a bound of the surface elevation [m].
@@ -160,7 +162,7 @@ class Water(NamedTuple):
 def kernel_inputs(hull, boat, waves, t, rho_w: float = RHO_WATER, rho_a: float = RHO_AIR,
                   g: float = G, propeller: np.ndarray | None = None) -> Water:
     """
-    Return the :class:`Water` of :func:`hydro_kernel` for this hull and sea at time t.
+    Return the :class:`Water` fields (a plain tuple) of :func:`hydro_kernel` at time t.
 
     propeller (5): thrust [N], steering [rad] and the propeller's position (boat frame, from
     the CG); None = no thrust.
@@ -174,9 +176,9 @@ def kernel_inputs(hull, boat, waves, t, rho_w: float = RHO_WATER, rho_a: float =
                                0.5 * rho_a * boat.drag_coefficient_air,
                                rho_w * boat.lift_coefficient, rho_w, g, PLAN_WET_DEPTH])
         hull._kernel_key = key
-    return Water(hull.columns, hull.area, hull._geo, hull._coef, *waves.kernel_arrays(t),
-                 float(waves.depth), float(t), float(waves.max_elevation()),
-                 NO_THRUST if propeller is None else propeller)
+    return (hull.columns, hull.area, hull._geo, hull._coef, *waves.kernel_arrays(t),
+            float(waves.depth), float(t), float(waves.max_elevation()),
+            NO_THRUST if propeller is None else propeller)
 
 
 def loads_from_array(out: np.ndarray) -> HydroLoads:
@@ -184,6 +186,16 @@ def loads_from_array(out: np.ndarray) -> HydroLoads:
     held = out[0:12].copy()               # force, torque, added mass: views of one copy
     b, v, k, f = out[12:16].tolist()
     return HydroLoads(held[0:3], held[3:6], held[6:12], b, v, k, f)
+
+
+#: Where Water's time is in the plain tuple.
+_WATER_T = Water._fields.index('t')
+
+
+@njit(cache=True)
+def water_time(water):
+    """Return the instant [s] of a :class:`Water` tuple."""
+    return water[_WATER_T]
 
 
 @njit(cache=True)
@@ -390,5 +402,5 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
     out[15] = f_w
 
 
-__all__ = ['Hull', 'HydroLoads', 'hydro_loads', 'hydro_kernel', 'kernel_inputs',
+__all__ = ['Hull', 'HydroLoads', 'hydro_loads', 'hydro_kernel', 'kernel_inputs', 'water_time',
            'loads_from_array', 'Water']

@@ -20,6 +20,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ._jit import njit
+from .boat import water_time
 from .forces import end_outputs, slow_loads
 from .implicit_chain import chain_steps
 from .params import I_TOT
@@ -92,22 +93,20 @@ def multirate_step(dt, n_fast, q, u, p, rao, root_ship, tangent_ship, water, pp,
     One outer step of dt (the state q, u in place); False when the chain's Newton failed.
 
     q, u: the state (:func:`split_state`); p: the params vector (its I_TOT receives the new added
-    inertia); rao: ship_motion.ShipRao at t1, the end of the step; root_ship, tangent_ship:
-    the boom root and its tangent in the ship frame; water: boat.Water at t1; pp: the
-    painter's vector (painter module); mass, inertia:
-    the boat's; c: :class:`CarryArrays` (c.ship[0], c.ship_rot[0]: the ship at the start; out:
-    the ship at t1, the step's root rows, the end-of-step outputs).
+    inertia); rao: the ship_motion.ShipRao fields at t1, the end of the step; root_ship,
+    tangent_ship: the boom root and its tangent in the ship frame; water: the boat.Water
+    fields at t1; pp: the painter's vector (painter module); mass, inertia: the boat's;
+    c: the :class:`CarryArrays` fields as a plain tuple (ship[0], ship_rot[0]: the ship at the
+    start; out: the ship at t1, the step's root rows, the end-of-step outputs).
     """
+    jac, info, hydro, a, m_t, m_t_inv, i_tot, ship, ship_rot, root, f_end, end, painter = c
     rg, quat, x, vg, wb, v = split_state(q, u)
-    a, i_tot = c.a, c.i_tot
-    ship_state_kernel(water.t, rao, c.ship[1], c.ship_rot[1])
-    root_rows(c.ship[0], c.ship_rot[0], c.ship[1], c.ship_rot[1], root_ship, tangent_ship, dt,
-              c.root)
+    ship_state_kernel(water_time(water), rao, ship[1], ship_rot[1])
+    root_rows(ship[0], ship_rot[0], ship[1], ship_rot[1], root_ship, tangent_ship, dt, root)
     for r in range(3):
         vg[r] += 0.5 * dt * a[r]
         wb[r] += 0.5 * dt * a[3 + r]
-    if not chain_steps(n_fast, dt / n_fast, rg, quat, x, vg, wb, v, p, c.root, c.m_t, c.jac,
-                       c.info):
+    if not chain_steps(n_fast, dt / n_fast, rg, quat, x, vg, wb, v, p, root, m_t, jac, info):
         return False
     # Speed-dependent loads (drag) at the predicted end-of-step speeds, as in Leapfrog.
     vp = np.empty(3)
@@ -115,14 +114,13 @@ def multirate_step(dt, n_fast, q, u, p, rao, root_ship, tangent_ship, water, pp,
     for r in range(3):
         vp[r] = vg[r] + 0.5 * dt * a[r]
         wp[r] = wb[r] + 0.5 * dt * a[3 + r]
-    slow_loads(rg, quat, vp, wp, water, c.ship[1], c.ship_rot[1], pp, c.painter, mass, inertia,
-               c.hydro, a, c.m_t, c.m_t_inv, i_tot)
+    slow_loads(rg, quat, vp, wp, water, ship[1], ship_rot[1], pp, painter, mass, inertia,
+               hydro, a, m_t, m_t_inv, i_tot)
     for r in range(3):
         p[I_TOT + r] = i_tot[r]
         vg[r] += 0.5 * dt * a[r]
         wb[r] += 0.5 * dt * a[3 + r]
-    return end_outputs(dt, rg, quat, x, vg, wb, v, p, c.root, c.hydro, c.m_t_inv, c.f_end,
-                       c.end)
+    return end_outputs(dt, rg, quat, x, vg, wb, v, p, root, hydro, m_t_inv, f_end, end)
 
 
 class Carry:
@@ -146,9 +144,10 @@ class Carry:
         self.ship_rot = np.zeros((2, 3, 3))
         self.root = np.zeros((15, 3))
         self.painter = np.zeros(3)
-        self.arrays = CarryArrays(self.jac, self.info, self.hydro, self.a, self.m_t,
-                                  self.m_t_inv, self.i_tot, self.ship, self.ship_rot, self.root,
-                                  self.f_end, self.end, self.painter)
+        # (a plain tuple: numba types it in half a namedtuple's time, every outer step)
+        self.arrays = tuple(CarryArrays(self.jac, self.info, self.hydro, self.a, self.m_t,
+                                        self.m_t_inv, self.i_tot, self.ship, self.ship_rot,
+                                        self.root, self.f_end, self.end, self.painter))
 
     def invalidate(self) -> None:
         """Forget the Jacobian and the slow loads (after a jump in the state or the inputs)."""

@@ -126,6 +126,9 @@ class ShipRao(NamedTuple):
     """
     What :func:`ship_state_kernel` reads: response amplitudes and component weights at t.
 
+    The layout of the plain tuple ShipMotion.kernel_arrays hands the compiled code (numba
+    types a plain tuple in half a namedtuple's time).
+
     amp_re, amp_im (6, M): complex response amplitudes (surge, sway, heave [m], roll, pitch,
     yaw [rad]); omega (M,) [rad/s]: the encounter frequencies; r, r1, r2 (M,): each
     component's weight and its rates; static (3,): roll and pitch offsets [rad] (list, trim)
@@ -254,8 +257,8 @@ class ShipMotion:
         self._cache = (t, st)
         return st
 
-    def kernel_arrays(self, t: float) -> ShipRao:
-        """Return the :class:`ShipRao` of :func:`ship_state_kernel` at time t."""
+    def kernel_arrays(self, t: float) -> tuple:
+        """Return the :class:`ShipRao` fields (a plain tuple) of :func:`ship_state_kernel` at t."""
         cols = self._columns
         weights = self.waves.weights(t)
         held = self._rao_held
@@ -263,10 +266,10 @@ class ShipMotion:
             return held[1]
         w, w1, w2 = weights
         if cols.size == w.size:               # this ship responds to every component
-            rao = ShipRao(self._amp_re, self._amp_im, self._omega_e, w, w1, w2, self.static)
+            rao = (self._amp_re, self._amp_im, self._omega_e, w, w1, w2, self.static)
         else:
-            rao = ShipRao(self._amp_re, self._amp_im, self._omega_e, w[cols], w1[cols],
-                          w2[cols], self.static)
+            rao = (self._amp_re, self._amp_im, self._omega_e, w[cols], w1[cols], w2[cols],
+                   self.static)
         self._rao_held = (weights, rao)
         return rao
 
