@@ -180,21 +180,32 @@ def live_rate(rate: float, seconds: float, exe_name: str = 'physics',
             'jitter_p99_ms': float(np.percentile(jitter, 99)) if jitter.size else None}
 
 
-def headless_process(duration: float, bag: bool, repeats: int) -> dict:
-    """`rescue-sim run` of the default launch as a whole process, with or without its bag."""
+def headless_processes(duration: float, repeats: int) -> dict:
+    """
+    `rescue-sim run` of the default launch as a whole process, with its bag and without.
+
+    The two alternate (bag, none, bag, none, ...), so a drift in this machine's speed falls
+    on both alike; each figure is the median of its ``repeats`` runs.
+    """
     import shutil
     import tempfile
-    walls = []
+    walls: dict = {True: [], False: []}
     for _ in range(repeats):
-        out = Path(tempfile.mkdtemp(prefix='bench_bag_'))
-        args = [sys.executable, '-m', 'rescue_sim.cli.main', 'run', str(CONFIG / 'default.yaml'),
-                '--duration', str(duration)] + (['--bag', str(out / 'bag')] if bag else [])
-        t0 = time.perf_counter()
-        subprocess.run(args, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        walls.append(time.perf_counter() - t0)
-        shutil.rmtree(out, ignore_errors=True)
-    wall = statistics.median(walls)
-    return {'bag': bag, 'sim_s': duration, 'wall_s': wall, 'real_time_factor': duration / wall}
+        for bag in (True, False):
+            out = Path(tempfile.mkdtemp(prefix='bench_bag_'))
+            args = [sys.executable, '-m', 'rescue_sim.cli.main', 'run',
+                    str(CONFIG / 'default.yaml'), '--duration', str(duration)] + (
+                        ['--bag', str(out / 'bag')] if bag else [])
+            t0 = time.perf_counter()
+            subprocess.run(args, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            walls[bag].append(time.perf_counter() - t0)
+            shutil.rmtree(out, ignore_errors=True)
+    out = {}
+    for bag, key in ((True, 'with_bag'), (False, 'without_bag')):
+        wall = statistics.median(walls[bag])
+        out[key] = {'bag': bag, 'sim_s': duration, 'wall_s': wall,
+                    'real_time_factor': duration / wall, 'walls_s': walls[bag]}
+    return out
 
 
 def recorder_throughput(rate: float, seconds: float) -> dict:
@@ -329,8 +340,7 @@ def main() -> int:
                           for r in (50.0, 200.0, 500.0) for ex in ('split', 'multi')]
     # What users run: the headless run as a whole process, its bag against no bag.
     hd = args.headless_duration
-    results['headless'] = {'with_bag': headless_process(hd, True, args.repeats),
-                           'without_bag': headless_process(hd, False, args.repeats)}
+    results['headless'] = headless_processes(hd, args.repeats)
     results['recorder'] = recorder_throughput(200.0, args.live_seconds)
     print()
     print(f'speed-up of the multi-rate path over the numpy path: '
