@@ -99,9 +99,11 @@ class BagWriter:
         known = all(hasattr(storage, a) for a in needs)
         self._mcap = storage if plugin == StoragePlugin.MCAP and known else None
         self._steps: dict[tuple, tuple] = {}
-        # Each record's head: opcode, length (set per shape), channel id, sequence.
-        self._heads = {name: (MCAP_MESSAGE, 0, conn.id, 0) for name, conn in self.conns.items()}
         self._step_counts: Counter = Counter()
+        # rosbags' chunks close through _close_chunk: the same bytes, the indexes in bulk.
+        chunking = ('bio', 'chunks', 'compressor', 'compression')
+        if self._mcap is not None and all(hasattr(storage, a) for a in chunking):
+            storage.close_chunk = self._close_chunk
 
     def write(self, topic: str, t_ns: int, data: dict) -> None:
         """Serialize and write one message given as a nested dict."""
@@ -139,23 +141,15 @@ class BagWriter:
             for topic, (shape, values) in records.items():
                 self._write_raw(topic, t_ns, self.encoders[topic].pack(shape, values))
             return
-        values: list = []
-        shapes = []
-        for topic, (shape, vals) in records.items():
-            values += self._heads[topic]           # the record's length is set below
-            values += (t_ns, t_ns, HEADER)
-            values += vals
-            shapes.append(shape)
-        key = (tuple(records), tuple(shapes))
+        items = list(records.values())
+        key = (tuple(records), tuple([shape for shape, _ in items]))
         plan = self._steps.get(key)
         if plan is None:
-            plan = self._steps[key] = self._step_plan(key, [len(v) for _, v in records.values()])
-        st, lengths, index, starts = plan
-        for at, length in zip(starts, lengths):
-            values[at] = length
+            plan = self._steps[key] = self._step_plan(key)
+        pack, index = plan
         chunk = storage.chunk
         base = chunk.bio.tell()
-        chunk.bio.write(st.pack(*values))
+        chunk.bio.write(pack(t_ns, *[values for _, values in items]))
         for cid, offset in index:
             chunk.msgs[cid].append((t_ns, base + offset))
         chunk.message_start_time = min(t_ns, chunk.message_start_time)
@@ -166,28 +160,74 @@ class BagWriter:
         if chunk.bio.tell() > MCAP_CHUNK_BYTES:
             storage.close_chunk()
 
-    def _step_plan(self, key: tuple, counts: list[int]) -> tuple:
+    def _step_plan(self, key: tuple) -> tuple:
         """
-        Return the packing of one step's shape.
+        Return the packing of one step's shape: (pack, [(channel id, offset)]).
 
-        (struct, record lengths, [(channel id, offset)], where each length goes in the
-        values): the records' heads, times and encapsulation headers in front of each
-        message's values, as write_step lays them out; counts: how many values each
-        message has (fixed by its shape).
+        ``pack(t_ns, values_0, ..., values_n)`` returns the step's records: each message's
+        MCAP record header (opcode, length, channel, sequence 0, log and publish time), the
+        encapsulation header and its values, in one ``struct`` call (its source generated
+        here once, the constant heads written into it); the index has each record's offset.
         """
-        fmt, lengths, index, starts, at, pos = ['<'], [], [], [], 0, 0
-        for topic, shape, count in zip(*key, counts):
+        fmt, heads, index, at = ['<'], [], [], 0
+        for i, (topic, shape) in enumerate(zip(*key)):
             body, size = self.encoders[topic].body_format(shape)
             length = 2 + 4 + 8 + 8 + len(HEADER) + size     # the record's content
             fmt.append(MCAP_MESSAGE_HEADER + f'{len(HEADER)}s' + body)
-            lengths.append(length)
-            index.append((self.conns[topic].id, at))
-            starts.append(pos + 1)
+            cid = self.conns[topic].id
+            heads.append(f'{MCAP_MESSAGE}, {length}, {cid}, 0, t, t, H, *v{i}')
+            index.append((cid, at))
             at += 1 + 8 + length
-            pos += len(self._heads[topic]) + 3 + count
         st = struct.Struct(''.join(fmt))
         assert st.size == at, (st.size, at)
-        return st, lengths, index, starts
+        args = ', '.join(f'v{i}' for i in range(len(heads)))
+        source = f'def pack(t, {args}):\n    return P({", ".join(heads)})\n'
+        scope = {'P': st.pack, 'H': HEADER}
+        exec(compile(source, '<bag step packer>', 'exec'), scope)
+        return scope['pack'], index
+
+    def _close_chunk(self) -> None:
+        """
+        Close rosbags' pending MCAP chunk as its McapWriter.close_chunk does, byte for byte.
+
+        The Chunk record, a MessageIndex record per channel and the ChunkIndex kept for the
+        summary (mcap.dev/spec); each message index is one ``struct`` pack where rosbags
+        writes two integers a message (a chunk of a default launch holds about 4700
+        messages: 7 ms -> 0.5 ms). A test holds the file to rosbags' own.
+        """
+        from collections import defaultdict
+        from io import BytesIO
+
+        from rosbags.rosbag2.storage_mcap import PendingChunk
+        st = self._mcap
+        chunk, out = st.chunk, st.bio
+        data = chunk.bio.getvalue()
+        size = len(data)
+        compressed = st.compressor(data)
+        compression = st.compression.encode()
+        head = struct.pack('<QQQII', chunk.message_start_time, chunk.message_end_time, size, 0,
+                           len(compression))
+        body = b''.join((head, compression, struct.pack('<Q', len(compressed)), compressed))
+        chunk_start = out.tell()
+        out.write(struct.pack('<BQ', 0x06, len(body)))
+        out.write(body)
+        chunk_end = out.tell()
+        offsets = []
+        for cid, msgs in chunk.msgs.items():
+            offsets.append((cid, out.tell()))
+            flat = [v for pair in msgs for v in pair]
+            out.write(struct.pack(f'<BQHI{len(flat)}Q', 0x07, 6 + 8 * len(flat), cid,
+                                  8 * len(flat), *flat))
+        index = BytesIO()
+        index.write(struct.pack('<QQQQI', chunk.message_start_time, chunk.message_end_time,
+                                chunk_start, chunk_end - chunk_start, len(offsets) * 10))
+        for cid, offset in offsets:
+            index.write(struct.pack('<HQ', cid, offset))
+        index.write(struct.pack('<QI', out.tell() - chunk_end, len(compression)))
+        index.write(compression)
+        index.write(struct.pack('<QQ', len(compressed), size))
+        st.chunks.append(index)
+        st.chunk = PendingChunk(2 ** 63 - 1, 0, BytesIO(), defaultdict(list))
 
     def _flush_step_counts(self) -> None:
         """Add the messages written by write_step to rosbags' counts (metadata, summary)."""

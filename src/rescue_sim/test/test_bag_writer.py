@@ -65,3 +65,29 @@ def test_headless_bag_reads_alike_with_both_readers(tmp_path):
         assert sum(1 for t, _, _ in raw if t == topic) == n_out, topic
     meta = (tmp_path / 'bag' / 'metadata.yaml').read_text()
     assert f'message_count: {len(raw)}' in meta
+
+
+def test_chunks_close_to_rosbags_own_bytes(tmp_path):
+    """Three chunks' worth of steps and messages: the file equals rosbags' close_chunk's."""
+    from rescue_sim.topics import markers_records
+    sc = with_overrides(load_scenario(default_scenario_path()), {'winch': {'mode': 'hold'}})
+    sim = Simulation(sc)
+    outs = [sim.advance() for _ in range(20)]
+    records = [state_records(out) for out in outs]
+    marker = markers_records(outs[-1], sc)
+    files = []
+    for name, own in (('ours', True), ('rosbags', False)):
+        with BagWriter(tmp_path / name / 'bag') as w:      # (the name is in the metadata)
+            assert w._mcap is not None
+            if not own:                               # rosbags' McapWriter.close_chunk
+                del w._mcap.close_chunk
+            for i in range(1200):
+                t = 1_000_000 + 20_000_000 * i
+                w.write_step(t, records[i % len(records)])
+                if i % 5 == 0:
+                    w.write_record('/markers', t, marker)
+            assert len(w._mcap.chunks) >= 2
+        (mcap_file,) = (tmp_path / name / 'bag').glob('*.mcap')
+        files.append(mcap_file.read_bytes())
+    assert files[0] == files[1]
+    assert len(_raw(tmp_path / 'ours' / 'bag')) == 1200 * (len(records[0]) + 0.2)
