@@ -110,7 +110,7 @@ class BagWriter:
         self._write_raw(topic, t_ns, self.encoders[topic].encode(data))
 
     def write_record(self, topic: str, t_ns: int, record: tuple[tuple, list]) -> None:
-        """Write one message given as a record (shape, values), topics.markers_records."""
+        """Write one message given as a record (shape, values): topics.state_records, markers."""
         self._write_raw(topic, t_ns, self.encoders[topic].pack(*record))
 
     def _write_raw(self, topic: str, t_ns: int, raw: bytes) -> None:
@@ -138,8 +138,8 @@ class BagWriter:
         """
         storage = self._mcap
         if storage is None:
-            for topic, (shape, values) in records.items():
-                self._write_raw(topic, t_ns, self.encoders[topic].pack(shape, values))
+            for topic, record in records.items():
+                self.write_record(topic, t_ns, record)
             return
         items = list(records.values())
         key = (tuple(records), tuple([shape for shape, _ in items]))

@@ -160,7 +160,7 @@ class Water(NamedTuple):
 
 
 def kernel_inputs(hull, boat, waves, t, rho_w: float = RHO_WATER, rho_a: float = RHO_AIR,
-                  g: float = G, propeller: np.ndarray | None = None) -> Water:
+                  g: float = G, propeller: np.ndarray | None = None) -> tuple:
     """
     Return the :class:`Water` fields (a plain tuple) of :func:`hydro_kernel` at time t.
 

@@ -199,7 +199,6 @@ class Simulation:
             raise ScenarioError('initial.swing_angle', sc.initial.swing_angle,
                                 f'the boat would start {-np.min(self._gap):.3f} m inside the '
                                 "ship's side; increase initial.distance_boat_widths")
-        self.s.min_clearance = self._clearance
 
     def set_boat_state(self, position, quaternion=(1.0, 0.0, 0.0, 0.0), velocity=(0, 0, 0),
                        omega_body=(0, 0, 0), *, hooked: bool | None = None) -> None:
@@ -274,9 +273,10 @@ class Simulation:
         self._gap_due = self.s.t + 0.5 * gap / speed
 
     def _set_gaps(self, gap: np.ndarray, rate: np.ndarray) -> None:
-        """Keep the spheres' gaps and closing rates, and the clearance: the least gap."""
+        """Keep the spheres' gaps and closing rates, the clearance (least gap) and its least."""
         self._gap, self._rate = gap, rate
         self._clearance = float(gap.min()) if gap.size else math.inf   # +inf: beyond the plate
+        self.s.min_clearance = min(self.s.min_clearance, self._clearance)
 
     def advance(self, duration: float | None = None) -> Output:
         """
@@ -337,7 +337,6 @@ class Simulation:
                 if s.t >= self._gap_due and t_end - s.t > 1e-12:
                     self._set_gaps(*self.system.clearance(s.t, q, u))
                     self._schedule_gap_check(u)
-                    s.min_clearance = min(s.min_clearance, self._clearance)
             else:
                 full = True
                 self.last = ev
@@ -348,7 +347,6 @@ class Simulation:
                     self.events.extend(new)
                     if fine or self.tracker.any_active():
                         self.accel_samples.append(AccelSample(s.t, ev.udot[0:3].copy()))
-                s.min_clearance = min(s.min_clearance, self._clearance)
             s.phase = self.control.update(s.t, ev.buoyancy, ev.keel_clearance, ev.tension,
                                           float(u[2]))
         if not full:
@@ -356,7 +354,6 @@ class Simulation:
             if self._gap.size:
                 self._set_gaps(*self.system.clearance(s.t, s.q, s.u))
                 self._schedule_gap_check(s.u)
-                s.min_clearance = min(s.min_clearance, self._clearance)
         return self.output()
 
     def run(self, duration: float) -> list[Output]:

@@ -398,7 +398,9 @@ def wave_points(z, ec, es, shift, gamma, amp, omega, k, coef, depth, out):
         c0, c1, c2, c3, c4, c5 = coef[0, j], coef[1, j], coef[2, j], coef[3, j], coef[4, j], \
             coef[5, j]
         e2, inv = coef[6, j], coef[7, j]
-        if e2 == 0.0:                             # deep water (coef row 6)
+        # Deep water (coef row 6 is 0): the numbers of the general loop below with ebot = 0,
+        # without its division (1.6 x faster).
+        if e2 == 0.0:
             for i in range(n):
                 p = j * n + i
                 ez = ekz[p]
