@@ -12,13 +12,14 @@ import os
 from pathlib import Path
 import struct
 
+import numpy as np
 from rosbags.interfaces import (Qos, QosDurability, QosHistory, QosLiveliness, QosReliability,
                                 QosTime)
 from rosbags.rosbag2 import Reader, StoragePlugin, Writer
 from rosbags.typesys import get_types_from_msg, get_typestore, Stores
 
 from .cdr import Encoder, HEADER
-from .topics import TOPICS
+from .topics import non_finite, RowRef, TOPICS
 
 #: An MCAP Message record's opcode and header: opcode, record length, channel id, sequence,
 #: log time, publish time (mcap.dev/spec, "Message (op=0x05)").
@@ -26,6 +27,9 @@ MCAP_MESSAGE = 0x05
 MCAP_MESSAGE_HEADER = 'BQHIQQ'
 #: rosbags' MCAP writer closes a chunk past this many bytes (its own rule, kept).
 MCAP_CHUNK_BYTES = 2 ** 20
+
+#: Stands for a step's time in its MCAP record heads (_row_plan).
+_TIME = object()
 
 RESCUE_MSGS = ['WaveComponent', 'SeaState', 'ContactEvent', 'SlingState', 'WinchCommand',
                'SimStatus', 'WinchState', 'BoatHelm', 'InstructorEvent',
@@ -92,7 +96,7 @@ class BagWriter:
         self._counts = dict.fromkeys(self.conns, 0)
         # One CDR encoding plan per topic's layout (cdr.Encoder), built once.
         self.encoders = {name: Encoder(self.ts, conn.msgtype) for name, conn in self.conns.items()}
-        # write_step appends to rosbags' MCAP chunk itself: only where it knows the writer.
+        # write_rows appends to rosbags' MCAP chunk itself: only where it knows the writer.
         storage = getattr(self.writer, 'storage', None)
         needs = ('chunk', 'close_chunk', 'channel_stats', 'message_start_time',
                  'message_end_time')
@@ -127,64 +131,72 @@ class BagWriter:
                 out[topic] += n
         return out
 
-    def write_step(self, t_ns: int, records: dict[str, tuple[tuple, list]]) -> None:
+    def write_rows(self, t_ns: int, messages, row: list, key: tuple) -> None:
         """
-        Write the state messages of one instant, all at t_ns, packed as one block.
+        Write the messages of one row (topics.RowMessages: the state, the scene), at t_ns.
 
-        records: topic -> (shape, values), topics.state_records. On MCAP storage the
-        messages and their MCAP record headers are one ``struct`` pack per shape of the step,
-        appended to rosbags' open chunk with the bookkeeping its own ``write`` does (message
-        index, times; counts added on close). Other storage gets one ``write`` per message.
+        On MCAP storage the messages with their MCAP record heads are one template per shape
+        (template_fill: the strings, lengths and heads packed once) with the row's numbers
+        written in by one compiled call, appended to rosbags' open chunk with the
+        bookkeeping its own ``write`` does (message index, times; counts added on close).
+        Other storage gets one ``write`` per message. A non-finite number raises ValueError
+        naming its field, and nothing of the row is written.
         """
         storage = self._mcap
         if storage is None:
-            for topic, record in records.items():
+            for topic, record in messages.records(row, key).items():
                 self.write_record(topic, t_ns, record)
             return
-        items = list(records.values())
-        key = (tuple(records), tuple([shape for shape, _ in items]))
-        plan = self._steps.get(key)
+        plan_key = (messages.build, key, len(row))
+        plan = self._steps.get(plan_key)
         if plan is None:
-            plan = self._steps[key] = self._step_plan(key)
-        pack, index = plan
+            plan = self._steps[plan_key] = self._row_plan(messages, key, len(row))
+        fill, buf, ops, index, topics = plan
+        bad = fill(buf, ops, np.array(row, dtype=float), t_ns)
+        if bad >= 0:
+            raise non_finite(messages.layout.field(bad), row[bad])
         chunk = storage.chunk
-        base = chunk.bio.tell()
-        chunk.bio.write(pack(t_ns, *[values for _, values in items]))
+        bio, msgs = chunk.bio, chunk.msgs
+        base = bio.tell()
+        bio.write(buf)
         for cid, offset in index:
-            chunk.msgs[cid].append((t_ns, base + offset))
-        chunk.message_start_time = min(t_ns, chunk.message_start_time)
-        chunk.message_end_time = max(t_ns, chunk.message_end_time)
-        storage.message_start_time = min(t_ns, storage.message_start_time)
-        storage.message_end_time = max(t_ns, storage.message_end_time)
-        self._step_counts[key[0]] += 1
-        if chunk.bio.tell() > MCAP_CHUNK_BYTES:
+            msgs[cid].append((t_ns, base + offset))
+        if t_ns < chunk.message_start_time:
+            chunk.message_start_time = t_ns
+        if t_ns > chunk.message_end_time:
+            chunk.message_end_time = t_ns
+        if t_ns < storage.message_start_time:
+            storage.message_start_time = t_ns
+        if t_ns > storage.message_end_time:
+            storage.message_end_time = t_ns
+        self._step_counts[topics] += 1
+        if base + buf.size > MCAP_CHUNK_BYTES:
             storage.close_chunk()
 
-    def _step_plan(self, key: tuple) -> tuple:
+    def _row_plan(self, messages, key: tuple, width: int) -> tuple:
         """
-        Return the packing of one step's shape: (pack, [(channel id, offset)]).
+        Return one shape's (filler, template, ops, [(channel id, offset)], topics).
 
-        ``pack(t_ns, values_0, ..., values_n)`` returns the step's records: each message's
-        MCAP record header (opcode, length, channel, sequence 0, log and publish time), the
-        encapsulation header and its values, in one ``struct`` call (its source generated
-        here once, the constant heads written into it); the index has each record's offset.
+        The records of messages.template, each after its MCAP record head (opcode, length,
+        channel, sequence 0, log and publish time) and the encapsulation header, as one
+        struct format; template_fill.template turns it into the bytes with the row's
+        numbers and the times left to fill. The index has each record's offset.
         """
-        fmt, heads, index, at = ['<'], [], [], 0
-        for i, (topic, shape) in enumerate(zip(*key)):
+        from .template_fill import fill_numbers, FILL_TIME, template
+        records = messages.template(key, width)
+        fmt, values, index, at = ['<'], [], [], 0
+        for topic, (shape, fields) in records.items():
             body, size = self.encoders[topic].body_format(shape)
             length = 2 + 4 + 8 + 8 + len(HEADER) + size     # the record's content
             fmt.append(MCAP_MESSAGE_HEADER + f'{len(HEADER)}s' + body)
             cid = self.conns[topic].id
-            heads.append(f'{MCAP_MESSAGE}, {length}, {cid}, 0, t, t, H, *v{i}')
+            values += (MCAP_MESSAGE, length, cid, 0, _TIME, _TIME, HEADER, *fields)
             index.append((cid, at))
             at += 1 + 8 + length
-        st = struct.Struct(''.join(fmt))
-        assert st.size == at, (st.size, at)
-        args = ', '.join(f'v{i}' for i in range(len(heads)))
-        source = f'def pack(t, {args}):\n    return P({", ".join(heads)})\n'
-        scope = {'P': st.pack, 'H': HEADER}
-        exec(compile(source, '<bag step packer>', 'exec'), scope)
-        return scope['pack'], index
+        buf, ops = template(''.join(fmt), values, lambda v: (
+            int(v) if isinstance(v, RowRef) else FILL_TIME if v is _TIME else None))
+        assert buf.size == at, (buf.size, at)
+        return fill_numbers, buf, ops, index, tuple(records)
 
     def _close_chunk(self) -> None:
         """
@@ -230,7 +242,7 @@ class BagWriter:
         st.chunk = PendingChunk(2 ** 63 - 1, 0, BytesIO(), defaultdict(list))
 
     def _flush_step_counts(self) -> None:
-        """Add the messages written by write_step to rosbags' counts (metadata, summary)."""
+        """Add the messages written by write_rows to rosbags' counts (metadata, summary)."""
         for topics, n in self._step_counts.items():
             for topic in topics:
                 cid = self.conns[topic].id

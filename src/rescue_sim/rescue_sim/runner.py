@@ -12,8 +12,8 @@ import yaml
 from .assessment import Assessor, Sample
 from .model import scenario_to_dict, Simulation, SimulationFault
 from .topics import (accel_message, assessment_message, contact_message,
-                     instructor_event_message, MARKER_RATE, markers_records, sea_state_message,
-                     state_records, tf_static_message)
+                     instructor_event_message, MARKER_RATE, SCENE, scene_row, sea_state_message,
+                     STATE, state_row, tf_static_message)
 
 
 @dataclass
@@ -89,7 +89,7 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
                                                             scenario.seed))
             writer.write('/tf_static', 0, tf_static_message(scenario))
             _write_state(writer, out)
-            writer.write_record('/markers', 0, markers_records(out, scenario))
+            writer.write_rows(0, SCENE, *scene_row(out, scenario))
         next_marker = 1.0 / MARKER_RATE
         summary.phase_times[out.phase] = 0.0
         assessor.add(Sample.from_output(out))
@@ -133,8 +133,8 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
                 _write_state(writer, out)
                 if out.time >= next_marker - 1e-9:
                     next_marker += 1.0 / MARKER_RATE
-                    writer.write_record('/markers', int(round(out.time * 1e9)),
-                                        markers_records(out, scenario))
+                    writer.write_rows(int(round(out.time * 1e9)), SCENE,
+                                      *scene_row(out, scenario))
                 if out.time >= next_assessment - 1e-9:
                     next_assessment += 1.0
                     writer.write('/assessment', int(round(out.time * 1e9)),
@@ -159,7 +159,7 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
 
 
 def _write_state(writer, out) -> None:
-    writer.write_step(int(round(out.time * 1e9)), state_records(out))
+    writer.write_rows(int(round(out.time * 1e9)), STATE, *state_row(out))
 
 
 __all__ = ['run_headless', 'RunSummary']

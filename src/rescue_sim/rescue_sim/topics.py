@@ -16,7 +16,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 import math
-import operator
 
 import numpy as np
 
@@ -109,37 +108,6 @@ def _quat(q) -> dict:
     return {'x': _finite(q[1]), 'y': _finite(q[2]), 'z': _finite(q[3]), 'w': _finite(q[0])}
 
 
-#: Output fields no state message carries as they are (inf = no plate in reach, sent as -1).
-_UNCHECKED = ('clearance', 'min_clearance')
-_OUTPUT_FIELDS: tuple | None = None
-
-
-def check_output(out) -> None:
-    """
-    Raise ValueError naming the field when a number of a core Output is NaN or infinite.
-
-    The last net before any message is built: one sum over every float and array of the
-    output (NaN and inf survive a sum), the field searched for only when it fails.
-    """
-    global _OUTPUT_FIELDS
-    if _OUTPUT_FIELDS is None:
-        import dataclasses
-        fields = [f for f in dataclasses.fields(out) if f.name not in _UNCHECKED]
-        scalars = [f.name for f in fields if f.type in ('float', float)]
-        arrays = [f.name for f in fields if f.type in ('np.ndarray', np.ndarray)]
-        _OUTPUT_FIELDS = (scalars, arrays, operator.attrgetter(*scalars),
-                          operator.attrgetter(*arrays))
-    scalars, arrays, get_s, get_a = _OUTPUT_FIELDS
-    total = sum(get_s(out)) + float(np.add.reduce(np.concatenate(get_a(out), axis=None)))
-    if math.isfinite(total):
-        return
-    for name in scalars + arrays:
-        if not np.all(np.isfinite(getattr(out, name))):
-            raise ValueError(f'non-finite value in an outgoing message: {name} = '
-                             f'{getattr(out, name)!r}')
-    raise ValueError('non-finite value in an outgoing message (a sum overflowed)')
-
-
 _WORLD = string_bytes(WORLD)
 _TF_CHILDREN = (string_bytes('ship'), string_bytes('boom_tip'), string_bytes('boat'))
 #: Shapes (the length of every string and sequence, cdr.Encoder) that never change.
@@ -152,39 +120,159 @@ def _no_inf(x: float) -> float:
     return float(x) if math.isfinite(x) else -1.0
 
 
+class RowLayout:
+    """
+    The named fields of a flat row of numbers: (name, count) in order, count None = the rest.
+
+    ``at.<name>`` is where a field starts. A message builder that only selects numbers from
+    such a row (and adds constants) can be traced with RowRefs (:func:`row_template`).
+    """
+
+    def __init__(self, fields: tuple):
+        self.fields = fields
+        self.at = type('At', (), {})
+        start = 0
+        for name, count in fields:
+            setattr(self.at, name, start)
+            start += count or 0
+
+    def field(self, index: int) -> str:
+        """Return the name of the field a row position belongs to."""
+        for name, count in self.fields:
+            if count is None or index < getattr(self.at, name) + count:
+                return name
+        raise IndexError(index)
+
+    def check(self, row: list) -> None:
+        """Raise ValueError naming the field when a number of the row is NaN or infinite."""
+        if math.isfinite(sum(row)):              # NaN and inf survive a sum
+            return
+        for i, x in enumerate(row):
+            if not math.isfinite(x):
+                raise non_finite(self.field(i), x)
+        raise ValueError('non-finite value in an outgoing message (a sum overflowed)')
+
+
+def non_finite(field: str, value) -> ValueError:
+    """Return the error of a non-finite value bound for a message, naming its field."""
+    return ValueError(f'non-finite value in an outgoing message: {field} = {value!r}')
+
+
+class RowRef(int):
+    """A row position standing for its number (:func:`row_template`)."""
+
+
+@dataclass(frozen=True)
+class RowMessages:
+    """Messages built from a row: its layout and ``build(row, key) -> {topic: record}``."""
+
+    layout: RowLayout
+    build: object
+
+    def records(self, row: list, key: tuple) -> dict[str, tuple[tuple, list]]:
+        """Return the messages of a row as topic -> (shape, values), its numbers checked."""
+        self.layout.check(row)
+        return self.build(row, key)
+
+    def template(self, key: tuple, width: int) -> dict[str, tuple[tuple, list]]:
+        """
+        Return the records of a row of ``width`` numbers with each number a RowRef.
+
+        Every value is then a constant of the shape (a string, a length, a fixed 0 or 1) or
+        the RowRef of the row position it comes from: what a packer needs to write the
+        messages straight from a row (bag.BagWriter.write_rows).
+        """
+        return self.build([RowRef(i) for i in range(width)], key)
+
+
+#: The state row: every number the state messages carry (:func:`state_row`); the boom's
+#: N + 1 nodes (x, y, z each) last.
+STATE_ROW = RowLayout((
+    ('sec', 1), ('nanosec', 1), ('time', 1), ('ship_position', 3), ('ship_quaternion', 4),
+    ('boat_position', 3), ('boat_quaternion', 4), ('boat_velocity', 3), ('boat_omega', 3),
+    ('boat_accel', 3), ('boat_alpha', 3), ('payout', 1), ('sling_length', 1), ('tension', 1),
+    ('payout_speed', 1), ('slack', 1), ('hooked', 1), ('interlock_waterborne', 1),
+    ('override_armed', 1), ('safety_pin', 1), ('peak_tension', 1), ('peak_over_weight', 1),
+    ('slack_taut_events', 1), ('absorber_stroke', 1), ('drum_speed', 1), ('brake_lever', 1),
+    ('brake_torque', 1), ('governor_torque', 1), ('motor_torque', 1),
+    ('governor_active', 1), ('motor_on', 1), ('winch_slipping', 1), ('tension_setpoint', 1),
+    ('painter_length', 1), ('painter_unstretched', 1), ('painter_tension', 1),
+    ('painter_slack', 1), ('painter_attached', 1), ('real_time_factor', 1), ('steps', 1),
+    ('contacts', 1), ('max_contact_force', 1), ('keel_clearance', 1), ('buoyancy', 1),
+    ('min_clearance', 1), ('clearance', 1), ('boom_nodes', None)))
+
+
+def state_row(out, real_time_factor: float = 0.0) -> tuple[list, tuple]:
+    """
+    Return (the numbers of one core Output in STATE_ROW order, its strings).
+
+    The strings (phase, hook state, winch mode, active faults, message) fix the shape of
+    the step's messages; the numbers are all that changes from step to step. Integers and
+    flags stay int and bool; +inf clearances (no plate in reach) become -1.
+    """
+    sec, nsec = _sec_nanosec(out.time)
+    row = [sec, nsec, out.time, *out.ship_position.tolist(), *out.ship_quaternion.tolist(),
+           *out.boat_position.tolist(), *out.boat_quaternion.tolist(),
+           *out.boat_velocity.tolist(), *out.boat_omega.tolist(), *out.boat_accel.tolist(),
+           *out.boat_alpha.tolist(),
+           out.payout, out.sling_length, out.tension, out.payout_speed, bool(out.slack),
+           bool(out.hooked), bool(out.interlock_waterborne), bool(out.override_armed),
+           bool(out.safety_pin), out.peak_tension, out.peak_over_weight,
+           int(out.slack_taut_events), out.absorber_stroke, out.drum_speed, out.brake_lever,
+           out.brake_torque, out.governor_torque, out.motor_torque, bool(out.governor_active),
+           bool(out.motor_on), bool(out.winch_slipping), out.tension_setpoint,
+           out.painter_length, out.painter_unstretched, out.painter_tension,
+           bool(out.painter_slack), bool(out.painter_attached), float(real_time_factor),
+           int(out.steps), int(out.contacts), out.max_contact_force, out.keel_clearance,
+           out.buoyancy, _no_inf(out.min_clearance), _no_inf(out.clearance),
+           *out.boom_nodes.ravel().tolist()]
+    strings = (out.phase, out.hook_state, out.winch_mode, tuple(out.active_faults),
+               out.message)
+    return row, strings
+
+
 def state_records(out, real_time_factor: float = 0.0) -> dict[str, tuple[tuple, list]]:
     """
     Return the state messages of one core Output: topic -> (shape, values in CDR order).
+
+    :func:`row_records` of its :func:`state_row`; ``real_time_factor`` goes into
+    /sim/status (live nodes measure it). A non-finite number raises ValueError naming the
+    field, and nothing is built.
+    """
+    return STATE.records(*state_row(out, real_time_factor))
+
+
+def row_records(r: list, strings: tuple) -> dict[str, tuple[tuple, list]]:
+    """
+    Return the state messages of a state row: topic -> (shape, values in CDR order).
 
     The one translation from the core to the state topics (every topic but /contact,
     /sea_state and the scene's): the values of each message's fields in the order of its
     .msg layout, strings as their CDR bytes after their length, sequences as their count
     then their elements; ``shape`` lists the length of every string and sequence
-    (cdr.Encoder.pack turns both into the message's bytes, bag.BagWriter.write_step into
-    MCAP records). No object per field is built: a step's eleven messages are eleven flat
-    lists. ``real_time_factor`` goes into /sim/status (live nodes measure it). Every number
-    is checked once first (:func:`check_output`): a non-finite one raises ValueError naming
-    the field, and nothing is built. A test decodes every record with rosbags and holds its
-    fields to the Output's by name.
+    (cdr.Encoder.pack turns both into the message's bytes). It only selects numbers from
+    ``r`` and adds constants (so RowMessages.template can trace it). A test decodes every
+    record with rosbags and holds its fields to the Output's by name.
     """
-    check_output(out)
-    sec, nsec = _sec_nanosec(out.time)
+    phase_s, hook_s, mode_s, faults_s, message_s = strings
+    R = STATE_ROW.at
+    sec, nsec = r[R.sec], r[R.nanosec]
     head = (sec, nsec, len(_WORLD), _WORLD)                # std_msgs/Header
-    sp = out.ship_position.tolist()
-    sw, sx, sy, sz = out.ship_quaternion.tolist()          # core quaternions are [w, x, y, z]
-    bp = out.boat_position.tolist()
-    bw, bx, by, bz = out.boat_quaternion.tolist()
-    nodes = out.boom_nodes.tolist()
+    sp = r[R.ship_position:R.ship_position + 3]
+    sw, sx, sy, sz = r[R.ship_quaternion:R.ship_quaternion + 4]   # core order [w, x, y, z]
+    bp = r[R.boat_position:R.boat_position + 3]
+    bw, bx, by, bz = r[R.boat_quaternion:R.boat_quaternion + 4]
+    nodes = [r[i:i + 3] for i in range(R.boom_nodes, len(r), 3)]
     poses: list = []
     for x, y, z in nodes:
         poses += (x, y, z, 0.0, 0.0, 0.0, 1.0)
-    hook = string_bytes(out.hook_state)
-    mode = string_bytes(out.winch_mode)
-    faults = [string_bytes(f) for f in out.active_faults]
+    hook = string_bytes(hook_s)
+    mode = string_bytes(mode_s)
+    faults = [string_bytes(f) for f in faults_s]
     fault_values: list = []
     for f in faults:
         fault_values += (len(f), f)
-    phase, message = string_bytes(out.phase), string_bytes(out.message)
+    phase, message = string_bytes(phase_s), string_bytes(message_s)
     tf: list = [3]
     for child, pos, rot in zip(_TF_CHILDREN, (sp, nodes[-1], bp),
                                ((sx, sy, sz, sw), (0.0, 0.0, 0.0, 1.0), (bx, by, bz, bw))):
@@ -192,31 +280,35 @@ def state_records(out, real_time_factor: float = 0.0) -> dict[str, tuple[tuple, 
     return {
         '/ship/pose': (_HEADED, [*head, *sp, sx, sy, sz, sw]),
         '/boat/pose': (_HEADED, [*head, *bp, bx, by, bz, bw]),
-        '/boat/twist': (_HEADED, [*head, *out.boat_velocity.tolist(),
-                                  *out.boat_omega.tolist()]),
-        '/boat/accel': (_HEADED, [*head, *out.boat_accel.tolist(), *out.boat_alpha.tolist()]),
+        '/boat/twist': (_HEADED, [*head, *r[R.boat_velocity:R.boat_velocity + 3],
+                                  *r[R.boat_omega:R.boat_omega + 3]]),
+        '/boat/accel': (_HEADED, [*head, *r[R.boat_accel:R.boat_accel + 3],
+                                  *r[R.boat_alpha:R.boat_alpha + 3]]),
         '/boom/nodes': ((len(_WORLD), len(nodes)), [*head, len(nodes), *poses]),
         '/sling/state': ((len(_WORLD), len(hook)), [
-            *head, out.payout, out.sling_length, out.tension, out.payout_speed,
-            bool(out.slack), bool(out.hooked), len(hook), hook,
-            bool(out.interlock_waterborne), bool(out.override_armed), bool(out.safety_pin),
-            out.peak_tension, out.peak_over_weight, int(out.slack_taut_events),
-            out.absorber_stroke]),
+            *head, r[R.payout], r[R.sling_length], r[R.tension], r[R.payout_speed],
+            r[R.slack], r[R.hooked], len(hook), hook, r[R.interlock_waterborne],
+            r[R.override_armed], r[R.safety_pin], r[R.peak_tension], r[R.peak_over_weight],
+            r[R.slack_taut_events], r[R.absorber_stroke]]),
         '/winch/state': ((len(_WORLD), len(mode), len(faults), *(len(f) for f in faults)), [
-            *head, len(mode), mode, out.payout, out.payout_speed, out.drum_speed,
-            out.brake_lever, out.brake_torque, out.governor_torque, out.motor_torque,
-            bool(out.governor_active), bool(out.motor_on), bool(out.winch_slipping),
-            len(faults), *fault_values, out.tension_setpoint, out.peak_over_weight]),
+            *head, len(mode), mode, r[R.payout], r[R.payout_speed], r[R.drum_speed],
+            r[R.brake_lever], r[R.brake_torque], r[R.governor_torque], r[R.motor_torque],
+            r[R.governor_active], r[R.motor_on], r[R.winch_slipping],
+            len(faults), *fault_values, r[R.tension_setpoint], r[R.peak_over_weight]]),
         '/painter/state': (_HEADED, [
-            *head, out.painter_length, out.painter_unstretched, out.painter_tension,
-            bool(out.painter_slack), bool(out.painter_attached)]),
+            *head, r[R.painter_length], r[R.painter_unstretched], r[R.painter_tension],
+            r[R.painter_slack], r[R.painter_attached]]),
         '/sim/status': ((len(_WORLD), len(phase), len(message)), [
-            *head, out.time, float(real_time_factor), len(phase), phase, int(out.steps),
-            int(out.contacts), out.max_contact_force, out.keel_clearance, out.buoyancy,
-            _no_inf(out.min_clearance), _no_inf(out.clearance), len(message), message]),
+            *head, r[R.time], r[R.real_time_factor], len(phase), phase, r[R.steps],
+            r[R.contacts], r[R.max_contact_force], r[R.keel_clearance], r[R.buoyancy],
+            r[R.min_clearance], r[R.clearance], len(message), message]),
         '/clock': ((), [sec, nsec]),
         '/tf': (_TF_SHAPE, tf),
     }
+
+
+#: The state topics of every output, from the state row.
+STATE = RowMessages(STATE_ROW, row_records)
 
 
 def _transform(t: float, parent: str, child: str, pos, quat) -> dict:
@@ -244,37 +336,57 @@ _MARKER_TAIL_SHAPE = (0, 1, 1, 1, 0, 0, 1, 1, 1, 0)
 _SCENE_NS = tuple(string_bytes(n) for n in ('ship', 'boom', 'sling', 'boat'))
 
 
-def markers_records(out, sc) -> tuple[tuple, list]:
-    """
-    Return visualization_msgs/MarkerArray of the scene (world) as (shape, values in CDR order).
+#: The scene row (:func:`scene_row`): the numbers /markers carries.
+SCENE_ROW = RowLayout((('sec', 1), ('nanosec', 1), ('hull', 3), ('ship_quaternion', 4),
+                       ('boat_position', 3), ('boat_quaternion', 4), ('hook', 3),
+                       ('boom_nodes', None)))
 
-    Four markers for RViz and Foxglove: the ship's hull (a box), the boom (a line through
-    its nodes), the sling (tip to hook while hooked) and the boat (a box); the flat form of
-    :func:`state_records` (cdr.Encoder.pack makes the bytes). A test decodes it with rosbags,
-    holds its bytes to rosbags' serializer and its fields to the Output's.
+
+def scene_row(out, sc) -> tuple[list, tuple]:
+    """
+    Return (the scene's numbers in SCENE_ROW order, its key) of one core Output.
+
+    The hull box's centre and the hook (zero when unhooked) are world points; the key holds
+    what fixes the shape and the constants: hooked (a sling drawn) and the hull's and the
+    boat's box sizes.
     """
     from .model.rotations import quat_to_matrix
-    check_output(out)
-    sec, nsec = _sec_nanosec(out.time)
     ship, boat = sc.ship, sc.boat
     centre = np.array([0.0, 0.0, (ship.depth - 2 * ship.draft) / 2])
-    hull = (out.ship_position + quat_to_matrix(out.ship_quaternion) @ centre).tolist()
-    sw, sx, sy, sz = out.ship_quaternion.tolist()          # core quaternions are [w, x, y, z]
-    bw, bx, by, bz = out.boat_quaternion.tolist()
-    nodes = out.boom_nodes.tolist()
-    sling: list = []
-    if out.hooked:
-        hook = out.boat_position + quat_to_matrix(out.boat_quaternion) @ np.array(
-            [0.0, 0.0, boat.hook_offset])
-        sling = [nodes[-1], hook.tolist()]
+    hull = out.ship_position + quat_to_matrix(out.ship_quaternion) @ centre
+    hook = (out.boat_position + quat_to_matrix(out.boat_quaternion) @ np.array(
+        [0.0, 0.0, boat.hook_offset])) if out.hooked else np.zeros(3)
+    row = [*_sec_nanosec(out.time), *hull.tolist(), *out.ship_quaternion.tolist(),
+           *out.boat_position.tolist(), *out.boat_quaternion.tolist(), *hook.tolist(),
+           *out.boom_nodes.ravel().tolist()]
+    key = (bool(out.hooked), (ship.length_waterline, ship.beam, ship.depth),
+           (boat.length, boat.beam, boat.height))
+    return row, key
+
+
+def scene_records(r: list, key: tuple) -> dict[str, tuple[tuple, list]]:
+    """
+    Return /markers (visualization_msgs/MarkerArray, world) of a scene row as its record.
+
+    Four markers for RViz and Foxglove: the ship's hull (a box), the boom (a line through
+    its nodes), the sling (tip to hook while hooked) and the boat (a box); like
+    :func:`row_records` it only selects numbers from ``r``. A test decodes it with rosbags,
+    holds its bytes to rosbags' serializer and its fields to the Output's.
+    """
+    hooked, hull_box, boat_box = key
+    R = SCENE_ROW.at
+    sec, nsec = r[R.sec], r[R.nanosec]
+    sw, sx, sy, sz = r[R.ship_quaternion:R.ship_quaternion + 4]   # core order [w, x, y, z]
+    bw, bx, by, bz = r[R.boat_quaternion:R.boat_quaternion + 4]
+    nodes = [r[i:i + 3] for i in range(R.boom_nodes, len(r), 3)]
+    sling = [nodes[-1], r[R.hook:R.hook + 3]] if hooked else []
     origin, upright = (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0)
     scene = (
-        (_CUBE, (0.6, 0.6, 0.65, 0.6), hull, (sx, sy, sz, sw),
-         (ship.length_waterline, ship.beam, ship.depth), ()),
+        (_CUBE, (0.6, 0.6, 0.65, 0.6), r[R.hull:R.hull + 3], (sx, sy, sz, sw), hull_box, ()),
         (_STRIP, (0.9, 0.5, 0.1, 1.0), origin, upright, (0.15, 0.0, 0.0), nodes),
         (_LINES, (0.1, 0.1, 0.1, 1.0), origin, upright, (0.03, 0.0, 0.0), sling),
-        (_CUBE, (1.0, 0.4, 0.0, 0.9), out.boat_position.tolist(), (bx, by, bz, bw),
-         (boat.length, boat.beam, boat.height), ()))
+        (_CUBE, (1.0, 0.4, 0.0, 0.9), r[R.boat_position:R.boat_position + 3],
+         (bx, by, bz, bw), boat_box, ()))
     shape: list = [len(scene)]
     values: list = [len(scene)]
     for mid, (kind, rgba, pos, quat, scale, points) in enumerate(scene):
@@ -285,7 +397,16 @@ def markers_records(out, sc) -> tuple[tuple, list]:
         for point in points:
             values += point
         values += _MARKER_TAIL
-    return tuple(shape), values
+    return {'/markers': (tuple(shape), values)}
+
+
+#: /markers, from the scene row.
+SCENE = RowMessages(SCENE_ROW, scene_records)
+
+
+def markers_records(out, sc) -> tuple[tuple, list]:
+    """Return /markers of one core Output as (shape, values in CDR order); see scene_records."""
+    return SCENE.records(*scene_row(out, sc))['/markers']
 
 
 def accel_message(t: float, accel, alpha) -> dict:

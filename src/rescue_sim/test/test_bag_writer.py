@@ -1,4 +1,5 @@
 """The bag writer's packed steps: the bytes one write a message gives, read by two readers."""
+import math
 from pathlib import Path
 
 import pytest
@@ -10,7 +11,8 @@ from rescue_sim.bag import BagWriter, read_messages  # noqa: E402
 from rescue_sim.model import load_scenario, Simulation, with_overrides  # noqa: E402
 from rescue_sim.resources import default_scenario_path  # noqa: E402
 from rescue_sim.runner import run_headless  # noqa: E402
-from rescue_sim.topics import state_records  # noqa: E402
+from rescue_sim.topics import (markers_records, SCENE, scene_row, STATE,  # noqa: E402
+                               state_records, state_row)
 
 
 def _raw(path: Path) -> list[tuple[str, int, bytes]]:
@@ -28,15 +30,18 @@ def test_packed_steps_equal_one_write_per_message(tmp_path):
     outs = [sim.advance() for _ in range(40)]
     outs[20].phase, outs[20].message = 'fault', 'odd length'      # a new shape mid-run
     outs[30].active_faults = ['brake_slip', 'wire_snag']
-    topics = list(state_records(outs[0]))
+    outs[35].hooked = False                                      # the scene without a sling
+    topics = list(state_records(outs[0])) + ['/markers']
     with BagWriter(tmp_path / 'packed', topics=topics) as w:
         assert w._mcap is not None                   # the fast path is taken on MCAP
         for out in outs:
-            w.write_step(int(round(out.time * 1e9)), state_records(out))
+            w.write_rows(int(round(out.time * 1e9)), STATE, *state_row(out))
+            w.write_rows(int(round(out.time * 1e9)), SCENE, *scene_row(out, sc))
         assert w.counts == dict.fromkeys(topics, len(outs))
     with BagWriter(tmp_path / 'single', topics=topics) as w:
         for out in outs:
-            for topic, (shape, values) in state_records(out).items():
+            records = {**state_records(out), '/markers': markers_records(out, sc)}
+            for topic, (shape, values) in records.items():
                 w.writer.write(w.conns[topic], int(round(out.time * 1e9)),
                                w.encoders[topic].pack(shape, values))
     packed, single = _raw(tmp_path / 'packed'), _raw(tmp_path / 'single')
@@ -50,6 +55,8 @@ def test_packed_steps_equal_one_write_per_message(tmp_path):
     assert status[20].phase == 'fault' and status[20].message == 'odd length'
     winch = [m for topic, _, m in got if topic == '/winch/state']
     assert list(winch[30].active_faults) == ['brake_slip', 'wire_snag']
+    markers = [m for topic, _, m in got if topic == '/markers']
+    assert [len(m.markers[2].points) for m in markers[34:37]] == [2, 0, 2]
     poses = [m for topic, _, m in got if topic == '/boat/pose']
     assert poses[-1].pose.position.z == pytest.approx(outs[-1].boat_position[2], abs=0.0)
 
@@ -69,12 +76,11 @@ def test_headless_bag_reads_alike_with_both_readers(tmp_path):
 
 def test_chunks_close_to_rosbags_own_bytes(tmp_path):
     """Three chunks' worth of steps and messages: the file equals rosbags' close_chunk's."""
-    from rescue_sim.topics import markers_records
     sc = with_overrides(load_scenario(default_scenario_path()), {'winch': {'mode': 'hold'}})
     sim = Simulation(sc)
     outs = [sim.advance() for _ in range(20)]
-    records = [state_records(out) for out in outs]
-    marker = markers_records(outs[-1], sc)
+    rows = [state_row(out) for out in outs]
+    scene = scene_row(outs[-1], sc)
     files = []
     for name, own in (('ours', True), ('rosbags', False)):
         with BagWriter(tmp_path / name / 'bag') as w:      # (the name is in the metadata)
@@ -83,11 +89,31 @@ def test_chunks_close_to_rosbags_own_bytes(tmp_path):
                 del w._mcap.close_chunk
             for i in range(1200):
                 t = 1_000_000 + 20_000_000 * i
-                w.write_step(t, records[i % len(records)])
+                w.write_rows(t, STATE, *rows[i % len(rows)])
                 if i % 5 == 0:
-                    w.write_record('/markers', t, marker)
+                    w.write_rows(t, SCENE, *scene)
             assert len(w._mcap.chunks) >= 2
         (mcap_file,) = (tmp_path / name / 'bag').glob('*.mcap')
         files.append(mcap_file.read_bytes())
     assert files[0] == files[1]
-    assert len(_raw(tmp_path / 'ours' / 'bag')) == 1200 * (len(records[0]) + 0.2)
+    assert len(_raw(tmp_path / 'ours' / 'bag')) == 1200 * (len(state_records(outs[0])) + 0.2)
+
+
+def test_a_non_finite_number_names_its_field_and_writes_nothing(tmp_path):
+    sc = with_overrides(load_scenario(default_scenario_path()), {'winch': {'mode': 'hold'}})
+    out = Simulation(sc).advance()
+    with BagWriter(tmp_path / 'bag') as w:
+        w.write_rows(1, STATE, *state_row(out))
+        for field, index, value in (('tension', (), math.nan), ('boom_nodes', (-1, 2), math.inf),
+                                    ('boat_quaternion', (0,), -math.inf)):
+            kept = getattr(out, field)
+            setattr(out, field, value if index == () else kept.copy())
+            if index != ():
+                getattr(out, field)[index] = value
+            with pytest.raises(ValueError, match=f'outgoing message: {field} = '):
+                w.write_rows(2, STATE, *state_row(out))
+            setattr(out, field, kept)
+        w.write_rows(3, STATE, *state_row(out))
+        assert {w.counts[topic] for topic in state_records(out)} == {2}
+    times = sorted({t for _, t, _ in _raw(tmp_path / 'bag')})
+    assert times == [1, 3]
