@@ -10,7 +10,6 @@ import numpy as np
 import yaml
 
 from .assessment import Assessor, Sample
-from .heap import freeze_start_up
 from .model import scenario_to_dict, Simulation, SimulationFault
 from .topics import (accel_message, assessment_message, contact_message,
                      instructor_event_message, MARKER_RATE, SCENE, scene_row, sea_state_message,
@@ -80,7 +79,6 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
                 'seed': str(scenario.seed), 'generator': 'rescue_sim headless runner'}
         writer = BagWriter(bag, storage=storage, metadata=meta)
     summary = RunSummary(name, 0.0, 0.0, 0, sim.phase)
-    freeze_start_up()
     t_wall = time.perf_counter()
     try:
         out = sim.output()

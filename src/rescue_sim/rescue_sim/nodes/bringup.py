@@ -119,7 +119,6 @@ def run_in_process(names: list[str], ros_args: list[str], executor: str = 'split
     import rclpy
     from rclpy.executors import MultiThreadedExecutor, SingleThreadedExecutor
 
-    from ..heap import freeze_start_up
     from .common import spin_until_shutdown
 
     from .physics_node import PhysicsNode
@@ -133,7 +132,6 @@ def run_in_process(names: list[str], ros_args: list[str], executor: str = 'split
         classes = {'physics': PhysicsNode, 'wave': WaveNode, 'winch': WinchNode,
                    'recorder': RecorderNode}
         nodes = {n: classes[n]() for n in names}
-        freeze_start_up()
         rest = SingleThreadedExecutor() if executor == 'split' else MultiThreadedExecutor()
         if executor == 'split' and 'physics' in nodes:
             own = SingleThreadedExecutor()

@@ -11,8 +11,6 @@ from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, qos_profile_sensor_data, QoSProfile,
                        ReliabilityPolicy)
 
-from ..heap import freeze_start_up
-
 #: QoS of each topic kind (rescue_sim.topics.Topic.qos).
 QOS = {
     'sensor': qos_profile_sensor_data,
@@ -102,7 +100,6 @@ def run_node(node_factory, args=None) -> int:
     node = None
     try:
         node = node_factory()
-        freeze_start_up()
         executor = SingleThreadedExecutor()
         executor.add_node(node)
         spin_until_shutdown(executor)
