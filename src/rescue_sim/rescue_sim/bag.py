@@ -209,6 +209,7 @@ class BagWriter:
         """
         from collections import defaultdict
         from io import BytesIO
+        from itertools import chain
 
         from rosbags.rosbag2.storage_mcap import PendingChunk
         st = self._mcap
@@ -219,17 +220,19 @@ class BagWriter:
         compression = st.compression.encode()
         head = struct.pack('<QQQII', chunk.message_start_time, chunk.message_end_time, size, 0,
                            len(compression))
-        body = b''.join((head, compression, struct.pack('<Q', len(compressed)), compressed))
+        # (the chunk's pieces written one by one: no joined copy of its megabyte)
+        lead = head + compression + struct.pack('<Q', len(compressed))
         chunk_start = out.tell()
-        out.write(struct.pack('<BQ', 0x06, len(body)))
-        out.write(body)
+        out.write(struct.pack('<BQ', 0x06, len(lead) + len(compressed)))
+        out.write(lead)
+        out.write(compressed)
         chunk_end = out.tell()
         offsets = []
         for cid, msgs in chunk.msgs.items():
             offsets.append((cid, out.tell()))
-            flat = [v for pair in msgs for v in pair]
-            out.write(struct.pack(f'<BQHI{len(flat)}Q', 0x07, 6 + 8 * len(flat), cid,
-                                  8 * len(flat), *flat))
+            n = 2 * len(msgs)
+            out.write(struct.pack(f'<BQHI{n}Q', 0x07, 6 + 8 * n, cid, 8 * n,
+                                  *chain.from_iterable(msgs)))
         index = BytesIO()
         index.write(struct.pack('<QQQQI', chunk.message_start_time, chunk.message_end_time,
                                 chunk_start, chunk_end - chunk_start, len(offsets) * 10))
