@@ -114,7 +114,7 @@ class BagWriter:
         self._write_raw(topic, t_ns, self.encoders[topic].encode(data))
 
     def write_record(self, topic: str, t_ns: int, record: tuple[tuple, list]) -> None:
-        """Write one message given as a record (shape, values): topics.state_records, markers."""
+        """Write one message given as a record (shape, values) of topics.RowMessages."""
         self._write_raw(topic, t_ns, self.encoders[topic].pack(*record))
 
     def _write_raw(self, topic: str, t_ns: int, raw: bytes) -> None:

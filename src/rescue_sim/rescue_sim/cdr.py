@@ -16,7 +16,7 @@ is read once from the rosbags typestore and compiled into two pieces:
 The bytes are those rosbags' own ``serialize_cdr`` gives (a test holds every topic to it).
 Alignment is relative to the data after the 4-byte encapsulation header, as CDR defines it;
 a body format never depends on where in a file the message lands, so the bag writer
-(bag.BagWriter.write_step) joins several messages and their MCAP record headers into one
+(bag.BagWriter.write_rows) joins several messages and their MCAP record headers into one
 struct as well.
 """
 from __future__ import annotations
@@ -261,7 +261,7 @@ class Encoder:
         return self.pack(*self.values(data))
 
     def pack(self, shape: tuple, values: list) -> bytes:
-        """Return the CDR bytes of a message given flat (shape, values) (topics.state_records)."""
+        """Return the CDR bytes of a message given flat (shape, values) (topics.row_records)."""
         st = self._structs.get(shape)
         if st is None:
             st = self._structs[shape] = struct.Struct('<4s' + self.body_format(shape)[0])

@@ -2,11 +2,13 @@
 The topics rescue_sim publishes and records, and the one translation from the core to them.
 
 The same builders feed the live physics node and the headless runner, so a bag and a live
-run of the same scenario carry the same numbers. The state messages of every step are flat
-field lists in CDR order (:func:`state_records`); the occasional ones (contacts, events, the
-sea, the assessment, markers) are plain nested dicts (field name -> value). Both become CDR
-bytes through cdr.Encoder; :func:`to_rclpy` and :func:`to_rosbags` fill either library's
-classes from a dict.
+run of the same scenario carry the same numbers. The state messages of every step and the
+scene's markers are built from a flat row of numbers (:func:`state_row`, :func:`scene_row`;
+a RowLayout names its fields) as field lists in CDR order (:func:`row_records`,
+:func:`scene_records`, which only select from the row: a bag packs them straight from the
+row, template_fill); the occasional ones (contacts, events, the sea, the assessment) are
+plain nested dicts (field name -> value). All become CDR bytes through cdr.Encoder;
+:func:`to_rclpy` and :func:`to_rosbags` fill either library's classes from a dict.
 
 Frames (REP-103): ``world`` is inertial, origin at the ship's midship on the still waterline,
 x toward the bow, y to port, z up. Every topic below is in ``world``; /tf also carries the
