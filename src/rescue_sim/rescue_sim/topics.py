@@ -18,6 +18,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 import math
+from typing import Callable
 
 import numpy as np
 
@@ -127,7 +128,7 @@ class RowLayout:
     The named fields of a flat row of numbers: (name, count) in order, count None = the rest.
 
     ``at.<name>`` is where a field starts. A message builder that only selects numbers from
-    such a row (and adds constants) can be traced with RowRefs (:func:`row_template`).
+    such a row (and adds constants) can be traced with RowRefs (RowMessages.template).
     """
 
     def __init__(self, fields: tuple):
@@ -161,7 +162,7 @@ def non_finite(field: str, value) -> ValueError:
 
 
 class RowRef(int):
-    """A row position standing for its number (:func:`row_template`)."""
+    """A row position standing for its number (RowMessages.template)."""
 
 
 @dataclass(frozen=True)
@@ -169,7 +170,7 @@ class RowMessages:
     """Messages built from a row: its layout and ``build(row, key) -> {topic: record}``."""
 
     layout: RowLayout
-    build: object
+    build: Callable[[list, tuple], dict]
 
     def records(self, row: list, key: tuple) -> dict[str, tuple[tuple, list]]:
         """Return the messages of a row as topic -> (shape, values), its numbers checked."""

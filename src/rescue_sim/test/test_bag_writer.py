@@ -2,6 +2,7 @@
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 rosbags = pytest.importorskip('rosbags')
@@ -117,3 +118,25 @@ def test_a_non_finite_number_names_its_field_and_writes_nothing(tmp_path):
         assert {w.counts[topic] for topic in state_records(out)} == {2}
     times = sorted({t for _, t, _ in _raw(tmp_path / 'bag')})
     assert times == [1, 3]
+
+
+def test_state_row_fields_are_the_outputs_by_name():
+    from rescue_sim.topics import STATE_ROW
+    sc = with_overrides(load_scenario(default_scenario_path()), {'boom': {'nodes': 7}})
+    out = Simulation(sc).advance()
+    row, strings = state_row(out, real_time_factor=0.5)
+    assert strings == (out.phase, out.hook_state, out.winch_mode, tuple(out.active_faults),
+                       out.message)
+    assert len(row) == STATE_ROW.at.boom_nodes + 3 * 8
+    for name, count in STATE_ROW.fields:
+        at = getattr(STATE_ROW.at, name)
+        got = row[at:at + count] if count else row[at:]
+        assert {STATE_ROW.field(i) for i in range(at, at + len(got))} == {name}
+        if hasattr(out, name):
+            want = np.atleast_1d(getattr(out, name)).ravel().tolist()
+            if name in ('clearance', 'min_clearance'):
+                want = [x if math.isfinite(x) else -1.0 for x in want]
+            assert got == want, name
+    t = round(out.time * 1e9)
+    assert row[:2] == [t // 10 ** 9, t % 10 ** 9]
+    assert row[STATE_ROW.at.real_time_factor] == 0.5
