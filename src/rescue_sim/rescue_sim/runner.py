@@ -68,16 +68,27 @@ class RunSummary:
 def run_headless(scenario, *, bag: str | Path | None = None, duration: float | None = None,
                  storage: str = 'mcap', name: str = 'scenario', progress=None) -> RunSummary:
     """Run ``scenario`` for ``duration`` [s] (default: its own); record to ``bag`` if given."""
-    from .bag import BagWriter  # rosbags only when recording
-    sim = Simulation(scenario)
+    # A worker process (on a second core) warms up while the simulation is built.
+    worker = None
+    if bag is not None:
+        from .bag_worker import BagProcess, second_core
+        worker = BagProcess() if second_core() else None
+    try:
+        sim = Simulation(scenario)
+    except BaseException:
+        if worker:
+            worker.abandon()
+        raise
+    writer = None
+    if bag is not None:
+        from .bag import BagWriter  # rosbags only when recording
+        meta = {'scenario': yaml.safe_dump(scenario_to_dict(scenario), sort_keys=False),
+                'seed': str(scenario.seed), 'generator': 'rescue_sim headless runner'}
+        writer = (worker.open_bag(bag, storage=storage, metadata=meta) if worker
+                  else BagWriter(bag, storage=storage, metadata=meta))
     assessor = Assessor.for_scenario(scenario)
     duration = scenario.duration if duration is None else duration
     n_out = int(round(duration * scenario.output_rate))
-    writer = None
-    if bag is not None:
-        meta = {'scenario': yaml.safe_dump(scenario_to_dict(scenario), sort_keys=False),
-                'seed': str(scenario.seed), 'generator': 'rescue_sim headless runner'}
-        writer = BagWriter(bag, storage=storage, metadata=meta)
     summary = RunSummary(name, 0.0, 0.0, 0, sim.phase)
     t_wall = time.perf_counter()
     try:
@@ -146,8 +157,8 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
         if writer:
             writer.write('/assessment', int(round(out.time * 1e9)) + 1,
                          assessment_message(out.time, summary.assessment, final=True))
-            summary.messages = dict(writer.counts)
             writer.close()
+            summary.messages = dict(writer.counts)
     summary.wall_time = time.perf_counter() - t_wall
     summary.sim_time = out.time
     summary.steps = out.steps

@@ -140,3 +140,70 @@ def test_state_row_fields_are_the_outputs_by_name():
     t = round(out.time * 1e9)
     assert row[:2] == [t // 10 ** 9, t % 10 ** 9]
     assert row[STATE_ROW.at.real_time_factor] == 0.5
+
+
+def _worker_or_skip():
+    import rescue_sim.bag_worker as bw
+    if not bw.second_core():
+        pytest.skip('no second core (or threads running): runs record in their own process')
+    return bw
+
+
+def test_the_worker_process_writes_the_same_bag(tmp_path, monkeypatch):
+    bw = _worker_or_skip()
+    sc = load_scenario(default_scenario_path())
+    got = run_headless(sc, bag=tmp_path / 'worker' / 'bag', duration=4.0)
+    monkeypatch.setattr(bw, 'second_core', lambda: False)
+    want = run_headless(sc, bag=tmp_path / 'inline' / 'bag', duration=4.0)
+    assert got.messages == want.messages and sum(got.messages.values()) > 11 * 200
+    for name in ('bag.mcap', 'metadata.yaml'):
+        assert (tmp_path / 'worker' / 'bag' / name).read_bytes() == \
+            (tmp_path / 'inline' / 'bag' / name).read_bytes(), name
+
+
+def test_the_worker_names_a_bad_number_at_once_and_keeps_the_rest(tmp_path):
+    bw = _worker_or_skip()
+    out = Simulation(load_scenario(default_scenario_path())).advance()
+    w = bw.BagProcess().open_bag(tmp_path / 'bag')
+    w.write_rows(1, STATE, *state_row(out))
+    out.tension = math.nan
+    with pytest.raises(ValueError, match='outgoing message: tension = nan'):
+        w.write_rows(2, STATE, *state_row(out))
+    w.close()
+    assert {w.counts[topic] for topic in state_records(Simulation(
+        load_scenario(default_scenario_path())).output())} == {1}
+    assert sorted({t for _, t, _ in _raw(tmp_path / 'bag')}) == [1]
+    with pytest.raises(FileExistsError, match='exists already'):
+        bw.BagProcess().open_bag(tmp_path / 'bag')
+
+
+def test_a_killed_run_leaves_its_bag_closed_by_the_worker(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+    _worker_or_skip()
+    bag = tmp_path / 'bag'
+    code = ('from rescue_sim.model import load_scenario\n'
+            'from rescue_sim.resources import default_scenario_path\n'
+            'from rescue_sim.runner import run_headless\n'
+            f'run_headless(load_scenario(default_scenario_path()), bag={str(bag)!r}, '
+            'duration=3000.0)\n')
+    proc = subprocess.Popen([sys.executable, '-c', code], env=dict(
+        os.environ, PYTHONPATH=os.pathsep.join(sys.path)))
+    try:
+        deadline = time.monotonic() + 60
+        while not list(bag.glob('*.mcap')) and time.monotonic() < deadline:
+            time.sleep(0.2)
+        time.sleep(2.0)                           # a few batches in
+    finally:
+        proc.send_signal(signal.SIGKILL)
+        proc.wait(timeout=10)
+    deadline = time.monotonic() + 30
+    while not (bag / 'metadata.yaml').exists() and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert (bag / 'metadata.yaml').exists()        # the worker closed the bag
+    got = list(read_messages(bag, ['/clock']))
+    assert len(got) > 100
+    assert [t for _, t, _ in got] == sorted(t for _, t, _ in got)

@@ -1,0 +1,207 @@
+"""
+A bag written by a second process: the headless run hands it rows and messages in batches.
+
+bag.BagWriter packs and writes a recorded run's messages in the run's own process, about a
+fifth of each output's time. On a machine with a second core that work can run beside the
+stepping: :class:`BagProcess` forks a process that owns the BagWriter and takes the same
+calls (``write``, ``write_rows``) in order, a batch at a time over a pipe, so the bag is the
+same file byte for byte. What must fail at once still does, in the run's process: a
+non-finite number bound for a message raises ValueError naming its field before anything
+is sent (topics.RowLayout.check), and a bag path that exists is refused at
+:meth:`BagProcess.open_bag`. The worker's own errors (a full disk, a folder it may not
+write) come back at the next batch or at :meth:`BagProcess.close`; if the run dies, the
+worker sees the pipe close and closes the bag with everything it was sent. Where there is
+no second core (or fork, or the process has other threads) runs write in their own process
+as before (runner.run_headless decides, :func:`second_core`).
+"""
+from __future__ import annotations
+
+import multiprocessing
+import os
+from pathlib import Path
+import threading
+
+from .topics import SCENE, STATE
+
+#: Calls gathered before one send (about 50 kB, 10 ms of a default run's wall time).
+BATCH = 64
+#: The pipe's buffer [bytes]: about 20 batches in flight.
+PIPE_BYTES = 2 ** 20
+#: The row messages a worker knows, by name (a RowMessages holds functions: sent by name).
+_MESSAGES = {'state': STATE, 'scene': SCENE}
+_NAMES = {id(m): name for name, m in _MESSAGES.items()}
+
+
+def second_core() -> bool:
+    """
+    Return True when a worker process can run beside this one.
+
+    Two cores or more for this process, ``fork`` on this system, no daemon process (it may
+    not have children) and no other thread (a fork copies only this one: a lock another
+    thread holds, numba's compiler lock say, would stay held in the worker).
+    """
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except AttributeError:                 # not Linux
+        cores = os.cpu_count() or 1
+    return (cores >= 2 and 'fork' in multiprocessing.get_all_start_methods()
+            and not multiprocessing.current_process().daemon
+            and threading.active_count() == 1)
+
+
+def _widen(conn) -> None:
+    """Give a pipe 1 MB (Linux's default most) so a batch never waits for the worker."""
+    try:
+        import fcntl
+        fcntl.fcntl(conn.fileno(), fcntl.F_SETPIPE_SZ, PIPE_BYTES)
+    except (ImportError, AttributeError, OSError):  # not Linux, or a lower system limit
+        pass
+
+
+def _serve(calls, replies, run_ends: tuple) -> None:
+    """
+    Run the worker: warm up, open the bag it is asked to, apply each batch, close at the end.
+
+    It loads what its first write needs (rosbags' types, the compiled filler) while the run
+    builds its simulation; a pipe closed before the bag was opened leaves no bag. The run's
+    ends of the pipes, inherited by the fork, are closed first: else the worker would hold
+    its own pipe open and never see the run go.
+    """
+    for end in run_ends:
+        end.close()
+    import numpy as np
+
+    from .bag import BagWriter, typestore
+    from .template_fill import fill_numbers
+    typestore()
+    fill_numbers(np.zeros(8, np.uint8), np.zeros((1, 4), np.int64), np.zeros(1), 0)
+    try:
+        _, path, storage, metadata = calls.recv()
+    except EOFError:                       # abandoned before the bag was opened
+        return
+    try:
+        writer = BagWriter(path, storage=storage, metadata=metadata)
+    except Exception as exc:  # noqa: BLE001 - handed to the run, which raises it
+        replies.send(('error', exc))
+        return
+    try:
+        while True:
+            try:
+                batch = calls.recv()
+            except EOFError:               # the run is gone: keep what it sent
+                writer.close()
+                return
+            for call in batch:
+                if call[0] == 'rows':
+                    writer.write_rows(call[1], _MESSAGES[call[2]], call[3], call[4])
+                elif call[0] == 'write':
+                    writer.write(call[1], call[2], call[3])
+                else:                      # 'close'
+                    writer.close()
+                    replies.send(('closed', writer.counts))
+                    return
+    except Exception as exc:  # noqa: BLE001 - handed to the run, which raises it
+        writer.close()                     # (a batch cut short by a killed run lands here)
+        try:
+            replies.send(('error', exc))
+        except OSError:
+            pass
+
+
+class BagProcess:
+    """
+    The BagWriter calls of a headless run (``write``, ``write_rows``), run by a worker.
+
+    Start it before the simulation is built (the worker warms up meanwhile), then
+    :meth:`open_bag`, or :meth:`abandon` it when the run does not start.
+    """
+
+    def __init__(self):
+        ctx = multiprocessing.get_context('fork')
+        calls, self._calls = ctx.Pipe(duplex=False)        # (receiving end, sending end)
+        self._replies, replies = ctx.Pipe(duplex=False)
+        _widen(self._calls)
+        self._proc = ctx.Process(target=_serve, name='rescue_sim bag', daemon=True,
+                                 args=(calls, replies, (self._calls, self._replies)))
+        self._proc.start()
+        calls.close()
+        replies.close()
+        self._batch: list = []
+        self._failed = self._closed = False
+        self.counts: dict[str, int] = {}      # the messages per topic, once closed
+
+    def open_bag(self, path, *, storage: str = 'mcap', metadata: dict | None = None
+                 ) -> 'BagProcess':
+        """Have the worker open the bag at ``path`` (rosbags' Writer: it must not exist)."""
+        if Path(path).exists():
+            self.abandon()
+            raise FileExistsError(f'bag: {path} exists already, not overwriting')
+        self._send(('open', str(path), storage, dict(metadata or {})))
+        return self
+
+    def abandon(self) -> None:
+        """Stop the worker before it opened a bag (none is written)."""
+        self._calls.close()
+        self._replies.close()
+        self._proc.join(timeout=60)
+        self._proc = None
+
+    def write(self, topic: str, t_ns: int, data: dict) -> None:
+        """Write one message given as a nested dict (bag.BagWriter.write)."""
+        self._add(('write', topic, t_ns, data))
+
+    def write_rows(self, t_ns: int, messages, row: list, key: tuple) -> None:
+        """Write the messages of one row (bag.BagWriter.write_rows); its numbers checked here."""
+        messages.layout.check(row)
+        self._add(('rows', t_ns, _NAMES[id(messages)], row, key))
+
+    def _add(self, call: tuple) -> None:
+        self._batch.append(call)
+        if len(self._batch) >= BATCH:
+            self._send(self._batch)
+            self._batch = []
+
+    def _send(self, obj) -> None:
+        self._raise_pending()
+        try:
+            self._calls.send(obj)
+        except OSError:                   # the worker is gone: its error, else this one
+            self._raise_pending()
+            self._fail(RuntimeError('bag: the writer process died'))
+
+    def _raise_pending(self) -> None:
+        """Raise the worker's error if it sent one; take its counts when it has closed."""
+        while not self._closed and self._replies.poll():
+            try:
+                kind, value = self._replies.recv()
+            except EOFError:
+                self._fail(RuntimeError('bag: the writer process died'))
+            if kind == 'error':
+                self._fail(value)
+            if kind == 'closed':
+                self.counts, self._closed = dict(value), True
+
+    def _fail(self, exc: BaseException) -> None:
+        self._failed = True
+        raise exc
+
+    def close(self) -> None:
+        """Send what is left and let the worker close the bag (``counts`` then holds it)."""
+        if self._proc is None:
+            return
+        try:
+            if not self._failed:
+                self._send(self._batch + [('close',)])
+                self._batch = []
+                while not self._closed:   # until its 'closed' (or its error)
+                    if not self._replies.poll(60.0):
+                        self._fail(RuntimeError('bag: the writer process did not close'))
+                    self._raise_pending()
+        finally:
+            self._calls.close()
+            self._replies.close()
+            self._proc.join(timeout=60)
+            self._proc = None
+
+
+__all__ = ['BagProcess', 'second_core', 'BATCH']
