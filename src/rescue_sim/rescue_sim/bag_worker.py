@@ -7,9 +7,9 @@ stepping: :class:`BagProcess` forks a process that owns the BagWriter and takes 
 calls (``write``, ``write_rows``) in order, a batch at a time over a pipe, so the bag is the
 same file byte for byte. What must fail at once still does, in the run's process: a
 non-finite number bound for a message raises ValueError naming its field before anything
-is sent (topics.RowLayout.check), and a bag path that exists is refused at
-:meth:`BagProcess.open_bag`. The worker's own errors (a full disk, a folder it may not
-write) come back at the next batch or at :meth:`BagProcess.close`; if the run dies, the
+is sent (topics.RowLayout.check), and runner.run_headless refuses a bag path that exists
+before it starts one. The worker's own errors (a full disk, a folder it may not write) come
+back at the next batch or at :meth:`BagProcess.close`; if the run dies, the
 worker sees the pipe close and closes the bag with everything it was sent. Where there is
 no second core (or fork, or the process has other threads) runs write in their own process
 as before (runner.run_headless decides, :func:`second_core`).
@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import multiprocessing
 import os
-from pathlib import Path
 import threading
 
 from .topics import SCENE, STATE
@@ -133,9 +132,6 @@ class BagProcess:
     def open_bag(self, path, *, storage: str = 'mcap', metadata: dict | None = None
                  ) -> 'BagProcess':
         """Have the worker open the bag at ``path`` (rosbags' Writer: it must not exist)."""
-        if Path(path).exists():
-            self.abandon()
-            raise FileExistsError(f'bag: {path} exists already, not overwriting')
         self._send(('open', str(path), storage, dict(metadata or {})))
         return self
 

@@ -71,6 +71,8 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
     # A worker process (on a second core) warms up while the simulation is built.
     worker = None
     if bag is not None:
+        if Path(bag).exists():
+            raise FileExistsError(f'bag: {bag} exists already (rosbag2 does not overwrite)')
         from .bag_worker import BagProcess, second_core
         worker = BagProcess() if second_core() else None
     try:

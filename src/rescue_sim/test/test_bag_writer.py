@@ -174,7 +174,7 @@ def test_the_worker_names_a_bad_number_at_once_and_keeps_the_rest(tmp_path):
         load_scenario(default_scenario_path())).output())} == {1}
     assert sorted({t for _, t, _ in _raw(tmp_path / 'bag')}) == [1]
     with pytest.raises(FileExistsError, match='exists already'):
-        bw.BagProcess().open_bag(tmp_path / 'bag')
+        run_headless(load_scenario(default_scenario_path()), bag=tmp_path / 'bag')
 
 
 def test_a_killed_run_leaves_its_bag_closed_by_the_worker(tmp_path):

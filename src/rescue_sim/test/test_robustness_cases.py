@@ -79,6 +79,24 @@ def test_run_and_check_report_a_set_up_error_in_one_line(tmp_path):
         assert 'Traceback' not in out.stderr
 
 
+def test_a_recorded_run_reports_a_set_up_error_or_an_existing_bag_in_one_line(tmp_path):
+    bad, good, bag = tmp_path / 'inside.yaml', tmp_path / 'ok.yaml', tmp_path / 'bag'
+    bad.write_text('initial: {distance_boat_widths: 0.2, swing_angle: -0.5}\n'
+                   'sea: {spectrum: calm}\nship: {motion: fixed}\nduration: 1\n')
+    good.write_text('sea: {spectrum: calm}\nship: {motion: fixed}\nduration: 1\n')
+    for scenario, key in ((bad, 'initial.swing_angle'), (good, '--bag')):
+        out = subprocess.run([sys.executable, '-m', 'rescue_sim.cli.main', 'run', str(scenario),
+                              '--bag', str(bag)], capture_output=True, text=True, timeout=120)
+        assert out.returncode == 2, out.stderr
+        lines = out.stderr.strip().splitlines()
+        assert len(lines) == 1 and key in lines[0], out.stderr
+        if key == '--bag':
+            assert 'exists already' in lines[0] and list(bag.iterdir()) == []
+        else:
+            assert not bag.exists()            # the run never started: no bag
+            bag.mkdir()
+
+
 def test_numbers_in_exponent_form_are_numbers(tmp_path):
     path = tmp_path / 'exp.yaml'
     path.write_text('boom: {youngs_modulus: 2.1e11, second_moment: 2e-4}\n'

@@ -61,6 +61,11 @@ def cmd_run(args) -> int:
             bar.close()
         print(f'rescue-sim: {args.scenario}: {exc}', file=sys.stderr)
         return 2
+    except FileExistsError as exc:
+        if bar:
+            bar.close()
+        print(f'rescue-sim: --bag: {exc}', file=sys.stderr)
+        return 2
     if bar:
         bar.close()
     print(summary.text())
