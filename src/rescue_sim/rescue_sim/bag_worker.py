@@ -83,9 +83,13 @@ def _serve(calls, replies, run_ends: tuple) -> None:
     except Exception as exc:  # noqa: BLE001 - handed to the run, which raises it
         replies.send(('error', exc))
         return
+    run = os.getppid()
     try:
         while True:
             try:
+                while not calls.poll(1.0):     # (a run that is gone may leave no EOF)
+                    if os.getppid() != run:
+                        raise EOFError
                 batch = calls.recv()
             except EOFError:               # the run is gone: keep what it sent
                 writer.close()

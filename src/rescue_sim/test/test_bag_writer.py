@@ -177,6 +177,18 @@ def test_the_worker_names_a_bad_number_at_once_and_keeps_the_rest(tmp_path):
         run_headless(load_scenario(default_scenario_path()), bag=tmp_path / 'bag')
 
 
+def _processes_naming(text: str) -> list[int]:
+    """Return the pids whose command line holds ``text`` (Linux /proc)."""
+    pids = []
+    for entry in Path('/proc').iterdir():
+        try:
+            if entry.name.isdigit() and text.encode() in (entry / 'cmdline').read_bytes():
+                pids.append(int(entry.name))
+        except OSError:
+            pass
+    return pids
+
+
 def test_a_killed_run_leaves_its_bag_closed_by_the_worker(tmp_path):
     import os
     import signal
@@ -204,6 +216,10 @@ def test_a_killed_run_leaves_its_bag_closed_by_the_worker(tmp_path):
     while not (bag / 'metadata.yaml').exists() and time.monotonic() < deadline:
         time.sleep(0.2)
     assert (bag / 'metadata.yaml').exists()        # the worker closed the bag
+    deadline = time.monotonic() + 10                # and is gone (its command line has the bag)
+    while _processes_naming(str(bag)):
+        assert time.monotonic() < deadline, 'the bag worker outlived its run'
+        time.sleep(0.2)
     got = list(read_messages(bag, ['/clock']))
     assert len(got) > 100
     assert [t for _, t, _ in got] == sorted(t for _, t, _ in got)
