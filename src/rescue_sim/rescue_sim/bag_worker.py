@@ -68,12 +68,10 @@ def _serve(calls, replies, run_ends: tuple) -> None:
     """
     for end in run_ends:
         end.close()
-    import numpy as np
-
+    from . import template_fill
     from .bag import BagWriter, typestore
-    from .template_fill import fill_numbers
     typestore()
-    fill_numbers(np.zeros(8, np.uint8), np.zeros((1, 4), np.int64), np.zeros(1), 0)
+    template_fill.warm_up()
     try:
         _, path, storage, metadata = calls.recv()
     except EOFError:                       # abandoned before the bag was opened

@@ -6,7 +6,8 @@ strings, lengths, padding and MCAP record heads are fixed by the step's shape. S
 is packed once with ``struct`` (its numbers zero) into a template, and every step only
 writes the row's numbers at their offsets (:func:`fill_numbers`, one compiled call). Which
 number goes where comes from the struct format (:func:`value_offsets`) and the records'
-values traced back to the row (topics.state_template); bag.BagWriter.write_state builds it.
+values traced back to the row (topics.RowMessages.template); bag.BagWriter.write_rows
+builds it.
 """
 from __future__ import annotations
 
@@ -82,6 +83,11 @@ def fill_numbers(buf, ops, row, t_ns):
     return -1
 
 
+def warm_up() -> None:
+    """Compile (or load from numba's cache) fill_numbers for the types write_rows passes."""
+    fill_numbers(np.zeros(8, np.uint8), np.zeros((1, 4), np.int64), np.zeros(1), 0)
+
+
 def template(fmt: str, values: list, source) -> tuple[np.ndarray, np.ndarray]:
     """
     Return (template bytes, fill ops) of ``struct.pack(fmt, *values)``.
@@ -101,4 +107,4 @@ def template(fmt: str, values: list, source) -> tuple[np.ndarray, np.ndarray]:
     return buf, np.array(ops, dtype=np.int64).reshape(-1, 4)
 
 
-__all__ = ['fill_numbers', 'template', 'value_offsets', 'FILL_KINDS', 'FILL_TIME']
+__all__ = ['fill_numbers', 'template', 'warm_up', 'value_offsets', 'FILL_KINDS', 'FILL_TIME']

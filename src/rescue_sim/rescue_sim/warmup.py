@@ -1,8 +1,6 @@
 """Compile (or load from numba's cache) every kernel once, so nodes and runs start fast."""
 from __future__ import annotations
 
-import numpy as np
-
 from .model.reference_models import isolated
 from .model.sea import Sea
 from .model.simulation import Simulation
@@ -15,8 +13,8 @@ def warm_up() -> None:
                    'output_rate': 20.0})
     sim = Simulation(sc)
     sim.run(0.2)
-    from .template_fill import fill_numbers       # the bag's compiled packer (its types)
-    fill_numbers(np.zeros(8, np.uint8), np.zeros((1, 4), np.int64), np.zeros(1), 0)
+    from . import template_fill                   # the bag's compiled packer
+    template_fill.warm_up()
     sim.system.clearance(sim.time, sim.s.q, sim.s.u)
     sim.set_sea(Sea.from_scenario(sc), ramp_time=0.1)     # a sea blended in
     sim.run(0.2)
