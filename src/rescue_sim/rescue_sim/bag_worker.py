@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import signal
 import threading
 
 from .topics import SCENE, STATE
@@ -68,6 +69,11 @@ def _serve(calls, replies, run_ends: tuple) -> None:
     """
     for end in run_ends:
         end.close()
+    # Ctrl-C and a SIGTERM to the process group reach the worker too: the run closes the bag
+    # (SIGINT), or its end of the pipe closes when it dies (SIGTERM); either way the worker
+    # writes everything first.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
     from . import template_fill
     from .bag import BagWriter, typestore
     typestore()

@@ -189,7 +189,9 @@ def _processes_naming(text: str) -> list[int]:
     return pids
 
 
-def test_a_killed_run_leaves_its_bag_closed_by_the_worker(tmp_path):
+@pytest.mark.parametrize('sig, group', [('SIGKILL', False), ('SIGINT', True), ('SIGTERM', True)])
+def test_a_stopped_run_leaves_its_bag_closed(tmp_path, sig, group):
+    """A killed run (its worker closes the bag), Ctrl-C or a SIGTERM to the process group."""
     import os
     import signal
     import subprocess
@@ -202,16 +204,20 @@ def test_a_killed_run_leaves_its_bag_closed_by_the_worker(tmp_path):
             'from rescue_sim.runner import run_headless\n'
             f'run_headless(load_scenario(default_scenario_path()), bag={str(bag)!r}, '
             'duration=3000.0)\n')
-    proc = subprocess.Popen([sys.executable, '-c', code], env=dict(
-        os.environ, PYTHONPATH=os.pathsep.join(sys.path)))
+    proc = subprocess.Popen([sys.executable, '-c', code], start_new_session=True,
+                            stderr=subprocess.DEVNULL,
+                            env=dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path)))
     try:
         deadline = time.monotonic() + 60
         while not list(bag.glob('*.mcap')) and time.monotonic() < deadline:
             time.sleep(0.2)
         time.sleep(2.0)                           # a few batches in
     finally:
-        proc.send_signal(signal.SIGKILL)
-        proc.wait(timeout=10)
+        if group:
+            os.killpg(proc.pid, getattr(signal, sig))
+        else:
+            proc.send_signal(getattr(signal, sig))
+        proc.wait(timeout=30)
     deadline = time.monotonic() + 30
     while not (bag / 'metadata.yaml').exists() and time.monotonic() < deadline:
         time.sleep(0.2)
