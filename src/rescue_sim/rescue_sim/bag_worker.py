@@ -10,7 +10,8 @@ non-finite number bound for a message raises ValueError naming its field before 
 is sent (topics.RowLayout.check), and runner.run_headless refuses a bag path that exists
 before it starts one. The worker's own errors (a full disk, a folder it may not write) come
 back at the next batch or at :meth:`BagProcess.close`; if the run dies, the
-worker sees the pipe close and closes the bag with everything it was sent. Where there is
+worker sees the pipe close and closes the bag with everything it was sent (it ignores
+SIGINT and SIGTERM, which a terminal or a launcher sends to the whole process group). Where there is
 no second core (or fork, or the process has other threads) runs write in their own process
 as before (runner.run_headless decides, :func:`second_core`).
 """
