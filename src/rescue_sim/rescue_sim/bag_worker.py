@@ -161,6 +161,8 @@ class BagProcess:
         self._add(('rows', t_ns, _NAMES[id(messages)], row, key))
 
     def _add(self, call: tuple) -> None:
+        if self._failed:                  # raised once; the run's clean-up writes on
+            return
         self._batch.append(call)
         if len(self._batch) >= BATCH:
             self._send(self._batch)

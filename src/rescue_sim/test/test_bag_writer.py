@@ -229,3 +229,16 @@ def test_a_stopped_run_leaves_its_bag_closed(tmp_path, sig, group):
     got = list(read_messages(bag, ['/clock']))
     assert len(got) > 100
     assert [t for _, t, _ in got] == sorted(t for _, t, _ in got)
+
+
+def test_a_worker_that_fails_is_raised_once_and_the_run_cleans_up(tmp_path):
+    bw = _worker_or_skip()
+    out = Simulation(load_scenario(default_scenario_path())).advance()
+    (tmp_path / 'file').write_text('')             # a file where the bag's folder should go
+    w = bw.BagProcess().open_bag(tmp_path / 'file' / 'bag')
+    with pytest.raises(NotADirectoryError, match='file/bag'):
+        for i in range(20 * bw.BATCH):            # the worker's error comes back at a batch
+            w.write_rows(i, STATE, *state_row(out))
+    w.write('/assessment', 1, {})                 # what a run's clean-up does: no second raise
+    w.close()
+    assert w.counts == {}
