@@ -9,11 +9,11 @@ same file byte for byte. What must fail at once still does, in the run's process
 non-finite number bound for a message raises ValueError naming its field before anything
 is sent (topics.RowLayout.check), and runner.run_headless refuses a bag path that exists
 before it starts one. The worker's own errors (a full disk, a folder it may not write) come
-back at the next batch or at :meth:`BagProcess.close`; if the run dies, the
-worker sees the pipe close and closes the bag with everything it was sent (it ignores
-SIGINT and SIGTERM, which a terminal or a launcher sends to the whole process group). Where there is
-no second core (or fork, or the process has other threads) runs write in their own process
-as before (runner.run_headless decides, :func:`second_core`).
+back at the next batch or at :meth:`BagProcess.close`; if the run dies, the worker sees the
+pipe close and closes the bag with everything it was sent (it ignores SIGINT and SIGTERM,
+which a terminal or a launcher sends to the whole process group). Where there is no second
+core (or fork, or the process has other threads) runs write in their own process as before
+(runner.run_headless decides, :func:`second_core`).
 """
 from __future__ import annotations
 
