@@ -242,3 +242,31 @@ def test_a_worker_that_fails_is_raised_once_and_the_run_cleans_up(tmp_path):
     w.write('/assessment', 1, {})                 # what a run's clean-up does: no second raise
     w.close()
     assert w.counts == {}
+
+
+@pytest.mark.parametrize('sig', ['SIGINT', 'SIGTERM'])
+def test_rescue_sim_run_stopped_closes_its_bag_with_the_final_assessment(tmp_path, sig):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+    bag = tmp_path / 'bag'
+    proc = subprocess.Popen(
+        [sys.executable, '-m', 'rescue_sim.cli.main', 'run', str(default_scenario_path()),
+         '--duration', '3000', '--bag', str(bag)], stderr=subprocess.PIPE, text=True,
+        env=dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path)))
+    deadline = time.monotonic() + 60
+    while not list(bag.glob('*.mcap')) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    time.sleep(2.0)
+    proc.send_signal(getattr(signal, sig))
+    _, err = proc.communicate(timeout=30)
+    assert proc.returncode == 130, err
+    assert err.strip().splitlines() == [f'rescue-sim: {default_scenario_path()}: interrupted; '
+                                        f'bag {bag} closed']
+    final = [m for _, _, m in read_messages(bag, ['/assessment']) if m.final]
+    assert len(final) == 1                         # the run's last words are in the bag
+    clock = [t for _, t, _ in read_messages(bag, ['/clock'])]
+    assert len(clock) > 100 and clock[-1] < final[0].header.stamp.sec * 10 ** 9 + \
+        final[0].header.stamp.nanosec + 1

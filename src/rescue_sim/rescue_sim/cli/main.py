@@ -53,21 +53,24 @@ def cmd_run(args) -> int:
             bar.update(round(out.time - last[0], 6))
             last[0] = out.time
     from ..model import ScenarioError
+    from ..nodes.bringup import interrupt_on_sigterm
+    interrupt_on_sigterm()                # SIGTERM stops the run as Ctrl-C does: bag closed
+    error = code = None
     try:
         summary = run_headless(sc, bag=args.bag, duration=args.duration, storage=args.storage,
                                name=str(args.scenario), progress=progress if bar else None)
+    except KeyboardInterrupt:
+        error, code = f'{args.scenario}: interrupted' + (
+            f'; bag {args.bag} closed' if args.bag else ''), 130
     except ScenarioError as exc:
-        if bar:
-            bar.close()
-        print(f'rescue-sim: {args.scenario}: {exc}', file=sys.stderr)
-        return 2
+        error, code = f'{args.scenario}: {exc}', 2
     except FileExistsError as exc:
-        if bar:
-            bar.close()
-        print(f'rescue-sim: --bag: {exc}', file=sys.stderr)
-        return 2
+        error, code = f'--bag: {exc}', 2
     if bar:
         bar.close()
+    if error:
+        print(f'rescue-sim: {error}', file=sys.stderr)
+        return code
     print(summary.text())
     if args.bag:
         print(f'bag           {args.bag}')
