@@ -1,6 +1,11 @@
 """The bag writer's packed steps: the bytes one write a message gives, read by two readers."""
 import math
+import os
 from pathlib import Path
+import signal
+import subprocess
+import sys
+import time
 
 import numpy as np
 import pytest
@@ -177,6 +182,20 @@ def test_the_worker_names_a_bad_number_at_once_and_keeps_the_rest(tmp_path):
         run_headless(load_scenario(default_scenario_path()), bag=tmp_path / 'bag')
 
 
+def _recording(cmd: list, bag: Path, **popen) -> subprocess.Popen:
+    """Start a recording run (this interpreter's path, so the same rescue_sim)."""
+    return subprocess.Popen(cmd, env=dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path)),
+                            **popen)
+
+
+def _wait_for_batches(bag: Path) -> None:
+    """Wait until the bag's file exists, then two seconds more: a few batches written."""
+    deadline = time.monotonic() + 60
+    while not list(bag.glob('*.mcap')) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    time.sleep(2.0)
+
+
 def _processes_naming(text: str) -> list[int]:
     """Return the pids whose command line holds ``text`` (Linux /proc)."""
     pids = []
@@ -192,11 +211,6 @@ def _processes_naming(text: str) -> list[int]:
 @pytest.mark.parametrize('sig, group', [('SIGKILL', False), ('SIGINT', True), ('SIGTERM', True)])
 def test_a_stopped_run_leaves_its_bag_closed(tmp_path, sig, group):
     """A killed run (its worker closes the bag), Ctrl-C or a SIGTERM to the process group."""
-    import os
-    import signal
-    import subprocess
-    import sys
-    import time
     _worker_or_skip()
     bag = tmp_path / 'bag'
     code = ('from rescue_sim.model import load_scenario\n'
@@ -204,14 +218,10 @@ def test_a_stopped_run_leaves_its_bag_closed(tmp_path, sig, group):
             'from rescue_sim.runner import run_headless\n'
             f'run_headless(load_scenario(default_scenario_path()), bag={str(bag)!r}, '
             'duration=3000.0)\n')
-    proc = subprocess.Popen([sys.executable, '-c', code], start_new_session=True,
-                            stderr=subprocess.DEVNULL,
-                            env=dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path)))
+    proc = _recording([sys.executable, '-c', code], bag, start_new_session=True,
+                      stderr=subprocess.DEVNULL)
     try:
-        deadline = time.monotonic() + 60
-        while not list(bag.glob('*.mcap')) and time.monotonic() < deadline:
-            time.sleep(0.2)
-        time.sleep(2.0)                           # a few batches in
+        _wait_for_batches(bag)
     finally:
         if group:
             os.killpg(proc.pid, getattr(signal, sig))
@@ -246,20 +256,11 @@ def test_a_worker_that_fails_is_raised_once_and_the_run_cleans_up(tmp_path):
 
 @pytest.mark.parametrize('sig', ['SIGINT', 'SIGTERM'])
 def test_rescue_sim_run_stopped_closes_its_bag_with_the_final_assessment(tmp_path, sig):
-    import os
-    import signal
-    import subprocess
-    import sys
-    import time
     bag = tmp_path / 'bag'
-    proc = subprocess.Popen(
-        [sys.executable, '-m', 'rescue_sim.cli.main', 'run', str(default_scenario_path()),
-         '--duration', '3000', '--bag', str(bag)], stderr=subprocess.PIPE, text=True,
-        env=dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path)))
-    deadline = time.monotonic() + 60
-    while not list(bag.glob('*.mcap')) and time.monotonic() < deadline:
-        time.sleep(0.2)
-    time.sleep(2.0)
+    proc = _recording([sys.executable, '-m', 'rescue_sim.cli.main', 'run',
+                       str(default_scenario_path()), '--duration', '3000', '--bag', str(bag)],
+                      bag, stderr=subprocess.PIPE, text=True)
+    _wait_for_batches(bag)
     proc.send_signal(getattr(signal, sig))
     _, err = proc.communicate(timeout=30)
     assert proc.returncode == 130, err
