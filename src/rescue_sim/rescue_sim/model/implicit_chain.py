@@ -111,7 +111,9 @@ def band_solve(lu, b, rhs):
     Solve (L U) z = rhs in place with the factors from :func:`band_lu`.
 
     Each row's sum runs in two interleaved partial sums: the serial chain of one row's
-    multiply-adds, not the arithmetic, bounds the speed.
+    multiply-adds, not the arithmetic, bounds the speed. The two substitutions spell the
+    loop out each: one compiled helper for both (with or without inline='always') made this
+    solve 2.6 times slower (0.82 -> 2.1 us at N = 10, measured 2026-12-16).
     """
     n = lu.shape[0]
     for i in range(n):
