@@ -222,3 +222,32 @@ def test_teleop_help_lists_every_key():
     from rescue_sim.cli.teleop import HELP
     for key in ('d lower', 'u hoist', 'r operate the release', 'q quit'):
         assert key in HELP
+
+
+def test_every_station_command_has_one_way_out():
+    """Each command the stations accept goes to one topic or service, with its checked args."""
+    from rescue_msgs.msg import BoatHelm, WinchCommand
+    from rescue_msgs.srv import SetSeaState
+
+    from rescue_sim.nodes.command_outlet import (SERVICES, service_request, TOPIC_COMMANDS,
+                                                 topic_message)
+    from rescue_sim.station.commands import COMMANDS
+    assert set(TOPIC_COMMANDS) | set(SERVICES) == set(COMMANDS)
+    assert not set(TOPIC_COMMANDS) & set(SERVICES)
+    for cmd, mode in (('lower', WinchCommand.LOWER), ('hoist', WinchCommand.HOIST),
+                      ('hold', WinchCommand.HOLD)):
+        msg = topic_message(cmd, {'speed': 0.4})
+        assert (msg.mode, msg.speed, msg.lift_on_crest) == (mode, 0.4, False)
+    msg = topic_message('recover', {'speed': 0.3, 'lift_on_crest': True})
+    assert (msg.mode, msg.speed, msg.lift_on_crest) == (WinchCommand.RECOVER, 0.3, True)
+    assert topic_message('brake', {'lever': 0.25}).data == 0.25
+    helm = topic_message('helm', {'throttle': -0.5, 'steering': 0.1})
+    assert isinstance(helm, BoatHelm) and (helm.throttle, helm.steering) == (-0.5, 0.1)
+    sea = service_request('sea', {'spectrum': 'jonswap', 'direction': -1.5, 'height': 0.0,
+                                  'period': 0.0, 'ramp_time': 10.0, 'sea_state': 5},
+                          SetSeaState.Request()).sea
+    assert (sea.spectrum, sea.sea_state_code, sea.ramp_time) == ('jonswap', 5, 10.0)
+    sea = service_request('sea', {'spectrum': 'regular', 'direction': -1.5, 'height': 2.0,
+                                  'period': 7.0, 'ramp_time': 0.0, 'sea_state': None},
+                          SetSeaState.Request()).sea
+    assert (sea.height, sea.period, sea.sea_state_code) == (2.0, 7.0, 255)

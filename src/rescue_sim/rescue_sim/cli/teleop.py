@@ -7,10 +7,11 @@ and a line ``wait SECONDS`` pauses, so a script can drive it::
 
     printf 'd\nwait 5\ns\nq\n' | rescue-sim teleop
 
-It publishes what the station page publishes: /winch/operator (rescue_msgs/WinchCommand),
-/winch/brake (std_msgs/Float64) and /boat/helm (rescue_msgs/BoatHelm), and calls
-/winch/release, /winch/arm_on_load and /painter/release. Every command is checked by the
-station's rules (rescue_sim.station.commands) before it is sent; a refusal is printed.
+Every command is checked by the station's rules (rescue_sim.station.commands) and sent the
+way the station page sends it (rescue_sim.nodes.command_outlet): /winch/operator
+(rescue_msgs/WinchCommand), /winch/brake (std_msgs/Float64) and /boat/helm
+(rescue_msgs/BoatHelm), or a call of /winch/release, /winch/arm_on_load, /painter/release or
+/winch/hook_on. A refusal, the checks' or the service's, is printed.
 """
 from __future__ import annotations
 
@@ -35,6 +36,8 @@ SPEED_STEP = 0.1
 LEVER_STEP = 0.1
 THROTTLE_STEP = 0.1
 STEER_STEP = 0.1
+#: How long [s] a service command waits for its answer.
+ANSWER_WAIT = 6.0
 
 
 class Teleop:
@@ -133,11 +136,10 @@ def run(scenario: str) -> int:
     """Run the teleop until q (or the end of a non-TTY stdin)."""
     import rclpy
     from rclpy.node import Node
-    from rescue_msgs.msg import BoatHelm, SimStatus, SlingState, WinchCommand
-    from std_msgs.msg import Float64
-    from std_srvs.srv import Trigger
+    from rescue_msgs.msg import SimStatus, SlingState
 
     from ..model import load_scenario, ScenarioError
+    from ..nodes.command_outlet import CommandOutlet, DISCOVERY_WAIT
     from ..nodes.common import QOS
     from ..station.commands import Limits, parse, StationError
     try:
@@ -153,12 +155,7 @@ def run(scenario: str) -> int:
                              QOS['reliable'])
     node.create_subscription(SlingState, '/sling/state', lambda m: latest.update(sling=m),
                              QOS['sensor'])
-    pub_winch = node.create_publisher(WinchCommand, '/winch/operator', QOS['reliable'])
-    pub_brake = node.create_publisher(Float64, '/winch/brake', QOS['reliable'])
-    pub_helm = node.create_publisher(BoatHelm, '/boat/helm', QOS['reliable'])
-    services = {'release': '/winch/release', 'arm_on_load': '/winch/arm_on_load',
-                'painter_release': '/painter/release', 'hook_on': '/winch/hook_on'}
-    clients = {k: node.create_client(Trigger, v) for k, v in services.items()}
+    outlet = CommandOutlet(node)
 
     def wait(seconds: float) -> None:
         end = time.monotonic() + seconds
@@ -167,12 +164,21 @@ def run(scenario: str) -> int:
             if time.monotonic() >= end:
                 return
 
-    def listened(pub, timeout: float = 3.0) -> bool:
-        """Spin until ``pub`` has a subscriber (discovery), at most ``timeout`` s."""
-        end = time.monotonic() + timeout
-        while pub.get_subscription_count() == 0 and time.monotonic() < end:
+    def send(name: str, args: dict) -> str:
+        """Send a checked command once its topic or service is there; return its answer."""
+        end = time.monotonic() + DISCOVERY_WAIT
+        where, ready = outlet.endpoint(name)
+        while not ready and time.monotonic() < end:
             rclpy.spin_once(node, timeout_sec=0.05)
-        return pub.get_subscription_count() > 0
+            where, ready = outlet.endpoint(name)
+        if not ready:
+            return f'{name}: nothing serves {where} (is the node that owns it running?)'
+        answers = []
+        outlet.send(name, args, lambda ok, message: answers.append(message))
+        end = time.monotonic() + ANSWER_WAIT
+        while not answers and time.monotonic() < end:
+            rclpy.spin_once(node, timeout_sec=0.05)
+        return answers[0] if answers else f'{name}: no answer'
 
     def status_line() -> str:
         st, sl = latest.get('status'), latest.get('sling')
@@ -181,18 +187,6 @@ def run(scenario: str) -> int:
         extra = f', tension {sl.tension / 1e3:.1f} kN, hook {sl.hook_state}' if sl else ''
         return (f't = {st.sim_time:.2f} s, {st.phase}, keel {st.height_above_water:+.2f} m '
                 f'above water{extra}')
-
-    def call(name: str) -> str:
-        client = clients[name]
-        if not client.wait_for_service(timeout_sec=2.0):
-            return f'{name}: service {services[name]} not available'
-        fut = client.call_async(Trigger.Request())
-        end = time.monotonic() + 6.0
-        while not fut.done() and time.monotonic() < end:
-            rclpy.spin_once(node, timeout_sec=0.05)
-        if not fut.done():
-            return f'{name}: no answer'
-        return fut.result().message
 
     pad = Teleop(limits)
     tty_in = sys.stdin.isatty()
@@ -216,30 +210,7 @@ def run(scenario: str) -> int:
             except StationError as exc:
                 print(f'teleop: refused: {exc}')
                 continue
-            pub = {'lower': pub_winch, 'hoist': pub_winch, 'hold': pub_winch,
-                   'recover': pub_winch, 'brake': pub_brake, 'helm': pub_helm}.get(name)
-            if pub is not None and not listened(pub):
-                print(f'teleop: {name}: nothing listens on {pub.topic_name} (is the '
-                      f'{"winch" if pub is pub_winch else "physics"} node running?)')
-                continue
-            if name == 'recover':
-                pub_winch.publish(WinchCommand(mode=WinchCommand.RECOVER, speed=args['speed'],
-                                               lift_on_crest=args['lift_on_crest']))
-                said = f'recovery asked at {args["speed"]:.2f} m/s'
-            elif name in ('lower', 'hoist', 'hold'):
-                mode = {'lower': WinchCommand.LOWER, 'hoist': WinchCommand.HOIST,
-                        'hold': WinchCommand.HOLD}[name]
-                pub_winch.publish(WinchCommand(mode=mode, speed=args.get('speed', 0.0)))
-                said = f'winch {name}' + (f' at {args["speed"]:.2f} m/s' if 'speed' in args
-                                          else '')
-            elif name == 'brake':
-                pub_brake.publish(Float64(data=args['lever']))
-                said = f'brake lever {args["lever"]:.2f}'
-            elif name == 'helm':
-                pub_helm.publish(BoatHelm(throttle=args['throttle'], steering=args['steering']))
-                said = f'helm throttle {args["throttle"]:+.1f}, steering {args["steering"]:+.2f}'
-            else:
-                said = call(name)
+            said = send(name, args)
             wait(0.05)
             print(f'teleop: {said} | {status_line()}')
     except KeyboardInterrupt:

@@ -31,12 +31,10 @@ import time
 from geometry_msgs.msg import PoseArray, PoseStamped
 import numpy as np
 from rclpy.node import Node
-from rescue_msgs.msg import (Assessment, BoatHelm, ContactEvent, InstructorEvent, PainterState,
-                             SeaState, SimStatus, SlingState, WinchCommand, WinchState)
-from rescue_msgs.srv import InjectFault, SetSeaState
-from std_msgs.msg import Float64
-from std_srvs.srv import SetBool, Trigger
+from rescue_msgs.msg import (Assessment, ContactEvent, InstructorEvent, PainterState, SeaState,
+                             SimStatus, SlingState, WinchState)
 
+from .command_outlet import CommandOutlet, DISCOVERY_WAIT
 from .common import describe, QOS, run_node
 from ..model import load_scenario, ScenarioError
 from ..model.faults import FAULT_TYPES
@@ -53,8 +51,6 @@ SURFACE_POINTS = 121
 LOG_DEPTH = 500
 #: Contact flash on the page lasts this long [s of simulated time].
 FLASH = 0.6
-#: A command waits this long [s] for its topic's subscriber or its service (discovery).
-DISCOVERY_WAIT = 3.0
 
 
 def is_loopback(host: str) -> bool:
@@ -141,20 +137,7 @@ class StationNode(Node):
         self.create_subscription(ContactEvent, '/contact', self.on_contact, reliable)
         self.create_subscription(InstructorEvent, '/instructor/events', self.on_event, events)
         self.create_subscription(SeaState, '/sea_state', self.on_sea, QOS['latched'])
-        self.pub_operator = self.create_publisher(WinchCommand, '/winch/operator', reliable)
-        self.pub_brake = self.create_publisher(Float64, '/winch/brake', reliable)
-        self.pub_helm = self.create_publisher(BoatHelm, '/boat/helm', reliable)
-        self.srv_clients = {
-            'release': self.create_client(Trigger, '/winch/release'),
-            'arm_on_load': self.create_client(Trigger, '/winch/arm_on_load'),
-            'painter_release': self.create_client(Trigger, '/painter/release'),
-            'hook_on': self.create_client(Trigger, '/winch/hook_on'),
-            'clear_faults': self.create_client(Trigger, '/instructor/clear_faults'),
-            'inject_fault': self.create_client(InjectFault, '/instructor/inject_fault'),
-            'sea': self.create_client(SetSeaState, '/set_sea_state'),
-            'pause': self.create_client(SetBool, '/physics/pause'),
-            'reset': self.create_client(Trigger, '/physics/reset'),
-        }
+        self.outlet = CommandOutlet(self)
         self.create_timer(0.02, self.drain)
 
         if not is_loopback(host) and not token:
@@ -335,7 +318,7 @@ class StationNode(Node):
             self.waiting.append((cmd, args, fut, time.monotonic() + DISCOVERY_WAIT))
         still = []
         for cmd, args, fut, deadline in self.waiting:
-            where, ready = self.endpoint(cmd)
+            where, ready = self.outlet.endpoint(cmd)
             if ready:
                 self.execute(cmd, args, fut)
             elif time.monotonic() < deadline:
@@ -345,16 +328,6 @@ class StationNode(Node):
                                               'that owns it running?)')
         self.waiting = still
 
-    def endpoint(self, cmd: str) -> tuple[str, bool]:
-        """Return the topic or service a command goes to and whether someone is there."""
-        pub = {'lower': self.pub_operator, 'hoist': self.pub_operator,
-               'hold': self.pub_operator, 'recover': self.pub_operator, 'brake': self.pub_brake,
-               'helm': self.pub_helm}.get(cmd)
-        if pub is not None:
-            return pub.topic_name, pub.get_subscription_count() > 0
-        client = self.srv_clients[cmd]
-        return client.srv_name, client.service_is_ready()
-
     def _answer(self, fut, cmd, ok: bool, message: str) -> None:
         self.add_log(self.sim_time(), 'command', f'{cmd}: {message}',
                      'info' if ok else 'error')
@@ -362,53 +335,8 @@ class StationNode(Node):
             fut.set_result((ok, message))
 
     def execute(self, cmd: str, args: dict, fut) -> None:
-        """Publish or call what the command asks (on the ROS thread)."""
-        if cmd in ('lower', 'hoist', 'hold'):
-            mode = {'lower': WinchCommand.LOWER, 'hoist': WinchCommand.HOIST,
-                    'hold': WinchCommand.HOLD}[cmd]
-            self.pub_operator.publish(WinchCommand(mode=mode, speed=args.get('speed', 0.0)))
-            speed = f' at {args["speed"]:.2f} m/s' if 'speed' in args else ''
-            self._answer(fut, cmd, True, f'winch {cmd}{speed}')
-            return
-        if cmd == 'recover':
-            self.pub_operator.publish(WinchCommand(mode=WinchCommand.RECOVER,
-                                                   speed=args['speed'],
-                                                   lift_on_crest=args['lift_on_crest']))
-            self._answer(fut, cmd, True, f'recovery asked at {args["speed"]:.2f} m/s'
-                         f'{", lift on a crest" if args["lift_on_crest"] else ""}')
-            return
-        if cmd == 'brake':
-            self.pub_brake.publish(Float64(data=args['lever']))
-            self._answer(fut, cmd, True, f'brake lever at {args["lever"]:.2f}')
-            return
-        if cmd == 'helm':
-            self.pub_helm.publish(BoatHelm(throttle=args['throttle'], steering=args['steering']))
-            self._answer(fut, cmd, True, f'helm throttle {args["throttle"]:+.2f}, steering '
-                                         f'{args["steering"]:+.2f} rad')
-            return
-        client = self.srv_clients[cmd]
-        request = client.srv_type.Request()
-        if cmd == 'inject_fault':
-            request.type, request.severity = args['type'], args['severity']
-            request.duration = args['duration']
-        elif cmd == 'pause':
-            request.data = args['paused']
-        elif cmd == 'sea':
-            sea = request.sea
-            sea.spectrum, sea.direction = args['spectrum'], args['direction']
-            sea.height, sea.period, sea.ramp_time = args['height'], args['period'], \
-                args['ramp_time']
-            sea.sea_state_code = 255 if args['sea_state'] is None else args['sea_state']
-        call = client.call_async(request)
-
-        def done(f):
-            res = f.result()
-            if res is None:
-                self._answer(fut, cmd, False, f'{cmd}: no answer')
-                return
-            ok = getattr(res, 'accepted', getattr(res, 'success', False))
-            self._answer(fut, cmd, bool(ok), res.message)
-        call.add_done_callback(done)
+        """Publish or call what the command asks (on the ROS thread); answer on the page."""
+        self.outlet.send(cmd, args, lambda ok, message: self._answer(fut, cmd, ok, message))
 
     # -- debrief ---------------------------------------------------------------------------
     def bag_file(self, name: str) -> Path | None:
