@@ -20,6 +20,7 @@ result can be streamed to a JSON-lines file as it arrives, and a study resumes f
 from __future__ import annotations
 
 from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 import hashlib
 import json
@@ -41,6 +42,15 @@ PAPER_SAFE = {4: 2.0, 5: 2.5}
 Z95 = 1.959963984540054
 #: Default target contact probability of the safe-distance rule.
 TARGET = 0.05
+
+
+class WorkerDied(RuntimeError):
+    """A pool process ended mid-run (killed, or out of memory); ``finished`` runs had come."""
+
+    def __init__(self, finished: int, total: int):
+        super().__init__(f'a worker process died (killed, or out of memory) after {finished} '
+                         f'of {total} runs')
+        self.finished, self.total = finished, total
 
 
 @dataclass(frozen=True)
@@ -113,7 +123,8 @@ def run_tasks(tasks: list[Task], *, dask: str | None = None, workers: int | None
 
     ``dask``: a scheduler address, or ``local`` for a LocalCluster of ``workers`` processes
     on 127.0.0.1. ``progress()`` is called and ``on_result(result)`` given each result as it
-    arrives (the stream a study resumes from).
+    arrives (the stream a study resumes from). A pool process that dies raises
+    :class:`WorkerDied` once the results that came before it have been handed on.
     """
     def done(res: dict) -> None:
         if on_result:
@@ -146,12 +157,15 @@ def run_tasks(tasks: list[Task], *, dask: str | None = None, workers: int | None
             out.append(launch_outcome(t))
             done(out[-1])
         return out
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        out = []
-        for res in pool.map(launch_outcome, tasks, chunksize=1):
-            out.append(res)
-            done(res)
-        return out
+    out = []
+    try:
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+            for res in pool.map(launch_outcome, tasks, chunksize=1):
+                out.append(res)
+                done(res)
+    except BrokenProcessPool:
+        raise WorkerDied(len(out), len(tasks)) from None
+    return out
 
 
 def counted(runs: list[dict]) -> list[dict]:
@@ -466,5 +480,4 @@ def dist_key(d: float) -> str:
 __all__ = ['Task', 'launch_outcome', 'make_tasks', 'run_tasks', 'summarize', 'dist_key',
            'wilson_interval', 'safe_distance', 'straddling', 'RunStream', 'task_key', 'TARGET',
            'run_study', 'sensitivity', 'SENSITIVITY_INPUTS', 'with_input',
-           'point_safe_distance', 'envelope',
-           'Z95']
+           'point_safe_distance', 'envelope', 'WorkerDied', 'Z95']

@@ -133,3 +133,23 @@ def test_scenario_error_survives_a_process_pool():
     from rescue_sim.model import ScenarioError
     err = pickle.loads(pickle.dumps(ScenarioError('boom.length', 3.0, 'too short')))
     assert isinstance(err, ScenarioError) and str(err) == 'boom.length: too short (got 3.0)'
+
+
+def _dies_on_the_third(task):
+    import os
+    import time
+    if task.seed == 3:
+        time.sleep(0.5)                # the first two are in by then
+        os._exit(1)                    # as a kill or the out-of-memory killer would end it
+    return {'seed': task.seed}
+
+
+def test_a_dead_worker_is_named_after_the_runs_before_it(monkeypatch):
+    import rescue_sim.study as study
+    monkeypatch.setattr(study, 'launch_outcome', _dies_on_the_third)
+    got = []
+    with pytest.raises(study.WorkerDied) as err:
+        run_tasks(make_tasks([4], [2.0], [1, 2, 3, 4], 1.0), workers=2, on_result=got.append)
+    assert got == [{'seed': 1}, {'seed': 2}]
+    assert (err.value.finished, err.value.total) == (2, 4)
+    assert 'died (killed, or out of memory) after 2 of 4 runs' in str(err.value)

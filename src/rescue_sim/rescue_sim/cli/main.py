@@ -90,7 +90,7 @@ def cmd_sensitivity(args) -> int:
     from tqdm import tqdm
 
     from ..model import ScenarioError
-    from ..study import PAPER_SAFE, sensitivity
+    from ..study import PAPER_SAFE, sensitivity, WorkerDied
     if not (0.0 < args.target < 1.0 and args.seeds >= 1 and args.step > 0
             and args.max_distance >= args.min_distance):
         print('rescue-sim study sensitivity: --target in (0, 1), --seeds >= 1, --step > 0, '
@@ -107,6 +107,9 @@ def cmd_sensitivity(args) -> int:
     except ScenarioError as exc:
         print(f'rescue-sim study sensitivity: {exc}', file=sys.stderr)
         return 2
+    except WorkerDied as exc:
+        print(f'rescue-sim study sensitivity: {exc}', file=sys.stderr)
+        return 1
     print(f'sensitivity: {args.seeds} seeds a distance, safe = observed contact probability '
           f'<= {args.target:.0%} from that distance on (boat widths; - = none in the sweep)')
     sss = sorted({c['sea_state'] for c in res['cases']})
@@ -144,7 +147,7 @@ def cmd_envelope(args) -> int:
     from tqdm import tqdm
 
     from ..model import ScenarioError
-    from ..study import envelope
+    from ..study import envelope, WorkerDied
     if args.seeds < 1:
         print('rescue-sim study envelope: --seeds must be >= 1', file=sys.stderr)
         return 2
@@ -155,6 +158,9 @@ def cmd_envelope(args) -> int:
     except ScenarioError as exc:
         print(f'rescue-sim study envelope: {exc}', file=sys.stderr)
         return 2
+    except WorkerDied as exc:
+        print(f'rescue-sim study envelope: {exc}', file=sys.stderr)
+        return 1
     print(f'launch limit from {args.distance} boat widths, {args.seeds} seas a cell: contact '
           'probability [95 % interval]')
     print('  Hs \\ Tp ' + ''.join(f'{t:>20.1f}' for t in args.tp))
@@ -280,7 +286,7 @@ def cmd_study(args) -> int:
     from tqdm import tqdm
 
     from ..model import ScenarioError
-    from ..study import dist_key, PAPER_SAFE, run_study, RunStream, summarize
+    from ..study import dist_key, PAPER_SAFE, run_study, RunStream, summarize, WorkerDied
     distances = [round(float(d), 4) for d in np.arange(args.min_distance,
                                                        args.max_distance + 1e-9, args.step)]
     from ..model import scenario_from_dict, scenario_to_dict, with_overrides
@@ -321,6 +327,13 @@ def cmd_study(args) -> int:
     except ScenarioError as exc:
         print(f'rescue-sim study: {exc}', file=sys.stderr)
         return 2
+    except (WorkerDied, KeyboardInterrupt) as exc:
+        why = str(exc) if isinstance(exc, WorkerDied) else 'interrupted'
+        kept = (f'the runs that finished are in {args.runs}: the same command with --resume '
+                'goes on from them' if stream is not None else
+                'with --runs FILE a study keeps its finished runs and --resume goes on')
+        print(f'rescue-sim study: {why}; {kept}', file=sys.stderr)
+        return 1 if isinstance(exc, WorkerDied) else 130
     finally:
         if stream is not None:
             stream.close()
