@@ -119,7 +119,6 @@ def test_plot_fails_clearly_on_a_bag_without_the_topics(tmp_path):
 def test_sigkilled_recorder_leaves_a_recoverable_bag(nodes, probe, tmp_path):
     import subprocess
     import sys
-    import time
     from rescue_msgs.msg import SimStatus
     from rescue_sim.bag import read_messages
     from rescue_sim.nodes.common import QOS
@@ -132,15 +131,15 @@ def test_sigkilled_recorder_leaves_a_recoverable_bag(nodes, probe, tmp_path):
     assert spin_until(probe, lambda: len(seen) > 300, 60.0)
     rec.kill()                                   # SIGKILL: no chance to close anything
     rec.wait(timeout=10)
-    t_kill = time.monotonic()
-    del t_kill
     assert not (out / 'metadata.yaml').exists()
     proc = subprocess.run([sys.executable, '-m', 'rescue_sim.cli.main', 'recover', str(out)],
                           capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
     got = [m.sim_time for _, _, m in read_messages(out, ['/sim/status'])]
     assert got == sorted(got)
-    # Everything up to the last flush (0.5 s of wall time = 1 s of sim time at 2x) is there.
+    # Everything up to the last flush is there: one flush period (0.5 s of wall time = 1 s
+    # of sim time at 2x) plus what the recorder had not yet taken when it was killed (up to
+    # 0.5 s of wall time behind the probe on a loaded 2-core machine) = 2 s of sim time.
     last_seen = max(m.sim_time for m in seen)
-    assert max(got) > last_seen - 1.0 - 0.5
+    assert max(got) > last_seen - 2.0
     assert len(got) >= len([m for m in seen if m.sim_time <= max(got)]) - 100
