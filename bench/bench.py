@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import resource
 import statistics
@@ -208,6 +209,91 @@ def headless_processes(duration: float, repeats: int) -> dict:
     return out
 
 
+#: Outputs counted per part of :func:`instruction_counts` (after ``COUNT_WARMUP`` of them).
+COUNT_OUTPUTS = 200
+COUNT_WARMUP = 100
+#: How a part dumped by ``callgrind_control --dump=NAME`` names itself in its file.
+DUMPED = 'desc: Trigger: dump '
+
+
+def _callgrind(pid: int, *flags: str) -> None:
+    subprocess.run(['callgrind_control', *flags, str(pid)], check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+
+def _count_parts() -> None:
+    """
+    Under callgrind (``--count``): count the core loop, then headless runs without and with a bag.
+
+    Counting is on only over COUNT_OUTPUTS outputs of each part (after COUNT_WARMUP), and each
+    part is dumped under its own name; the bag worker is a process of its own, so the bag part
+    counts what recording costs the run's own process.
+    """
+    import shutil
+    import tempfile
+
+    from rescue_sim.model import load_scenario, Simulation
+    from rescue_sim.runner import run_headless
+    pid = os.getpid()
+    sc = load_scenario(CONFIG / 'default.yaml')
+    sim = Simulation(sc)
+    for _ in range(COUNT_WARMUP):
+        sim.advance()
+    _callgrind(pid, '-i', 'on')
+    for _ in range(COUNT_OUTPUTS):
+        sim.advance()
+    _callgrind(pid, '-i', 'off')
+    _callgrind(pid, '--dump=core')
+    for part, bag in (('headless', None), ('headless_bag', 'bag')):
+        seen = [0]
+
+        def toggle(out, part=part) -> None:
+            seen[0] += 1
+            if seen[0] == COUNT_WARMUP:
+                _callgrind(pid, '-i', 'on')
+            elif seen[0] == COUNT_WARMUP + COUNT_OUTPUTS:
+                _callgrind(pid, '-i', 'off')
+                _callgrind(pid, f'--dump={part}')
+        tmp = Path(tempfile.mkdtemp(prefix='bench_count_'))
+        run_headless(sc, bag=tmp / bag if bag else None, progress=toggle,
+                     duration=(COUNT_WARMUP + COUNT_OUTPUTS + 1) / sc.output_rate)
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def instruction_counts() -> dict | None:
+    """
+    Instructions per output (valgrind's callgrind): a figure that repeats where wall time drifts.
+
+    The default launch (N = 10): the core loop (``Simulation.advance``), a headless run without
+    its bag and one with it (the run's own process; the worker writes on the other core).
+    None where valgrind is missing. Two counts of the same code agree within about 1 %.
+    """
+    import glob
+    import shutil
+    import tempfile
+    if not (shutil.which('valgrind') and shutil.which('callgrind_control')):
+        return None
+    tmp = Path(tempfile.mkdtemp(prefix='bench_callgrind_'))
+    # --trace-children: the workspace's python may hand over to another (the wheels' bootstrap).
+    subprocess.run(['valgrind', '--tool=callgrind', '--trace-children=yes',
+                    '--instr-atstart=no', f'--callgrind-out-file={tmp}/out.%p', sys.executable,
+                    str(Path(__file__).resolve()), '--count'],
+                   check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    counts = {}
+    for path in glob.glob(str(tmp / 'out.*')):
+        text = Path(path).read_text(errors='replace')
+        lines = text.splitlines()
+        part = next((ln[len(DUMPED):] for ln in lines if ln.startswith(DUMPED)), None)
+        total = next((int(ln.split()[1]) for ln in lines if ln.startswith('totals:')), 0)
+        if part is not None:
+            counts[part.strip()] = total / COUNT_OUTPUTS
+    shutil.rmtree(tmp, ignore_errors=True)
+    out = {'outputs': COUNT_OUTPUTS, 'per_output': counts}
+    if {'headless', 'headless_bag'} <= counts.keys():
+        out['recording_share'] = counts['headless_bag'] / counts['headless'] - 1
+    return out
+
+
 def recorder_throughput(rate: float, seconds: float) -> dict:
     """Physics at ``rate`` with reliable state QoS and the recorder: bag count against steps."""
     import tempfile
@@ -267,6 +353,9 @@ def main() -> int:
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     p.add_argument('--case', action='store_true', help=argparse.SUPPRESS)
+    p.add_argument('--count', action='store_true', help=argparse.SUPPRESS)
+    p.add_argument('--no-count', action='store_true',
+                   help='skip the instruction counts (valgrind, about 4 min)')
     p.add_argument('--scenario', default=str(CONFIG / 'default.yaml'))
     p.add_argument('--integrator', default='multirate')
     p.add_argument('--nodes', type=int)
@@ -283,6 +372,9 @@ def main() -> int:
     args = p.parse_args()
     if args.case:
         print(json.dumps(_case(args)))
+        return 0
+    if args.count:
+        _count_parts()
         return 0
     if args.quick:
         args.duration, args.repeats, args.live_seconds = 5.0, 1, 4.0
@@ -342,6 +434,7 @@ def main() -> int:
     hd = args.headless_duration
     results['headless'] = headless_processes(hd, args.repeats)
     results['recorder'] = recorder_throughput(200.0, args.live_seconds)
+    results['instructions'] = None if args.no_count else instruction_counts()
     print()
     print(f'speed-up of the multi-rate path over the numpy path: '
           f'{results["speedup_multirate_vs_numpy"]:.1f}x')
@@ -366,6 +459,15 @@ def main() -> int:
     rc = results['recorder']
     print(f'recorder at {rc["rate_hz"]:.0f} Hz (reliable state QoS): {rc["recorded"]} poses '
           f'of {rc["expected_in_span"]} published in its span ({100 * rc["kept_ratio"]:.1f} %)')
+    ic = results['instructions']
+    if ic is None:
+        print('instructions per output: not counted (--no-count, or no valgrind)')
+    else:
+        per = ic['per_output']
+        print('instructions per output (callgrind, default launch N=10): core loop '
+              f'{per.get("core", 0) / 1e3:.0f} k, headless run {per.get("headless", 0) / 1e3:.0f}'
+              f' k, with its bag {per.get("headless_bag", 0) / 1e3:.0f} k in the run\'s process '
+              f'(recording {100 * ic.get("recording_share", math.nan):.0f} % of it)')
     split = [b for b in results['bringup'] if b['node'].endswith('split')]
     b200 = next(b for b in split if b['rate_hz'] == 200.0)
     c10, c40 = results['cases']['default N=10'], results['cases']['default N=40']

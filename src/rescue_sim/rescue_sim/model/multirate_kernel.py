@@ -9,8 +9,9 @@ calls.
 
 Carried arrays (:class:`Carry`): slow accelerations a (6: CG world, body rates), the boat's
 translational mass with added mass m_t and its inverse, the water loads ``hydro``
-(the 16 outputs of boat.hydro_kernel), and ``end``: boat acceleration (3, world), angular
-acceleration (3, boat frame), wire tension, length, length rate, unit vector tip -> hook (3).
+(the 16 outputs of boat.hydro_kernel), ``end``: boat acceleration (3, world), angular
+acceleration (3, boat frame), wire tension, length, length rate, unit vector tip -> hook (3),
+and the end of the step as the outputs read it (:func:`end_rows`: u' and the boom rows).
 """
 from __future__ import annotations
 
@@ -23,7 +24,7 @@ from ._jit import njit
 from .boat import water_time
 from .forces import end_outputs, slow_loads
 from .implicit_chain import chain_steps
-from .params import I_TOT
+from .params import I_TOT, NODES
 from .rotations import cross_into
 from .ship_motion import ship_point_kernel, ship_state_kernel
 
@@ -84,6 +85,8 @@ class CarryArrays(NamedTuple):
     f_end: np.ndarray    # (N, 3) fast node forces at the end
     end: np.ndarray      # (12,) forces.end_outputs at the end
     painter: np.ndarray  # (3,) painter tension, distance, rate (forces.slow_loads)
+    udot: np.ndarray     # (6 + 3N,) u' at the end: end[0:6], then f_end / node mass
+    boom: np.ndarray     # (2, N+1, 3) boom positions and velocities at the end, root first
 
 
 @njit(cache=True)
@@ -99,7 +102,8 @@ def multirate_step(dt, n_fast, q, u, p, rao, root_ship, tangent_ship, water, pp,
     c: the :class:`CarryArrays` fields as a plain tuple (ship[0], ship_rot[0]: the ship at the
     start; out: the ship at t1, the step's root rows, the end-of-step outputs).
     """
-    jac, info, hydro, a, m_t, m_t_inv, i_tot, ship, ship_rot, root, f_end, end, painter = c
+    jac, info, hydro, a, m_t, m_t_inv, i_tot, ship, ship_rot, root, f_end, end, painter, \
+        udot, boom = c
     rg, quat, x, vg, wb, v = split_state(q, u)
     ship_state_kernel(water_time(water), rao, ship[1], ship_rot[1])
     root_rows(ship[0], ship_rot[0], ship[1], ship_rot[1], root_ship, tangent_ship, dt, root)
@@ -120,7 +124,33 @@ def multirate_step(dt, n_fast, q, u, p, rao, root_ship, tangent_ship, water, pp,
         p[I_TOT + r] = i_tot[r]
         vg[r] += 0.5 * dt * a[r]
         wb[r] += 0.5 * dt * a[3 + r]
-    return end_outputs(dt, rg, quat, x, vg, wb, v, p, root, hydro, m_t_inv, f_end, end)
+    ok = end_outputs(dt, rg, quat, x, vg, wb, v, p, root, hydro, m_t_inv, f_end, end)
+    end_rows(end, f_end, p, root, x, v, udot, boom)
+    return ok
+
+
+@njit(cache=True)
+def end_rows(end, f_end, p, root, x, v, udot, boom):
+    """
+    Write the step's end as the outputs read it: u' (6 + 3N), the boom rows (2, N+1, 3).
+
+    u' = [end[0:6], node forces / node masses]; boom[0] = [root at the end, nodes],
+    boom[1] = their velocities (root rows 2 and 3 of :func:`root_rows`).
+    """
+    n = x.shape[0]
+    for k in range(6):
+        udot[k] = end[k]
+    for i in range(n):
+        m = p[NODES + 2 * n + i]
+        for k in range(3):
+            udot[6 + 3 * i + k] = f_end[i, k] / m
+    for k in range(3):
+        boom[0, 0, k] = root[2, k]
+        boom[1, 0, k] = root[3, k]
+    for i in range(n):
+        for k in range(3):
+            boom[0, i + 1, k] = x[i, k]
+            boom[1, i + 1, k] = v[i, k]
 
 
 class Carry:
@@ -144,10 +174,13 @@ class Carry:
         self.ship_rot = np.zeros((2, 3, 3))
         self.root = np.zeros((15, 3))
         self.painter = np.zeros(3)
+        self.udot = np.zeros(6 + 3 * n_nodes)
+        self.boom = np.zeros((2, nc, 3))
         # (a plain tuple: numba types it in half a namedtuple's time, every outer step)
         self.arrays = tuple(CarryArrays(self.jac, self.info, self.hydro, self.a, self.m_t,
                                         self.m_t_inv, self.i_tot, self.ship, self.ship_rot,
-                                        self.root, self.f_end, self.end, self.painter))
+                                        self.root, self.f_end, self.end, self.painter,
+                                        self.udot, self.boom))
 
     def invalidate(self) -> None:
         """Forget the Jacobian and the slow loads (after a jump in the state or the inputs)."""
@@ -181,4 +214,4 @@ class Carry:
         return float(self.end[8])
 
 
-__all__ = ['multirate_step', 'root_rows', 'split_state', 'Carry', 'CarryArrays']
+__all__ = ['multirate_step', 'end_rows', 'root_rows', 'split_state', 'Carry', 'CarryArrays']

@@ -192,15 +192,9 @@ class MultiRate(Scheme):
             ev = sys.evaluate(t, q, u, r)
             ev.contact = None
             return ev
-        n = sys.n_nodes
-        udot = np.empty(sys.nu)
-        udot[0:6] = c.end[0:6]
-        np.divide(c.f_end, sys.boom.mass[:, None], out=udot[6:].reshape(n, 3))
-        # (the root at the step's end)
-        bx, bv = sys.boom_rows(c.root[2:4], q[7:].reshape(n, 3), u[6:].reshape(n, 3))
-        return Evaluation(udot, sys.ship.state(t), sys.sling_output(c.end, r, t),
+        return Evaluation(c.udot.copy(), sys.ship.state(t), sys.sling_output(c.end, r, t),
                           loads_from_array(c.hydro), None, np.zeros(len(sys.contact_points)),
-                          bx, bv, c.painter.copy())
+                          c.boom[0].copy(), c.boom[1].copy(), c.painter.copy())
 
 
 SINGLE_RATE = {'verlet': Leapfrog, 'rk4': RungeKutta4}
