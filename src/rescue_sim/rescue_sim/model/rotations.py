@@ -37,13 +37,35 @@ def quat_step(q: np.ndarray, omega_body: np.ndarray, dt: float) -> np.ndarray:
     return out
 
 
+@njit(cache=True)
 def quat_from_euler(roll: float, pitch: float, yaw: float) -> np.ndarray:
-    """Quaternion of R = Rz(yaw) Ry(pitch) Rx(roll)."""
+    """Quaternion of R = Rz(yaw) Ry(pitch) Rx(roll) (compiled)."""
     cr, sr = math.cos(roll / 2), math.sin(roll / 2)
     cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
     cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
-    return np.array([cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy,
-                     cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy])
+    out = np.empty(4)
+    out[0] = cr * cp * cy + sr * sp * sy
+    out[1] = sr * cp * cy - cr * sp * sy
+    out[2] = cr * sp * cy + sr * cp * sy
+    out[3] = cr * cp * sy - sr * sp * cy
+    return out
+
+
+@njit(cache=True)
+def quat_rotate(q, v):
+    """Return R(q) v: the body-frame vector v in world axes (compiled, no matrix kept)."""
+    r = np.empty((3, 3))
+    quat_matrix_into(q, r)
+    out = np.empty(3)
+    for i in range(3):
+        out[i] = r[i, 0] * v[0] + r[i, 1] * v[1] + r[i, 2] * v[2]
+    return out
+
+
+def quat_yaw(q: np.ndarray) -> float:
+    """Yaw [rad] of R(q) = Rz(yaw) Ry(pitch) Rx(roll): atan2(R[1, 0], R[0, 0])."""
+    w, x, y, z = q.tolist()
+    return math.atan2(2 * (x * y + w * z), 1 - 2 * (y * y + z * z))
 
 
 def quat_from_matrix(r: np.ndarray) -> np.ndarray:
@@ -136,4 +158,4 @@ def quat_advance(q, w, dt):
 
 __all__ = ['quat_to_matrix', 'quat_multiply', 'quat_rate', 'quat_step', 'quat_from_euler',
            'quat_from_matrix', 'euler_from_matrix', 'cross', 'cross_into', 'quat_matrix_into',
-           'quat_advance']
+           'quat_advance', 'quat_rotate', 'quat_yaw']

@@ -24,7 +24,7 @@ from .initial_state import hanging_start, waterborne_start
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
 from .launch_control import LaunchControl
 from .release_gear import ReleaseGear
-from .rotations import euler_from_matrix, quat_from_euler, quat_to_matrix
+from .rotations import quat_from_euler, quat_rotate, quat_to_matrix, quat_yaw
 from .schemes import create_schemes, stable_step
 from .sea import Sea
 from .sling import axial_tension
@@ -311,8 +311,7 @@ class Simulation:
             if self.control.before_step(s.t):
                 self._reset_schemes()
             if self.hook.released and self.sc.boat.propulsion.autopilot:
-                self.control.drive(euler_from_matrix(quat_to_matrix(s.q[3:7]))[2],
-                                   float(self.last.ship.euler[2]))
+                self.control.drive(quat_yaw(s.q[3:7]), float(self.last.ship.euler[2]))
             p_start = self.winch.wire_payout
             speed = self.control.advance(s.t, dt, *self._wire)
             # (a scheme that steps contact keeps the contact memory of its step's start)
@@ -485,7 +484,6 @@ class Simulation:
         s, ev, w = self.s, self.last, self.winch
         boat = s.q[0:7].copy()                # r_G, attitude (fields are views of copies)
         v_g, w_b = s.u[0:3].copy(), s.u[3:6]
-        rot = quat_to_matrix(boat[3:7])
         ship = ev.ship
         rows = ship.rows().copy()             # ship_state_kernel's layout
         return Output(
@@ -493,8 +491,8 @@ class Simulation:
             ship_position=rows[0], ship_quaternion=_ship_quaternion(ship),
             ship_velocity=rows[1], ship_omega=rows[3], ship_euler=rows[5],
             boat_position=boat[0:3], boat_quaternion=boat[3:7], boat_velocity=v_g,
-            boat_omega=rot @ w_b, boat_accel=ev.udot[0:3].copy(),
-            boat_alpha=rot @ ev.udot[3:6], boom_nodes=ev.boom_x.copy(),
+            boat_omega=quat_rotate(boat[3:7], w_b), boat_accel=ev.udot[0:3].copy(),
+            boat_alpha=quat_rotate(boat[3:7], ev.udot[3:6]), boom_nodes=ev.boom_x.copy(),
             payout=self.winch.payout, payout_speed=self.winch.speed,
             sling_length=ev.sling.length, tension=ev.sling.tension, slack=ev.sling.slack,
             hooked=not self.hook.released, hook_state=self.hook.state,
