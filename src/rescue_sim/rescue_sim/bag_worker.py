@@ -11,7 +11,9 @@ is sent (topics.RowLayout.check), and runner.run_headless refuses a bag path tha
 before it starts one. The worker's own errors (a full disk, a folder it may not write) come
 back at the next batch or at :meth:`BagProcess.close`; if the run dies, the worker sees the
 pipe close and closes the bag with everything it was sent (it ignores SIGINT and SIGTERM,
-which a terminal or a launcher sends to the whole process group). Where there is no second
+which a terminal or a launcher sends to the whole process group). The worker lets go of the
+run's other files and pipes at once, so a program that records a run holds its own
+descriptors alone. Where there is no second
 core (or fork, or the process has other threads) runs write in their own process as before
 (runner.run_headless decides, :func:`second_core`).
 """
@@ -59,17 +61,52 @@ def _widen(conn) -> None:
         pass
 
 
-def _serve(calls, replies, run_ends: tuple) -> None:
+def _open_fds() -> tuple:
+    """Return this process's open file descriptors above stdio (none where /proc is not)."""
+    try:
+        listed = [int(fd) for fd in os.listdir('/proc/self/fd')]
+    except OSError:
+        return ()
+    return tuple(fd for fd in listed if fd > 2 and _is_open(fd))  # (not the listing's own)
+
+
+def _is_open(fd: int) -> bool:
+    try:
+        os.fstat(fd)
+    except OSError:
+        return False
+    return True
+
+
+def _let_go(fds: tuple) -> None:
+    """
+    Point each descriptor of ``fds`` at /dev/null: what it held is released, its number stays.
+
+    (Closing them would let the worker's own files reuse the numbers, which a copied Python
+    file object of the run could then close when it is collected.)
+    """
+    null = os.open(os.devnull, os.O_RDWR)
+    for fd in fds:
+        if fd != null:
+            os.dup2(null, fd)
+    if null not in fds:
+        os.close(null)
+
+
+def _serve(calls, replies, run_ends: tuple, inherited: tuple) -> None:
     """
     Run the worker: warm up, open the bag it is asked to, apply each batch, close at the end.
 
     It loads what its first write needs (rosbags' types, the compiled filler) while the run
     builds its simulation; a pipe closed before the bag was opened leaves no bag. The run's
     ends of the pipes, inherited by the fork, are closed first: else the worker would hold
-    its own pipe open and never see the run go.
+    its own pipe open and never see the run go. The descriptors the run had open before it
+    started the worker (``inherited``) are let go too: the run's files and pipes are then
+    the run's alone, as if no worker were there.
     """
     for end in run_ends:
         end.close()
+    _let_go(inherited)
     # Ctrl-C and a SIGTERM to the process group reach the worker too: the run closes the bag
     # (SIGINT), or its end of the pipe closes when it dies (SIGTERM); either way the worker
     # writes everything first.
@@ -126,11 +163,13 @@ class BagProcess:
 
     def __init__(self):
         ctx = multiprocessing.get_context('fork')
+        inherited = _open_fds()           # (before the pipes and multiprocessing's own)
         calls, self._calls = ctx.Pipe(duplex=False)        # (receiving end, sending end)
         self._replies, replies = ctx.Pipe(duplex=False)
         _widen(self._calls)
         self._proc = ctx.Process(target=_serve, name='rescue_sim bag', daemon=True,
-                                 args=(calls, replies, (self._calls, self._replies)))
+                                 args=(calls, replies, (self._calls, self._replies),
+                                       inherited))
         self._proc.start()
         calls.close()
         replies.close()

@@ -271,3 +271,23 @@ def test_rescue_sim_run_stopped_closes_its_bag_with_the_final_assessment(tmp_pat
     clock = [t for _, t, _ in read_messages(bag, ['/clock'])]
     assert len(clock) > 100 and clock[-1] < final[0].header.stamp.sec * 10 ** 9 + \
         final[0].header.stamp.nanosec + 1
+
+
+def test_the_worker_holds_none_of_the_runs_pipes(tmp_path):
+    """A pipe the run opened before it started the worker closes when the run closes its end."""
+    import os
+    import select
+    bw = _worker_or_skip()
+    read_end, write_end = os.pipe()
+    try:
+        worker = bw.BagProcess().open_bag(tmp_path / 'bag')
+        os.close(write_end)             # the run's only writer: EOF unless the worker has one
+        write_end = None
+        ready, _, _ = select.select([read_end], [], [], 5.0)
+        assert ready and os.read(read_end, 1) == b'', "the worker holds the run's pipe open"
+        worker.close()
+        assert (tmp_path / 'bag' / 'metadata.yaml').exists()
+    finally:
+        os.close(read_end)
+        if write_end is not None:
+            os.close(write_end)
