@@ -275,10 +275,16 @@ def instruction_counts() -> dict | None:
         return None
     tmp = Path(tempfile.mkdtemp(prefix='bench_callgrind_'))
     # --trace-children: the workspace's python may hand over to another (the wheels' bootstrap).
-    subprocess.run(['valgrind', '--tool=callgrind', '--trace-children=yes',
-                    '--instr-atstart=no', f'--callgrind-out-file={tmp}/out.%p', sys.executable,
-                    str(Path(__file__).resolve()), '--count'],
-                   check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    done = subprocess.run(['valgrind', '--tool=callgrind', '--trace-children=yes',
+                           '--instr-atstart=no', f'--callgrind-out-file={tmp}/out.%p',
+                           sys.executable, str(Path(__file__).resolve()), '--count'],
+                          stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if done.returncode != 0:               # the other figures stand; say why these are not
+        last = [ln for ln in done.stderr.splitlines() if ln and not ln.startswith('==')]
+        print(f'instruction counts failed: {last[-1] if last else done.returncode}',
+              file=sys.stderr)
+        shutil.rmtree(tmp, ignore_errors=True)
+        return None
     counts = {}
     for path in glob.glob(str(tmp / 'out.*')):
         text = Path(path).read_text(errors='replace')
@@ -461,7 +467,7 @@ def main() -> int:
           f'of {rc["expected_in_span"]} published in its span ({100 * rc["kept_ratio"]:.1f} %)')
     ic = results['instructions']
     if ic is None:
-        print('instructions per output: not counted (--no-count, or no valgrind)')
+        print('instructions per output: not counted (--no-count, no valgrind, or it failed)')
     else:
         per = ic['per_output']
         print('instructions per output (callgrind, default launch N=10): core loop '

@@ -13,9 +13,9 @@ back at the next batch or at :meth:`BagProcess.close`; if the run dies, the work
 pipe close and closes the bag with everything it was sent (it ignores SIGINT and SIGTERM,
 which a terminal or a launcher sends to the whole process group). The worker lets go of the
 run's other files and pipes at once, so a program that records a run holds its own
-descriptors alone. Where there is no second
-core (or fork, or the process has other threads) runs write in their own process as before
-(runner.run_headless decides, :func:`second_core`).
+descriptors alone. Where there is no second core (or fork, or the process has other
+threads) runs write in their own process as before (runner.run_headless decides,
+:func:`second_core`).
 """
 from __future__ import annotations
 
@@ -88,7 +88,10 @@ def _let_go(fds: tuple) -> None:
     null = os.open(os.devnull, os.O_RDWR)
     for fd in fds:
         if fd != null:
-            os.dup2(null, fd)
+            try:
+                os.dup2(null, fd)
+            except OSError:               # not ours to touch (a tool's, valgrind's say)
+                pass
     if null not in fds:
         os.close(null)
 
