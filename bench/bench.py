@@ -479,13 +479,16 @@ def main() -> int:
     c10, c40 = results['cases']['default N=10'], results['cases']['default N=40']
     targets = {'RTF >= 100 (default, N=10)': fast >= 100,
                'RTF >= 30 (N=40)': c40['real_time_factor'] >= 30,
-               '200 Hz held, p99 < 2 ms': results['live'][1]['achieved_ratio'] >= 0.95
+               'physics node alone: 200 Hz held, p99 < 2 ms':
+               results['live'][1]['achieved_ratio'] >= 0.95
                and (results['live'][1]['jitter_p99_ms'] or 99) < 2.0,
                'cost no worse than linear in N': results['cost_ratio_N40_over_N5'] <= 8.0,
                # Issue 14, what users run:
                f'headless {hd:.0f} s with its bag, whole process, RTF >= 150':
                hb['real_time_factor'] >= 150,
                'recording under 20 % of the run': hb['wall_s'] / hn['wall_s'] - 1 < 0.20,
+               "recording under 20 % of the run's process (instructions)":
+               ic is not None and ic.get('recording_share', 1.0) < 0.20,
                f'one advance({args.block:.0f} s) >= 250 x real time (N=10)':
                (c10['block_real_time_factor'] or 0) >= 250,
                f'one advance({args.block:.0f} s) >= 150 x real time (N=40)':
