@@ -361,7 +361,7 @@ def main() -> int:
     p.add_argument('--case', action='store_true', help=argparse.SUPPRESS)
     p.add_argument('--count', action='store_true', help=argparse.SUPPRESS)
     p.add_argument('--no-count', action='store_true',
-                   help='skip the instruction counts (valgrind, about 4 min)')
+                   help='skip the instruction counts (valgrind, 40 s to 3 min)')
     p.add_argument('--scenario', default=str(CONFIG / 'default.yaml'))
     p.add_argument('--integrator', default='multirate')
     p.add_argument('--nodes', type=int)

@@ -32,7 +32,7 @@ from .constants import G
 from .contact import (contact_forces, ContactGeometry, effective_modulus, hertz_stiffness,
                       ShipSide, sphere_contacts)
 from .forces import end_outputs, slow_loads
-from .multirate_kernel import root_rows
+from .multirate_kernel import end_rows, root_rows
 from .painter import NO_PAINTER
 from .params import DAMPING, pack_params, set_inputs
 from .rotations import cross, quat_matrix_into, quat_rate, quat_step, quat_to_matrix
@@ -241,7 +241,13 @@ class LaunchSystem:
         end_outputs(0.0, r_g, quat, nodes, v_g, w_b, v_nodes, p, root, hydro_out, m_t_inv,
                     f_nodes, end)
         udot = np.empty(self.nu)
-        udot[0:6] = end[0:6]
+        if self.n_nodes:                   # u' and the boom rows as the multi-rate step's end
+            boom = np.empty((2, self.n_nodes + 1, 3))
+            end_rows(end, f_nodes, p, root, nodes, v_nodes, udot, boom)
+            bx, bv = boom[0], boom[1]
+        else:
+            udot[0:6] = end[0:6]
+            bx, bv = self._rigid_boom_rows(root)
         hydro = loads_from_array(hydro_out)
         geo = None
         fn = np.zeros(len(self.contact_points))
@@ -256,10 +262,7 @@ class LaunchSystem:
                                                np.zeros((0, 3)))
                 udot[0:3] += m_t_inv @ fr[0:3]
                 udot[3:6] += fr[3:6] / i_tot
-        if self.n_nodes:
-            udot[6:] = (f_nodes / self.boom.mass[:, None]).ravel()
         sl = self.sling_output(end, r, t)
-        bx, bv = self.boom_rows(root, nodes, v_nodes)
         return Evaluation(udot, ship, sl, hydro, geo, fn, bx, bv, painter_out)
 
     def sling_output(self, end: np.ndarray, r: Inputs, t: float) -> SlingForce:
@@ -268,12 +271,8 @@ class LaunchSystem:
         slack = not r.hooked or length <= r.payout_at(t)
         return SlingForce(float(end[6]), length, float(end[8]), end[9:12].copy(), slack)
 
-    def boom_rows(self, root: np.ndarray, nodes: np.ndarray, v_nodes: np.ndarray
-                  ) -> tuple[np.ndarray, np.ndarray]:
-        """Boom positions and velocities (N+1, 3), root first (rigid boom: root and tip)."""
-        if self.n_nodes:
-            return (np.concatenate((root[0:1], nodes)),
-                    np.concatenate((root[1:2], v_nodes)))
+    def _rigid_boom_rows(self, root: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Return a rigid boom's positions and velocities, (2, 3) each: root, then tip."""
         ship_root = root[0]
         tip = ship_root + self.boom_length * root[4]
         v_tip = root[1] + self.boom_length * root[5]
