@@ -29,6 +29,10 @@ Criteria and the sources of their limits:
   side, at most the limit (a centre's choice: 10 m within 60 s);
 - ``fault_response`` [s]: for each injected fault with a right action (RIGHT_ACTIONS), the
   trainee's reaction time and whether the action was right; the worst counts.
+
+A run whose simulation faulted (a sample of phase ``fault``: the state diverged and the
+stepping stopped) does not pass whatever its criteria say: the launch did not happen to its
+end. The result's ``fault`` says when (empty when none).
 """
 from __future__ import annotations
 
@@ -140,10 +144,15 @@ class Assessor:
         self.faults: list[dict] = []
         self.last: Sample | None = None
         self.end = 0.0
+        self.fault_at: float | None = None    # the simulation faulted then [s]
 
     # -- feeding -------------------------------------------------------------------------
     def add(self, s: Sample) -> None:
         """Take one state sample (in time order)."""
+        if s.phase == 'fault':            # the last good state again: only the fault counts
+            if self.fault_at is None:
+                self.fault_at = s.time
+            return
         prev = self.last
         self.end = s.time
         if s.phase == 'lowering' and s.payout_speed > 0.02:
@@ -233,13 +242,16 @@ class Assessor:
         return out
 
     def result(self) -> dict:
-        """Return {criteria: [...], score, passed} (the JSON of rescue-sim assess)."""
+        """Return {criteria: [...], score, passed, fault} (the JSON of rescue-sim assess)."""
         crit = self.criteria()
         total = sum(c.weight for c in crit) or 1.0
         score = 100.0 * sum(c.weight for c in crit if c.passed) / total
+        fault = '' if self.fault_at is None else \
+            f'simulation fault at {self.fault_at:.2f} s: the launch stopped there'
         # (a criterion's fields are plain values: a shallow dict is asdict's, 10 x cheaper)
         return {'criteria': [dict(vars(c)) for c in crit], 'score': score,
-                'passed': all(c.passed for c in crit if c.required)}
+                'passed': not fault and all(c.passed for c in crit if c.required),
+                'fault': fault}
 
     def _lowering_speed(self, cfg):
         lo = self.lim.lowering_min if cfg.limit is None else cfg.limit
@@ -391,7 +403,8 @@ def table(result: dict) -> str:
                     f'{"pass" if c["passed"] else "FAIL":4s}{"*" if c["required"] else " "}'
                     f'    {c["detail"]}')
     rows.append(f'score {result["score"]:.0f} / 100, '
-                f'{"PASSED" if result["passed"] else "FAILED"} (* required)')
+                f'{"PASSED" if result["passed"] else "FAILED"} (* required)'
+                + (f'; {result["fault"]}' if result.get('fault') else ''))
     return '\n'.join(rows)
 
 

@@ -81,6 +81,8 @@ def write_report(run: Run, out: str | Path) -> Path:
     if run.sea is not None and len(run.sea.components):
         rows += (f'<tr><td>sea (as simulated)</td><td>{len(run.sea.components)} wave '
                  f'components, seed {run.sea.seed}</td></tr>')
+    fault_line = (f'<p class="bad">{html.escape(result["fault"])}</p>'
+                  if result.get('fault') else '')
     crit_rows = ''.join(
         f'<tr><td>{html.escape(c["name"])}{" *" if c["required"] else ""}</td>'
         f'<td>{_num(c["value"])}</td><td>{c["limit"]:.3f}</td><td>{html.escape(c["unit"])}</td>'
@@ -111,7 +113,7 @@ largest impact speed {cs["max_impact_speed"]:.2f} m/s; largest boat acceleration
 {run.min_clearance():.2f} m.</p>
 <h2>Assessment: score {result["score"]:.0f} / 100,
 <span class="{"ok" if result["passed"] else "bad"}">{"passed" if result["passed"] else
-"FAILED"}</span></h2>
+"FAILED"}</span></h2>{fault_line}
 <table><tr><th>criterion (* required)</th><th>value</th><th>limit</th><th>unit</th>
 <th>verdict</th><th>detail</th><th>source of the limit</th></tr>{crit_rows}</table>
 <h2>Timeline</h2><table><tr><th>time</th><th>what</th><th>detail</th></tr>{line_rows}</table>

@@ -59,9 +59,11 @@ class RunSummary:
         if self.assessment:
             a = self.assessment
             failed = [c['name'] for c in a['criteria'] if not c['passed']]
+            why = ([a['fault']] if a.get('fault') else []) + \
+                ([f'failed: {", ".join(failed)}'] if failed else [])
             lines.append(f'assessment    score {a["score"]:.0f} / 100, '
                          f'{"passed" if a["passed"] else "FAILED"}'
-                         + (f' (failed: {", ".join(failed)})' if failed else ''))
+                         + (f' ({"; ".join(why)})' if why else ''))
         return '\n'.join(lines)
 
 
@@ -114,6 +116,7 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
                 summary.fault = str(exc)
                 out = sim.output()
                 out.phase = 'fault'
+                assessor.add(Sample.from_output(out))
                 if writer:
                     _write_state(writer, out)
                 break

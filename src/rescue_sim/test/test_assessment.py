@@ -57,6 +57,41 @@ def test_criteria_on_a_hand_made_trace_with_known_answers():
     assert res['passed'] and res['score'] == pytest.approx(100.0)
 
 
+def test_a_run_whose_simulation_faulted_does_not_pass():
+    lim, _ = _limits()
+    a = Assessor(lim)
+    a.add(_sample(0.0))
+    a.add(_sample(0.5))
+    assert a.result()['passed'] and a.result()['fault'] == ''
+    a.add(_sample(0.5, 'fault', keel=-200.0))     # the last good state, marked fault
+    res = a.result()
+    assert not res['passed'] and res['score'] == pytest.approx(100.0)
+    assert res['fault'] == 'simulation fault at 0.50 s: the launch stopped there'
+    assert _by_name(a)['water_entry_speed'].detail == 'not in the water yet'
+
+
+def test_a_faulted_headless_run_fails_live_and_from_its_bag(tmp_path, monkeypatch):
+    pytest.importorskip('rosbags')
+    from rescue_sim.assessment import assess_bag
+    from rescue_sim.model import SimulationFault
+    from rescue_sim.runner import run_headless
+    real = Simulation.advance
+
+    def diverging(self, duration=None):           # the state "diverges" after 2 s
+        if self.time >= 2.0 - 1e-9:
+            raise SimulationFault('diverged: speed 1e3 m/s in boat at t = 2.0000 s')
+        return real(self, duration)
+    monkeypatch.setattr(Simulation, 'advance', diverging)
+    sc = with_overrides(load_scenario(default_scenario_path()), {'duration': 5.0})
+    summary = run_headless(sc, bag=tmp_path / 'bag')
+    assert summary.fault and summary.final_phase == 'fault'
+    live = summary.assessment
+    assert not live['passed'] and live['fault'].startswith('simulation fault at 2.00 s')
+    assert 'FAILED (simulation fault at 2.00 s' in summary.text()
+    after = assess_bag(tmp_path / 'bag')
+    assert not after['passed'] and after['fault'] == live['fault']
+
+
 def test_weights_required_and_the_fault_response():
     lim, _ = _limits(wire_shock={'limit': 1.2, 'weight': 3.0},
                      fault_response={'limit': 5.0, 'required': True})
@@ -156,7 +191,8 @@ def test_rescue_sim_assess_prints_writes_json_and_compares_sessions(tmp_path, ca
                  bag=tmp_path / 'slow')
     assert main(['assess', str(tmp_path / 'good'), '--json', str(tmp_path / 'a.json')]) == 0
     out = json.loads((tmp_path / 'a.json').read_text())
-    assert set(out) == {'criteria', 'score', 'passed'} and out['passed']
+    assert set(out) == {'criteria', 'score', 'passed', 'fault'} and out['passed']
+    assert out['fault'] == ''
     assert {'name', 'value', 'limit', 'unit', 'passed'} <= set(out['criteria'][0])
     assert 'lowering_speed' in capsys.readouterr().out
     crit = tmp_path / 'strict.yaml'

@@ -187,6 +187,8 @@ class PhysicsNode(Node):
             out.phase = 'fault'
             out.message = str(exc)
             self._publish_status(out)
+            self.assessor.add(Sample.from_output(out))
+            self.publish_assessment()
             return
         self.assessor.add(Sample.from_output(out))
         contacts = self.sim.take_events()
