@@ -66,6 +66,18 @@ def test_a_keel_above_the_loaded_boom_tip_is_refused_naming_the_key():
         Simulation(sc)
 
 
+def test_a_wire_that_hangs_the_keel_under_water_is_refused_naming_the_key():
+    # sling.length sets the start instead of initial.height_above_water: a 200 m wire put the
+    # keel 193 m down, and check said ok while the run faulted at t = 0.
+    for length in (200.0, 10.0):
+        with pytest.raises(ScenarioError, match=r'sling\.length.*below still water') as err:
+            Simulation(_scenario(sling={'length': length}))
+        most = float(str(err.value).split('about ')[1].split(' m')[0])
+        out = Simulation(_scenario(sling={'length': most})).advance(1.0)   # the bound runs
+        keel = out.keel_clearance
+        assert np.isfinite(keel) and keel > -0.5 and out.phase == 'hanging'
+
+
 def test_run_and_check_report_a_set_up_error_in_one_line(tmp_path):
     path = tmp_path / 'inside.yaml'
     path.write_text('initial: {distance_boat_widths: 0.2, swing_angle: -0.5}\n'
@@ -155,3 +167,56 @@ def test_a_brake_too_weak_for_the_boat_chatters_stick_slip_without_a_fault():
     assert build(data).winch.brake_factor < 1.0
     kind, info = launch(data)
     assert kind == 'ok', info
+
+
+@pytest.mark.parametrize('blocks, key, words', [
+    # the autopilot's first LOWER used to raise CommandError mid-run (a traceback)
+    ({'winch': {'speed': 5.0}}, 'winch.speed', 'exceeds winch.max_speed 1.3'),
+    ({'winch': {'max_speed': 0.13}}, 'winch.max_speed', 'LSA Code 6.1.2 minimum'),
+    ({'ship': {'depth': 60.0}}, 'winch.max_speed', '0.4 + 0.02 H = 1.547'),
+    ({'winch': {'hoist_speed': 2.0}}, 'winch.hoist_speed', 'exceeds winch.max_speed'),
+    # boats no hull of their box and mass has: they diverged at t = 0
+    ({'boat': {'mass': 50.0}}, 'boat.mass', 'must be >= 100'),
+    ({'boat': {'inertia': [1e-3, 1e-3, 1e-3]}}, 'boat.inertia', 'x moment 0.001 kg m^2'),
+    ({'boat': {'cross_section_areas': [2.3, 4.8, 21.0]}}, 'boat.cross_section_areas',
+     "twice the hull box's face 10.12 m^2"),
+    ({'boat': {'added_mass': [1e9, 0, 0, 0, 0, 0]}}, 'boat.added_mass', 'surge term 1e+09'),
+])
+def test_a_scenario_its_own_winch_or_hull_contradicts_is_refused_naming_the_key(blocks, key,
+                                                                                words):
+    data = {'sea': {'spectrum': 'calm'}, 'ship': {'motion': 'fixed'}}
+    for k, v in blocks.items():
+        data.setdefault(k, {}).update(v)
+    with pytest.raises(ScenarioError, match=key.replace('.', r'\.')) as err:
+        scenario_from_dict(data)
+    assert words in str(err.value)
+
+
+def test_a_boom_that_would_fold_is_refused_instead_of_solved_for_minutes():
+    # W = P L^2 / EI = 5.9e4: the continuation asked for 235,000 load steps
+    for mode in ('hanging', 'waterborne'):
+        with pytest.raises(ScenarioError, match=r'boom\.second_moment.*W = P L\^2 / EI'):
+            Simulation(_scenario(boom={'second_moment': 1e-10}, initial={'mode': mode}))
+
+
+def test_the_lightest_boat_accepted_rides_the_waves_on_a_shorter_outer_step():
+    from rescue_sim.model.schemes import OUTER_STEP
+    default = Simulation(load_scenario(_default()))
+    assert default.free.step_size == OUTER_STEP          # a real boat: unchanged
+    # 100 kg, inertia a tenth of the solid box's, areas twice the faces, ten times the added
+    # mass, drag 10: it diverged at water entry (11.3 s) on the 20 ms outer step.
+    light = {'mass': 100.0, 'inertia': [5.05, 18.7, 23.0],
+             'cross_section_areas': [4.8, 10.1, 20.2], 'drag_coefficient_water': 10.0,
+             'added_mass': [1000.0, 1000.0, 1000.0, 50.0, 187.0, 230.0]}
+    sim = Simulation(scenario_from_dict({'boat': light, 'winch': {'speed': 1.0}}))
+    assert sim.free.step_size < 0.5 * OUTER_STEP
+    outs = sim.run(20.0)
+    assert outs[-1].phase == 'released' and sim.s.fault == ''
+    assert max(abs(o.boat_velocity).max() for o in outs) < 5.0
+    draft = 100.0 / (1025.0 * 4.6 * 2.2)                   # 1 cm: it floats on the surface
+    assert abs(outs[-1].keel_clearance + draft) < 0.2
+
+
+def _default():
+    from rescue_sim.resources import default_scenario_path
+    return default_scenario_path()

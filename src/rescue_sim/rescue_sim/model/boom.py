@@ -40,6 +40,10 @@ from .constants import G
 from .params import ALPHA, C_AXIAL, DAMPING, G as G_, K_AXIAL, L0, NODES
 from .rotations import cross_into
 
+#: Largest load parameter W = P L^2 / EI (tip load and boom weight) a static shape is sought
+#: for: beyond it the boom folds under the boat, and the continuation's 4 W load steps would
+#: take minutes (W = 200: about 2 s).
+MAX_LOAD_PARAMETER = 200.0
 #: First three cantilever eigenvalues beta_n L (Euler-Bernoulli, clamped-free).
 CANTILEVER_BETA_L = (1.8751040687, 4.6940911330, 7.8547574382)
 
@@ -164,13 +168,18 @@ class Boom:
         Return static equilibrium positions (N+1, 3) under a constant tip force [N], world.
 
         Solves sum of forces = 0 on the free nodes by Newton's method (central-difference
-        Jacobian), loading in steps (continuation) so large deflections converge.
+        Jacobian), loading in steps (continuation) so large deflections converge. Raises
+        RuntimeError beyond :data:`MAX_LOAD_PARAMETER`.
         """
         x = self.straight(root, tangent)
         kin = root_kinematics(root, np.zeros(3), tangent, np.zeros(3))
         tip_force = np.asarray(tip_force, dtype=float)
         scale = self.length ** 2 / self.ei * (np.linalg.norm(tip_force)
                                               + self.mass.sum() * g * gravity)
+        if scale > MAX_LOAD_PARAMETER:
+            raise RuntimeError(f'W = P L^2 / EI = {scale:.3g} exceeds {MAX_LOAD_PARAMETER:.0f}: '
+                               'the boom would fold under the load (stiffen it: '
+                               'boom.second_moment or boom.youngs_modulus)')
         steps = load_steps or max(1, int(math.ceil(scale * 4)))
         free = x[1:].ravel()
         fscale = self.ei / self.length ** 2

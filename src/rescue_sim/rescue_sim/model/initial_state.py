@@ -51,6 +51,14 @@ def hanging_start(sc, sysm: LaunchSystem) -> tuple[np.ndarray, np.ndarray, float
                 f'cannot hang the keel that high (a wire of {payout:.2f} m); lower the '
                 'start or raise the davit')
     hook = tip + stretched * down
+    keel = hook[2] - kg - sc.boat.hook_offset     # (upright, as initial.height_above_water)
+    if keel < 0.0:                                # only sling.length can put it there
+        most = math.floor((sc.sling.length + keel / math.cos(a)) * 100) / 100
+        raise ScenarioError(
+            'sling.length', sc.sling.length,
+            f'the wire would hang the keel {-keel:.3f} m below still water (a launch starts '
+            f'in the air): about {most:.2f} m at most from this boom tip, or null for '
+            'initial.height_above_water')
     quat = quat_from_euler(side * a, 0.0, 0.0)
     rot = quat_to_matrix(quat)
     r_g = hook - rot @ sysm.hook_b
@@ -105,7 +113,11 @@ def waterborne_start(sc, sysm: LaunchSystem) -> tuple[np.ndarray, np.ndarray, fl
     ship = sysm.ship.state(0.0)
     p0, _, _, t0, _ = sysm.root_kinematics(ship)
     if sysm.boom is not None:
-        nodes = sysm.boom.static_shape(p0, t0, np.zeros(3), g=sysm.g)
+        try:
+            nodes = sysm.boom.static_shape(p0, t0, np.zeros(3), g=sysm.g)
+        except RuntimeError as exc:
+            raise ScenarioError('boom.second_moment', sc.boom.second_moment,
+                                f'no static equilibrium of the boom ({exc})') from None
         tip = nodes[-1]
     else:
         nodes = np.zeros((1, 3))

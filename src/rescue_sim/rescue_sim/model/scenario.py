@@ -159,7 +159,8 @@ class BoatConfig:
                                           lo_open=True, length=3)
     inertia: list[float] = _p([2023.0, 4785.0, 4975.0], 'principal moments of inertia about '
                               'the CG, boat x, y, z [kg m^2]', lo=0.0, lo_open=True, length=3)
-    mass: float = _p(2120.0, 'mass [kg]', lo=0.0, hi=1.0e6, lo_open=True)
+    mass: float = _p(2120.0, 'mass [kg] (rescue boats weigh from about 300 kg)', lo=100.0,
+                     hi=1.0e6)
     gm: float = _p(1.7, 'design transverse GM [m]; the simulated GM emerges from the hull and '
                    'is checked against it', lo=0.0, hi=20.0)
     cg_offset: float = _p(0.2, "CG below the hull's geometric centre [m]", lo=-5.0, hi=5.0)
@@ -608,6 +609,55 @@ class Scenario:
                 raise ScenarioError(f'contact.points[{i}]', pt, 'needs 3 coordinates')
         if self.step is not None and self.step > 1.0 / self.output_rate:
             raise ScenarioError('step', self.step, 'must not exceed 1/output_rate')
+        self._check_winch_speeds()
+        self._check_boat_body()
+
+    def _check_boat_body(self) -> None:
+        """
+        Refuse a boat whose inertia, areas or added mass no hull of its box and mass has.
+
+        A hull's mass lies mostly in its skin, so each moment of inertia is at least a tenth
+        of the solid box's m (b^2 + c^2) / 12; a projected area is at most twice the box's
+        face; the added mass at most ten times the mass (the moments: ten times the
+        inertia). Beyond these the water's explicit kicks outrun the step and the run
+        diverges.
+        """
+        b = self.boat
+        dims = (b.length, b.beam, b.height)
+        for i, axis in enumerate('xyz'):
+            j, k = [n for n in range(3) if n != i]
+            box = b.mass * (dims[j] ** 2 + dims[k] ** 2) / 12
+            if b.inertia[i] < 0.1 * box:
+                raise ScenarioError('boat.inertia', b.inertia, f'the {axis} moment '
+                                    f'{b.inertia[i]:.4g} kg m^2 is under a tenth of the solid '
+                                    f"box's {box:.4g} (m (b^2 + c^2) / 12 of this mass)")
+            face = dims[j] * dims[k]
+            if b.cross_section_areas[i] > 2 * face:
+                raise ScenarioError('boat.cross_section_areas', b.cross_section_areas,
+                                    f'the area normal to {axis}, {b.cross_section_areas[i]:.4g} '
+                                    f"m^2, exceeds twice the hull box's face {face:.4g} m^2")
+        if b.added_mass is not None:
+            for i, name in enumerate(('surge', 'sway', 'heave', 'roll', 'pitch', 'yaw')):
+                own = b.mass if i < 3 else b.inertia[i - 3]
+                if b.added_mass[i] > 10 * own:
+                    raise ScenarioError('boat.added_mass', b.added_mass, f'the {name} term '
+                                        f"{b.added_mass[i]:.4g} exceeds ten times the boat's "
+                                        f'own {own:.4g}')
+
+    def _check_winch_speeds(self) -> None:
+        """Refuse a lowering or hoisting speed the winch's own limit forbids (it would stop)."""
+        w, lowering = self.winch, self.lowering_speed()
+        if w.speed is not None and w.speed > w.max_speed:
+            raise ScenarioError('winch.speed', w.speed, f'exceeds winch.max_speed {w.max_speed} '
+                                'm/s')
+        if w.speed is None and lowering > w.max_speed:
+            raise ScenarioError('winch.max_speed', w.max_speed, 'is below the LSA Code 6.1.2 '
+                                f'minimum lowering speed 0.4 + 0.02 H = {lowering:.3f} m/s of '
+                                f'this davit head (H = {self.davit_head_height():.1f} m); '
+                                'raise it, or set winch.speed')
+        if w.hoist_speed > w.max_speed:
+            raise ScenarioError('winch.hoist_speed', w.hoist_speed, 'exceeds winch.max_speed '
+                                f'{w.max_speed} m/s')
 
 
 # ---------------------------------------------------------------------------------------

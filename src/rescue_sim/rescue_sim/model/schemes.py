@@ -17,7 +17,8 @@ scheme runs.
 
 Step sizes: an explicit scheme takes STEP_SAFETY of the stiffest mode's bound
 (:func:`stable_step`); the implicit chain takes the wire-bounce accuracy bound
-(:func:`wire_bound`), at most FAST_STEP.
+(:func:`wire_bound`), at most FAST_STEP; the multi-rate outer step is OUTER_STEP, or less
+for a boat the water would kick too hard at it (:func:`water_bound`).
 """
 from __future__ import annotations
 
@@ -26,6 +27,7 @@ import math
 import numpy as np
 
 from .boat import loads_from_array
+from .constants import RHO_WATER
 from .forces import slow_loads
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
 from .multirate_kernel import Carry, multirate_step
@@ -38,6 +40,8 @@ MAX_STEP = 2.0e-3
 OUTER_STEP = 2.0e-2
 #: Largest implicit chain step [s] (the boat's bounce on the wire sets the rest).
 FAST_STEP = 5.0e-3
+#: Speed of the boat through the water [m/s] at which the drag's rate bounds the outer step.
+WATER_SPEED = 3.0
 
 
 def wire_bound(system: LaunchSystem, scenario) -> float:
@@ -46,9 +50,31 @@ def wire_bound(system: LaunchSystem, scenario) -> float:
     return 0.05 * 2 * math.pi / math.sqrt(k_wire / system.mass)
 
 
+def water_bound(system: LaunchSystem, scenario) -> float:
+    """
+    Return a safe explicit step [s] for the water's loads on the boat (the slow kicks).
+
+    STEP_SAFETY of 2 / omega for the stiffest of: the hydrostatic heave, roll and pitch of the
+    box hull, fully wet and without added mass (k = rho g L B, rho g L B^3 / 12,
+    rho g B L^3 / 12 over m, I_x, I_y), and the rate rho C_D A |v| / m of the water's drag
+    at WATER_SPEED. Far above the outer step for any real boat (0.3 s for the default); a light
+    boat with a small inertia needs shorter steps.
+    """
+    b = scenario.boat
+    rho_g = RHO_WATER * system.g
+    k_heave, k_roll = rho_g * b.length * b.beam, rho_g * b.length * b.beam ** 3 / 12
+    k_pitch = rho_g * b.beam * b.length ** 3 / 12
+    i_x, i_y = float(system.inertia[0]), float(system.inertia[1])
+    omega = math.sqrt(max(k_heave / system.mass, k_roll / i_x, k_pitch / i_y))
+    drag = RHO_WATER * b.drag_coefficient_water * max(b.cross_section_areas) * WATER_SPEED \
+        / system.mass
+    return STEP_SAFETY * min(2.0 / omega, 2.0 / drag if drag > 0 else math.inf)
+
+
 def stable_step(system: LaunchSystem, scenario, output_interval: float) -> float:
-    """Explicit step [s]: a safe fraction of the stiffest mode's bound (boom, tip on the wire)."""
-    bounds = [MAX_STEP, output_interval, wire_bound(system, scenario)]
+    """Explicit step [s]: a safe fraction of the stiffest mode's bound (boom, wire, water)."""
+    bounds = [MAX_STEP, output_interval, wire_bound(system, scenario),
+              water_bound(system, scenario)]
     if system.boom is not None:
         bounds.append(STEP_SAFETY * system.boom.stable_step())
         k_wire = system.sling.stiffness(0.3)
@@ -214,7 +240,8 @@ def create_schemes(scenario, system: LaunchSystem, output_interval: float
     if name == 'multirate' and system.boom is not None:
         sub = scenario.step if scenario.step is not None else min(
             FAST_STEP, 2 * wire_bound(system, scenario))
-        return (MultiRate(system, min(OUTER_STEP, output_interval), sub),
+        outer = min(OUTER_STEP, output_interval, water_bound(system, scenario))
+        return (MultiRate(system, outer, sub),
                 Leapfrog(system, explicit))
     if name == 'multirate':
         name = 'verlet'
@@ -228,4 +255,4 @@ def create_schemes(scenario, system: LaunchSystem, output_interval: float
 
 
 __all__ = ['Leapfrog', 'RungeKutta4', 'MultiRate', 'Scheme', 'create_schemes', 'stable_step',
-           'wire_bound']
+           'water_bound', 'wire_bound']
