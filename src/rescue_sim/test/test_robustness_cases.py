@@ -76,6 +76,9 @@ def test_a_wire_that_hangs_the_keel_under_water_is_refused_naming_the_key():
         out = Simulation(_scenario(sling={'length': most})).advance(1.0)   # the bound runs
         keel = out.keel_clearance
         assert np.isfinite(keel) and keel > -0.5 and out.phase == 'hanging'
+    # The height itself may be 0 (the keel at the water, to the last digit either side).
+    assert Simulation(_scenario(initial={'height_above_water': 0.0})).advance().keel_clearance \
+        == pytest.approx(0.0, abs=1e-3)
 
 
 def test_run_and_check_report_a_set_up_error_in_one_line(tmp_path):

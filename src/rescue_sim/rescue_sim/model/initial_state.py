@@ -52,7 +52,7 @@ def hanging_start(sc, sysm: LaunchSystem) -> tuple[np.ndarray, np.ndarray, float
                 'start or raise the davit')
     hook = tip + stretched * down
     keel = hook[2] - kg - sc.boat.hook_offset     # (upright, as initial.height_above_water)
-    if keel < 0.0:                                # only sling.length can put it there
+    if sc.sling.length is not None and keel < 0.0:   # (else the keel is at the height given)
         most = math.floor((sc.sling.length + keel / math.cos(a)) * 100) / 100
         raise ScenarioError(
             'sling.length', sc.sling.length,
