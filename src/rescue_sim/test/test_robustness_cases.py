@@ -180,6 +180,7 @@ def test_a_brake_too_weak_for_the_boat_chatters_stick_slip_without_a_fault():
     ({'winch': {'hoist_speed': 2.0}}, 'winch.hoist_speed', 'exceeds winch.max_speed'),
     # boats no hull of their box and mass has: they diverged at t = 0
     ({'boat': {'mass': 50.0}}, 'boat.mass', 'must be >= 100'),
+    ({'boat': {'mass': 21200.0}}, 'boat.mass', 'displaces 1.141e+04 kg of sea water'),
     ({'boat': {'inertia': [1e-3, 1e-3, 1e-3]}}, 'boat.inertia', 'x moment 0.001 kg m^2'),
     ({'boat': {'cross_section_areas': [2.3, 4.8, 21.0]}}, 'boat.cross_section_areas',
      "twice the hull box's face 10.12 m^2"),
@@ -223,3 +224,16 @@ def test_the_lightest_boat_accepted_rides_the_waves_on_a_shorter_outer_step():
 def _default():
     from rescue_sim.resources import default_scenario_path
     return default_scenario_path()
+
+
+def test_a_wide_boat_starts_afloat_in_waves_for_a_recovery():
+    # beam 10 m in sea state 4: the surface under the hull varies by more than the bracket of
+    # the floating height allowed (brentq: "f(a) and f(b) must have different signs")
+    from pathlib import Path
+    from rescue_sim.model import with_overrides
+    rec = Path(_default()).with_name('recovery.yaml')
+    sim = Simulation(with_overrides(load_scenario(rec), {'boat': {'beam': 10.0}}))
+    ev = sim.last
+    # (1 % of the weight is 0.4 mm of draft on this 46 m^2 waterplane)
+    assert ev.hydro.buoyancy == pytest.approx(sim.system.mass * sim.system.g, rel=1e-2)
+    assert sim.output().keel_clearance < 0.0

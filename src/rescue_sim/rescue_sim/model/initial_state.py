@@ -99,6 +99,13 @@ def floating_height(sysm: LaunchSystem, x: float, y: float) -> float:
     eta = float(sysm.waves.elevation(np.array([x]), np.array([y]), 0.0)[0])
     kg = -sysm.hull.keel_z
     lo, hi = eta - sysm.hull.height + kg, eta + kg + 0.01
+    # A wide hull in waves may be wet with its keel above the surface at its centre, or dry
+    # in part when awash there: then bracket with the surface's bound.
+    top = float(sysm.waves.max_elevation())
+    if excess(hi) > 0.0:
+        hi = top + kg + 0.01
+    if excess(lo) < 0.0:
+        lo = -top - sysm.hull.height + kg
     return brentq(excess, lo, hi, xtol=1e-6)
 
 

@@ -614,7 +614,7 @@ class Scenario:
 
     def _check_boat_body(self) -> None:
         """
-        Refuse a boat whose inertia, areas or added mass no hull of its box and mass has.
+        Refuse a boat that would sink, or that no hull of its box and mass is.
 
         A hull's mass lies mostly in its skin, so each moment of inertia is at least a tenth
         of the solid box's m (b^2 + c^2) / 12; a projected area is at most twice the box's
@@ -624,6 +624,10 @@ class Scenario:
         """
         b = self.boat
         dims = (b.length, b.beam, b.height)
+        afloat = RHO_WATER * b.length * b.beam * b.height
+        if b.mass >= afloat:
+            raise ScenarioError('boat.mass', b.mass, f'the hull box displaces {afloat:.4g} kg '
+                                'of sea water with its gunwale awash: the boat would sink')
         for i, axis in enumerate('xyz'):
             j, k = [n for n in range(3) if n != i]
             box = b.mass * (dims[j] ** 2 + dims[k] ** 2) / 12

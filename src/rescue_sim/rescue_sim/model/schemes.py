@@ -57,7 +57,7 @@ def water_bound(system: LaunchSystem, scenario) -> float:
     STEP_SAFETY of 2 / omega for the stiffest of: the hydrostatic heave, roll and pitch of the
     box hull, fully wet and without added mass (k = rho g L B, rho g L B^3 / 12,
     rho g B L^3 / 12 over m, I_x, I_y), and the rate rho C_D A |v| / m of the water's drag
-    at WATER_SPEED. Far above the outer step for any real boat (0.3 s for the default); a light
+    at WATER_SPEED. Far above the outer step for any real boat (0.1 s for the default); a light
     boat with a small inertia needs shorter steps.
     """
     b = scenario.boat
