@@ -178,6 +178,7 @@ def test_a_brake_too_weak_for_the_boat_chatters_stick_slip_without_a_fault():
     ({'winch': {'max_speed': 0.13}}, 'winch.max_speed', 'LSA Code 6.1.2 minimum'),
     ({'ship': {'depth': 60.0}}, 'winch.max_speed', '0.4 + 0.02 H = 1.547'),
     ({'winch': {'hoist_speed': 2.0}}, 'winch.hoist_speed', 'exceeds winch.max_speed'),
+    ({'winch': {'motor_speed': 0.5}}, 'winch.hoist_speed', 'exceeds the hoist motor speed 0.5'),
     # boats no hull of their box and mass has: they diverged at t = 0
     ({'boat': {'mass': 50.0}}, 'boat.mass', 'must be >= 100'),
     ({'boat': {'mass': 21200.0}}, 'boat.mass', 'displaces 1.141e+04 kg of sea water'),
@@ -221,6 +222,19 @@ def test_the_lightest_boat_accepted_rides_the_waves_on_a_shorter_outer_step():
     assert abs(outs[-1].keel_clearance + draft) < 0.2
 
 
+def test_a_wide_boat_launched_at_headway_enters_the_water_without_diverging():
+    # beam 10 m at 8 m/s headway: the bottom's lift damps roll at rho C_L A_z |v_h| B^2 / 12
+    # over I_x, about 100 1/s, which the 20 ms outer step kicked unstably (202 m/s at 10.5 s)
+    from rescue_sim.model import with_overrides
+    wide = {'ship': {'speed': 8.0}, 'boat': {'beam': 10.0}}
+    sc = with_overrides(load_scenario(_default()), wide)
+    sim = Simulation(sc)
+    assert sim.free.step_size < 0.01
+    outs = sim.run(20.0)
+    assert outs[-1].phase == 'released' and sim.s.fault == ''
+    assert max(np.linalg.norm(o.boat_omega) for o in outs) < 1.0
+
+
 def _default():
     from rescue_sim.resources import default_scenario_path
     return default_scenario_path()
@@ -237,3 +251,16 @@ def test_a_wide_boat_starts_afloat_in_waves_for_a_recovery():
     # (1 % of the weight is 0.4 mm of draft on this 46 m^2 waterplane)
     assert ev.hydro.buoyancy == pytest.approx(sim.system.mass * sim.system.g, rel=1e-2)
     assert sim.output().keel_clearance < 0.0
+
+
+def test_a_recovery_hoisting_slower_than_the_stow_creep_lifts_the_boat():
+    # hoist_speed 0.01 m/s (the motor's top with motor_speed null): the lift's first command
+    # asked for the 0.02 m/s creep and raised CommandError
+    from pathlib import Path
+    from rescue_sim.model import with_overrides
+    rec = Path(_default()).with_name('recovery.yaml')
+    sim = Simulation(with_overrides(load_scenario(rec), {'winch': {'hoist_speed': 0.01}}))
+    outs = sim.run(36.0)                                  # the lift starts at 31.2 s
+    lifting = [o for o in outs if o.winch_mode == 'hoist']
+    assert lifting and outs[-1].phase in ('lifting', 'hoisting') and sim.s.fault == ''
+    assert max(-o.payout_speed for o in lifting) == pytest.approx(0.01, rel=0.01)

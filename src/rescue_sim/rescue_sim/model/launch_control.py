@@ -28,7 +28,7 @@ from .winch import (ARM_ON_LOAD, CommandError, HOIST, HOLD, LEVER, LOWER, RECOVE
 
 #: A tensioned fall counts as taken up at this fraction of the setpoint.
 TAKEN_UP = 0.5
-#: Slowest hoisting speed of the recovery's approach to the stow [m/s].
+#: Slowest hoisting speed of the recovery's approach to the stow [m/s] (at most the motor's top).
 STOW_CREEP = 0.02
 
 
@@ -121,7 +121,7 @@ class LaunchControl:
             # brake set at full speed would arrest the boat on a short, stiff wire).
             left = self.winch.payout - w.stow_payout
             speed = min(self.recover_speed, math.sqrt(2.0 * w.acceleration * max(left, 0.0)))
-            self.winch.command(HOIST, max(speed, STOW_CREEP))
+            self.winch.command(HOIST, max(speed, min(STOW_CREEP, self.winch.motor_speed)))
             if left <= STOW_CREEP * 0.05:
                 self.winch.command(HOLD)
                 self.stage = 'stowed'

@@ -662,6 +662,9 @@ class Scenario:
         if w.hoist_speed > w.max_speed:
             raise ScenarioError('winch.hoist_speed', w.hoist_speed, 'exceeds winch.max_speed '
                                 f'{w.max_speed} m/s')
+        if w.motor_speed is not None and w.hoist_speed > w.motor_speed:
+            raise ScenarioError('winch.hoist_speed', w.hoist_speed, 'exceeds the hoist motor '
+                                f'speed {w.motor_speed} m/s (winch.motor_speed)')
 
 
 # ---------------------------------------------------------------------------------------

@@ -54,21 +54,29 @@ def water_bound(system: LaunchSystem, scenario) -> float:
     """
     Return a safe explicit step [s] for the water's loads on the boat (the slow kicks).
 
-    STEP_SAFETY of 2 / omega for the stiffest of: the hydrostatic heave, roll and pitch of the
-    box hull, fully wet and without added mass (k = rho g L B, rho g L B^3 / 12,
-    rho g B L^3 / 12 over m, I_x, I_y), and the rate rho C_D A |v| / m of the water's drag
-    at WATER_SPEED. Far above the outer step for any real boat (0.1 s for the default); a light
-    boat with a small inertia needs shorter steps.
+    STEP_SAFETY of 2 / omega for the stiffest hydrostatic mode of the box hull, fully wet and
+    without added mass (heave, roll, pitch: k = rho g L B, rho g L B^3 / 12, rho g B L^3 / 12
+    over m, I_x, I_y), and of 2 / c for the fastest rate c of the speed-dependent loads
+    (boat module): the drag rho C_D A |v| / m at WATER_SPEED, the bottom's lift
+    rho C_L A_z |v_h| / m at WATER_SPEED plus the ship's headway, and both as roll and pitch
+    damping (times B^2 / 12 over I_x, L^2 / 12 over I_y: the plan's second moments). Far
+    above the outer step for any real boat (0.07 s for the default); a light boat, a small
+    inertia or a wide hull at headway needs shorter steps.
     """
     b = scenario.boat
-    rho_g = RHO_WATER * system.g
-    k_heave, k_roll = rho_g * b.length * b.beam, rho_g * b.length * b.beam ** 3 / 12
-    k_pitch = rho_g * b.beam * b.length ** 3 / 12
+    rho, a_z = RHO_WATER, b.cross_section_areas[2]
+    k_heave, k_roll = rho * system.g * b.length * b.beam, \
+        rho * system.g * b.length * b.beam ** 3 / 12
+    k_pitch = rho * system.g * b.beam * b.length ** 3 / 12
     i_x, i_y = float(system.inertia[0]), float(system.inertia[1])
     omega = math.sqrt(max(k_heave / system.mass, k_roll / i_x, k_pitch / i_y))
-    drag = RHO_WATER * b.drag_coefficient_water * max(b.cross_section_areas) * WATER_SPEED \
-        / system.mass
-    return STEP_SAFETY * min(2.0 / omega, 2.0 / drag if drag > 0 else math.inf)
+    v_h = WATER_SPEED + scenario.ship.speed           # (with headway the water comes past)
+    drag = rho * b.drag_coefficient_water * WATER_SPEED   # per unit area [kg/(m^2 s)]
+    lift = rho * b.lift_coefficient * v_h
+    rate = max((drag * max(b.cross_section_areas) + lift * a_z) / system.mass,
+               (drag + lift) * a_z * b.beam ** 2 / 12 / i_x,
+               (drag + lift) * a_z * b.length ** 2 / 12 / i_y)
+    return STEP_SAFETY * min(2.0 / omega, 2.0 / rate if rate > 0 else math.inf)
 
 
 def stable_step(system: LaunchSystem, scenario, output_interval: float) -> float:
