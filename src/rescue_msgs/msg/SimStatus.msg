@@ -8,6 +8,6 @@ uint32 contacts                  # contacts with the ship's side so far
 float64 max_contact_force        # [N] largest contact force so far
 float64 height_above_water       # [m] boat keel above the local wave surface (< 0 when wet)
 float64 buoyancy                 # [N] vertical buoyancy on the boat
-float64 min_clearance            # [m] smallest gap between boat and ship's side so far
-float64 clearance                # [m] gap between boat and ship's side now (-1: beyond the side's ends)
+float64 min_clearance            # [m] smallest gap between boat and ship's hull so far
+float64 clearance                # [m] gap between boat and ship's hull now (-1: contact off)
 string message                   # fault reason or other human-readable note

@@ -235,6 +235,32 @@ def test_a_wide_boat_launched_at_headway_enters_the_water_without_diverging():
     assert max(np.linalg.norm(o.boat_omega) for o in outs) < 1.0
 
 
+def test_a_boat_that_drifted_round_the_ship_s_end_meets_the_hull_from_outside():
+    # The default launch left to drift found it at 2185 s: round the end (x > L/2) onto the
+    # far side, then back along x; the launching side's plane saw its spheres 6.7 m "into"
+    # the plating (1.5 MN, then 6.8e3 m/s). The hull now has both sides and closed ends.
+    from rescue_sim.model.initial_state import floating_height
+    sim = Simulation(load_scenario(_default()))
+    end, half = sim.sc.ship.length_waterline / 2, sim.sc.ship.beam / 2
+    z = floating_height(sim.system, end + 3.0, -20.0)
+    sim.set_boat_state((end + 3.0, -20.0, z), velocity=(-1.0, 0.0, 0.0), hooked=False)
+    outs = sim.run(8.0)
+    assert outs[-1].boat_position[0] < end - 2.0           # back beside the ship's length
+    assert sim.s.fault == '' and outs[-1].contacts == 0
+    # its clearance is now to the starboard side: 20 m off, less the half beam and a sphere
+    assert outs[0].clearance == pytest.approx(20.0 - half - 1.1, abs=0.3)
+    assert all(0.0 < o.clearance < 9.0 for o in outs)
+    # Pushed at the starboard side and at an end face, it is stopped from outside.
+    for pos, vel in (((0.0, -half - 2.0), (0.0, 2.0)), ((end + 4.5, 5.0), (-2.0, 0.0))):
+        sim = Simulation(load_scenario(_default()))
+        z = floating_height(sim.system, *pos)
+        sim.set_boat_state((*pos, z), velocity=(*vel, 0.0), hooked=False)
+        outs = sim.run(3.0)
+        assert sim.s.fault == '' and outs[-1].contacts >= 1
+        assert outs[-1].min_clearance > -0.01                 # Hertz: millimetres
+        assert np.dot(outs[-1].boat_velocity[:2], vel) <= 0.0  # it bounced back
+
+
 def _default():
     from rescue_sim.resources import default_scenario_path
     return default_scenario_path()

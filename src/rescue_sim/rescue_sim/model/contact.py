@@ -146,7 +146,7 @@ def section_distance(out_y: float, up_z: float, low_z: float, bilge: float,
 
 
 class ShipSide:
-    """The ship's side plating as a bounded plane in the ship frame."""
+    """The ship's hull for contact: its section over the waterline length, ends closed."""
 
     def __init__(self, ship, outboard: float):
         self.half_beam = ship.beam / 2
@@ -294,8 +294,10 @@ def sphere_contacts(points_b, radius, r_g, rot, v_g, w_b, ship_rows, ship_rot, s
     points_b (P, 3): sphere centres in the boat frame; r_g, rot, v_g, w_b: the boat's CG,
     attitude, CG velocity, body rates; ship_rows (7, 3), ship_rot: the ship's state
     (ShipState.rows); side: half beam, outboard sign, z_min (keel), z_max (deck), x_half of the
-    side, bilge radius (ship frame; ShipSide.params). Out, per sphere: gap (P,) [m] =
-    -penetration, +inf beyond the ship's ends; rate (P,) [m/s] the closing speed along the
+    side, bilge radius (ship frame; ShipSide.params). The hull is the section (both sides,
+    bilges, bottom, deck: :func:`section_distance`) over the side's length, closed by flat
+    end faces. Out, per sphere: gap (P,) [m] = -penetration; rate (P,) [m/s] the closing
+    speed along the
     normal; point (P, 3) the boat's surface point nearest the ship; normal (P, 3) unit,
     ship -> boat; v_rel (P, 3) the velocity of that boat point relative to the ship's material
     point there.
@@ -319,12 +321,30 @@ def sphere_contacts(points_b, radius, r_g, rot, v_g, w_b, ship_rows, ship_rot, s
             lx += ship_rot[r, 0] * d
             ly += ship_rot[r, 1] * d
             lz += ship_rot[r, 2] * d
-        dist = section_distance(outboard * ly - half_beam, lz - z_max, lz - z_min, bilge, nrm)
+        # The hull is its section extruded over the side's length and capped at the ends:
+        # the nearest of the plating on the centre's side (port or starboard), bilge, bottom,
+        # deck, and the end faces (a boat that drifted round an end meets the far side).
+        sy = outboard if ly * outboard >= 0.0 else -outboard
+        dist = section_distance(sy * ly - half_beam, lz - z_max, lz - z_min, bilge, nrm)
+        ex = abs(lx) - x_half                 # beyond the end face (> 0)
+        if ex <= 0.0 and (dist >= 0.0 or dist >= ex):
+            for r in range(3):
+                normal[i, r] = sy * nrm[0] * ship_rot[r, 1] + nrm[1] * ship_rot[r, 2]
+        else:
+            sx = 1.0 if lx >= 0.0 else -1.0
+            if ex > 0.0 and dist > 0.0:       # off an end's edge: towards the edge
+                d = math.sqrt(ex * ex + dist * dist)
+                fx, fs = ex / d, dist / d
+                dist = d
+            else:                             # off (or, inside, nearest) an end face
+                fx, fs = 1.0, 0.0
+                dist = ex
+            for r in range(3):
+                normal[i, r] = sx * fx * ship_rot[r, 0] + fs * (
+                    sy * nrm[0] * ship_rot[r, 1] + nrm[1] * ship_rot[r, 2])
         for r in range(3):
-            normal[i, r] = outboard * nrm[0] * ship_rot[r, 1] + nrm[1] * ship_rot[r, 2]
             point[i, r] = c[r] - radius * normal[i, r]
-        inside = abs(lx) < x_half
-        gap[i] = (dist - radius) if inside else np.inf
+        gap[i] = dist - radius
         # Boat point: v_G + w x (p - r_G); ship point: v_O + w_ship x (p - O).
         for r in range(3):
             rel[r] = point[i, r] - r_g[r]
