@@ -56,14 +56,15 @@ def interrupt_on_sigterm() -> None:
 
 
 def stop_processes(procs: list[subprocess.Popen], timeout: float = 10.0) -> list[int]:
-    """SIGINT each process, wait, and kill what is left; return the exit codes."""
+    """SIGINT each process, wait ``timeout`` [s] for all, kill what is left; the exit codes."""
     for p in procs:
         if p.poll() is None:
             p.send_signal(signal.SIGINT)
+    deadline = time.monotonic() + timeout  # (one wait for all: a stuck child costs it once)
     codes = []
     for p in procs:
         try:
-            codes.append(p.wait(timeout=timeout))
+            codes.append(p.wait(timeout=max(0.0, deadline - time.monotonic())))
         except subprocess.TimeoutExpired:
             p.kill()
             codes.append(p.wait())
