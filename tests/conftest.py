@@ -18,6 +18,11 @@ import pytest
 
 rclpy = pytest.importorskip('rclpy', reason='system tests need the built workspace')
 
+# A suite started as a background job of a script inherits SIGINT ignored, and so would every
+# process it starts: the tests that stop one with SIGINT (Ctrl-C) need the default back.
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+
 REPO = Path(__file__).resolve().parents[1]
 CONFIG = REPO / 'src' / 'rescue_sim' / 'config'
 _domains = itertools.count(random.Random(os.getpid()).randrange(20, 150))

@@ -297,10 +297,9 @@ def sphere_contacts(points_b, radius, r_g, rot, v_g, w_b, ship_rows, ship_rot, s
     side, bilge radius (ship frame; ShipSide.params). The hull is the section (both sides,
     bilges, bottom, deck: :func:`section_distance`) over the side's length, closed by flat
     end faces. Out, per sphere: gap (P,) [m] = -penetration; rate (P,) [m/s] the closing
-    speed along the
-    normal; point (P, 3) the boat's surface point nearest the ship; normal (P, 3) unit,
-    ship -> boat; v_rel (P, 3) the velocity of that boat point relative to the ship's material
-    point there.
+    speed along the normal; point (P, 3) the boat's surface point nearest the ship; normal
+    (P, 3) unit, ship -> boat; v_rel (P, 3) the velocity of that boat point relative to the
+    ship's material point there.
     """
     half_beam, outboard, z_min, z_max, x_half = side[0], side[1], side[2], side[3], side[4]
     bilge = side[5]
@@ -327,7 +326,7 @@ def sphere_contacts(points_b, radius, r_g, rot, v_g, w_b, ship_rows, ship_rot, s
         sy = outboard if ly * outboard >= 0.0 else -outboard
         dist = section_distance(sy * ly - half_beam, lz - z_max, lz - z_min, bilge, nrm)
         ex = abs(lx) - x_half                 # beyond the end face (> 0)
-        if ex <= 0.0 and (dist >= 0.0 or dist >= ex):
+        if ex <= 0.0 and dist >= ex:          # beside the side, or nearer it than an end
             for r in range(3):
                 normal[i, r] = sy * nrm[0] * ship_rot[r, 1] + nrm[1] * ship_rot[r, 2]
         else:
