@@ -331,6 +331,7 @@ class SegmentedBag:
         """Write one serialized message; roll to a new segment when the period is over."""
         if self.clock() - self.opened >= self.period:
             self.writer.close()
+            self.writer = None                # (closed: close() must not close it again)
             self.index += 1
             self._open_segment()
         self.writer.write(self.conns[topic], t_ns, raw)
@@ -338,7 +339,9 @@ class SegmentedBag:
 
     def close(self) -> Path:
         """Close the last segment and merge all of them into the output bag."""
-        self.writer.close()
+        if self.writer is not None:
+            self.writer.close()
+            self.writer = None
         return merge_segments(self.parts, self.output, self.plugin)
 
 

@@ -291,3 +291,28 @@ def test_the_worker_holds_none_of_the_runs_pipes(tmp_path):
         os.close(read_end)
         if write_end is not None:
             os.close(write_end)
+
+
+def test_a_recorder_segment_interrupted_in_its_roll_still_closes_into_a_bag(tmp_path):
+    # A Ctrl-C between closing one segment and opening the next left the closed writer in
+    # place; close() closed it again (rosbags: AssertionError) and no bag was made.
+    from rescue_sim.bag import read_messages, SegmentedBag, typestore
+    ts = typestore()
+    msg = ts.types['std_msgs/msg/String'](data='x')
+    raw = bytes(ts.serialize_cdr(msg, 'std_msgs/msg/String'))
+    now = [0.0]
+    bag = SegmentedBag(tmp_path / 'bag', [('/t', 'std_msgs/msg/String', 'reliable')],
+                       segment_period=1.0, clock=lambda: now[0])
+    for k in range(3):                       # segment 0: three messages
+        bag.write('/t', k, raw)
+    real = bag._open_segment
+
+    def interrupted():
+        raise KeyboardInterrupt
+    bag._open_segment = interrupted
+    now[0] = 1.5
+    with pytest.raises(KeyboardInterrupt):
+        bag.write('/t', 3, raw)               # the roll: segment 0 closed, then interrupted
+    bag._open_segment = real
+    out = bag.close()
+    assert [t for _, t, _ in read_messages(out)] == [0, 1, 2]

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import importlib
+import signal
 import time
 
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
@@ -94,8 +95,18 @@ def spin_until_shutdown(executor, min_period: float = 0.0) -> None:
             raise
 
 
-def run_node(node_factory, args=None) -> int:
-    """Init rclpy, spin one node, and exit 0 on Ctrl-C or SIGTERM."""
+def run_node(node_factory, args=None, *, stop_between_callbacks: bool = False) -> int:
+    """
+    Init rclpy, spin one node, and exit 0 on Ctrl-C or SIGTERM.
+
+    stop_between_callbacks: Ctrl-C and SIGTERM only shut rclpy down (its handlers call the
+    ones found before them), so the spin ends between two callbacks instead of with a
+    KeyboardInterrupt raised wherever the node is: for a node whose callbacks must not be
+    cut in half (the recorder rolling its bag segment).
+    """
+    if stop_between_callbacks:
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, lambda signum, frame: None)
     rclpy.init(args=args)
     node = None
     try:

@@ -135,7 +135,7 @@ class RecorderNode(Node):
 
 def main(args=None) -> int:
     """Run the recorder; the bag is closed on exit (Ctrl-C, SIGTERM)."""
-    return run_node(RecorderNode, args)
+    return run_node(RecorderNode, args, stop_between_callbacks=True)
 
 
 if __name__ == '__main__':
