@@ -50,8 +50,8 @@ def _start(args, tmp_path, name):
     return subprocess.Popen(args, env=env, stdout=log, stderr=subprocess.STDOUT)
 
 
-@pytest.mark.parametrize('sig', [signal.SIGTERM, signal.SIGINT])
-def test_bringup_processes_passes_the_signal_on(ros_domain, probe, tmp_path, sig):
+def _bringup_running(probe, tmp_path) -> tuple[subprocess.Popen, list[int]]:
+    """Start ``bringup --processes``; return it and its three nodes once the physics runs."""
     from rescue_msgs.msg import SimStatus
     from rescue_sim.nodes.common import QOS
     status = []
@@ -62,12 +62,36 @@ def test_bringup_processes_passes_the_signal_on(ros_domain, probe, tmp_path, sig
             (tmp_path / 'bringup.log').read_text()
         kids = _children(parent.pid)
         assert len(kids) == 3, kids                    # physics, wave, winch
+    except BaseException:
+        _reap(parent, [])
+        raise
+    return parent, kids
+
+
+@pytest.mark.parametrize('sig', [signal.SIGTERM, signal.SIGINT])
+def test_bringup_processes_passes_the_signal_on(ros_domain, probe, tmp_path, sig):
+    parent, kids = _bringup_running(probe, tmp_path)
+    try:
         parent.send_signal(sig)
         assert parent.wait(timeout=20.0) == 0
         assert not [k for k in kids if _alive(k)]
     finally:
-        if parent.poll() is None:
-            parent.kill()
+        _reap(parent, kids)                # (a failed check left the three nodes running)
+
+
+def test_bringup_processes_children_end_with_a_killed_parent(ros_domain, probe, tmp_path):
+    # SIGKILL cannot be passed on: the children ask the kernel for a SIGTERM when it dies.
+    import time
+    parent, kids = _bringup_running(probe, tmp_path)
+    try:
+        parent.kill()
+        parent.wait(timeout=10.0)
+        deadline = time.monotonic() + 15.0
+        while [k for k in kids if _alive(k)] and time.monotonic() < deadline:
+            time.sleep(0.2)
+        assert not [k for k in kids if _alive(k)]
+    finally:
+        _reap(parent, kids)
 
 
 def test_launch_stops_its_nodes_on_sigterm(ros_domain, probe, tmp_path):

@@ -38,13 +38,33 @@ def loopback_env() -> dict:
     return env
 
 
+def _die_with_parent():
+    """Return a pre-exec hook asking Linux for a SIGTERM when the parent dies (else None)."""
+    try:
+        import ctypes
+        prctl = ctypes.CDLL(None, use_errno=True).prctl
+    except (OSError, AttributeError):          # not Linux
+        return None
+    pr_set_pdeathsig = 1
+
+    def hook() -> None:
+        prctl(pr_set_pdeathsig, int(signal.SIGTERM), 0, 0, 0)
+    return hook
+
+
 def start_processes(names: list[str], ros_args: list[str], extra: dict | None = None
                     ) -> list[subprocess.Popen]:
-    """Start each node as its own process; ``extra`` maps node -> more ros args."""
+    """
+    Start each node as its own process; ``extra`` maps node -> more ros args.
+
+    Each child is sent SIGTERM by the kernel if its parent dies (a SIGKILL it could not pass
+    on), so no node outlives the process that started it.
+    """
     procs = []
+    hook = _die_with_parent()
     for name in names:
         args = [executable(name), '--ros-args', *ros_args, *(extra or {}).get(name, [])]
-        procs.append(subprocess.Popen(args, env=loopback_env()))
+        procs.append(subprocess.Popen(args, env=loopback_env(), preexec_fn=hook))
     return procs
 
 
