@@ -329,10 +329,11 @@ class SegmentedBag:
 
     def write(self, topic: str, t_ns: int, raw: bytes) -> None:
         """Write one serialized message; roll to a new segment when the period is over."""
-        if self.clock() - self.opened >= self.period:
+        if self.writer is not None and self.clock() - self.opened >= self.period:
             self.writer.close()
             self.writer = None                # (closed: close() must not close it again)
             self.index += 1
+        if self.writer is None:               # (a failed open is tried again next message)
             self._open_segment()
         self.writer.write(self.conns[topic], t_ns, raw)
         self.counts[topic] += 1
