@@ -90,6 +90,32 @@ def test_single_rate_evaluation_and_the_outer_steps_outputs_agree():
     assert a.sling.tension > 1e4 and np.abs(a.udot[6:]).max() > 1e-3
 
 
+def test_the_outer_steps_clearance_and_output_frames_are_the_systems():
+    # The compiled outer step measures each sphere's gap at its end with the system's own
+    # law (contact.sphere_contacts); the outputs' world vectors are quat_rotate's and the
+    # ship's quaternion quat_from_euler's, with w >= 0. Bit for bit, near the side.
+    from rescue_sim.model.rotations import output_frames, quat_from_euler, quat_rotate
+    sim = Simulation(isolated({'boom': {'model': 'flexible', 'nodes': 6},
+                               'initial': {'swing_angle': 0.3}}))
+    seen = 0
+    for _ in range(40):
+        out = sim.advance()
+        s = sim.s
+        held = sim.free.clearance(s.t)
+        assert held is not None
+        gap, rate = sim.system.clearance(s.t, s.q, s.u)
+        assert np.array_equal(held[0], gap) and np.array_equal(held[1], rate)
+        assert out.clearance == gap.min()
+        seen += np.abs(rate).max() > 0.1
+        frames = np.empty(10)
+        output_frames(s.q[3:7], s.u[3:6], sim.last.udot[3:6], out.ship_euler, frames)
+        assert np.array_equal(frames[0:3], quat_rotate(s.q[3:7], s.u[3:6]))
+        q = quat_from_euler(*out.ship_euler)
+        assert np.array_equal(out.ship_quaternion, -q if q[0] < 0 else q)
+    assert seen > 10                   # the spheres close and open on the side
+    assert sim.free.clearance(s.t + 1.0) is None
+
+
 def test_ship_velocity_is_the_rate_of_its_position_under_the_ramp():
     sc = scenario_from_dict({'sea': {'spectrum': 'jonswap', 'sea_state': 5, 'ramp_time': 10.0}})
     ship = Sea.from_scenario(sc).ship

@@ -11,7 +11,8 @@ Carried arrays (:class:`Carry`): slow accelerations a (6: CG world, body rates),
 translational mass with added mass m_t and its inverse, the water loads ``hydro``
 (the 16 outputs of boat.hydro_kernel), ``end``: boat acceleration (3, world), angular
 acceleration (3, boat frame), wire tension, length, length rate, unit vector tip -> hook (3),
-and the end of the step as the outputs read it (:func:`end_rows`: u' and the boom rows).
+and the end of the step as the outputs read it (:func:`end_rows`: u' and the boom rows), with
+each contact sphere's gap to the ship's hull and its closing rate (contact.sphere_contacts).
 """
 from __future__ import annotations
 
@@ -22,10 +23,11 @@ import numpy as np
 
 from ._jit import njit
 from .boat import water_time
+from .contact import sphere_contacts
 from .forces import end_outputs, slow_loads
 from .implicit_chain import chain_steps
 from .params import I_TOT, NODES
-from .rotations import cross_into
+from .rotations import cross_into, quat_matrix_into
 from .ship_motion import ship_point_kernel, ship_state_kernel
 
 
@@ -87,11 +89,17 @@ class CarryArrays(NamedTuple):
     painter: np.ndarray  # (3,) painter tension, distance, rate (forces.slow_loads)
     udot: np.ndarray     # (6 + 3N,) u' at the end: end[0:6], then f_end / node mass
     boom: np.ndarray     # (2, N+1, 3) boom positions and velocities at the end, root first
+    gap: np.ndarray      # (P,) each contact sphere's gap to the hull at the end [m]
+    rate: np.ndarray     # (P,) its closing rate [m/s]
+    rot: np.ndarray      # (3, 3) scratch: the boat's attitude at the end
+    point: np.ndarray    # (P, 3) scratch of sphere_contacts: contact points,
+    normal: np.ndarray   # (P, 3) normals,
+    v_rel: np.ndarray    # (P, 3) relative velocities
 
 
 @njit(cache=True)
 def multirate_step(dt, n_fast, q, u, p, rao, root_ship, tangent_ship, water, pp, mass, inertia,
-                   c):
+                   spheres, radius, side, c):
     """
     One outer step of dt (the state q, u in place); False when the chain's Newton failed.
 
@@ -99,11 +107,13 @@ def multirate_step(dt, n_fast, q, u, p, rao, root_ship, tangent_ship, water, pp,
     inertia); rao: the ship_motion.ShipRao fields at t1, the end of the step; root_ship,
     tangent_ship: the boom root and its tangent in the ship frame; water: the boat.Water
     fields at t1; pp: the painter's vector (painter module); mass, inertia: the boat's;
-    c: the :class:`CarryArrays` fields as a plain tuple (ship[0], ship_rot[0]: the ship at the
-    start; out: the ship at t1, the step's root rows, the end-of-step outputs).
+    spheres (P, 3), radius, side: the contact spheres (boat frame), their radius and the hull
+    (contact.ShipSide.params); c: the :class:`CarryArrays` fields as a plain tuple (ship[0],
+    ship_rot[0]: the ship at the start; out: the ship at t1, the step's root rows, the
+    end-of-step outputs and clearances).
     """
     jac, info, hydro, a, m_t, m_t_inv, i_tot, ship, ship_rot, root, f_end, end, painter, \
-        udot, boom = c
+        udot, boom, gap, rate, rot, point, normal, v_rel = c
     rg, quat, x, vg, wb, v = split_state(q, u)
     ship_state_kernel(water_time(water), rao, ship[1], ship_rot[1])
     root_rows(ship[0], ship_rot[0], ship[1], ship_rot[1], root_ship, tangent_ship, dt, root)
@@ -126,6 +136,10 @@ def multirate_step(dt, n_fast, q, u, p, rao, root_ship, tangent_ship, water, pp,
         wb[r] += 0.5 * dt * a[3 + r]
     ok = end_outputs(dt, rg, quat, x, vg, wb, v, p, root, hydro, m_t_inv, f_end, end)
     end_rows(end, f_end, p, root, x, v, udot, boom)
+    if spheres.shape[0]:
+        quat_matrix_into(quat, rot)
+        sphere_contacts(spheres, radius, rg, rot, vg, wb, ship[1], ship_rot[1], side, gap, rate,
+                        point, normal, v_rel)
     return ok
 
 
@@ -156,7 +170,7 @@ def end_rows(end, f_end, p, root, x, v, udot, boom):
 class Carry:
     """Arrays the compiled outer step keeps from one step to the next (module doc)."""
 
-    def __init__(self, n_nodes: int):
+    def __init__(self, n_nodes: int, n_spheres: int = 0):
         nc = n_nodes + 1
         self.jac = np.zeros((3 * nc, 3 * nc))
         # [valid, worst Newton iterations, Jacobian builds, tension, step halvings]
@@ -176,11 +190,16 @@ class Carry:
         self.painter = np.zeros(3)
         self.udot = np.zeros(6 + 3 * n_nodes)
         self.boom = np.zeros((2, nc, 3))
+        self.gap = np.zeros(n_spheres)
+        self.rate = np.zeros(n_spheres)
+        scratch = (np.empty((3, 3)), np.empty((n_spheres, 3)), np.empty((n_spheres, 3)),
+                   np.empty((n_spheres, 3)))
         # (a plain tuple: numba types it in half a namedtuple's time, every outer step)
         self.arrays = tuple(CarryArrays(self.jac, self.info, self.hydro, self.a, self.m_t,
                                         self.m_t_inv, self.i_tot, self.ship, self.ship_rot,
                                         self.root, self.f_end, self.end, self.painter,
-                                        self.udot, self.boom))
+                                        self.udot, self.boom, self.gap, self.rate,
+                                        *scratch))
 
     def invalidate(self) -> None:
         """Forget the Jacobian and the slow loads (after a jump in the state or the inputs)."""

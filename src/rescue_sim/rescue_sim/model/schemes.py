@@ -105,6 +105,10 @@ class Scheme:
         """Forget what was cached (after the state or the inputs changed)."""
         self.last = None
 
+    def clearance(self, t: float) -> tuple[np.ndarray, np.ndarray] | None:
+        """Return the gaps and closing rates a step ending at t found, or None (ask the system)."""
+        return None
+
     def outputs(self, t: float, q: np.ndarray, u: np.ndarray, r: Inputs) -> Evaluation:
         """Return the evaluation at the end of the last step (or a new one at (t, q, u))."""
         return self.last if self.last is not None else self.system.evaluate(t, q, u, r)
@@ -174,7 +178,7 @@ class MultiRate(Scheme):
     def __init__(self, system: LaunchSystem, step_size: float, substep: float):
         super().__init__(system, step_size)
         self.substep = substep
-        self.carry = Carry(system.n_nodes)
+        self.carry = Carry(system.n_nodes, len(system.contact_points))
         self._h = 0.0                      # the chain step the Jacobian was built for
 
     def reset(self) -> None:
@@ -203,7 +207,8 @@ class MultiRate(Scheme):
         ship = sys.ship
         ok = multirate_step(dt, n_sub, q1, u1, params, ship.kernel_arrays(t1), sys.root_ship,
                             sys.tangent_ship, sys.water(t1), sys.painter, sys.mass,
-                            sys.inertia, c.arrays)
+                            sys.inertia, sys.contact_points, sys.sc.contact.radius,
+                            sys.side.params, c.arrays)
         if not ok:
             c.invalidate()
             raise FloatingPointError('implicit boom step: Newton did not converge')
@@ -212,6 +217,18 @@ class MultiRate(Scheme):
         c.ship_rot[0] = c.ship_rot[1]
         c.end_t = t1
         return q1, u1, c
+
+    def clearance(self, t: float) -> tuple[np.ndarray, np.ndarray] | None:
+        """
+        Return the step's end gaps and closing rates (LaunchSystem.clearance) if it ended at t.
+
+        The compiled step computes them at its end (copies here); None when the carry does not
+        hold time t (the caller asks the system).
+        """
+        c = self.carry
+        if c.end_t != t:
+            return None
+        return c.gap.copy(), c.rate.copy()
 
     def outputs(self, t: float, q: np.ndarray, u: np.ndarray, r: Inputs) -> Evaluation:
         """
