@@ -52,6 +52,22 @@ def quat_from_euler(roll: float, pitch: float, yaw: float) -> np.ndarray:
 
 
 @njit(cache=True)
+def output_frames(quat, w_b, alpha_b, ship_euler, out):
+    """
+    Put the outputs' world-frame vectors in out (10): R(q) w_B, R(q) alpha_B, the ship's q.
+
+    The boat's body rates and angular acceleration in world axes (:func:`quat_rotate`), then
+    the ship's quaternion of (roll, pitch, yaw) (:func:`quat_from_euler`, with w >= 0).
+    """
+    out[0:3] = quat_rotate(quat, w_b)
+    out[3:6] = quat_rotate(quat, alpha_b)
+    qs = quat_from_euler(ship_euler[0], ship_euler[1], ship_euler[2])
+    sign = -1.0 if qs[0] < 0 else 1.0
+    for i in range(4):
+        out[6 + i] = sign * qs[i]
+
+
+@njit(cache=True)
 def quat_rotate(q, v):
     """Return R(q) v: the body-frame vector v in world axes (compiled, no matrix kept)."""
     r = np.empty((3, 3))
@@ -158,4 +174,4 @@ def quat_advance(q, w, dt):
 
 __all__ = ['quat_to_matrix', 'quat_multiply', 'quat_rate', 'quat_step', 'quat_from_euler',
            'quat_from_matrix', 'euler_from_matrix', 'cross', 'cross_into', 'quat_matrix_into',
-           'quat_advance', 'quat_rotate', 'quat_yaw']
+           'quat_advance', 'quat_rotate', 'quat_yaw', 'output_frames']

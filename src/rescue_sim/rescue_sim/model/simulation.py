@@ -24,7 +24,7 @@ from .initial_state import hanging_start, waterborne_start
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
 from .launch_control import LaunchControl
 from .release_gear import ReleaseGear
-from .rotations import quat_from_euler, quat_rotate, quat_to_matrix, quat_yaw
+from .rotations import output_frames, quat_to_matrix, quat_yaw
 from .schemes import create_schemes, stable_step
 from .sea import Sea
 from .sling import axial_tension
@@ -100,12 +100,6 @@ class Output:
     slack_taut_events: int = 0        # times the hooked fall went from slack to taut
     absorber_stroke: float = 0.0      # [m] shock absorber's stroke (0 without one)
     tension_setpoint: float = 0.0     # [N] constant-tension winch's setpoint, 0 = off
-
-
-def _ship_quaternion(ship) -> np.ndarray:
-    """Quaternion (w >= 0) of the ship's R = Rz(yaw) Ry(pitch) Rx(roll), from its angles."""
-    q = quat_from_euler(*ship.euler)
-    return -q if q[0] < 0 else q
 
 
 @dataclass
@@ -334,7 +328,7 @@ class Simulation:
                 full = False
                 # (after the last step of the interval the gaps are refreshed below anyway)
                 if s.t >= self._gap_due and t_end - s.t > 1e-12:
-                    self._set_gaps(*self.system.clearance(s.t, q, u))
+                    self._set_gaps(*self._free_clearance())
                     self._schedule_gap_check(u)
             else:
                 full = True
@@ -351,9 +345,15 @@ class Simulation:
         if not full:
             self.last = self.free.outputs(s.t, s.q, s.u, self._inputs(s.t))
             if self._gap.size:
-                self._set_gaps(*self.system.clearance(s.t, s.q, s.u))
+                self._set_gaps(*self._free_clearance())
                 self._schedule_gap_check(s.u)
         return self.output()
+
+    def _free_clearance(self) -> tuple[np.ndarray, np.ndarray]:
+        """Gaps and closing rates now: the free step's own (multi-rate), else the system's."""
+        s = self.s
+        held = self.free.clearance(s.t)
+        return held if held is not None else self.system.clearance(s.t, s.q, s.u)
 
     def run(self, duration: float) -> list[Output]:
         """Advance output interval by output interval for ``duration`` [s]."""
@@ -481,39 +481,42 @@ class Simulation:
     # -- outputs -------------------------------------------------------------------------
     def output(self) -> Output:
         """Return the state now, as plain arrays."""
-        s, ev, w = self.s, self.last, self.winch
+        s, ev, ctl = self.s, self.last, self.control
+        w, gear = ctl.winch, ctl.gear
         boat = s.q[0:7].copy()                # r_G, attitude (fields are views of copies)
-        v_g, w_b = s.u[0:3].copy(), s.u[3:6]
-        ship = ev.ship
-        rows = ship.rows().copy()             # ship_state_kernel's layout
+        v_g = s.u[0:3].copy()
+        rows = ev.ship.rows().copy()          # ship_state_kernel's layout
+        frames = np.empty(10)                 # boat omega, alpha (world), ship quaternion
+        output_frames(boat[3:7], s.u[3:6], ev.udot[3:6], rows[5], frames)
+        loads, sling, hydro, painter = w.loads, ev.sling, ev.hydro, ev.painter
         return Output(
             time=s.t, steps=s.steps, phase=s.phase,
-            ship_position=rows[0], ship_quaternion=_ship_quaternion(ship),
+            ship_position=rows[0], ship_quaternion=frames[6:10],
             ship_velocity=rows[1], ship_omega=rows[3], ship_euler=rows[5],
             boat_position=boat[0:3], boat_quaternion=boat[3:7], boat_velocity=v_g,
-            boat_omega=quat_rotate(boat[3:7], w_b), boat_accel=ev.udot[0:3].copy(),
-            boat_alpha=quat_rotate(boat[3:7], ev.udot[3:6]), boom_nodes=ev.boom_x.copy(),
-            payout=self.winch.payout, payout_speed=self.winch.speed,
-            sling_length=ev.sling.length, tension=ev.sling.tension, slack=ev.sling.slack,
-            hooked=not self.hook.released, hook_state=self.hook.state,
-            interlock_waterborne=self.hook.waterborne, override_armed=self.hook.override,
-            safety_pin=self.hook.pin_in, winch_mode=MODE_NAMES[w.mode],
+            boat_omega=frames[0:3], boat_accel=ev.udot[0:3].copy(),
+            boat_alpha=frames[3:6], boom_nodes=ev.boom_x.copy(),
+            payout=w.payout, payout_speed=w.speed,
+            sling_length=sling.length, tension=sling.tension, slack=sling.slack,
+            hooked=not gear.released, hook_state=gear.state,
+            interlock_waterborne=gear.waterborne, override_armed=gear.override,
+            safety_pin=gear.pin_in, winch_mode=MODE_NAMES[w.mode],
             drum_speed=w.speed / w.radius, brake_lever=w.lever_position,
-            brake_torque=w.loads.brake * w.radius, governor_torque=w.loads.governor * w.radius,
-            motor_torque=-w.loads.motor * w.radius, governor_active=w.governor_active,
-            motor_on=w.motor_on, winch_slipping=w.loads.slipping,
-            active_faults=sorted(self.control.faults.active(s.t)),
-            thrust=self.control.engine.thrust, steering=self.control.engine.steering,
-            painter_attached=self.control.painter.attached,
-            painter_length=float(ev.painter[1]), painter_tension=float(ev.painter[0]),
-            painter_unstretched=self.control.painter.length,
-            painter_slack=bool(ev.painter[0] <= 0.0),
-            buoyancy=ev.hydro.buoyancy, keel_clearance=ev.hydro.keel_clearance,
+            brake_torque=loads.brake * w.radius, governor_torque=loads.governor * w.radius,
+            motor_torque=-loads.motor * w.radius, governor_active=w.governor_active,
+            motor_on=w.motor_on, winch_slipping=loads.slipping,
+            active_faults=sorted(ctl.faults.active(s.t)),
+            thrust=ctl.engine.thrust, steering=ctl.engine.steering,
+            painter_attached=ctl.painter.attached,
+            painter_length=float(painter[1]), painter_tension=float(painter[0]),
+            painter_unstretched=ctl.painter.length,
+            painter_slack=bool(painter[0] <= 0.0),
+            buoyancy=hydro.buoyancy, keel_clearance=hydro.keel_clearance,
             clearance=self._clearance, contacts=self.tracker.count,
             max_contact_force=self.tracker.max_force, min_clearance=s.min_clearance,
-            message=s.fault, peak_tension=self.control.peak_tension,
-            peak_over_weight=self.control.peak_tension / self.control.weight,
-            slack_taut_events=self.control.slack_taut, absorber_stroke=w.absorber_x,
+            message=s.fault, peak_tension=ctl.peak_tension,
+            peak_over_weight=ctl.peak_tension / ctl.weight,
+            slack_taut_events=ctl.slack_taut, absorber_stroke=w.absorber_x,
             tension_setpoint=w.tension_setpoint if w.mode == TENSION else 0.0)
 
     def take_events(self) -> list[ContactEvent]:
