@@ -85,11 +85,13 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
         raise
     writer = None
     if bag is not None:
-        from .bag import BagWriter  # rosbags only when recording
         meta = {'scenario': yaml.safe_dump(scenario_to_dict(scenario), sort_keys=False),
                 'seed': str(scenario.seed), 'generator': 'rescue_sim headless runner'}
-        writer = (worker.open_bag(bag, storage=storage, metadata=meta) if worker
-                  else BagWriter(bag, storage=storage, metadata=meta))
+        if worker:
+            writer = worker.open_bag(bag, storage=storage, metadata=meta)
+        else:
+            from .bag import BagWriter  # rosbags only when recording here
+            writer = BagWriter(bag, storage=storage, metadata=meta)
     assessor = Assessor.for_scenario(scenario)
     duration = scenario.duration if duration is None else duration
     n_out = int(round(duration * scenario.output_rate))
