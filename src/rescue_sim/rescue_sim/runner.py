@@ -67,6 +67,80 @@ class RunSummary:
         return '\n'.join(lines)
 
 
+@dataclass
+class CostEstimate:
+    """What stepping a scenario costs: simulated seconds ``sampled`` took ``wall`` seconds."""
+
+    sampled: float          # simulated time stepped [s]
+    wall: float             # the wall time it took [s]
+    duration: float         # the scenario's duration [s]
+    outer_step: float       # the free-flight scheme's step [s]
+    chain_step: float | None  # the multi-rate scheme's chain step [s] (None: single rate)
+    contact_step: float     # the contact sub-step [s]
+
+    @property
+    def real_time_factor(self) -> float:
+        """Return simulated seconds per wall second over the sample."""
+        return self.sampled / self.wall if self.wall > 0 else math.inf
+
+    @property
+    def run_wall(self) -> float:
+        """Return the wall time [s] a headless run of the whole duration would take at it."""
+        return self.duration / self.real_time_factor
+
+    def text(self) -> str:
+        """Return two lines: the steps, and the cost with a warning below real time."""
+        chain = f', chain {_step_text(self.chain_step)}' if self.chain_step else ''
+        lines = [f'steps         outer {_step_text(self.outer_step)}{chain}, contact '
+                 f'{_step_text(self.contact_step)}',
+                 f'cost          real-time factor {self.real_time_factor:.3g} over its first '
+                 f'{self.sampled:.2f} s: its {self.duration:g} s step in about '
+                 f'{_duration_text(self.run_wall)} headless (and the start-up)']
+        if self.real_time_factor < 1.0:
+            lines.append('warning       slower than real time: a live physics node cannot keep '
+                         'up (a longer step, fewer boom nodes or a lower output_rate run faster)')
+        return '\n'.join(lines)
+
+
+def _step_text(seconds: float) -> str:
+    return f'{seconds * 1e3:.3g} ms' if seconds >= 1e-3 else f'{seconds * 1e6:.3g} us'
+
+
+def _duration_text(seconds: float) -> str:
+    if seconds < 120:
+        return f'{seconds:.2g} s' if seconds < 10 else f'{seconds:.0f} s'
+    if seconds < 7200:
+        return f'{seconds / 60:.0f} min'
+    return f'{seconds / 3600:.1f} h'
+
+
+def estimate_cost(scenario, *, sample: float = 1.0, budget: float = 0.5) -> CostEstimate:
+    """
+    Step ``scenario`` from its start for ``sample`` simulated seconds or ``budget`` wall ones.
+
+    At least one output interval is stepped. The start (the boat hanging, then lowering) is
+    what the sample sees: contact and water entry can cost more later. A fault ends the
+    sample where it happened (``rescue-sim run`` reports it).
+    """
+    sim = Simulation(scenario)
+    t0 = start = None
+    while True:
+        try:
+            sim.advance()
+        except SimulationFault:
+            break
+        if t0 is None:                    # (the first output compiles or loads the kernels)
+            t0, start = time.perf_counter(), sim.time
+            continue
+        if sim.time - start >= sample - 1e-9 or time.perf_counter() - t0 >= budget:
+            break
+    wall = time.perf_counter() - t0 if t0 is not None else 0.0
+    start = start if start is not None else sim.time
+    chain = getattr(sim.free, 'substep', None)
+    return CostEstimate(sim.time - start, wall, scenario.duration, sim.free.step_size, chain,
+                        sim.dt_contact)
+
+
 def run_headless(scenario, *, bag: str | Path | None = None, duration: float | None = None,
                  storage: str = 'mcap', name: str = 'scenario', progress=None) -> RunSummary:
     """Run ``scenario`` for ``duration`` [s] (default: its own); record to ``bag`` if given."""
@@ -180,4 +254,4 @@ def _write_state(writer, out) -> None:
     writer.write_rows(int(round(out.time * 1e9)), STATE, *state_row(out))
 
 
-__all__ = ['run_headless', 'RunSummary']
+__all__ = ['run_headless', 'RunSummary', 'estimate_cost', 'CostEstimate']

@@ -88,6 +88,35 @@ def test_bad_file_exits_nonzero_with_key_path(tmp_path):
     assert 'boat.mass' in proc.stderr
 
 
+def test_check_reports_the_steps_and_what_stepping_the_start_costs(tmp_path):
+    # The estimate steps the real start: its sample is what was simulated, the steps those
+    # the schemes took, and the whole run's wall time is the duration at the sampled rate.
+    from rescue_sim.runner import CostEstimate, estimate_cost
+    sc = scenario_from_dict({'duration': 30.0})
+    cost = estimate_cost(sc, sample=0.2, budget=60.0)
+    assert cost.sampled == pytest.approx(0.2, abs=1e-9)
+    assert (cost.outer_step, cost.chain_step, cost.duration) == (0.02, 0.005, 30.0)
+    assert 0.0 < cost.contact_step < 1e-3
+    assert cost.run_wall == pytest.approx(30.0 * cost.wall / cost.sampled, rel=1e-12)
+    assert 'warning' not in CostEstimate(1.0, 0.01, 40.0, 0.02, 1e-7, 4e-5).text()
+    slow = CostEstimate(0.02, 0.6, 40.0, 0.02, 1e-7, 4e-5).text()
+    assert 'chain 0.1 us' in slow and 'about 20 min headless' in slow
+    assert 'warning       slower than real time' in slow
+    # A wall budget ends the sample early, after one output at least.
+    quick = estimate_cost(sc, sample=10.0, budget=0.0)
+    assert quick.sampled == pytest.approx(0.02, abs=1e-12)
+    # And `check` prints it after the scenario's line.
+    proc = subprocess.run([sys.executable, '-m', 'rescue_sim.cli.main', 'check',
+                           str(CONFIG / 'default.yaml')], capture_output=True, text=True,
+                          env={**__import__('os').environ,
+                               'PYTHONPATH': str(Path(__file__).resolve().parents[1])})
+    assert proc.returncode == 0, proc.stderr
+    lines = proc.stdout.splitlines()
+    assert lines[0].endswith(')') and ': ok (' in lines[0]
+    assert lines[1].startswith('steps         outer 20 ms, chain 5 ms, contact ')
+    assert lines[2].startswith('cost          real-time factor ')
+
+
 def test_scenario_key_reference_is_up_to_date():
     from rescue_sim.model.scenario import schema_markdown
     doc = Path(__file__).resolve().parents[3] / 'docs' / 'scenario.md'

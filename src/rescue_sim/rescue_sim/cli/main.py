@@ -20,11 +20,16 @@ def _load(path: str):
         raise SystemExit(2) from None
 
 
-def _set_up(path: str, sc) -> None:
-    """Build the launch's initial state (boom equilibrium, hanging boat) or exit naming the key."""
-    from ..model import ScenarioError, Simulation
+def _set_up(path: str, sc):
+    """
+    Build the launch's initial state (boom equilibrium, hanging boat) or exit naming the key.
+
+    Return what stepping its start costs (runner.estimate_cost).
+    """
+    from ..model import ScenarioError
+    from ..runner import estimate_cost
     try:
-        Simulation(sc)
+        return estimate_cost(sc)
     except ScenarioError as exc:
         print(f'rescue-sim: {path}: {exc}', file=sys.stderr)
         raise SystemExit(2) from None
@@ -32,10 +37,11 @@ def _set_up(path: str, sc) -> None:
 
 def cmd_check(args) -> int:
     sc = _load(args.scenario)
-    _set_up(args.scenario, sc)
+    cost = _set_up(args.scenario, sc)
     h, t = sc.sea_height_period()
     print(f'{args.scenario}: ok ({sc.sea.spectrum}, H {h:.2f} m, T {t:.2f} s, boom '
           f'{sc.boom_length():.2f} m, gap {sc.initial_gap():.2f} m)')
+    print(cost.text())
     return 0
 
 
