@@ -274,6 +274,8 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
     fd = np.empty(3)
     fa = np.empty(3)
     tq = np.empty(3)
+    vw = np.empty(3)
+    vd = np.empty(3)
     wp = np.empty((nc, 8))
     if volume > 0:                        # the water at every column's wet centroid
         z_wet = np.empty(nc)
@@ -297,7 +299,6 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
         torque_w[1] -= arm[0] * fb
         # Relative water velocity at the wet centroid (world), then boat axes.
         cross_into(w_b, wet_c, wxc)
-        vw = np.empty(3)
         for r in range(3):
             vw[r] = v_g[r] + rot[r, 0] * wxc[0] + rot[r, 1] * wxc[1] + rot[r, 2] * wxc[2]
         if volume > 0:
@@ -306,7 +307,8 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
             vw[2] -= wp[i, 4]
             acc_all[i, 0], acc_all[i, 1], acc_all[i, 2] = wp[i, 5], wp[i, 6], wp[i, 7]
             rate_all[i] = wp[i, 1]
-        v_wet_all[i] = vw
+        for r in range(3):
+            v_wet_all[i, r] = vw[r]
         vb0 = rot[0, 0] * vw[0] + rot[1, 0] * vw[1] + rot[2, 0] * vw[2]
         vb1 = rot[0, 1] * vw[0] + rot[1, 1] * vw[1] + rot[2, 1] * vw[2]
         vb2 = rot[0, 2] * vw[0] + rot[1, 2] * vw[1] + rot[2, 2] * vw[2]
@@ -330,7 +332,6 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
         fd[2] += lift * n2 / nn
         # Air on the dry part.
         cross_into(w_b, dry_c, wxc)
-        vd = np.empty(3)
         for r in range(3):
             vd[r] = v_g[r] + rot[r, 0] * wxc[0] + rot[r, 1] * wxc[1] + rot[r, 2] * wxc[2]
         vd0 = rot[0, 0] * vd[0] + rot[1, 0] * vd[1] + rot[2, 0] * vd[2]
@@ -361,11 +362,11 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
             for r in range(3):
                 af[r] += w * acc_all[i, r]
                 vr[r] += w * v_wet_all[i, r]
-        afb = rot.T @ af
-        fib = np.empty(3)
+        fib = np.empty(3)             # the added mass's share in boat axes: R^T a_f
         for r in range(3):
-            fib[r] = out[6 + r] * afb[r]
-        force += rot @ fib
+            fib[r] = out[6 + r] * (rot[0, r] * af[0] + rot[1, r] * af[1] + rot[2, r] * af[2])
+        for r in range(3):
+            force[r] += rot[r, 0] * fib[0] + rot[r, 1] * fib[1] + rot[r, 2] * fib[2]
         force[0] += rho_w * volume * af[0]
         force[1] += rho_w * volume * af[1]
         if 0.0 < f_w < 1.0:
@@ -377,11 +378,12 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
                     acc_ds += area[i] * (rate_all[i] - vbz) / cosz
             df_w = acc_ds / lb / (0.5 * draft)
             if df_w > 0:
-                vrb = rot.T @ vr
                 ent = np.empty(3)
                 for r in range(3):
-                    ent[r] = geo[8 + r] * df_w * vrb[r]
-                force -= rot @ ent
+                    ent[r] = geo[8 + r] * df_w * (rot[0, r] * vr[0] + rot[1, r] * vr[1]
+                                                  + rot[2, r] * vr[2])
+                for r in range(3):
+                    force[r] -= rot[r, 0] * ent[0] + rot[r, 1] * ent[1] + rot[r, 2] * ent[2]
     if prop[0] != 0.0 and f_w > 0.0:
         fp = np.empty(3)
         fp[0] = prop[0] * f_w * math.cos(prop[1])
@@ -392,10 +394,10 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
         cross_into(prop[2:5], fp, wxc)
         for r in range(3):
             torque_b[r] += wxc[r]
-    tw = rot.T @ torque_w
     for r in range(3):
         out[r] = force[r]
-        out[3 + r] = torque_b[r] + tw[r]
+        out[3 + r] = torque_b[r] + (rot[0, r] * torque_w[0] + rot[1, r] * torque_w[1]
+                                    + rot[2, r] * torque_w[2])
     out[12] = buoy
     out[13] = volume
     out[14] = keel_clear

@@ -38,7 +38,6 @@ from . import params
 from ._jit import njit
 from .constants import G
 from .params import ALPHA, C_AXIAL, DAMPING, G as G_, K_AXIAL, L0, NODES
-from .rotations import cross_into
 
 #: Largest load parameter W = P L^2 / EI (tip load and boom weight) a static shape is sought
 #: for: beyond it the boom folds under the boat, and the continuation's 4 W load steps would
@@ -270,68 +269,66 @@ def boom_forces(n, x, v, p, kin, f_nodes):
     for i in range(n):
         for k in range(3):
             f_nodes[i, k] = 0.0
-    # Segment vectors: segment j from node j-1 to j (node -1 = root).
-    e = np.empty((n, 3))
-    ln = np.empty(n)
-    edot = np.empty((n, 3))
+    # Segment vectors: segment j from node j-1 to j (node -1 = root). One scratch array
+    # (no allocation in the loops: this runs at every chain residual): seg[j] = unit vector
+    # e_j (0:3), its rate de_j/dt (3:6), the length l_j (6).
+    seg = np.empty((n, 7))
     for j in range(n):
         d0 = x[j, 0] - (p0[0] if j == 0 else x[j - 1, 0])
         d1 = x[j, 1] - (p0[1] if j == 0 else x[j - 1, 1])
         d2 = x[j, 2] - (p0[2] if j == 0 else x[j - 1, 2])
         lj = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
-        ln[j] = lj
-        e[j, 0], e[j, 1], e[j, 2] = d0 / lj, d1 / lj, d2 / lj
+        seg[j, 6] = lj
+        seg[j, 0], seg[j, 1], seg[j, 2] = d0 / lj, d1 / lj, d2 / lj
         dv0 = v[j, 0] - (v0[0] if j == 0 else v[j - 1, 0])
         dv1 = v[j, 1] - (v0[1] if j == 0 else v[j - 1, 1])
         dv2 = v[j, 2] - (v0[2] if j == 0 else v[j - 1, 2])
-        rate = e[j, 0] * dv0 + e[j, 1] * dv1 + e[j, 2] * dv2
+        rate = seg[j, 0] * dv0 + seg[j, 1] * dv1 + seg[j, 2] * dv2
         ten = k_axial * (lj - l0)
         if damping:
             ten += c_axial * rate
         for k in range(3):
-            fk = ten * e[j, k]
+            fk = ten * seg[j, k]
             f_nodes[j, k] -= fk
             if j > 0:
                 f_nodes[j - 1, k] += fk
-        edot[j, 0] = (dv0 - rate * e[j, 0]) / lj
-        edot[j, 1] = (dv1 - rate * e[j, 1]) / lj
-        edot[j, 2] = (dv2 - rate * e[j, 2]) / lj
+        seg[j, 3] = (dv0 - rate * seg[j, 0]) / lj
+        seg[j, 4] = (dv1 - rate * seg[j, 1]) / lj
+        seg[j, 5] = (dv2 - rate * seg[j, 2]) / lj
     # Bending joints j = 0..n-1 between e_{j-1} (t0 for j = 0) and e_j.
     k_bend = p[NODES:NODES + n]
     c_bend = p[NODES + n:NODES + 2 * n]
     mass = p[NODES + 2 * n:NODES + 3 * n]
-    ea_ = np.empty(3)
-    ead = np.empty(3)
     for j in range(n):
         if j == 0:
-            ea_[:] = t0
-            ead[:] = t0r
+            ea_ = (t0[0], t0[1], t0[2])
+            ead = (t0r[0], t0r[1], t0r[2])
             la = 1.0
         else:
-            ea_[:] = e[j - 1]
-            ead[:] = edot[j - 1]
-            la = ln[j - 1]
-        lb = ln[j]
-        c = ea_[0] * e[j, 0] + ea_[1] * e[j, 1] + ea_[2] * e[j, 2]
+            ea_ = (seg[j - 1, 0], seg[j - 1, 1], seg[j - 1, 2])
+            ead = (seg[j - 1, 3], seg[j - 1, 4], seg[j - 1, 5])
+            la = seg[j - 1, 6]
+        lb = seg[j, 6]
+        c = ea_[0] * seg[j, 0] + ea_[1] * seg[j, 1] + ea_[2] * seg[j, 2]
         kb = k_bend[j]
         for k in range(3):
-            gb = kb * (ea_[k] - c * e[j, k]) / lb
+            gb = kb * (ea_[k] - c * seg[j, k]) / lb
             f_nodes[j, k] += gb
             if j > 0:
                 f_nodes[j - 1, k] -= gb
-                ga = kb * (e[j, k] - c * ea_[k]) / la
+                ga = kb * (seg[j, k] - c * ea_[k]) / la
                 f_nodes[j - 1, k] += ga
                 if j > 1:
                     f_nodes[j - 2, k] -= ga
         if damping and c_bend[j] > 0:
-            w0 = c_bend[j] * (edot[j, 0] - ead[0])
-            w1 = c_bend[j] * (edot[j, 1] - ead[1])
-            w2 = c_bend[j] * (edot[j, 2] - ead[2])
-            eb_w = e[j, 0] * w0 + e[j, 1] * w1 + e[j, 2] * w2
+            w0 = c_bend[j] * (seg[j, 3] - ead[0])
+            w1 = c_bend[j] * (seg[j, 4] - ead[1])
+            w2 = c_bend[j] * (seg[j, 5] - ead[2])
+            eb_w = seg[j, 0] * w0 + seg[j, 1] * w1 + seg[j, 2] * w2
             ea_w = ea_[0] * w0 + ea_[1] * w1 + ea_[2] * w2
             wv = (w0, w1, w2)
             for k in range(3):
-                pb = (wv[k] - eb_w * e[j, k]) / lb
+                pb = (wv[k] - eb_w * seg[j, k]) / lb
                 f_nodes[j, k] -= pb
                 if j > 0:
                     f_nodes[j - 1, k] += pb
@@ -339,15 +336,14 @@ def boom_forces(n, x, v, p, kin, f_nodes):
                     f_nodes[j - 1, k] += pa
                     if j > 1:
                         f_nodes[j - 2, k] -= pa
-    # Gravity and damping relative to the ship-carried velocity.
-    wr = np.empty(3)
-    rel = np.empty(3)
+    # Gravity and damping relative to the ship-carried velocity: w_ship x (x_i - O) inline
+    # (rotations.cross_into's arithmetic).
     for i in range(n):
         f_nodes[i, 2] -= mass[i] * g
         if damping and alpha > 0:
-            for k in range(3):
-                rel[k] = x[i, k] - o_pos[k]
-            cross_into(w_ship, rel, wr)
+            r0, r1, r2 = x[i, 0] - o_pos[0], x[i, 1] - o_pos[1], x[i, 2] - o_pos[2]
+            wr = (w_ship[1] * r2 - w_ship[2] * r1, w_ship[2] * r0 - w_ship[0] * r2,
+                  w_ship[0] * r1 - w_ship[1] * r0)
             for k in range(3):
                 f_nodes[i, k] -= alpha * mass[i] * (v[i, k] - o_vel[k] - wr[k])
 

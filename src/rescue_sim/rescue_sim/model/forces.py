@@ -115,15 +115,12 @@ def fast_forces(s, rg, quat, x, vg, wb, v, p, root, f_nodes, out_boat):
     vector tip -> hook (3).
     """
     n = x.shape[0]
-    kin = np.empty((7, 3))
+    buf = np.empty((13, 3))             # kin (7, 3), rot (3, 3), tip, v_tip, ev: one allocation
+    kin, rot, tip, v_tip, ev = buf[0:7], buf[7:10], buf[10], buf[11], buf[12]
     root_at(s, root, kin)
     boom_forces(n, x, v, p, kin, f_nodes)
-    rot = np.empty((3, 3))
     quat_matrix_into(quat, rot)
-    tip = np.empty(3)
-    v_tip = np.empty(3)
     tip_kinematics(x, v, kin, p, tip, v_tip)
-    ev = np.empty(3)
     tension, length, rate = wire_force(s, rg, rot, tip, vg, wb, v_tip, p, ev)
     for k in range(3):
         if n > 0:

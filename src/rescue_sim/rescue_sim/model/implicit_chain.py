@@ -66,10 +66,10 @@ def chain_forces(s, xc, vc, rot, wb, p, root, f):
     angular velocity, held. Returns the wire tension [N].
     """
     n = xc.shape[0] - 1
-    kin = np.empty((7, 3))
+    buf = np.empty((8, 3))              # (one allocation: this runs at every residual)
+    kin, ev = buf[0:7], buf[7]
     root_at(s, root, kin)
     boom_forces(n, xc, vc, p, kin, f)
-    ev = np.empty(3)
     tension, _, _ = wire_force(s, xc[n], rot, xc[n - 1], vc[n], wb, vc[n - 1], p, ev)
     for k in range(3):
         f[n - 1, k] += tension * ev[k]
@@ -220,10 +220,9 @@ def _newton_step(s0, h, rg, quat, x, vg, wb, v, p, root, m_t, jac, info, mass, w
     n = x.shape[0]
     nc = n + 1
     x0, v0, vm, xm, f, acc = work[0], work[1], work[2], work[3], work[4], work[5]
-    res = np.empty(3 * nc)
-    rot = np.empty((3, 3))
-    ev = np.empty(3)
-    tq = np.empty(3)
+    buf = np.empty(3 * nc + 15)         # res (3 nc), rot (3, 3), ev, tq: one allocation
+    res, rot = buf[0:3 * nc], buf[3 * nc:3 * nc + 9].reshape((3, 3))
+    ev, tq = buf[3 * nc + 9:3 * nc + 12], buf[3 * nc + 12:3 * nc + 15]
     _rotation_half(s0, 0.5 * h, rg, quat, wb, x[n - 1], vg, v[n - 1], p, rot, ev, tq)
     for i in range(n):
         for k in range(3):

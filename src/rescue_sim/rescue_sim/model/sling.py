@@ -87,12 +87,11 @@ def wire_force(s, rg, rot, x_tip, vg, wb, v_tip, p, ev):
     ea, zc, payout, payout_rate = p[EA_WIRE], p[ZC_WIRE], p[PAYOUT], p[PAYOUT_RATE]
     hooked, damping = p[HOOKED] > 0.5, p[DAMPING] > 0.5
     hb0, hb1, hb2 = p[HOOK_B], p[HOOK_B + 1], p[HOOK_B + 2]
-    d = np.empty(3)
+    for r in range(3):                  # ev holds tip -> hook, then its unit vector
+        ev[r] = rg[r] + rot[r, 0] * hb0 + rot[r, 1] * hb1 + rot[r, 2] * hb2 - x_tip[r]
+    length = math.sqrt(ev[0] ** 2 + ev[1] ** 2 + ev[2] ** 2)
     for r in range(3):
-        d[r] = rg[r] + rot[r, 0] * hb0 + rot[r, 1] * hb1 + rot[r, 2] * hb2 - x_tip[r]
-    length = math.sqrt(d[0] ** 2 + d[1] ** 2 + d[2] ** 2)
-    for r in range(3):
-        ev[r] = d[r] / length
+        ev[r] = ev[r] / length
     w0 = wb[1] * hb2 - wb[2] * hb1
     w1 = wb[2] * hb0 - wb[0] * hb2
     w2 = wb[0] * hb1 - wb[1] * hb0
