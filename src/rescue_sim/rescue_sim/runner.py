@@ -4,6 +4,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 import math
 from pathlib import Path
+import signal
 import time
 
 import numpy as np
@@ -65,6 +66,31 @@ class RunSummary:
                          f'{"passed" if a["passed"] else "FAILED"}'
                          + (f' ({"; ".join(why)})' if why else ''))
         return '\n'.join(lines)
+
+
+class Interrupts:
+    """
+    Ctrl-C and SIGTERM stop a headless run: KeyboardInterrupt, and remembered.
+
+    Raised inside a callback from compiled code (numba compiling a kernel on a cold cache: its
+    llvmlite callback prints "Exception ignored" and goes on) the KeyboardInterrupt is lost;
+    run_headless asks :meth:`asked` at every output and raises it then. A SIGINT the process
+    inherited as ignored (a shell's background job) stays ignored.
+    """
+
+    def __init__(self):
+        self.requested = False
+        if signal.getsignal(signal.SIGINT) is not signal.SIG_IGN:
+            signal.signal(signal.SIGINT, self._handler)
+        signal.signal(signal.SIGTERM, self._handler)
+
+    def _handler(self, signum, frame) -> None:
+        self.requested = True
+        raise KeyboardInterrupt
+
+    def asked(self) -> bool:
+        """Return True once an interrupt came (whether or not its exception got through)."""
+        return self.requested
 
 
 @dataclass
@@ -142,8 +168,14 @@ def estimate_cost(scenario, *, sample: float = 1.0, budget: float = 0.5) -> Cost
 
 
 def run_headless(scenario, *, bag: str | Path | None = None, duration: float | None = None,
-                 storage: str = 'mcap', name: str = 'scenario', progress=None) -> RunSummary:
-    """Run ``scenario`` for ``duration`` [s] (default: its own); record to ``bag`` if given."""
+                 storage: str = 'mcap', name: str = 'scenario', progress=None,
+                 stop=None) -> RunSummary:
+    """
+    Run ``scenario`` for ``duration`` [s] (default: its own); record to ``bag`` if given.
+
+    ``progress(out)`` is called at every output; ``stop()`` (e.g. Interrupts.asked) too, and
+    when it returns True the run raises KeyboardInterrupt there (the bag is closed first).
+    """
     # A worker process (on a second core) warms up while the simulation is built.
     worker = None
     if bag is not None:
@@ -186,6 +218,8 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
         assessor.add(Sample.from_output(out))
         next_assessment = 1.0
         for _ in range(n_out):
+            if stop is not None and stop():
+                raise KeyboardInterrupt
             try:
                 out = sim.advance()
             except SimulationFault as exc:
@@ -254,4 +288,4 @@ def _write_state(writer, out) -> None:
     writer.write_rows(int(round(out.time * 1e9)), STATE, *state_row(out))
 
 
-__all__ = ['run_headless', 'RunSummary', 'estimate_cost', 'CostEstimate']
+__all__ = ['run_headless', 'RunSummary', 'estimate_cost', 'CostEstimate', 'Interrupts']

@@ -273,6 +273,36 @@ def test_rescue_sim_run_stopped_closes_its_bag_with_the_final_assessment(tmp_pat
         final[0].header.stamp.nanosec + 1
 
 
+@pytest.mark.filterwarnings('ignore::pytest.PytestUnraisableExceptionWarning')
+def test_an_interrupt_lost_in_a_compiled_callback_still_stops_the_run(tmp_path):
+    # numba compiling a kernel on a cold cache runs Python inside llvmlite's C callbacks; a
+    # Ctrl-C raised there is printed as "Exception ignored" and lost. A ctypes callback loses
+    # it the same way. The run remembers the signal and stops at its next output, its bag
+    # closed with the final assessment.
+    import ctypes
+
+    from rescue_sim.runner import Interrupts
+    old = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
+    try:
+        interrupts = Interrupts()
+
+        @ctypes.CFUNCTYPE(None)
+        def compiled_code_calls_back():
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(0.05)              # the handler runs here; its exception is lost
+        compiled_code_calls_back()
+        assert interrupts.asked()
+        bag = tmp_path / 'bag'
+        sc = load_scenario(default_scenario_path())
+        with pytest.raises(KeyboardInterrupt):
+            run_headless(sc, bag=bag, duration=60.0, stop=interrupts.asked)
+        final = [m for _, _, m in read_messages(bag, ['/assessment']) if m.final]
+        assert len(final) == 1 and final[0].header.stamp.sec == 0
+    finally:
+        signal.signal(signal.SIGINT, old[0])
+        signal.signal(signal.SIGTERM, old[1])
+
+
 def test_the_worker_holds_none_of_the_runs_pipes(tmp_path):
     """A pipe the run opened before it started the worker closes when the run closes its end."""
     import os

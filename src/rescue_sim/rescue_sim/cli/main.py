@@ -46,7 +46,8 @@ def cmd_check(args) -> int:
 
 
 def cmd_run(args) -> int:
-    from ..runner import run_headless
+    from ..runner import Interrupts, run_headless
+    interrupts = Interrupts()             # Ctrl-C or SIGTERM: the run stops, its bag closed
     sc = _load(args.scenario)
     bar = None
     if args.progress:
@@ -59,12 +60,11 @@ def cmd_run(args) -> int:
             bar.update(round(out.time - last[0], 6))
             last[0] = out.time
     from ..model import ScenarioError
-    from ..nodes.bringup import interrupt_on_sigterm
-    interrupt_on_sigterm()                # SIGTERM stops the run as Ctrl-C does: bag closed
     error = code = None
     try:
         summary = run_headless(sc, bag=args.bag, duration=args.duration, storage=args.storage,
-                               name=str(args.scenario), progress=progress if bar else None)
+                               name=str(args.scenario), progress=progress if bar else None,
+                               stop=interrupts.asked)
     except KeyboardInterrupt:
         error, code = f'{args.scenario}: interrupted' + (
             f'; bag {args.bag} closed' if args.bag else ''), 130
