@@ -52,3 +52,4 @@ bench: build
 
 clean:
 	rm -rf ros2_ws/build ros2_ws/install ros2_ws/log
+	find src -path '*/__pycache__/numba-*' -prune -exec rm -rf {} +
