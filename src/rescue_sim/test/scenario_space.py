@@ -22,7 +22,7 @@ NODE_SPEED_BOUND = 100.0
 
 @st.composite
 def scenarios(draw, duration: float = 8.0) -> dict:
-    """Draw a scenario (boom W, nodes, distance, swing, sea, side, davit, winch, faults)."""
+    """Draw a scenario (boom W, nodes, distance, swing, sea, side, davit, winch, boat, faults)."""
     flexible = draw(st.booleans())
     side = draw(st.sampled_from(['port', 'starboard']))
     data = {
@@ -60,6 +60,19 @@ def scenarios(draw, duration: float = 8.0) -> dict:
                        'severity': draw(st.floats(0.0, 1.0))}
                       for _ in range(draw(st.integers(0, 2)))]
     data['boat'] = {'propulsion': {'autopilot': draw(st.booleans())}}
+    if draw(st.booleans()):                  # another boat: the default scaled by k, and its
+        k = draw(st.floats(0.5, 2.5))        # mass, shape and hull resolution varied
+        m = 2120.0 * k ** 3 * draw(st.floats(0.5, 1.5))
+        data['boat'].update({
+            'length': 4.6 * k, 'beam': 2.2 * k * draw(st.floats(0.8, 1.25)),
+            'height': 1.1 * k, 'mass': m,
+            'inertia': [i * k ** 2 * m / 2120.0 for i in (2023.0, 4785.0, 4975.0)],
+            'cross_section_areas': [a * k ** 2 for a in (2.3, 4.8, 9.3)],
+            'hook_offset': 1.0 * k, 'cg_offset': draw(st.floats(-0.2, 0.4)) * k,
+            'hull_columns': [draw(st.integers(1, 12)), draw(st.integers(1, 8))],
+            'drag_coefficient_water': draw(st.floats(0.0, 3.0)),
+            'lift_coefficient': draw(st.floats(0.0, 1.5))})
+        data['boat']['propulsion']['position'] = [-2.2 * k, 0.0, -0.3 * k]
     if draw(st.booleans()):                  # launch conditions: list, trim, headway, painter
         data['ship'].update({'list': draw(st.floats(-0.5, 0.5)),
                              'trim': draw(st.floats(-0.3, 0.3)),
