@@ -9,5 +9,5 @@ float64 max_contact_force        # [N] largest contact force so far
 float64 height_above_water       # [m] boat keel above the local wave surface (< 0 when wet)
 float64 buoyancy                 # [N] vertical buoyancy on the boat
 float64 min_clearance            # [m] smallest gap between boat and ship's hull so far
-float64 clearance                # [m] gap between boat and ship's hull now (-1: contact off)
+float64 clearance                # [m] gap between boat and ship's hull now (-1: no contact spheres)
 string message                   # fault reason or other human-readable note

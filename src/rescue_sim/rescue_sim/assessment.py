@@ -82,7 +82,7 @@ class Sample:
     vz: float                    # [m/s] boat CG vertical speed
     accel: float                 # [m/s^2] boat CG acceleration magnitude
     tension: float               # [N]
-    clearance: float             # [m] gap to the ship's hull now (inf: contact off)
+    clearance: float             # [m] gap to the ship's hull now (inf: no contact spheres)
     hooked: bool
     winch_mode: str
     brake_lever: float

@@ -119,7 +119,7 @@ _TF_SHAPE = (3, *(n for c in _TF_CHILDREN for n in (len(_WORLD), len(c))))
 
 
 def _no_inf(x: float) -> float:
-    """Return x, or -1 for the +inf of a clearance with no plate in reach."""
+    """Return x, or -1 for the +inf of a clearance with no contact spheres."""
     return float(x) if math.isfinite(x) else -1.0
 
 
@@ -211,7 +211,7 @@ def state_row(out, real_time_factor: float = 0.0) -> tuple[list, tuple]:
 
     The strings (phase, hook state, winch mode, active faults, message) fix the shape of
     the step's messages; the numbers are all that changes from step to step. Integers and
-    flags stay int and bool; +inf clearances (no plate in reach) become -1.
+    flags stay int and bool; +inf clearances (no contact spheres) become -1.
     """
     sec, nsec = _sec_nanosec(out.time)
     row = [sec, nsec, out.time, *out.ship_position.tolist(), *out.ship_quaternion.tolist(),

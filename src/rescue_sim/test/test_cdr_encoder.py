@@ -146,7 +146,7 @@ def test_every_recorded_message_encodes_like_rosbags():
     _same(ts, TOPICS['/sea_state'].msgtype, sea_state_message(
         0.0, sea.sea, h, tp, sim.sea.waves.components, sea.seed))
     # Odd string lengths (alignment after a string), a fault message, a winch with faults (a
-    # sequence of strings), no plate in reach (the clearances go out as -1).
+    # sequence of strings), no contact spheres (the clearances go out as -1).
     out.phase, out.message, out.hook_state = 'fault', 'diverged: x', 'open'
     out.active_faults = ['brake_slip', 'wire_snag', 'x']
     out.clearance = out.min_clearance = np.inf

@@ -269,7 +269,7 @@ class Simulation:
     def _set_gaps(self, gap: np.ndarray, rate: np.ndarray) -> None:
         """Keep the spheres' gaps and closing rates, the clearance (least gap) and its least."""
         self._gap, self._rate = gap, rate
-        self._clearance = min(gap.tolist()) if gap.size else math.inf   # +inf: no contact
+        self._clearance = min(gap.tolist()) if gap.size else math.inf   # +inf: no spheres
         self.s.min_clearance = min(self.s.min_clearance, self._clearance)
 
     def advance(self, duration: float | None = None) -> Output:

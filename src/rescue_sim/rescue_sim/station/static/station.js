@@ -75,8 +75,9 @@ function onState(s) {
   $('height').textContent = fmt(s.height, 2, 'm');
   $('tension').textContent = s.tension === undefined ? '-' : `${(s.tension / 1e3).toFixed(1)} kN`;
   $('payout').textContent = fmt(s.payout, 2, 'm/s');
-  $('clearance').textContent = (s.clearance === null || s.clearance < 0) ? 'beyond the side'
-    : `${s.clearance.toFixed(2)} m (min ${s.min_clearance.toFixed(2)})`;
+  $('clearance').textContent = s.clearance === null ? '-'
+    : s.clearance === -1 ? 'no contact spheres'
+      : `${s.clearance.toFixed(2)} m (min ${s.min_clearance.toFixed(2)})`;
   $('hook').textContent = s.hook === undefined ? '-' : `${s.hook}${s.pin ? ', safety pin in' : ''}`;
   $('interlock').textContent = s.interlock === undefined ? '-'
     : (s.interlock ? 'reads waterborne' : 'reads hanging') + (s.override ? ', on-load override armed' : '');
