@@ -31,7 +31,7 @@ setup(
             'recorder = rescue_sim.nodes.recorder_node:main',
             'station = rescue_sim.nodes.station_node:main',
             'teleop = rescue_sim.cli.teleop:main',
-            'rescue-sim = rescue_sim.cli.main:main',
+            'rescue-sim = rescue_sim.cli.main:entry',
         ],
     },
 )

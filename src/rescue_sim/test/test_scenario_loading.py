@@ -122,3 +122,24 @@ def test_scenario_key_reference_is_up_to_date():
     doc = Path(__file__).resolve().parents[3] / 'docs' / 'scenario.md'
     assert doc.read_text() == schema_markdown(), 'run: rescue-sim keys --out docs/scenario.md'
     assert '`boat.mass` | 2120 | mass [kg]' in doc.read_text()
+
+
+@pytest.mark.parametrize('thread', [False, True])
+def test_the_process_leaves_with_its_output_flushed_and_its_code(thread):
+    # cli.main.leave skips the interpreter's teardown: what was buffered still goes out, the
+    # code is kept, and a thread still running is waited for (the normal exit).
+    script = ('import sys, threading, time\n'
+              'from rescue_sim.cli.main import leave\n'
+              "sys.stdout.write('x' * 100000)\n"
+              "threading.Thread(target=lambda: (time.sleep(0.3), print('thread done'))).start()\n"
+              if thread else
+              'import sys\nfrom rescue_sim.cli.main import leave\n'
+              "sys.stdout.write('x' * 100000)\n")
+    script += "sys.stdout.write('end')\nleave(3)\n"
+    proc = subprocess.run([sys.executable, '-c', script], capture_output=True, text=True,
+                          env={**__import__('os').environ,
+                               'PYTHONPATH': str(Path(__file__).resolve().parents[1])})
+    assert proc.returncode == 3, proc.stderr
+    assert proc.stdout.startswith('x' * 100000)
+    assert ('thread done' in proc.stdout) == thread
+    assert proc.stdout.rstrip().endswith('thread done' if thread else 'end')

@@ -2,8 +2,12 @@
 from __future__ import annotations
 
 import argparse
+import logging
+import multiprocessing
+import os
 from pathlib import Path
 import sys
+import threading
 
 from ..resources import default_scenario_path
 
@@ -536,5 +540,38 @@ def main(argv: list[str] | None = None) -> int:
     return args.func(args)
 
 
+def leave(code: int | None) -> None:
+    """
+    End the process with ``code`` once everything it wrote is flushed, skipping teardown.
+
+    Python's teardown frees every module's objects: numba's type and lowering registries
+    take about 0.18 s of each run's exit (the whole of a short run's last fifth). Nothing is
+    left to do by then (main has returned: bags closed, workers joined), so the logs and
+    the standard streams are flushed and the process leaves with os._exit. With another
+    thread or a child process still running, the normal exit waits for them instead.
+    """
+    code = 0 if code is None else code
+    if threading.active_count() > 1 or multiprocessing.active_children():
+        sys.exit(code)
+    logging.shutdown()
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):       # a closed pipe (`| head`): nothing more to say
+            pass
+    os._exit(code if isinstance(code, int) else 1)
+
+
+def entry() -> None:
+    """Run ``rescue-sim`` as a process: :func:`main`, then :func:`leave` with its code."""
+    try:
+        code = main()
+    except SystemExit as exc:               # argparse and _load exit this way
+        code = exc.code if isinstance(exc.code, int) or exc.code is None else 1
+        if exc.code is not None and not isinstance(exc.code, int):
+            print(exc.code, file=sys.stderr)
+    leave(code)
+
+
 if __name__ == '__main__':
-    sys.exit(main())
+    entry()
