@@ -40,6 +40,7 @@ from dataclasses import dataclass, field
 import math
 
 from .model.contact import COMPRESSION
+from .model.output import OUTPUT_ROW
 
 #: Gravity for the drop-height speed [m/s^2].
 G = 9.81
@@ -71,6 +72,10 @@ class Criterion:
     detail: str = ''
 
 
+#: Where Sample.from_output reads an Output's numbers.
+_AT = OUTPUT_ROW.at
+
+
 @dataclass
 class Sample:
     """What the assessment reads of one output instant."""
@@ -91,12 +96,13 @@ class Sample:
 
     @classmethod
     def from_output(cls, out) -> 'Sample':
-        """Return the sample of a core Output (model.simulation.Output)."""
-        a = out.boat_accel
-        return cls(out.time, out.phase, out.payout_speed, out.keel_clearance,
-                   float(out.boat_velocity[2]), math.sqrt(a[0] ** 2 + a[1] ** 2 + a[2] ** 2),
-                   out.tension, out.clearance, out.hooked, out.winch_mode, out.brake_lever,
-                   out.peak_tension, out.slack_taut_events)
+        """Return the sample of a core Output (model.output.Output), read from its row."""
+        r = out.row.item                  # (at every output: one read a number)
+        ax, ay, az = r(_AT.boat_accel), r(_AT.boat_accel + 1), r(_AT.boat_accel + 2)
+        return cls(r(_AT.time), out.phase, r(_AT.payout_speed), r(_AT.keel_clearance),
+                   r(_AT.boat_velocity + 2), math.sqrt(ax * ax + ay * ay + az * az),
+                   r(_AT.tension), r(_AT.clearance), r(_AT.hooked) != 0.0, out.winch_mode,
+                   r(_AT.brake_lever), r(_AT.peak_tension), int(r(_AT.slack_taut_events)))
 
 
 @dataclass

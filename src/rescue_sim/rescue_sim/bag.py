@@ -131,7 +131,7 @@ class BagWriter:
                 out[topic] += n
         return out
 
-    def write_rows(self, t_ns: int, messages, row: list, key: tuple) -> None:
+    def write_rows(self, t_ns: int, messages, row, key: tuple) -> None:
         """
         Write the messages of one row (topics.RowMessages: the state, the scene), at t_ns.
 
@@ -152,7 +152,7 @@ class BagWriter:
         if plan is None:
             plan = self._steps[plan_key] = self._row_plan(messages, key, len(row))
         fill, buf, ops, index, topics = plan
-        bad = fill(buf, ops, np.array(row, dtype=float), t_ns)
+        bad = fill(buf, ops, np.asarray(row, dtype=float), t_ns)
         if bad >= 0:
             raise non_finite(messages.layout.field(bad), row[bad])
         chunk = storage.chunk

@@ -24,6 +24,8 @@ import os
 import signal
 import threading
 
+import numpy as np
+
 from .topics import SCENE, STATE
 
 #: Calls gathered before one send (about 50 kB, 10 ms of a default run's wall time).
@@ -141,7 +143,9 @@ def _serve(calls, replies, run_ends: tuple, inherited: tuple) -> None:
                 return
             for call in batch:
                 if call[0] == 'rows':
-                    writer.write_rows(call[1], _MESSAGES[call[2]], call[3], call[4])
+                    row = call[3]
+                    writer.write_rows(call[1], _MESSAGES[call[2]], np.frombuffer(row)
+                                      if isinstance(row, bytes) else row, call[4])
                 elif call[0] == 'write':
                     writer.write(call[1], call[2], call[3])
                 else:                      # 'close'
@@ -197,9 +201,11 @@ class BagProcess:
         """Write one message given as a nested dict (bag.BagWriter.write)."""
         self._add(('write', topic, t_ns, data))
 
-    def write_rows(self, t_ns: int, messages, row: list, key: tuple) -> None:
+    def write_rows(self, t_ns: int, messages, row, key: tuple) -> None:
         """Write the messages of one row (bag.BagWriter.write_rows); its numbers checked here."""
         messages.layout.check(row)
+        if isinstance(row, np.ndarray):       # a float64 row travels as its bytes
+            row = row.tobytes()
         self._add(('rows', t_ns, _NAMES[id(messages)], row, key))
 
     def _add(self, call: tuple) -> None:

@@ -23,6 +23,7 @@ from typing import Callable
 import numpy as np
 
 from .cdr import string_bytes
+from .model.output import FIELDS as OUTPUT_FIELDS
 
 WORLD = 'world'
 
@@ -118,26 +119,36 @@ _HEADED = (len(_WORLD),)
 _TF_SHAPE = (3, *(n for c in _TF_CHILDREN for n in (len(_WORLD), len(c))))
 
 
-def _no_inf(x: float) -> float:
-    """Return x, or -1 for the +inf of a clearance with no contact spheres."""
-    return float(x) if math.isfinite(x) else -1.0
-
-
 class RowLayout:
     """
     The named fields of a flat row of numbers: (name, count) in order, count None = the rest.
 
     ``at.<name>`` is where a field starts. A message builder that only selects numbers from
     such a row (and adds constants) can be traced with RowRefs (RowMessages.template).
+    ``ints`` and ``flags`` name the fields that are integers and flags, where a row comes
+    as a float64 array (:meth:`typed` gives them back as int and bool).
     """
 
-    def __init__(self, fields: tuple):
+    def __init__(self, fields: tuple, ints: tuple = (), flags: tuple = ()):
         self.fields = fields
         self.at = type('At', (), {})
         start = 0
         for name, count in fields:
             setattr(self.at, name, start)
             start += count or 0
+        self._ints = tuple(getattr(self.at, name) for name in ints)
+        self._flags = tuple(getattr(self.at, name) for name in flags)
+
+    def typed(self, row) -> list:
+        """Return the row as a list, its integer fields int and its flags bool."""
+        if not isinstance(row, np.ndarray):
+            return row
+        out = row.tolist()
+        for i in self._ints:
+            out[i] = int(out[i])
+        for i in self._flags:
+            out[i] = out[i] != 0.0
+        return out
 
     def field(self, index: int) -> str:
         """Return the name of the field a row position belongs to."""
@@ -146,9 +157,10 @@ class RowLayout:
                 return name
         raise IndexError(index)
 
-    def check(self, row: list) -> None:
+    def check(self, row) -> None:
         """Raise ValueError naming the field when a number of the row is NaN or infinite."""
-        if math.isfinite(sum(row)):              # NaN and inf survive a sum
+        total = row.sum() if isinstance(row, np.ndarray) else sum(row)
+        if math.isfinite(total):                 # NaN and inf survive a sum
             return
         for i, x in enumerate(row):
             if not math.isfinite(x):
@@ -158,6 +170,8 @@ class RowLayout:
 
 def non_finite(field: str, value) -> ValueError:
     """Return the error of a non-finite value bound for a message, naming its field."""
+    if isinstance(value, np.floating):        # (from a float64 row: nan, not np.float64(nan))
+        value = float(value)
     return ValueError(f'non-finite value in an outgoing message: {field} = {value!r}')
 
 
@@ -172,10 +186,10 @@ class RowMessages:
     layout: RowLayout
     build: Callable[[list, tuple], dict]
 
-    def records(self, row: list, key: tuple) -> dict[str, tuple[tuple, list]]:
+    def records(self, row, key: tuple) -> dict[str, tuple[tuple, list]]:
         """Return the messages of a row as topic -> (shape, values), its numbers checked."""
         self.layout.check(row)
-        return self.build(row, key)
+        return self.build(self.layout.typed(row), key)
 
     def template(self, key: tuple, width: int) -> dict[str, tuple[tuple, list]]:
         """
@@ -188,47 +202,35 @@ class RowMessages:
         return self.build([RowRef(i) for i in range(width)], key)
 
 
-#: The state row: every number the state messages carry (:func:`state_row`); the boom's
-#: N + 1 nodes (x, y, z each) last.
-STATE_ROW = RowLayout((
-    ('sec', 1), ('nanosec', 1), ('time', 1), ('ship_position', 3), ('ship_quaternion', 4),
-    ('boat_position', 3), ('boat_quaternion', 4), ('boat_velocity', 3), ('boat_omega', 3),
-    ('boat_accel', 3), ('boat_alpha', 3), ('payout', 1), ('sling_length', 1), ('tension', 1),
-    ('payout_speed', 1), ('slack', 1), ('hooked', 1), ('interlock_waterborne', 1),
-    ('override_armed', 1), ('safety_pin', 1), ('peak_tension', 1), ('peak_over_weight', 1),
-    ('slack_taut_events', 1), ('absorber_stroke', 1), ('drum_speed', 1), ('brake_lever', 1),
-    ('brake_torque', 1), ('governor_torque', 1), ('motor_torque', 1),
-    ('governor_active', 1), ('motor_on', 1), ('winch_slipping', 1), ('tension_setpoint', 1),
-    ('painter_length', 1), ('painter_unstretched', 1), ('painter_tension', 1),
-    ('painter_slack', 1), ('painter_attached', 1), ('real_time_factor', 1), ('steps', 1),
-    ('contacts', 1), ('max_contact_force', 1), ('keel_clearance', 1), ('buoyancy', 1),
-    ('min_clearance', 1), ('clearance', 1), ('boom_nodes', None)))
+#: The state row: every number the state messages carry (:func:`state_row`): the stamp and
+#: the real-time factor, then an Output's row (model.output.FIELDS, the boom's nodes last).
+STATE_ROW = RowLayout(
+    (('sec', 1), ('nanosec', 1), ('real_time_factor', 1),
+     *((name, count) for name, count, _, _ in OUTPUT_FIELDS), ('boom_nodes', None)),
+    ints=('sec', 'nanosec', *(name for name, _, kind, _ in OUTPUT_FIELDS if kind == 'i')),
+    flags=tuple(name for name, _, kind, _ in OUTPUT_FIELDS if kind == 'b'))
+#: Where the Output's row starts in the state row.
+_OUTPUT_AT = STATE_ROW.at.time
+#: The clearances, +inf with no contact spheres: -1 in the messages.
+_CLEARANCES = (STATE_ROW.at.clearance, STATE_ROW.at.min_clearance)
 
 
-def state_row(out, real_time_factor: float = 0.0) -> tuple[list, tuple]:
+def state_row(out, real_time_factor: float = 0.0) -> tuple[np.ndarray, tuple]:
     """
     Return (the numbers of one core Output in STATE_ROW order, its strings).
 
     The strings (phase, hook state, winch mode, active faults, message) fix the shape of
-    the step's messages; the numbers are all that changes from step to step. Integers and
-    flags stay int and bool; +inf clearances (no contact spheres) become -1.
+    the step's messages; the numbers are all that changes from step to step: the stamp, the
+    real-time factor, then the Output's own row as it is (float64; STATE_ROW.typed gives
+    the integers and flags back). A +inf clearance (no contact spheres) becomes -1.
     """
-    sec, nsec = _sec_nanosec(out.time)
-    row = [sec, nsec, out.time, *out.ship_position.tolist(), *out.ship_quaternion.tolist(),
-           *out.boat_position.tolist(), *out.boat_quaternion.tolist(),
-           *out.boat_velocity.tolist(), *out.boat_omega.tolist(), *out.boat_accel.tolist(),
-           *out.boat_alpha.tolist(),
-           out.payout, out.sling_length, out.tension, out.payout_speed, bool(out.slack),
-           bool(out.hooked), bool(out.interlock_waterborne), bool(out.override_armed),
-           bool(out.safety_pin), out.peak_tension, out.peak_over_weight,
-           int(out.slack_taut_events), out.absorber_stroke, out.drum_speed, out.brake_lever,
-           out.brake_torque, out.governor_torque, out.motor_torque, bool(out.governor_active),
-           bool(out.motor_on), bool(out.winch_slipping), out.tension_setpoint,
-           out.painter_length, out.painter_unstretched, out.painter_tension,
-           bool(out.painter_slack), bool(out.painter_attached), float(real_time_factor),
-           int(out.steps), int(out.contacts), out.max_contact_force, out.keel_clearance,
-           out.buoyancy, _no_inf(out.min_clearance), _no_inf(out.clearance),
-           *out.boom_nodes.ravel().tolist()]
+    row = np.empty(_OUTPUT_AT + out.row.size)
+    row[_OUTPUT_AT:] = out.row
+    row[0], row[1] = _sec_nanosec(row.item(_OUTPUT_AT))
+    row[2] = real_time_factor
+    for i in _CLEARANCES:
+        if row.item(i) == math.inf:
+            row[i] = -1.0
     strings = (out.phase, out.hook_state, out.winch_mode, tuple(out.active_faults),
                out.message)
     return row, strings

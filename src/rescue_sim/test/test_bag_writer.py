@@ -112,7 +112,7 @@ def test_a_non_finite_number_names_its_field_and_writes_nothing(tmp_path):
         w.write_rows(1, STATE, *state_row(out))
         for field, index, value in (('tension', (), math.nan), ('boom_nodes', (-1, 2), math.inf),
                                     ('boat_quaternion', (0,), -math.inf)):
-            kept = getattr(out, field)
+            kept = np.copy(getattr(out, field))     # (a vector field is a view of the row)
             setattr(out, field, value if index == () else kept.copy())
             if index != ():
                 getattr(out, field)[index] = value
@@ -135,7 +135,7 @@ def test_state_row_fields_are_the_outputs_by_name():
     assert len(row) == STATE_ROW.at.boom_nodes + 3 * 8
     for name, count in STATE_ROW.fields:
         at = getattr(STATE_ROW.at, name)
-        got = row[at:at + count] if count else row[at:]
+        got = (row[at:at + count] if count else row[at:]).tolist()
         assert {STATE_ROW.field(i) for i in range(at, at + len(got))} == {name}
         if hasattr(out, name):
             want = np.atleast_1d(getattr(out, name)).ravel().tolist()
@@ -143,8 +143,16 @@ def test_state_row_fields_are_the_outputs_by_name():
                 want = [x if math.isfinite(x) else -1.0 for x in want]
             assert got == want, name
     t = round(out.time * 1e9)
-    assert row[:2] == [t // 10 ** 9, t % 10 ** 9]
+    assert row[:2].tolist() == [t // 10 ** 9, t % 10 ** 9]
     assert row[STATE_ROW.at.real_time_factor] == 0.5
+    # The row is float64; typed gives the integers and flags back for the messages.
+    typed = STATE_ROW.typed(row)
+    assert typed == row.tolist()
+    for name in ('sec', 'nanosec', 'steps', 'contacts', 'slack_taut_events'):
+        assert type(typed[getattr(STATE_ROW.at, name)]) is int, name
+    for name in ('slack', 'hooked', 'safety_pin', 'painter_attached', 'winch_slipping'):
+        value = typed[getattr(STATE_ROW.at, name)]
+        assert type(value) is bool and value == getattr(out, name), name
 
 
 def _worker_or_skip():

@@ -1,6 +1,7 @@
 """The compiled force laws against closed forms, and the two paths that share them."""
 import math
 from pathlib import Path
+import re
 
 import numpy as np
 import pytest
@@ -183,6 +184,11 @@ def test_numba_cache_follows_every_compiled_source():
     model = Path(_jit.__file__).resolve().parent
     jitted = {p.name for p in model.glob('*.py') if '@njit' in p.read_text()}
     assert jitted == set(_jit.COMPILED_SOURCES)
+    # Nor when a constant it took from another module changes (params' packed layout, the
+    # Output row's): every other module a compiled source imports from is hashed too.
+    taken = {m + '.py' for name in jitted
+             for m in re.findall(r'^from \.(\w+) import', (model / name).read_text(), re.M)}
+    assert taken - jitted - {'_jit.py'} == set(_jit.CONSTANT_SOURCES)
     folder = _jit.cache_dir()
     assert folder.parent.name == '__pycache__' and folder.name.startswith('numba-')
 

@@ -5,14 +5,33 @@ One module per physical part: :mod:`.waves` (the sea), :mod:`.ship_motion` (RAOs
 :mod:`.boat` (hull, buoyancy, drag), :mod:`.boom` (lumped-mass flexible boom),
 :mod:`.sling`, :mod:`.winch`, :mod:`.contact` (Hertz and permanent indentation),
 :mod:`.kane_assembly` (Kane's equations), :mod:`.integrators`, :mod:`.simulation` (stepping
-API), :mod:`.scenario` (YAML schema). No ROS import anywhere in this package.
-"""
-from ._checks import ScenarioError, SimulationFault
-from .scenario import load_scenario, Scenario, scenario_from_dict, scenario_to_dict, with_overrides
-from .sea import Sea
-from .simulation import Output, Simulation
-from .waves import WaveComponents, WaveField
+API), :mod:`.scenario` (YAML schema), :mod:`.output` (an output instant's record). No ROS
+import anywhere in this package.
 
-__all__ = ['Scenario', 'ScenarioError', 'SimulationFault', 'load_scenario', 'scenario_from_dict',
-           'scenario_to_dict', 'with_overrides', 'Sea', 'Simulation', 'Output', 'WaveComponents',
-           'WaveField']
+The names below are imported when first asked for, so a module that needs only a plain
+one (topics takes output's layout) does not load numba and the compiled laws.
+"""
+from importlib import import_module
+
+#: Name -> the module of this package that defines it.
+_EXPORTS = {
+    'ScenarioError': '_checks', 'SimulationFault': '_checks',
+    'load_scenario': 'scenario', 'Scenario': 'scenario', 'scenario_from_dict': 'scenario',
+    'scenario_to_dict': 'scenario', 'with_overrides': 'scenario',
+    'Sea': 'sea', 'Simulation': 'simulation', 'Output': 'output',
+    'WaveComponents': 'waves', 'WaveField': 'waves',
+}
+
+
+def __getattr__(name: str):
+    """Import an exported name's module on first use (PEP 562)."""
+    try:
+        module = _EXPORTS[name]
+    except KeyError:
+        raise AttributeError(f'module {__name__!r} has no attribute {name!r}') from None
+    value = getattr(import_module(f'.{module}', __name__), name)
+    globals()[name] = value
+    return value
+
+
+__all__ = list(_EXPORTS)

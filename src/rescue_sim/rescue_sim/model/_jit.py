@@ -12,9 +12,10 @@ from pathlib import Path
 
 #: The files whose compiled functions call one another (their caches must move together).
 COMPILED_SOURCES = ('boat.py', 'boom.py', 'contact.py', 'elementary.py', 'forces.py',
-                    'implicit_chain.py',
-                    'multirate_kernel.py', 'painter.py', 'rotations.py', 'ship_motion.py',
-                    'sling.py', 'waves.py')
+                    'implicit_chain.py', 'multirate_kernel.py', 'output_kernel.py',
+                    'painter.py', 'rotations.py', 'ship_motion.py', 'sling.py', 'waves.py')
+#: Files without compiled code whose constants compiled code takes (frozen when compiled).
+CONSTANT_SOURCES = ('constants.py', 'output.py', 'params.py')
 
 
 def cache_dir() -> Path:
@@ -28,7 +29,7 @@ def cache_dir() -> Path:
     """
     here = Path(__file__).resolve().parent
     digest = hashlib.sha1()
-    for name in COMPILED_SOURCES:
+    for name in COMPILED_SOURCES + CONSTANT_SOURCES:
         digest.update((here / name).read_bytes())
     return here / '__pycache__' / f'numba-{digest.hexdigest()[:16]}'
 
@@ -40,4 +41,4 @@ if not os.environ.get('NUMBA_CACHE_DIR'):     # an explicit choice of the user w
     numba.config.CACHE_DIR = str(cache_dir())
 HAVE_NUMBA = True
 
-__all__ = ['njit', 'cache_dir', 'COMPILED_SOURCES', 'HAVE_NUMBA']
+__all__ = ['njit', 'cache_dir', 'COMPILED_SOURCES', 'CONSTANT_SOURCES', 'HAVE_NUMBA']

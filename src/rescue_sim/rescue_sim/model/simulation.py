@@ -23,8 +23,10 @@ from .contact import any_near, contact_substep, ContactEvent, ContactTracker
 from .initial_state import hanging_start, waterborne_start
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
 from .launch_control import LaunchControl
+from .output import NODES_AT, Output, SCALARS
+from .output_kernel import pack_motion
 from .release_gear import ReleaseGear
-from .rotations import output_frames, quat_to_matrix, quat_yaw
+from .rotations import quat_to_matrix, quat_yaw
 from .schemes import create_schemes, stable_step
 from .sea import Sea
 from .sling import axial_tension
@@ -40,66 +42,6 @@ SIDE_SPEED = 3.0
 #: A sphere this close to the side [m] (besides what it closes in four steps) hands the
 #: stepping to the contact scheme.
 NEAR_MARGIN = 2e-3
-
-
-@dataclass
-class Output:
-    """The state at one output instant (world frame unless noted)."""
-
-    time: float
-    steps: int
-    phase: str
-    ship_position: np.ndarray
-    ship_quaternion: np.ndarray
-    ship_velocity: np.ndarray
-    ship_omega: np.ndarray
-    ship_euler: np.ndarray
-    boat_position: np.ndarray
-    boat_quaternion: np.ndarray
-    boat_velocity: np.ndarray
-    boat_omega: np.ndarray            # world axes
-    boat_accel: np.ndarray
-    boat_alpha: np.ndarray            # world axes
-    boom_nodes: np.ndarray            # (N+1, 3) root to tip
-    payout: float
-    payout_speed: float
-    sling_length: float
-    tension: float
-    slack: bool
-    hooked: bool
-    hook_state: str
-    interlock_waterborne: bool        # what the hydrostatic interlock reads
-    override_armed: bool
-    safety_pin: bool                  # the release handle's pin still in
-    winch_mode: str
-    drum_speed: float                 # [rad/s], + paying out
-    brake_lever: float                # 0 applied .. 1 lifted
-    brake_torque: float               # [N m] friction on the drum, + holding the load
-    governor_torque: float            # [N m]
-    motor_torque: float               # [N m], + hoisting
-    governor_active: bool
-    motor_on: bool
-    winch_slipping: bool
-    active_faults: list
-    thrust: float                     # [N]
-    steering: float                   # [rad]
-    painter_attached: bool
-    painter_length: float             # [m] ship point to boat point
-    painter_tension: float            # [N]
-    painter_unstretched: float        # [m] the line's length L
-    painter_slack: bool
-    buoyancy: float
-    keel_clearance: float
-    clearance: float                  # boat's side to ship's side [m]
-    contacts: int
-    max_contact_force: float
-    min_clearance: float
-    message: str = ''
-    peak_tension: float = 0.0         # [N] largest wire tension while hooked, so far
-    peak_over_weight: float = 0.0     # peak_tension / the boat's weight
-    slack_taut_events: int = 0        # times the hooked fall went from slack to taut
-    absorber_stroke: float = 0.0      # [m] shock absorber's stroke (0 without one)
-    tension_setpoint: float = 0.0     # [N] constant-tension winch's setpoint, 0 = off
 
 
 @dataclass
@@ -480,44 +422,26 @@ class Simulation:
 
     # -- outputs -------------------------------------------------------------------------
     def output(self) -> Output:
-        """Return the state now, as plain arrays."""
+        """Return the state now (output.Output: its numbers in one row of their own)."""
         s, ev, ctl = self.s, self.last, self.control
         w, gear = ctl.winch, ctl.gear
-        boat = s.q[0:7].copy()                # r_G, attitude (fields are views of copies)
-        v_g = s.u[0:3].copy()
-        rows = ev.ship.rows().copy()          # ship_state_kernel's layout
-        frames = np.empty(10)                 # boat omega, alpha (world), ship quaternion
-        output_frames(boat[3:7], s.u[3:6], ev.udot[3:6], rows[5], frames)
+        row = np.empty(NODES_AT + ev.boom_x.size)
+        pack_motion(row, s.t, s.steps, s.q, s.u, ev.udot, ev.ship.rows(), ev.boom_x)
         loads, sling, hydro, painter = w.loads, ev.sling, ev.hydro, ev.painter
-        return Output(
-            time=s.t, steps=s.steps, phase=s.phase,
-            ship_position=rows[0], ship_quaternion=frames[6:10],
-            ship_velocity=rows[1], ship_omega=rows[3], ship_euler=rows[5],
-            boat_position=boat[0:3], boat_quaternion=boat[3:7], boat_velocity=v_g,
-            boat_omega=frames[0:3], boat_accel=ev.udot[0:3].copy(),
-            boat_alpha=frames[3:6], boom_nodes=ev.boom_x.copy(),
-            payout=w.payout, payout_speed=w.speed,
-            sling_length=sling.length, tension=sling.tension, slack=sling.slack,
-            hooked=not gear.released, hook_state=gear.state,
-            interlock_waterborne=gear.waterborne, override_armed=gear.override,
-            safety_pin=gear.pin_in, winch_mode=MODE_NAMES[w.mode],
-            drum_speed=w.speed / w.radius, brake_lever=w.lever_position,
-            brake_torque=loads.brake * w.radius, governor_torque=loads.governor * w.radius,
-            motor_torque=-loads.motor * w.radius, governor_active=w.governor_active,
-            motor_on=w.motor_on, winch_slipping=loads.slipping,
-            active_faults=sorted(ctl.faults.active(s.t)),
-            thrust=ctl.engine.thrust, steering=ctl.engine.steering,
-            painter_attached=ctl.painter.attached,
-            painter_length=float(painter[1]), painter_tension=float(painter[0]),
-            painter_unstretched=ctl.painter.length,
-            painter_slack=bool(painter[0] <= 0.0),
-            buoyancy=hydro.buoyancy, keel_clearance=hydro.keel_clearance,
-            clearance=self._clearance, contacts=self.tracker.count,
-            max_contact_force=self.tracker.max_force, min_clearance=s.min_clearance,
-            message=s.fault, peak_tension=ctl.peak_tension,
-            peak_over_weight=ctl.peak_tension / ctl.weight,
-            slack_taut_events=ctl.slack_taut, absorber_stroke=w.absorber_x,
-            tension_setpoint=w.tension_setpoint if w.mode == TENSION else 0.0)
+        radius, tension = w.radius, float(painter[0])
+        # (the numbers from payout to tension_setpoint, in output.FIELDS order)
+        row[SCALARS:NODES_AT] = [
+            w.payout, w.speed, sling.length, sling.tension, sling.slack, not gear.released,
+            gear.waterborne, gear.override, gear.pin_in, w.speed / radius, w.lever_position,
+            loads.brake * radius, loads.governor * radius, -loads.motor * radius,
+            w.governor_active, w.motor_on, loads.slipping, ctl.engine.thrust,
+            ctl.engine.steering, ctl.painter.attached, float(painter[1]), tension,
+            ctl.painter.length, tension <= 0.0, hydro.buoyancy, hydro.keel_clearance,
+            self._clearance, self.tracker.count, self.tracker.max_force, s.min_clearance,
+            ctl.peak_tension, ctl.peak_tension / ctl.weight, ctl.slack_taut, w.absorber_x,
+            w.tension_setpoint if w.mode == TENSION else 0.0]
+        return Output(row, s.phase, gear.state, MODE_NAMES[w.mode],
+                      sorted(ctl.faults.active(s.t)), s.fault)
 
     def take_events(self) -> list[ContactEvent]:
         """Return and clear the contact events since the last call."""
