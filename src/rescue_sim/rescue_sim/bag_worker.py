@@ -102,8 +102,9 @@ def _serve(calls, replies, run_ends: tuple, inherited: tuple) -> None:
     """
     Run the worker: warm up, open the bag it is asked to, apply each batch, close at the end.
 
-    It loads what its first write needs (rosbags' types, the compiled filler) while the run
-    builds its simulation; a pipe closed before the bag was opened leaves no bag. The run's
+    It loads what its first write needs (rosbags' types, the compiled filler: at no cost
+    when the run loaded the filler before the fork) while the run steps; a pipe closed
+    before the bag was opened leaves no bag. The run's
     ends of the pipes, inherited by the fork, are closed first: else the worker would hold
     its own pipe open and never see the run go. The descriptors the run had open before it
     started the worker (``inherited``) are let go too: the run's files and pipes are then
@@ -164,8 +165,9 @@ class BagProcess:
     """
     The BagWriter calls of a headless run (``write``, ``write_rows``), run by a worker.
 
-    Start it before the simulation is built (the worker warms up meanwhile), then
-    :meth:`open_bag`, or :meth:`abandon` it when the run does not start.
+    Start it once numba is set up and template_fill.warm_up has run (runner.run_headless
+    does, after building the simulation): the fork then inherits both instead of repeating
+    them; then :meth:`open_bag`.
     """
 
     def __init__(self):
@@ -189,13 +191,6 @@ class BagProcess:
         """Have the worker open the bag at ``path`` (rosbags' Writer: it must not exist)."""
         self._send(('open', str(path), storage, dict(metadata or {})))
         return self
-
-    def abandon(self) -> None:
-        """Stop the worker before it opened a bag (none is written)."""
-        self._calls.close()
-        self._replies.close()
-        self._proc.join(timeout=60)
-        self._proc = None
 
     def write(self, topic: str, t_ns: int, data: dict) -> None:
         """Write one message given as a nested dict (bag.BagWriter.write)."""

@@ -176,21 +176,19 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
     ``progress(out)`` is called at every output; ``stop()`` (e.g. Interrupts.asked) too, and
     when it returns True the run raises KeyboardInterrupt there (the bag is closed first).
     """
-    # A worker process (on a second core) warms up while the simulation is built.
-    worker = None
+    if bag is not None and Path(bag).exists():
+        raise FileExistsError(f'bag: {bag} exists already (rosbag2 does not overwrite)')
+    sim = Simulation(scenario)
+    writer = worker = None
     if bag is not None:
-        if Path(bag).exists():
-            raise FileExistsError(f'bag: {bag} exists already (rosbag2 does not overwrite)')
+        # The worker process (on a second core) starts once the simulation is built: forked
+        # then, it has numba's compiler set-up and the bag's compiled filler already loaded
+        # (0.37 s of its own CPU otherwise, which slows the run where the cores contend).
         from .bag_worker import BagProcess, second_core
-        worker = BagProcess() if second_core() else None
-    try:
-        sim = Simulation(scenario)
-    except BaseException:
-        if worker:
-            worker.abandon()
-        raise
-    writer = None
-    if bag is not None:
+        if second_core():
+            from .template_fill import warm_up
+            warm_up()
+            worker = BagProcess()
         meta = {'scenario': yaml.safe_dump(scenario_to_dict(scenario), sort_keys=False),
                 'seed': str(scenario.seed), 'generator': 'rescue_sim headless runner'}
         if worker:
