@@ -190,6 +190,25 @@ def test_the_worker_names_a_bad_number_at_once_and_keeps_the_rest(tmp_path):
         run_headless(load_scenario(default_scenario_path()), bag=tmp_path / 'bag')
 
 
+def test_the_worker_waits_out_a_pause_of_the_run(tmp_path):
+    # A run that pauses (a slow progress callback, a debugger) longer than the worker's 1 s
+    # poll still gets every row written, the file the in-process writer's.
+    bw = _worker_or_skip()
+    sim = Simulation(load_scenario(default_scenario_path()))
+    rows = [state_row(sim.advance()) for _ in range(2 * bw.BATCH + 5)]
+    files = []
+    for name in ('worker', 'inline'):
+        w = (bw.BagProcess().open_bag if name == 'worker' else BagWriter)(tmp_path / name / 'bag')
+        for i, (row, key) in enumerate(rows):
+            w.write_rows(1_000 + i, STATE, row, key)
+            if name == 'worker' and i == bw.BATCH:
+                time.sleep(1.3)
+        w.close()
+        assert w.counts['/boat/pose'] == len(rows)
+        files.append((tmp_path / name / 'bag' / 'bag.mcap').read_bytes())
+    assert files[0] == files[1]
+
+
 def _recording(cmd: list, bag: Path, **popen) -> subprocess.Popen:
     """Start a recording run (this interpreter's path, so the same rescue_sim)."""
     return subprocess.Popen(cmd, env=dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path)),
