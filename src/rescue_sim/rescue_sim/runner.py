@@ -228,9 +228,11 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
                 if writer:
                     _write_state(writer, out)
                 break
-            assessor.add(Sample.from_output(out))
+            sample = Sample.from_output(out)
+            assessor.add(sample)
             contacts = sim.take_events()
-            assessor.add_contacts(contacts)
+            if contacts:
+                assessor.add_contacts(contacts)
             for ev in contacts:
                 summary.max_contact_force = max(summary.max_contact_force, ev.peak_force)
                 if writer:
@@ -251,8 +253,8 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
                                  accel_message(smp.time, smp.accel, np.zeros(3)))
             if out.phase not in summary.phase_times:
                 summary.phase_times[out.phase] = out.time
-            summary.max_tension = max(summary.max_tension, out.tension)
-            summary.max_boat_accel = max(summary.max_boat_accel, math.hypot(*out.boat_accel))
+            summary.max_tension = max(summary.max_tension, sample.tension)
+            summary.max_boat_accel = max(summary.max_boat_accel, sample.accel)
             if writer:
                 _write_state(writer, out)
                 if out.time >= next_marker - 1e-9:
