@@ -50,7 +50,15 @@ def test_faults_injected_refused_and_cleared_live_with_their_consequences(nodes,
     assert res.accepted, res.message
     assert spin_until(probe, lambda: winch[-1].governor_active, 20.0)
     assert winch[-1].active_faults == ['brake_failure']
-    assert 1.0 < winch[-1].payout_speed < 1.35              # governor speed 1.3 m/s
+    # Its shoes touch at 0.7 of its speed (0.91 m/s); the drum runs ahead of the boat on the
+    # slack wire, the boat catches up, and within a second the speed settles at 1.3 m/s
+    # (measured over the next 0.8 s: the boat, 5 m up, is then 2.5 m lower).
+    spin_for(probe, 1.2)
+    held = len(winch)
+    spin_for(probe, 0.8)
+    speeds = [w.payout_speed for w in winch[held:]]
+    assert len(speeds) > 15 and all(1.15 < v < 1.45 for v in speeds), speeds
+    assert abs(sum(speeds) / len(speeds) - 1.3) < 0.08, speeds      # governor speed 1.3 m/s
     res = _call(probe, clear, Trigger.Request())
     assert res.success and res.message == '1 fault(s) cleared'
     assert spin_until(probe, lambda: winch[-1].payout_speed == 0.0
