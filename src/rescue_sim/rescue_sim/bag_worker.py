@@ -104,11 +104,11 @@ def _serve(calls, replies, run_ends: tuple, inherited: tuple) -> None:
 
     It loads what its first write needs (rosbags' types, the compiled filler: at no cost
     when the run loaded the filler before the fork) while the run steps; a pipe closed
-    before the bag was opened leaves no bag. The run's
-    ends of the pipes, inherited by the fork, are closed first: else the worker would hold
-    its own pipe open and never see the run go. The descriptors the run had open before it
-    started the worker (``inherited``) are let go too: the run's files and pipes are then
-    the run's alone, as if no worker were there.
+    before the bag was opened leaves no bag. The run's ends of the pipes, inherited by the
+    fork, are closed first: else the worker would hold its own pipe open and never see the
+    run go. The descriptors the run had open before it started the worker (``inherited``)
+    are let go too: the run's files and pipes are then the run's alone, as if no worker
+    were there.
     """
     for end in run_ends:
         end.close()

@@ -545,10 +545,10 @@ def leave(code: int | None) -> None:
     End the process with ``code`` once everything it wrote is flushed, skipping teardown.
 
     Python's teardown frees every module's objects: numba's type and lowering registries
-    take about 0.18 s of each run's exit (the whole of a short run's last fifth). Nothing is
-    left to do by then (main has returned: bags closed, workers joined), so the logs and
-    the standard streams are flushed and the process leaves with os._exit. With another
-    thread or a child process still running, the normal exit waits for them instead.
+    take about 0.18 s of each exit. Nothing is left to do by then (main has returned: bags
+    closed, workers joined), so the logs and the standard streams are flushed and the
+    process leaves with os._exit. With another thread or a child process still running,
+    the normal exit waits for them instead.
     """
     code = 0 if code is None else code
     if threading.active_count() > 1 or multiprocessing.active_children():
@@ -559,7 +559,7 @@ def leave(code: int | None) -> None:
             stream.flush()
         except (OSError, ValueError):       # a closed pipe (`| head`): nothing more to say
             pass
-    os._exit(code if isinstance(code, int) else 1)
+    os._exit(code)
 
 
 def entry() -> None:
@@ -567,9 +567,10 @@ def entry() -> None:
     try:
         code = main()
     except SystemExit as exc:               # argparse and _load exit this way
-        code = exc.code if isinstance(exc.code, int) or exc.code is None else 1
-        if exc.code is not None and not isinstance(exc.code, int):
-            print(exc.code, file=sys.stderr)
+        code = exc.code
+        if code is not None and not isinstance(code, int):     # sys.exit('a message')
+            print(code, file=sys.stderr)
+            code = 1
     leave(code)
 
 

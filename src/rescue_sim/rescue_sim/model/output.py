@@ -81,8 +81,6 @@ class Layout:
             setattr(self.at, name, start)
             start += count
         self.boom_nodes = start           # the boom's nodes take the rest of the row
-        self.ints = tuple(getattr(self.at, n) for n, _, kind, _ in fields if kind == 'i')
-        self.flags = tuple(getattr(self.at, n) for n, _, kind, _ in fields if kind == 'b')
 
 
 #: The layout of an Output's row.

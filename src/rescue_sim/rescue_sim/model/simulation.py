@@ -428,15 +428,15 @@ class Simulation:
         row = np.empty(NODES_AT + ev.boom_x.size)
         pack_motion(row, s.t, s.steps, s.q, s.u, ev.udot, ev.ship.rows(), ev.boom_x)
         loads, sling, hydro, painter = w.loads, ev.sling, ev.hydro, ev.painter
-        radius, tension = w.radius, float(painter[0])
+        radius, pull = w.radius, float(painter[0])      # (the painter's tension)
         # (the numbers from payout to tension_setpoint, in output.FIELDS order)
         row[SCALARS:NODES_AT] = [
             w.payout, w.speed, sling.length, sling.tension, sling.slack, not gear.released,
             gear.waterborne, gear.override, gear.pin_in, w.speed / radius, w.lever_position,
             loads.brake * radius, loads.governor * radius, -loads.motor * radius,
             w.governor_active, w.motor_on, loads.slipping, ctl.engine.thrust,
-            ctl.engine.steering, ctl.painter.attached, float(painter[1]), tension,
-            ctl.painter.length, tension <= 0.0, hydro.buoyancy, hydro.keel_clearance,
+            ctl.engine.steering, ctl.painter.attached, float(painter[1]), pull,
+            ctl.painter.length, pull <= 0.0, hydro.buoyancy, hydro.keel_clearance,
             self._clearance, self.tracker.count, self.tracker.max_force, s.min_clearance,
             ctl.peak_tension, ctl.peak_tension / ctl.weight, ctl.slack_taut, w.absorber_x,
             w.tension_setpoint if w.mode == TENSION else 0.0]
