@@ -103,6 +103,7 @@ class CostEstimate:
     outer_step: float       # the free-flight scheme's step [s]
     chain_step: float | None  # the multi-rate scheme's chain step [s] (None: single rate)
     contact_step: float     # the contact sub-step [s]
+    fault: str = ''         # the simulation fault that ended the sample ('' = none)
 
     @property
     def real_time_factor(self) -> float:
@@ -146,14 +147,16 @@ def estimate_cost(scenario, *, sample: float = 1.0, budget: float = 0.5) -> Cost
 
     At least one output interval is stepped. The start (the boat hanging, then lowering) is
     what the sample sees: contact and water entry can cost more later. A fault ends the
-    sample where it happened (``rescue-sim run`` reports it).
+    sample where it happened; ``fault`` then says what it was.
     """
     sim = Simulation(scenario)
     t0 = start = None
+    fault = ''
     while True:
         try:
             sim.advance()
-        except SimulationFault:
+        except SimulationFault as exc:
+            fault = str(exc)
             break
         if t0 is None:                    # (the first output compiles or loads the kernels)
             t0, start = time.perf_counter(), sim.time
@@ -164,7 +167,7 @@ def estimate_cost(scenario, *, sample: float = 1.0, budget: float = 0.5) -> Cost
     start = start if start is not None else sim.time
     chain = getattr(sim.free, 'substep', None)
     return CostEstimate(sim.time - start, wall, scenario.duration, sim.free.step_size, chain,
-                        sim.dt_contact)
+                        sim.dt_contact, fault)
 
 
 def run_headless(scenario, *, bag: str | Path | None = None, duration: float | None = None,

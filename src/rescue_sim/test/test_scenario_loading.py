@@ -117,6 +117,25 @@ def test_check_reports_the_steps_and_what_stepping_the_start_costs(tmp_path):
     assert lines[2].startswith('cost          real-time factor ')
 
 
+def test_check_fails_a_start_that_faults_and_names_the_fault(tmp_path, monkeypatch, capsys):
+    # No scenario `check` accepts is known to fault at its start (the sweeps found none), so
+    # the fault is forced: `check` must say it and fail, not print "ok" and an infinite cost.
+    from rescue_sim.cli.main import main
+    from rescue_sim.model import SimulationFault, Simulation
+    good = tmp_path / 'good.yaml'
+    good.write_text('duration: 5.0\n')
+    assert main(['check', str(good)]) == 0
+    assert ': ok (' in capsys.readouterr().out
+
+    def diverge(self, duration=None):
+        raise SimulationFault('diverged: speed 3e+02 m/s in boat at t = 0.0200 s')
+    monkeypatch.setattr(Simulation, 'advance', diverge)
+    assert main(['check', str(good)]) == 1
+    out, err = capsys.readouterr()
+    assert 'ok' not in out and 'real-time factor' not in out
+    assert 'faults at its start: diverged: speed 3e+02 m/s in boat at t = 0.0200 s' in err
+
+
 def test_scenario_key_reference_is_up_to_date():
     from rescue_sim.model.scenario import schema_markdown
     doc = Path(__file__).resolve().parents[3] / 'docs' / 'scenario.md'

@@ -42,6 +42,10 @@ def _set_up(path: str, sc):
 def cmd_check(args) -> int:
     sc = _load(args.scenario)
     cost = _set_up(args.scenario, sc)
+    if cost.fault:                        # valid keys, but the start does not step
+        print(f'rescue-sim: {args.scenario}: the simulation faults at its start: '
+              f'{cost.fault}', file=sys.stderr)
+        return 1
     h, t = sc.sea_height_period()
     print(f'{args.scenario}: ok ({sc.sea.spectrum}, H {h:.2f} m, T {t:.2f} s, boom '
           f'{sc.boom_length():.2f} m, gap {sc.initial_gap():.2f} m)')
