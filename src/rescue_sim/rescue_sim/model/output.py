@@ -90,9 +90,8 @@ _A = OUTPUT_ROW.at
 SCALARS = _A.payout
 #: The motion's fields in row order (output_kernel.pack_motion writes them).
 MOTION = tuple(name for name, _, _, _ in FIELDS[:[f[0] for f in FIELDS].index('payout')])
-_NODES = OUTPUT_ROW.boom_nodes
 #: Where the boom's nodes begin in the row (the numbers before them are the same for all).
-NODES_AT = _NODES
+NODES_AT = OUTPUT_ROW.boom_nodes
 
 
 def _number(name: str, at: int, kind: str, doc: str) -> property:
@@ -124,11 +123,11 @@ def _vector(name: str, at: int, count: int, doc: str) -> property:
 
 def _boom_nodes(self) -> np.ndarray:
     """boom_nodes: (N+1, 3) [m] root to tip."""
-    return self.row[_NODES:].reshape((-1, 3))
+    return self.row[NODES_AT:].reshape((-1, 3))
 
 
 def _set_boom_nodes(self, value) -> None:
-    self.row[_NODES:] = np.asarray(value, dtype=float).ravel()
+    self.row[NODES_AT:] = np.asarray(value, dtype=float).ravel()
 
 
 class Output:

@@ -11,7 +11,6 @@ from .rotations import output_frames
 (_TIME, _STEPS, _SHIP_POSITION, _SHIP_QUATERNION, _SHIP_VELOCITY, _SHIP_OMEGA, _SHIP_EULER,
  _BOAT_POSITION, _BOAT_QUATERNION, _BOAT_VELOCITY, _BOAT_OMEGA, _BOAT_ACCEL,
  _BOAT_ALPHA) = (getattr(OUTPUT_ROW.at, name) for name in MOTION)
-_NODES = NODES_AT
 
 
 @njit(cache=True)
@@ -43,7 +42,7 @@ def pack_motion(row, t, steps, q, u, udot, ship_rows, boom_x):
         row[_BOAT_QUATERNION + k] = q[3 + k]
     for i in range(boom_x.shape[0]):
         for k in range(3):
-            row[_NODES + 3 * i + k] = boom_x[i, k]
+            row[NODES_AT + 3 * i + k] = boom_x[i, k]
 
 
 __all__ = ['pack_motion']
