@@ -4,7 +4,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 import math
 from pathlib import Path
-import signal
 import time
 
 import numpy as np
@@ -66,31 +65,6 @@ class RunSummary:
                          f'{"passed" if a["passed"] else "FAILED"}'
                          + (f' ({"; ".join(why)})' if why else ''))
         return '\n'.join(lines)
-
-
-class Interrupts:
-    """
-    Ctrl-C and SIGTERM stop a headless run: KeyboardInterrupt, and remembered.
-
-    Raised inside a callback from compiled code (numba compiling a kernel on a cold cache: its
-    llvmlite callback prints "Exception ignored" and goes on) the KeyboardInterrupt is lost;
-    run_headless asks :meth:`asked` at every output and raises it then. A SIGINT the process
-    inherited as ignored (a shell's background job) stays ignored.
-    """
-
-    def __init__(self):
-        self.requested = False
-        if signal.getsignal(signal.SIGINT) is not signal.SIG_IGN:
-            signal.signal(signal.SIGINT, self._handler)
-        signal.signal(signal.SIGTERM, self._handler)
-
-    def _handler(self, signum, frame) -> None:
-        self.requested = True
-        raise KeyboardInterrupt
-
-    def asked(self) -> bool:
-        """Return True once an interrupt came (whether or not its exception got through)."""
-        return self.requested
 
 
 @dataclass
@@ -176,7 +150,8 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
     """
     Run ``scenario`` for ``duration`` [s] (default: its own); record to ``bag`` if given.
 
-    ``progress(out)`` is called at every output; ``stop()`` (e.g. Interrupts.asked) too, and
+    ``progress(out)`` is called at every output; ``stop()`` (e.g. interrupts.Interrupts.asked)
+    too, and
     when it returns True the run raises KeyboardInterrupt there (the bag is closed first).
     """
     if bag is not None and Path(bag).exists():
@@ -291,4 +266,4 @@ def _write_state(writer, out) -> None:
     writer.write_rows(int(round(out.time * 1e9)), STATE, *state_row(out))
 
 
-__all__ = ['run_headless', 'RunSummary', 'estimate_cost', 'CostEstimate', 'Interrupts']
+__all__ = ['run_headless', 'RunSummary', 'estimate_cost', 'CostEstimate']

@@ -308,7 +308,7 @@ def test_an_interrupt_lost_in_a_compiled_callback_still_stops_the_run(tmp_path):
     # closed with the final assessment.
     import ctypes
 
-    from rescue_sim.runner import Interrupts
+    from rescue_sim.interrupts import Interrupts
     old = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
     try:
         interrupts = Interrupts()

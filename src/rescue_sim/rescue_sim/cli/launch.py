@@ -24,7 +24,8 @@ def run_launch(scenario: str, bag: str | None, rtf: float, after: float,
                timeout: float, *, station_port: int = 8080, stay: bool = False,
                manual: bool = False) -> int:
     """Run the default launch over DDS; SIGINT or SIGTERM stops every node cleanly."""
-    from ..nodes.bringup import interrupt_on_sigterm, start_processes, stop_processes
+    from ..interrupts import Interrupts
+    from ..nodes.bringup import start_processes, stop_processes
 
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     stamp = datetime.datetime.now().strftime('%Y%m%d-%H%M%S')
@@ -34,7 +35,7 @@ def run_launch(scenario: str, bag: str | None, rtf: float, after: float,
     names = ['physics', 'wave', 'winch', 'recorder']
     if station_port >= 0:
         names.append('station')
-    interrupt_on_sigterm()
+    Interrupts()                          # SIGTERM stops every node as Ctrl-C does
     procs = start_processes(names, common, {
         'physics': ['-p', 'winch_mode:=manual', '-p', f'real_time_factor:={rtf}'],
         'wave': sim_time, 'winch': sim_time, 'recorder': sim_time + ['-p', f'output:={bag}'],

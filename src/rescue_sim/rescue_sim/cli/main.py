@@ -54,7 +54,8 @@ def cmd_check(args) -> int:
 
 
 def cmd_run(args) -> int:
-    from ..runner import Interrupts, run_headless
+    from ..interrupts import Interrupts
+    from ..runner import run_headless
     interrupts = Interrupts()             # Ctrl-C or SIGTERM: the run stops, its bag closed
     sc = _load(args.scenario)
     bar = None

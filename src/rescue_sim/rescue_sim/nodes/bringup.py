@@ -17,6 +17,8 @@ import subprocess
 import sys
 import time
 
+from ..interrupts import Interrupts
+
 NODES = ['physics', 'wave', 'winch']
 #: In one process, the nodes beside the physics run at most one callback this often [s].
 REST_PERIOD = 0.002
@@ -68,13 +70,6 @@ def start_processes(names: list[str], ros_args: list[str], extra: dict | None = 
     return procs
 
 
-def interrupt_on_sigterm() -> None:
-    """Turn SIGTERM into KeyboardInterrupt, so the SIGINT path stops the children too."""
-    def handler(signum, frame):
-        raise KeyboardInterrupt
-    signal.signal(signal.SIGTERM, handler)
-
-
 def stop_processes(procs: list[subprocess.Popen], timeout: float = 10.0) -> list[int]:
     """SIGINT each process, wait ``timeout`` [s] for all, kill what is left; the exit codes."""
     for p in procs:
@@ -109,7 +104,7 @@ def main(argv=None) -> int:
     names = NODES + (['recorder'] if args.record else [])
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     if args.processes:
-        interrupt_on_sigterm()
+        Interrupts()                      # SIGTERM stops the children as Ctrl-C does
         procs = []
         try:
             procs = start_processes(names, ros_args)
