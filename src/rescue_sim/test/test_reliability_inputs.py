@@ -97,6 +97,8 @@ def test_nan_never_reaches_a_message():
     out.tension = math.inf
     with pytest.raises(ValueError, match='tension'):
         state_records(out)
+    out.tension = -1e300                  # finite: its square overflows, yet it passes
+    assert -1e300 in state_records(out)['/sling/state'][1]
 
 
 def test_same_seed_gives_byte_identical_bags(tmp_path):

@@ -99,6 +99,15 @@ class Evaluation:
         """Rate of the tip-to-hook distance [m/s]."""
         return self.sling.rate
 
+    @property
+    def slack(self) -> bool:
+        """Return True when the wire carries no load (unhooked, or not past its payout)."""
+        return self.sling.slack
+
+    def ship_rows(self) -> np.ndarray:
+        """Return the ship's state as ship_motion.ship_state_kernel lays it out (7, 3)."""
+        return self.ship.rows()
+
 
 def gyroscopic(omega_b: np.ndarray, inertia: np.ndarray) -> np.ndarray:
     """Velocity-dependent inertia terms of the boat's rotation: w x (I w) (boat frame)."""

@@ -26,11 +26,13 @@ import math
 
 import numpy as np
 
-from .boat import loads_from_array
+from .boat import HydroLoads, loads_from_array
 from .constants import RHO_WATER
 from .forces import slow_loads
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
 from .multirate_kernel import Carry, multirate_step
+from .ship_motion import ShipState
+from .sling import SlingForce
 
 #: Fraction of the stability bound used as the explicit free-flight step.
 STEP_SAFETY = 0.8
@@ -243,9 +245,93 @@ class MultiRate(Scheme):
             ev = sys.evaluate(t, q, u, r)
             ev.contact = None
             return ev
-        return Evaluation(c.udot.copy(), sys.ship.state(t), sys.sling_output(c.end, r, t),
-                          loads_from_array(c.hydro), None, np.zeros(len(sys.contact_points)),
-                          c.boom[0].copy(), c.boom[1].copy(), c.painter.copy())
+        return EndOfStep(c, sys, r, t)
+
+
+class EndOfStep(Evaluation):
+    """
+    The Evaluation of a multi-rate outer step's end, from copies of its Carry.
+
+    What a step's outputs read (u', the boom rows, the painter, the wire's and the water's
+    numbers, the ship's rows) is copied at once; the objects built of them (``ship``,
+    ``sling``, ``hydro``, ``contact_normal_force``) only when read: an output reads the
+    numbers, not the objects. No contact geometry (``contact`` None), as MultiRate.outputs.
+    """
+
+    def __init__(self, c: Carry, system: LaunchSystem, r: Inputs, t: float):
+        self.udot = c.udot.copy()
+        boom = c.boom.copy()
+        self.boom_x, self.boom_v = boom[0], boom[1]
+        self.painter = c.painter.copy()
+        self.contact = None
+        self._end = c.end.copy()
+        self._hydro = c.hydro.copy()
+        self._rows, self._rot = c.ship[1].copy(), c.ship_rot[1].copy()
+        self._slack = not r.hooked or self._end.item(7) <= r.payout_at(t)
+        self._n_spheres = len(system.contact_points)
+        self._built: dict = {}
+
+    def ship_rows(self) -> np.ndarray:
+        """Return the ship's rows at the step's end (ship_motion.ship_state_kernel's)."""
+        return self._rows
+
+    @property
+    def ship(self) -> ShipState:
+        """Return the ship's state at the step's end (views of its rows)."""
+        if 'ship' not in self._built:
+            self._built['ship'] = ShipState.from_rows(self._rows, self._rot)
+        return self._built['ship']
+
+    @property
+    def sling(self) -> SlingForce:
+        """Return the wire at the step's end (LaunchSystem.sling_output)."""
+        if 'sling' not in self._built:
+            e = self._end
+            self._built['sling'] = SlingForce(e.item(6), e.item(7), e.item(8), e[9:12],
+                                              self._slack)
+        return self._built['sling']
+
+    @property
+    def hydro(self) -> HydroLoads:
+        """Return the air and water loads at the step's end."""
+        if 'hydro' not in self._built:
+            self._built['hydro'] = loads_from_array(self._hydro)
+        return self._built['hydro']
+
+    @property
+    def contact_normal_force(self) -> np.ndarray:
+        """Return zero at every sphere: no contact is stepped here."""
+        return np.zeros(self._n_spheres)
+
+    @property
+    def buoyancy(self) -> float:
+        """Vertical buoyancy [N]."""
+        return self._hydro.item(12)
+
+    @property
+    def keel_clearance(self) -> float:
+        """Keel above the local water surface [m]."""
+        return self._hydro.item(14)
+
+    @property
+    def tension(self) -> float:
+        """Wire tension [N]."""
+        return self._end.item(6)
+
+    @property
+    def wire_length(self) -> float:
+        """Tip-to-hook distance [m]."""
+        return self._end.item(7)
+
+    @property
+    def wire_rate(self) -> float:
+        """Rate of the tip-to-hook distance [m/s]."""
+        return self._end.item(8)
+
+    @property
+    def slack(self) -> bool:
+        """Return True when the wire carries no load."""
+        return self._slack
 
 
 SINGLE_RATE = {'verlet': Leapfrog, 'rk4': RungeKutta4}
@@ -279,5 +365,5 @@ def create_schemes(scenario, system: LaunchSystem, output_interval: float
     return scheme, scheme
 
 
-__all__ = ['Leapfrog', 'RungeKutta4', 'MultiRate', 'Scheme', 'create_schemes', 'stable_step',
-           'water_bound', 'wire_bound']
+__all__ = ['Leapfrog', 'RungeKutta4', 'MultiRate', 'EndOfStep', 'Scheme', 'create_schemes',
+           'stable_step', 'water_bound', 'wire_bound']

@@ -426,17 +426,17 @@ class Simulation:
         s, ev, ctl = self.s, self.last, self.control
         w, gear = ctl.winch, ctl.gear
         row = np.empty(NODES_AT + ev.boom_x.size)
-        pack_motion(row, s.t, s.steps, s.q, s.u, ev.udot, ev.ship.rows(), ev.boom_x)
-        loads, sling, hydro, painter = w.loads, ev.sling, ev.hydro, ev.painter
+        pack_motion(row, s.t, s.steps, s.q, s.u, ev.udot, ev.ship_rows(), ev.boom_x)
+        loads, painter = w.loads, ev.painter
         radius, pull = w.radius, float(painter[0])      # (the painter's tension)
         # (the numbers from payout to tension_setpoint, in output.FIELDS order)
         row[SCALARS:NODES_AT] = [
-            w.payout, w.speed, sling.length, sling.tension, sling.slack, not gear.released,
+            w.payout, w.speed, ev.wire_length, ev.tension, ev.slack, not gear.released,
             gear.waterborne, gear.override, gear.pin_in, w.speed / radius, w.lever_position,
             loads.brake * radius, loads.governor * radius, -loads.motor * radius,
             w.governor_active, w.motor_on, loads.slipping, ctl.engine.thrust,
             ctl.engine.steering, ctl.painter.attached, float(painter[1]), pull,
-            ctl.painter.length, pull <= 0.0, hydro.buoyancy, hydro.keel_clearance,
+            ctl.painter.length, pull <= 0.0, ev.buoyancy, ev.keel_clearance,
             self._clearance, self.tracker.count, self.tracker.max_force, s.min_clearance,
             ctl.peak_tension, ctl.peak_tension / ctl.weight, ctl.slack_taut, w.absorber_x,
             w.tension_setpoint if w.mode == TENSION else 0.0]
