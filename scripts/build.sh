@@ -24,6 +24,9 @@ fi
 cd "$here/ros2_ws"
 WS="$here/ros2_ws" colcon --log-base log build --base-paths ../src "${ignore[@]}" \
   --event-handlers console_cohesion- summary+ desktop_notification- status- terminal_title- "$@"
+# Write the install tree's bytecode (where PYTHONDONTWRITEBYTECODE is set, as on this
+# machine, Python would compile every module from source at each start: 0.08 s of each run).
+python -m compileall -q -j 2 "$here"/ros2_ws/install/*/lib/python3*/site-packages
 # Compile the numba kernels into the install tree's cache once, so nodes start fast.
 set +u
 # shellcheck disable=SC1091
