@@ -15,6 +15,9 @@ from .topics import (accel_message, assessment_message, contact_message,
                      instructor_event_message, MARKER_RATE, SCENE, scene_row, sea_state_message,
                      STATE, state_row, tf_static_message)
 
+#: YAML's C emitter where PyYAML has it (the same text as safe_dump's, 5 x faster).
+_DUMPER = getattr(yaml, 'CSafeDumper', yaml.SafeDumper)
+
 
 @dataclass
 class RunSummary:
@@ -167,7 +170,7 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
             from .template_fill import warm_up
             warm_up()
             worker = BagProcess()
-        meta = {'scenario': yaml.safe_dump(scenario_to_dict(scenario), sort_keys=False),
+        meta = {'scenario': yaml.dump(scenario_to_dict(scenario), Dumper=_DUMPER, sort_keys=False),
                 'seed': str(scenario.seed), 'generator': 'rescue_sim headless runner'}
         if worker:
             writer = worker.open_bag(bag, storage=storage, metadata=meta)
