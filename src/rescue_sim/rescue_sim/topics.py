@@ -159,9 +159,9 @@ class RowLayout:
 
     def check(self, row) -> None:
         """Raise ValueError naming the field when a number of the row is NaN or infinite."""
-        # NaN and inf survive a sum of squares (a float64 row's is one BLAS call); a finite
-        # row whose sum overflows (a number beyond 1e154) is looked through and passes.
-        total = row.dot(row) if isinstance(row, np.ndarray) else sum(row)
+        # NaN and inf survive a sum; a finite row whose sum overflows is looked through and
+        # passes.
+        total = row.sum() if isinstance(row, np.ndarray) else sum(row)
         if math.isfinite(total):
             return
         for i, x in enumerate(row):

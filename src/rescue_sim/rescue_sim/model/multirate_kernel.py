@@ -17,7 +17,6 @@ each contact sphere's gap to the ship's hull and its closing rate (contact.spher
 from __future__ import annotations
 
 import math
-from typing import NamedTuple
 
 import numpy as np
 
@@ -71,35 +70,66 @@ def split_state(q, u):
     return q[0:3], q[3:7], q[7:].reshape((n, 3)), u[0:3], u[3:6], u[6:].reshape((n, 3))
 
 
-class CarryArrays(NamedTuple):
-    """The arrays one outer step hands to the next (:class:`Carry` holds them by name)."""
+#: The carry's arrays in the order :func:`carry_views` lays them out in one float64 buffer:
+#: (name, shape, what it holds); N boom nodes, P contact spheres.
+CARRY_LAYOUT = (
+    ('jac', '(3(N+1), 3(N+1))', 'LU factors of the chain Jacobian'),
+    ('info', '(5,)', 'valid, worst Newton iterations, Jacobian builds, tension, halvings'),
+    ('hydro', '(16,)', 'boat.hydro_kernel outputs'),
+    ('a', '(6,)', 'slow accelerations: CG (world), body rates'),
+    ('m_t', '(3, 3)', 'translational mass with added mass'),
+    ('m_t_inv', '(3, 3)', 'its inverse'),
+    ('i_tot', '(3,)', 'rotational inertia with added inertia'),
+    ('ship', '(2, 7, 3)', 'ship rows at the start and (out) the end of the step'),
+    ('ship_rot', '(2, 3, 3)', 'ship rotations at the start and the end'),
+    ('root', '(15, 3)', 'forces.root_at rows of the step'),
+    ('f_end', '(N, 3)', 'fast node forces at the end'),
+    ('end', '(12,)', 'forces.end_outputs at the end'),
+    ('painter', '(3,)', 'painter tension, distance, rate (forces.slow_loads)'),
+    ('udot', '(6 + 3N,)', "u' at the end: end[0:6], then f_end / node mass"),
+    ('boom', '(2, N+1, 3)', 'boom positions and velocities at the end, root first'),
+    ('gap', '(P,)', "each contact sphere's gap to the hull at the end [m]"),
+    ('rate', '(P,)', 'its closing rate [m/s]'),
+    ('rot', '(3, 3)', "scratch: the boat's attitude at the end"),
+    ('point', '(P, 3)', 'scratch of sphere_contacts: contact points,'),
+    ('normal', '(P, 3)', 'normals,'),
+    ('v_rel', '(P, 3)', 'relative velocities'),
+)
 
-    jac: np.ndarray      # (3(N+1), 3(N+1)) LU factors of the chain Jacobian
-    info: np.ndarray     # (5,) valid, worst Newton iterations, Jacobian builds, tension, halvings
-    hydro: np.ndarray    # (16,) boat.hydro_kernel outputs
-    a: np.ndarray        # (6,) slow accelerations: CG (world), body rates
-    m_t: np.ndarray      # (3, 3) translational mass with added mass
-    m_t_inv: np.ndarray  # (3, 3) its inverse
-    i_tot: np.ndarray    # (3,) rotational inertia with added inertia
-    ship: np.ndarray     # (2, 7, 3) ship rows at the start and (out) the end of the step
-    ship_rot: np.ndarray  # (2, 3, 3) ship rotations at the start and the end
-    root: np.ndarray     # (15, 3) forces.root_at rows of the step
-    f_end: np.ndarray    # (N, 3) fast node forces at the end
-    end: np.ndarray      # (12,) forces.end_outputs at the end
-    painter: np.ndarray  # (3,) painter tension, distance, rate (forces.slow_loads)
-    udot: np.ndarray     # (6 + 3N,) u' at the end: end[0:6], then f_end / node mass
-    boom: np.ndarray     # (2, N+1, 3) boom positions and velocities at the end, root first
-    gap: np.ndarray      # (P,) each contact sphere's gap to the hull at the end [m]
-    rate: np.ndarray     # (P,) its closing rate [m/s]
-    rot: np.ndarray      # (3, 3) scratch: the boat's attitude at the end
-    point: np.ndarray    # (P, 3) scratch of sphere_contacts: contact points,
-    normal: np.ndarray   # (P, 3) normals,
-    v_rel: np.ndarray    # (P, 3) relative velocities
+
+@njit(cache=True)
+def carry_offsets(n, p):
+    """Return where each array of :data:`CARRY_LAYOUT` starts in the buffer, then its size."""
+    nc = n + 1
+    sizes = ((3 * nc) * (3 * nc), 5, 16, 6, 9, 9, 3, 42, 18, 45, 3 * n, 12, 3, 6 + 3 * n,
+             6 * nc, p, p, 9, 3 * p, 3 * p, 3 * p)
+    at = np.empty(len(sizes) + 1, dtype=np.int64)
+    at[0] = 0
+    for i in range(len(sizes)):
+        at[i + 1] = at[i] + sizes[i]
+    return at
+
+
+@njit(cache=True)
+def carry_views(flat, n, p):
+    """Return the carry's arrays (:data:`CARRY_LAYOUT`, in its order) as views of ``flat``."""
+    nc = n + 1
+    at = carry_offsets(n, p)
+    return (flat[at[0]:at[1]].reshape((3 * nc, 3 * nc)), flat[at[1]:at[2]], flat[at[2]:at[3]],
+            flat[at[3]:at[4]], flat[at[4]:at[5]].reshape((3, 3)),
+            flat[at[5]:at[6]].reshape((3, 3)), flat[at[6]:at[7]],
+            flat[at[7]:at[8]].reshape((2, 7, 3)), flat[at[8]:at[9]].reshape((2, 3, 3)),
+            flat[at[9]:at[10]].reshape((15, 3)), flat[at[10]:at[11]].reshape((n, 3)),
+            flat[at[11]:at[12]], flat[at[12]:at[13]], flat[at[13]:at[14]],
+            flat[at[14]:at[15]].reshape((2, nc, 3)), flat[at[15]:at[16]],
+            flat[at[16]:at[17]], flat[at[17]:at[18]].reshape((3, 3)),
+            flat[at[18]:at[19]].reshape((p, 3)), flat[at[19]:at[20]].reshape((p, 3)),
+            flat[at[20]:at[21]].reshape((p, 3)))
 
 
 @njit(cache=True)
 def multirate_step(dt, n_fast, q, u, p, rao, root_ship, tangent_ship, water, pp, mass, inertia,
-                   spheres, radius, side, c):
+                   spheres, radius, side, carry):
     """
     One outer step of dt (the state q, u in place); False when the chain's Newton failed.
 
@@ -108,13 +138,14 @@ def multirate_step(dt, n_fast, q, u, p, rao, root_ship, tangent_ship, water, pp,
     tangent_ship: the boom root and its tangent in the ship frame; water: the boat.Water
     fields at t1; pp: the painter's vector (painter module); mass, inertia: the boat's;
     spheres (P, 3), radius, side: the contact spheres (boat frame), their radius and the hull
-    (contact.ShipSide.params); c: the :class:`CarryArrays` fields as a plain tuple (ship[0],
-    ship_rot[0]: the ship at the start; out: the ship at t1, the step's root rows, the
-    end-of-step outputs and clearances).
+    (contact.ShipSide.params); carry: the :class:`Carry`'s buffer (:data:`CARRY_LAYOUT`;
+    ship[0], ship_rot[0]: the ship at the start; out: the ship at t1, the step's root rows,
+    the end-of-step outputs and clearances).
     """
-    jac, info, hydro, a, m_t, m_t_inv, i_tot, ship, ship_rot, root, f_end, end, painter, \
-        udot, boom, gap, rate, rot, point, normal, v_rel = c
     rg, quat, x, vg, wb, v = split_state(q, u)
+    jac, info, hydro, a, m_t, m_t_inv, i_tot, ship, ship_rot, root, f_end, end, painter, \
+        udot, boom, gap, rate, rot, point, normal, v_rel = carry_views(
+            carry, x.shape[0], spheres.shape[0])
     ship_state_kernel(water_time(water), rao, ship[1], ship_rot[1])
     root_rows(ship[0], ship_rot[0], ship[1], ship_rot[1], root_ship, tangent_ship, dt, root)
     for r in range(3):
@@ -168,38 +199,25 @@ def end_rows(end, f_end, p, root, x, v, udot, boom):
 
 
 class Carry:
-    """Arrays the compiled outer step keeps from one step to the next (module doc)."""
+    """
+    Arrays the compiled outer step keeps from one step to the next (module doc).
+
+    One float64 buffer, ``flat``, is what the compiled step takes (one argument, where 21
+    arrays cost a microsecond and a half of every call to type); the arrays by name are views
+    of it (:data:`CARRY_LAYOUT`).
+    """
 
     def __init__(self, n_nodes: int, n_spheres: int = 0):
-        nc = n_nodes + 1
-        self.jac = np.zeros((3 * nc, 3 * nc))
-        # [valid, worst Newton iterations, Jacobian builds, tension, step halvings]
-        self.info = np.zeros(5)
-        self.a = np.zeros(6)
-        self.m_t = np.eye(3)
-        self.m_t_inv = np.eye(3)
-        self.i_tot = np.ones(3)
-        self.hydro = np.zeros(16)
-        self.f_end = np.zeros((n_nodes, 3))
-        self.end = np.zeros(12)
+        self.flat = np.zeros(int(carry_offsets(n_nodes, n_spheres)[-1]))
+        self.jac, self.info, self.hydro, self.a, self.m_t, self.m_t_inv, self.i_tot, \
+            self.ship, self.ship_rot, self.root, self.f_end, self.end, self.painter, \
+            self.udot, self.boom, self.gap, self.rate, *_scratch = \
+            carry_views(self.flat, n_nodes, n_spheres)
+        self.m_t[:] = np.eye(3)
+        self.m_t_inv[:] = np.eye(3)
+        self.i_tot[:] = 1.0
         self.end_t = math.nan       # the time the end-of-step outputs belong to
         self.slow_valid = False
-        self.ship = np.zeros((2, 7, 3))     # ship rows at the start and (out) the end
-        self.ship_rot = np.zeros((2, 3, 3))
-        self.root = np.zeros((15, 3))
-        self.painter = np.zeros(3)
-        self.udot = np.zeros(6 + 3 * n_nodes)
-        self.boom = np.zeros((2, nc, 3))
-        self.gap = np.zeros(n_spheres)
-        self.rate = np.zeros(n_spheres)
-        scratch = (np.empty((3, 3)), np.empty((n_spheres, 3)), np.empty((n_spheres, 3)),
-                   np.empty((n_spheres, 3)))
-        # (a plain tuple: numba types it in half a namedtuple's time, every outer step)
-        self.arrays = tuple(CarryArrays(self.jac, self.info, self.hydro, self.a, self.m_t,
-                                        self.m_t_inv, self.i_tot, self.ship, self.ship_rot,
-                                        self.root, self.f_end, self.end, self.painter,
-                                        self.udot, self.boom, self.gap, self.rate,
-                                        *scratch))
 
     def invalidate(self) -> None:
         """Forget the Jacobian and the slow loads (after a jump in the state or the inputs)."""
@@ -233,4 +251,5 @@ class Carry:
         return float(self.end[8])
 
 
-__all__ = ['multirate_step', 'end_rows', 'root_rows', 'split_state', 'Carry', 'CarryArrays']
+__all__ = ['multirate_step', 'end_rows', 'root_rows', 'split_state', 'Carry', 'CARRY_LAYOUT',
+           'carry_offsets', 'carry_views']

@@ -210,7 +210,7 @@ class MultiRate(Scheme):
         ok = multirate_step(dt, n_sub, q1, u1, params, ship.kernel_arrays(t1), sys.root_ship,
                             sys.tangent_ship, sys.water(t1), sys.painter, sys.mass,
                             sys.inertia, sys.contact_points, sys.sc.contact.radius,
-                            sys.side.params, c.arrays)
+                            sys.side.params, c.flat)
         if not ok:
             c.invalidate()
             raise FloatingPointError('implicit boom step: Newton did not converge')

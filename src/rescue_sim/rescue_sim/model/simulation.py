@@ -204,8 +204,9 @@ class Simulation:
         if not math.isfinite(gap) or gap <= 0:
             self._gap_due = self.s.t
             return
-        speed = math.sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) + 3.0 * math.sqrt(
-            u[3] * u[3] + u[4] * u[4] + u[5] * u[5]) + SIDE_SPEED
+        v0, v1, v2, w0, w1, w2 = u[0:6].tolist()
+        speed = math.sqrt(v0 * v0 + v1 * v1 + v2 * v2) + 3.0 * math.sqrt(
+            w0 * w0 + w1 * w1 + w2 * w2) + SIDE_SPEED
         self._gap_due = self.s.t + 0.5 * gap / speed
 
     def _set_gaps(self, gap: np.ndarray, rate: np.ndarray) -> None:
