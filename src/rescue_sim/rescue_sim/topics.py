@@ -356,12 +356,14 @@ def scene_row(out, sc) -> tuple[list, tuple]:
     what fixes the shape and the constants: hooked (a sling drawn) and the hull's and the
     boat's box sizes.
     """
-    from .model.rotations import quat_to_matrix
+    from .model.rotations import body_point_into
     ship, boat = sc.ship, sc.boat
-    centre = np.array([0.0, 0.0, (ship.depth - 2 * ship.draft) / 2])
-    hull = out.ship_position + quat_to_matrix(out.ship_quaternion) @ centre
-    hook = (out.boat_position + quat_to_matrix(out.boat_quaternion) @ np.array(
-        [0.0, 0.0, boat.hook_offset])) if out.hooked else np.zeros(3)
+    hull, hook = np.empty(3), np.zeros(3)
+    body_point_into(out.ship_position, out.ship_quaternion,
+                    np.array([0.0, 0.0, (ship.depth - 2 * ship.draft) / 2]), hull)
+    if out.hooked:
+        body_point_into(out.boat_position, out.boat_quaternion,
+                        np.array([0.0, 0.0, boat.hook_offset]), hook)
     row = [*_sec_nanosec(out.time), *hull.tolist(), *out.ship_quaternion.tolist(),
            *out.boat_position.tolist(), *out.boat_quaternion.tolist(), *hook.tolist(),
            *out.boom_nodes.ravel().tolist()]

@@ -154,6 +154,15 @@ def quat_matrix_into(q, r):
 
 
 @njit(cache=True)
+def body_point_into(position, q, local, out):
+    """World point of a body-fixed one: out = p + R(q) local (:func:`quat_matrix_into`'s R)."""
+    r = np.empty((3, 3))
+    quat_matrix_into(q, r)
+    for i in range(3):
+        out[i] = position[i] + (r[i, 0] * local[0] + r[i, 1] * local[1] + r[i, 2] * local[2])
+
+
+@njit(cache=True)
 def quat_advance(q, w, dt):
     """Rotate q in place by the constant body rate w over dt (exact exponential map)."""
     ang = math.sqrt(w[0] ** 2 + w[1] ** 2 + w[2] ** 2) * dt
@@ -174,4 +183,4 @@ def quat_advance(q, w, dt):
 
 __all__ = ['quat_to_matrix', 'quat_multiply', 'quat_rate', 'quat_step', 'quat_from_euler',
            'quat_from_matrix', 'euler_from_matrix', 'cross', 'cross_into', 'quat_matrix_into',
-           'quat_advance', 'quat_rotate', 'quat_yaw', 'output_frames']
+           'quat_advance', 'quat_rotate', 'quat_yaw', 'output_frames', 'body_point_into']
