@@ -219,3 +219,27 @@ def test_wire_tension_is_the_energy_gradient_and_its_damper_the_strain_rate():
         assert rate == pytest.approx(0.3) and t_d - tension == pytest.approx(c * 0.3, rel=1e-9)
     slack = np.array([0.0, 0.0, -(l0 - 0.1)]) - sysm.hook_b
     assert wire_force(0.0, slack, rot, tip, np.zeros(3), np.zeros(3), np.zeros(3), p, ev)[0] == 0
+
+
+def test_the_carry_buffer_holds_its_named_layout():
+    from rescue_sim.model.multirate_kernel import Carry, CARRY_LAYOUT, carry_views
+    n, p = 3, 2
+    c = Carry(n, p)
+    views = carry_views(c.flat, n, p)
+    assert [name for name, _, _ in CARRY_LAYOUT] == ['jac', 'info', 'hydro', 'a', 'm_t',
+                                                      'm_t_inv', 'i_tot', 'ship', 'ship_rot',
+                                                      'root', 'f_end', 'end', 'painter',
+                                                      'udot', 'boom', 'gap', 'rate', 'rot',
+                                                      'point', 'normal', 'v_rel']
+    at = 0
+    for (name, shape, _), view in zip(CARRY_LAYOUT, views, strict=True):
+        want = eval(re.sub(r'(\d)([NP(])', r'\1*\2', shape), {'N': n, 'P': p})  # noqa: S307
+        assert view.shape == want, name
+        # Each array is the next stretch of the one buffer, and the Carry's field is it.
+        assert np.shares_memory(view, c.flat[at:at + view.size]), name
+        at += view.size
+        if hasattr(c, name):
+            assert getattr(c, name).shape == want and np.shares_memory(getattr(c, name), view)
+    assert at == c.flat.size
+    c.boom[1, 0, 2] = 7.0                    # a field written is the buffer written
+    assert c.flat[np.flatnonzero(c.flat == 7.0)].size == 1
