@@ -226,11 +226,10 @@ def test_the_carry_buffer_holds_its_named_layout():
     n, p = 3, 2
     c = Carry(n, p)
     views = carry_views(c.flat, n, p)
-    assert [name for name, _, _ in CARRY_LAYOUT] == ['jac', 'info', 'hydro', 'a', 'm_t',
-                                                      'm_t_inv', 'i_tot', 'ship', 'ship_rot',
-                                                      'root', 'f_end', 'end', 'painter',
-                                                      'udot', 'boom', 'gap', 'rate', 'rot',
-                                                      'point', 'normal', 'v_rel']
+    assert [name for name, _, _ in CARRY_LAYOUT] == [
+        'jac', 'info', 'hydro', 'a', 'm_t', 'm_t_inv', 'i_tot', 'ship', 'ship_rot', 'root',
+        'f_end', 'end', 'painter', 'udot', 'boom', 'gap', 'rate', 'rot', 'point', 'normal',
+        'v_rel']
     at = 0
     for (name, shape, _), view in zip(CARRY_LAYOUT, views, strict=True):
         want = eval(re.sub(r'(\d)([NP(])', r'\1*\2', shape), {'N': n, 'P': p})  # noqa: S307
