@@ -59,6 +59,10 @@ class Inputs:
         """Unstretched wire length at time t [m]."""
         return self.payout + self.payout_rate * (t - self.t_ref)
 
+    def slack_at(self, length: float, t: float) -> bool:
+        """Return True when a wire reaching ``length`` [m] at time t is slack (or unhooked)."""
+        return not self.hooked or length <= self.payout_at(t)
+
 
 @dataclass
 class Evaluation:
@@ -277,8 +281,8 @@ class LaunchSystem:
     def sling_output(self, end: np.ndarray, r: Inputs, t: float) -> SlingForce:
         """Return the wire's outputs held in forces.end_outputs' ``end`` (T, l, dl/dt, e)."""
         length = float(end[7])
-        slack = not r.hooked or length <= r.payout_at(t)
-        return SlingForce(float(end[6]), length, float(end[8]), end[9:12].copy(), slack)
+        return SlingForce(float(end[6]), length, float(end[8]), end[9:12].copy(),
+                          r.slack_at(length, t))
 
     def _rigid_boom_rows(self, root: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Return a rigid boom's positions and velocities, (2, 3) each: root, then tip."""

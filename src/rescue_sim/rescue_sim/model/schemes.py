@@ -267,8 +267,8 @@ class EndOfStep(Evaluation):
         self._end = c.end.copy()
         self._hydro = c.hydro.copy()
         self._rows, self._rot = c.ship[1].copy(), c.ship_rot[1].copy()
-        self._slack = not r.hooked or self._end.item(7) <= r.payout_at(t)
-        self._n_spheres = len(system.contact_points)
+        self._slack = r.slack_at(self._end.item(7), t)
+        self._system, self._r, self._t = system, r, t
         self._built: dict = {}
 
     def ship_rows(self) -> np.ndarray:
@@ -286,9 +286,7 @@ class EndOfStep(Evaluation):
     def sling(self) -> SlingForce:
         """Return the wire at the step's end (LaunchSystem.sling_output)."""
         if 'sling' not in self._built:
-            e = self._end
-            self._built['sling'] = SlingForce(e.item(6), e.item(7), e.item(8), e[9:12],
-                                              self._slack)
+            self._built['sling'] = self._system.sling_output(self._end, self._r, self._t)
         return self._built['sling']
 
     @property
@@ -301,7 +299,7 @@ class EndOfStep(Evaluation):
     @property
     def contact_normal_force(self) -> np.ndarray:
         """Return zero at every sphere: no contact is stepped here."""
-        return np.zeros(self._n_spheres)
+        return np.zeros(len(self._system.contact_points))
 
     @property
     def buoyancy(self) -> float:
