@@ -6,7 +6,9 @@ hull columns). numba calls libm for ``math.cos`` and ``math.exp`` one element at
 the loops here are plain arithmetic, so LLVM turns them into SIMD code (about four times
 faster for sincos, five for exp: the polynomials use fused multiply-adds, numba's fastmath
 ``contract`` alone, no reassociation, NaN and inf kept; 2^n is built from its bits, no
-table). Both are the textbook algorithms (Muller, *Elementary Functions*, 3rd ed. 2016,
+table). No float becomes an int on the way: numba's ``math.floor`` returns one, and AVX2
+converts float64 to int64 only lane by lane, so the loops take ``np.floor`` (a float), the
+quadrant as a float, and 2^n's bits from k + 2^52 (one and a half times faster). Both are the textbook algorithms (Muller, *Elementary Functions*, 3rd ed. 2016,
 ch. 11): Cody-Waite reduction by a constant split into parts whose products with the
 quotient are exact, then the Taylor series on the reduced range:
 
@@ -62,6 +64,10 @@ SINCOS_EXACT_BELOW = 1.0e6
 #: normal number, built from its bits); above EXP_HIGHEST (e^709 = 8e307) it is inf.
 EXP_LOWEST = -708.0
 EXP_HIGHEST = 709.0
+#: 2^52 and its bits: k + 2^52 holds the integer 0 <= k < 2^52 in its low bits, which turns
+#: a float's integer value into an int64 without the conversion AVX2 lacks (lane by lane).
+_TWO_52 = 4503599627370496.0
+_TWO_52_BITS = 0x4330000000000000
 
 _F = [1.0 / math.factorial(k) for k in range(20)]
 _S3, _S5, _S7, _S9, _S11, _S13, _S15, _S17 = (-_F[3], _F[5], -_F[7], _F[9], -_F[11], _F[13],
@@ -87,35 +93,41 @@ def sincos_into(x, c, s):
         return
     for j in range(m):
         xj = x[j]
-        n = math.floor(xj * _TWO_OVER_PI + 0.5)
-        r = ((xj - n * _P1) - n * _P2) - n * _P3
+        n = np.floor(xj * _TWO_OVER_PI + 0.5)     # (np.floor stays a float: math.floor's
+        r = ((xj - n * _P1) - n * _P2) - n * _P3  # int would convert lane by lane)
         r2 = r * r
         sp = r + r * r2 * (_S3 + r2 * (_S5 + r2 * (_S7 + r2 * (_S9 + r2 * (
             _S11 + r2 * (_S13 + r2 * (_S15 + r2 * _S17)))))))
         cp = 1.0 + r2 * (_C2 + r2 * (_C4 + r2 * (_C6 + r2 * (_C8 + r2 * (_C10 + r2 * (
             _C12 + r2 * (_C14 + r2 * (_C16 + r2 * _C18))))))))
-        q = int(n) & 3                    # quadrant: (cos, sin) = (c, s), (-s, c), ...
-        cq = sp if q & 1 else cp
-        sq = cp if q & 1 else sp
-        c[j] = -cq if q == 1 or q == 2 else cq
-        s[j] = -sq if q >= 2 else sq
+        q = n - 4.0 * np.floor(0.25 * n)  # quadrant 0..3: (cos, sin) = (c, s), (-s, c), ...
+        odd = q == 1.0 or q == 3.0
+        cq = sp if odd else cp
+        sq = cp if odd else sp
+        c[j] = -cq if q == 1.0 or q == 2.0 else cq
+        s[j] = -sq if q >= 2.0 else sq
 
 
 @njit(cache=True, fastmath={'contract'})
 def exp_into(x, out):
     """Put e^x of every element of x (M,) into out (M,); NaN stays NaN."""
-    scale = np.empty(x.shape[0], dtype=np.int64)   # 2^n: the bits (n + 1023) << 52
-    two_n = scale.view(np.float64)
-    for j in range(x.shape[0]):
+    m = x.shape[0]
+    two_n = np.empty(m)                   # 2^n, its bits (n + 1023) << 52 built in place
+    bits = two_n.view(np.int64)
+    for j in range(m):
         xj = x[j]
         xc = xj if xj >= EXP_LOWEST else EXP_LOWEST      # NaN too (restored below)
         xc = xc if xc <= EXP_HIGHEST else EXP_HIGHEST
-        n = math.floor(xc * _INV_LN2 + 0.5)
+        n = np.floor(xc * _INV_LN2 + 0.5)
         r = (xc - n * _L1) - n * _L2
-        p = 1.0 + r * (_E1 + r * (_E2 + r * (_E3 + r * (_E4 + r * (_E5 + r * (_E6 + r * (
+        out[j] = 1.0 + r * (_E1 + r * (_E2 + r * (_E3 + r * (_E4 + r * (_E5 + r * (_E6 + r * (
             _E7 + r * (_E8 + r * (_E9 + r * (_E10 + r * (_E11 + r * (_E12 + r * _E13))))))))))))
-        scale[j] = (np.int64(n) + 1023) << 52
-        v = p * two_n[j]
+        two_n[j] = (n + 1023.0) + _TWO_52     # integer n + 1023 in the low bits, no conversion
+    for j in range(m):
+        bits[j] = (bits[j] - _TWO_52_BITS) << 52
+    for j in range(m):
+        xj = x[j]
+        v = out[j] * two_n[j]
         v = v if xj <= EXP_HIGHEST else math.inf
         out[j] = v if xj == xj else xj
 
