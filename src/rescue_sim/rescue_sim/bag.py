@@ -19,7 +19,7 @@ from rosbags.rosbag2 import Reader, StoragePlugin, Writer
 from rosbags.typesys import get_types_from_msg, get_typestore, Stores
 
 from .cdr import Encoder, HEADER
-from .topics import non_finite, RowRef, TOPICS
+from .topics import non_finite, RowRef, SCENE, scene_row, STATE, state_row, TOPICS
 
 #: An MCAP Message record's opcode and header: opcode, record length, channel id, sequence,
 #: log time, publish time (mcap.dev/spec, "Message (op=0x05)").
@@ -116,6 +116,18 @@ class BagWriter:
     def write_record(self, topic: str, t_ns: int, record: tuple[tuple, list]) -> None:
         """Write one message given as a record (shape, values) of topics.RowMessages."""
         self._write_raw(topic, t_ns, self.encoders[topic].pack(*record))
+
+    def write_output(self, out, scene=None) -> None:
+        """
+        Write one core Output's state messages at its time; with ``scene``, its /markers too.
+
+        scene: the run's Scenario (the hull's and the boat's boxes, topics.scene_row), or
+        None for no scene at this output. The state row first, then the scene's.
+        """
+        t_ns = int(round(out.time * 1e9))
+        self.write_rows(t_ns, STATE, *state_row(out))
+        if scene is not None:
+            self.write_rows(t_ns, SCENE, *scene_row(out, scene))
 
     def _write_raw(self, topic: str, t_ns: int, raw: bytes) -> None:
         """Write one serialized message through rosbags' own writer."""

@@ -4,21 +4,24 @@ A bag written by a second process: the headless run hands it rows and messages i
 bag.BagWriter packs and writes a recorded run's messages in the run's own process, about a
 fifth of each output's time. On a machine with a second core that work can run beside the
 stepping: :class:`BagProcess` forks a process that owns the BagWriter and takes the same
-calls (``write``, ``write_rows``) in order, a batch at a time over a pipe, so the bag is the
-same file byte for byte. What must fail at once still does, in the run's process: a
-non-finite number bound for a message raises ValueError naming its field before anything
-is sent (topics.RowLayout.check), and runner.run_headless refuses a bag path that exists
-before it starts one. The worker's own errors (a full disk, a folder it may not write) come
-back at the next batch or at :meth:`BagProcess.close`; if the run dies, the worker sees the
-pipe close and closes the bag with everything it was sent (it ignores SIGINT and SIGTERM,
-which a terminal or a launcher sends to the whole process group). The worker lets go of the
-run's other files and pipes at once, so a program that records a run holds its own
-descriptors alone. Where there is no second core (or fork, or the process has other
+calls (``write``, ``write_rows``, ``write_output``) in order, a batch at a time over a pipe,
+so the bag is the same file byte for byte. An Output travels as its row (in one block of
+rows a batch) and its strings: the worker builds its state and scene rows, so the run's own
+share of a recorded output is a check and a copy. What must fail at once still does, in the
+run's process: a non-finite number bound for a message raises ValueError naming its field
+before anything is sent (topics.RowLayout.check), and runner.run_headless refuses a bag path
+that exists before it starts one. The worker's own errors (a full disk, a folder it may not
+write) come back at the next batch or at :meth:`BagProcess.close`; if the run dies, the
+worker sees the pipe close and closes the bag with everything it was sent (it ignores SIGINT
+and SIGTERM, which a terminal or a launcher sends to the whole process group). The worker
+lets go of the run's other files and pipes at once, so a program that records a run holds
+its own descriptors alone. Where there is no second core (or fork, or the process has other
 threads) runs write in their own process as before (runner.run_headless decides,
 :func:`second_core`).
 """
 from __future__ import annotations
 
+import math
 import multiprocessing
 import os
 import signal
@@ -26,7 +29,8 @@ import threading
 
 import numpy as np
 
-from .topics import SCENE, STATE
+from .model.output import Output
+from .topics import SCENE, STATE, state_row
 
 #: Calls gathered before one send (about 50 kB, 10 ms of a default run's wall time).
 BATCH = 64
@@ -132,6 +136,7 @@ def _serve(calls, replies, run_ends: tuple, inherited: tuple) -> None:
         replies.send(('error', exc))
         return
     run = os.getppid()
+    scene = None                           # the Scenario of the scene rows (write_output)
     try:
         while True:
             try:
@@ -142,8 +147,16 @@ def _serve(calls, replies, run_ends: tuple, inherited: tuple) -> None:
             except EOFError:               # the run is gone: keep what it sent
                 writer.close()
                 return
+            batch, raw, width = batch
+            rows = np.frombuffer(raw).reshape((-1, width)) if width else None
             for call in batch:
-                if call[0] == 'rows':
+                if call[0] == 'out':
+                    _, i, phase, hook, mode, faults, message, marker = call
+                    writer.write_output(Output(rows[i], phase, hook, mode, faults, message),
+                                        scene if marker else None)
+                elif call[0] == 'scenario':
+                    scene = call[1]
+                elif call[0] == 'rows':
                     row = call[3]
                     writer.write_rows(call[1], _MESSAGES[call[2]], np.frombuffer(row)
                                       if isinstance(row, bytes) else row, call[4])
@@ -163,7 +176,9 @@ def _serve(calls, replies, run_ends: tuple, inherited: tuple) -> None:
 
 class BagProcess:
     """
-    The BagWriter calls of a headless run (``write``, ``write_rows``), run by a worker.
+    The BagWriter calls of a headless run, run by a worker.
+
+    ``write``, ``write_rows`` and ``write_output``, the same as bag.BagWriter's.
 
     Start it once numba is set up and template_fill.warm_up has run (runner.run_headless
     does, after building the simulation): the fork then inherits both instead of repeating
@@ -183,6 +198,9 @@ class BagProcess:
         calls.close()
         replies.close()
         self._batch: list = []
+        self._rows: np.ndarray | None = None  # the batch's Output rows (write_output)
+        self._n_rows = 0
+        self._scene = None                # the Scenario the worker holds for scene rows
         self._failed = self._closed = False
         self.counts: dict[str, int] = {}      # the messages per topic, once closed
 
@@ -203,13 +221,46 @@ class BagProcess:
             row = row.tobytes()
         self._add(('rows', t_ns, _NAMES[id(messages)], row, key))
 
+    def write_output(self, out, scene=None) -> None:
+        """
+        Write one Output's state messages, and with ``scene`` its /markers (BagWriter's).
+
+        Its numbers are checked here (a +inf clearance, no contact spheres, is -1 in the
+        state row and passes); the worker builds the state and scene rows. The Output's row
+        travels in the batch's block of rows, its strings in the call.
+        """
+        row = out.row
+        if not math.isfinite(row.sum()):
+            STATE.layout.check(state_row(out)[0])
+        if self._failed:
+            return
+        if scene is not None and scene is not self._scene:
+            self._add(('scenario', scene))
+            self._scene = scene
+        if self._rows is None or self._rows.shape[1] != row.size:
+            if self._n_rows:
+                self._flush()
+            self._rows = np.empty((BATCH, row.size))
+        self._rows[self._n_rows] = row
+        self._add(('out', self._n_rows, out.phase, out.hook_state, out.winch_mode,
+                   tuple(out.active_faults), out.message, scene is not None))
+
     def _add(self, call: tuple) -> None:
         if self._failed:                  # raised once; the run's clean-up writes on
             return
         self._batch.append(call)
+        if call[0] == 'out':
+            self._n_rows += 1
         if len(self._batch) >= BATCH:
-            self._send(self._batch)
-            self._batch = []
+            self._flush()
+
+    def _flush(self, *last: tuple) -> None:
+        """Send the batch (and ``last`` calls after it) with its block of Output rows."""
+        n = self._n_rows
+        raw = self._rows[:n].tobytes() if n else b''
+        calls = self._batch + list(last)
+        self._batch, self._n_rows = [], 0
+        self._send((calls, raw, self._rows.shape[1] if n else 0))
 
     def _send(self, obj) -> None:
         self._raise_pending()
@@ -241,8 +292,7 @@ class BagProcess:
             return
         try:
             if not self._failed:
-                self._send(self._batch + [('close',)])
-                self._batch = []
+                self._flush(('close',))
                 while not self._closed:   # until its 'closed' (or its error)
                     if not self._replies.poll(60.0):
                         self._fail(RuntimeError('bag: the writer process did not close'))

@@ -12,8 +12,7 @@ import yaml
 from .assessment import Assessor, Sample
 from .model import scenario_to_dict, Simulation, SimulationFault
 from .topics import (accel_message, assessment_message, contact_message,
-                     instructor_event_message, MARKER_RATE, SCENE, scene_row, sea_state_message,
-                     STATE, state_row, tf_static_message)
+                     instructor_event_message, MARKER_RATE, sea_state_message, tf_static_message)
 
 #: YAML's C emitter where PyYAML has it (the same text as safe_dump's, 5 x faster).
 _DUMPER = getattr(yaml, 'CSafeDumper', yaml.SafeDumper)
@@ -190,8 +189,7 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
                                                             sim.sea.waves.components,
                                                             scenario.seed))
             writer.write('/tf_static', 0, tf_static_message(scenario))
-            _write_state(writer, out)
-            writer.write_rows(0, SCENE, *scene_row(out, scenario))
+            writer.write_output(out, scenario)
         next_marker = 1.0 / MARKER_RATE
         summary.phase_times[out.phase] = 0.0
         assessor.add(Sample.from_output(out))
@@ -207,7 +205,7 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
                 out.phase = 'fault'
                 assessor.add(Sample.from_output(out))
                 if writer:
-                    _write_state(writer, out)
+                    writer.write_output(out)
                 break
             sample = Sample.from_output(out)
             assessor.add(sample)
@@ -237,11 +235,10 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
             summary.max_tension = max(summary.max_tension, sample.tension)
             summary.max_boat_accel = max(summary.max_boat_accel, sample.accel)
             if writer:
-                _write_state(writer, out)
-                if out.time >= next_marker - 1e-9:
+                marker = out.time >= next_marker - 1e-9
+                if marker:
                     next_marker += 1.0 / MARKER_RATE
-                    writer.write_rows(int(round(out.time * 1e9)), SCENE,
-                                      *scene_row(out, scenario))
+                writer.write_output(out, scenario if marker else None)
                 if out.time >= next_assessment - 1e-9:
                     next_assessment += 1.0
                     writer.write('/assessment', int(round(out.time * 1e9)),
@@ -263,10 +260,6 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
     summary.max_contact_force = max(summary.max_contact_force, out.max_contact_force)
     summary.min_clearance = out.min_clearance
     return summary
-
-
-def _write_state(writer, out) -> None:
-    writer.write_rows(int(round(out.time * 1e9)), STATE, *state_row(out))
 
 
 __all__ = ['run_headless', 'RunSummary', 'estimate_cost', 'CostEstimate']

@@ -190,6 +190,32 @@ def test_the_worker_names_a_bad_number_at_once_and_keeps_the_rest(tmp_path):
         run_headless(load_scenario(default_scenario_path()), bag=tmp_path / 'bag')
 
 
+@pytest.mark.parametrize('kind', ['worker', 'inline'])
+def test_write_output_names_a_bad_number_and_passes_no_spheres_clearance(tmp_path, kind):
+    # An Output goes to the worker as its row and strings: its numbers are checked in the
+    # run's process all the same. A +inf clearance (no contact spheres) is -1 in the bag.
+    sc = load_scenario(default_scenario_path())
+    if kind == 'worker':
+        w = _worker_or_skip().BagProcess().open_bag(tmp_path / 'bag')
+    else:
+        w = BagWriter(tmp_path / 'bag')
+    sim = Simulation(sc)
+    try:
+        w.write_output(sim.advance(), sc)
+        out = sim.advance()
+        out.clearance = math.inf
+        w.write_output(out)
+        bad = sim.advance()
+        bad.boat_position = [0.0, math.nan, 0.0]
+        with pytest.raises(ValueError, match='outgoing message: boat_position = nan'):
+            w.write_output(bad, sc)
+    finally:
+        w.close()
+    assert w.counts['/boat/pose'] == 2 and w.counts['/markers'] == 1
+    status = [m for _, _, m in read_messages(tmp_path / 'bag', ['/sim/status'])]
+    assert status[1].clearance == -1.0 and status[0].clearance > 0.0
+
+
 def test_the_worker_waits_out_a_pause_of_the_run(tmp_path):
     # A run that pauses (a slow progress callback, a debugger) longer than the worker's 1 s
     # poll still gets every row written, the file the in-process writer's.

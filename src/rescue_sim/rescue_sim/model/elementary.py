@@ -8,9 +8,10 @@ faster for sincos, five for exp: the polynomials use fused multiply-adds, numba'
 ``contract`` alone, no reassociation, NaN and inf kept; 2^n is built from its bits, no
 table). No float becomes an int on the way: numba's ``math.floor`` returns one, and AVX2
 converts float64 to int64 only lane by lane, so the loops take ``np.floor`` (a float), the
-quadrant as a float, and 2^n's bits from k + 2^52 (one and a half times faster). Both are the textbook algorithms (Muller, *Elementary Functions*, 3rd ed. 2016,
-ch. 11): Cody-Waite reduction by a constant split into parts whose products with the
-quotient are exact, then the Taylor series on the reduced range:
+quadrant as a float, and 2^n's bits from k + 2^52 (one and a half times faster). Both
+are the textbook algorithms (Muller, *Elementary Functions*, 3rd ed. 2016, ch. 11):
+Cody-Waite reduction by a constant split into parts whose products with the quotient are
+exact, then the Taylor series on the reduced range:
 
 .. math:: x = n \tfrac{\pi}{2} + r,\ |r| \le \tfrac{\pi}{4}:\quad
           \sin r = \sum_{k \le 8} \tfrac{(-1)^k r^{2k+1}}{(2k+1)!},\quad
