@@ -222,7 +222,8 @@ def test_wire_tension_is_the_energy_gradient_and_its_damper_the_strain_rate():
 
 
 def test_the_carry_buffer_holds_its_named_layout():
-    from rescue_sim.model.multirate_kernel import Carry, CARRY_LAYOUT, carry_views
+    from rescue_sim.model.multirate_kernel import (Carry, CARRY_LAYOUT, carry_views,
+                                                   OUTPUT_STRETCH)
     n, p = 3, 2
     c = Carry(n, p)
     views = carry_views(c.flat, n, p)
@@ -242,3 +243,11 @@ def test_the_carry_buffer_holds_its_named_layout():
     assert at == c.flat.size
     c.boom[1, 0, 2] = 7.0                    # a field written is the buffer written
     assert c.flat[np.flatnonzero(c.flat == 7.0)].size == 1
+    # What an output reads is one stretch, copied at once: equal to the fields, not views.
+    names = [name for name, _, _ in CARRY_LAYOUT]
+    first = names.index(OUTPUT_STRETCH[0])
+    assert tuple(names[first:first + len(OUTPUT_STRETCH)]) == OUTPUT_STRETCH
+    c.flat[:] = np.arange(c.flat.size)
+    copies = c.output_arrays()
+    for name, got in zip(OUTPUT_STRETCH, copies, strict=True):
+        assert np.array_equal(got, getattr(c, name)) and not np.shares_memory(got, c.flat)

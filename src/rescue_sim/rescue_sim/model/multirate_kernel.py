@@ -97,6 +97,11 @@ CARRY_LAYOUT = (
 )
 
 
+#: The arrays an output reads, one stretch of the buffer in this order (Carry.output_arrays).
+OUTPUT_STRETCH = ('end', 'painter', 'udot', 'boom')
+_NAMES = [name for name, _, _ in CARRY_LAYOUT]
+
+
 @njit(cache=True)
 def carry_offsets(n, p):
     """Return where each array of :data:`CARRY_LAYOUT` starts in the buffer, then its size."""
@@ -140,7 +145,8 @@ def multirate_step(dt, n_fast, q, u, p, rao, root_ship, tangent_ship, water, pp,
     spheres (P, 3), radius, side: the contact spheres (boat frame), their radius and the hull
     (contact.ShipSide.params); carry: the :class:`Carry`'s buffer (:data:`CARRY_LAYOUT`;
     ship[0], ship_rot[0]: the ship at the start; out: the ship at t1, the step's root rows,
-    the end-of-step outputs and clearances).
+    the end-of-step outputs and clearances; after a step that succeeded ship[0] holds t1's
+    ship too, the start of the next step).
     """
     rg, quat, x, vg, wb, v = split_state(q, u)
     jac, info, hydro, a, m_t, m_t_inv, i_tot, ship, ship_rot, root, f_end, end, painter, \
@@ -171,6 +177,9 @@ def multirate_step(dt, n_fast, q, u, p, rao, root_ship, tangent_ship, water, pp,
         quat_matrix_into(quat, rot)
         sphere_contacts(spheres, radius, rg, rot, vg, wb, ship[1], ship_rot[1], side, gap, rate,
                         point, normal, v_rel)
+    if ok:                                # the next step starts where this one ended
+        ship[0, :, :] = ship[1]
+        ship_rot[0, :, :] = ship_rot[1]
     return ok
 
 
@@ -213,11 +222,23 @@ class Carry:
             self.ship, self.ship_rot, self.root, self.f_end, self.end, self.painter, \
             self.udot, self.boom, self.gap, self.rate, *_scratch = \
             carry_views(self.flat, n_nodes, n_spheres)
+        at = carry_offsets(n_nodes, n_spheres)
+        first = _NAMES.index(OUTPUT_STRETCH[0])
+        self._stretch = (int(at[first]), int(at[first + len(OUTPUT_STRETCH)]))
+        self._cuts = [int(x) for x in at[first + 1:first + len(OUTPUT_STRETCH)] - at[first]]
+        self._boom_shape = self.boom.shape
         self.m_t[:] = np.eye(3)
         self.m_t_inv[:] = np.eye(3)
         self.i_tot[:] = 1.0
         self.end_t = math.nan       # the time the end-of-step outputs belong to
         self.slow_valid = False
+
+    def output_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Return copies of end, painter, udot and boom (:data:`OUTPUT_STRETCH`): one copy."""
+        a, b = self._stretch
+        block = self.flat[a:b].copy()
+        c1, c2, c3 = self._cuts
+        return block[:c1], block[c1:c2], block[c2:c3], block[c3:].reshape(self._boom_shape)
 
     def invalidate(self) -> None:
         """Forget the Jacobian and the slow loads (after a jump in the state or the inputs)."""
@@ -252,4 +273,4 @@ class Carry:
 
 
 __all__ = ['multirate_step', 'end_rows', 'root_rows', 'split_state', 'Carry', 'CARRY_LAYOUT',
-           'carry_offsets', 'carry_views']
+           'OUTPUT_STRETCH', 'carry_offsets', 'carry_views']

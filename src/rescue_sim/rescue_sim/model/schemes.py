@@ -215,8 +215,6 @@ class MultiRate(Scheme):
             c.invalidate()
             raise FloatingPointError('implicit boom step: Newton did not converge')
         ship.remember(t1, c.ship[1], c.ship_rot[1])
-        c.ship[0] = c.ship[1]
-        c.ship_rot[0] = c.ship_rot[1]
         c.end_t = t1
         return q1, u1, c
 
@@ -259,12 +257,9 @@ class EndOfStep(Evaluation):
     """
 
     def __init__(self, c: Carry, system: LaunchSystem, r: Inputs, t: float):
-        self.udot = c.udot.copy()
-        boom = c.boom.copy()
+        self._end, self.painter, self.udot, boom = c.output_arrays()
         self.boom_x, self.boom_v = boom[0], boom[1]
-        self.painter = c.painter.copy()
         self.contact = None
-        self._end = c.end.copy()
         self._hydro = c.hydro.copy()
         self._rows, self._rot = c.ship[1].copy(), c.ship_rot[1].copy()
         self._slack = r.slack_at(self._end.item(7), t)
