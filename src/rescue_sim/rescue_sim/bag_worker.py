@@ -21,10 +21,12 @@ threads) runs write in their own process as before (runner.run_headless decides,
 """
 from __future__ import annotations
 
+import atexit
 import math
 import multiprocessing
 import os
 import signal
+import sys
 import threading
 
 import numpy as np
@@ -197,6 +199,10 @@ class BagProcess:
         self._proc.start()
         calls.close()
         replies.close()
+        # A program that leaves without closing still gets its bag: multiprocessing's exit
+        # would wait for the worker forever (it ignores the SIGTERM sent to daemons, and
+        # sees no end of the pipe while this process holds it).
+        atexit.register(self._close_at_exit)
         self._batch: list = []
         self._rows: np.ndarray | None = None  # the batch's Output rows (write_output)
         self._n_rows = 0
@@ -286,10 +292,17 @@ class BagProcess:
         self._failed = True
         raise exc
 
+    def _close_at_exit(self) -> None:
+        try:
+            self.close()
+        except Exception as exc:  # noqa: BLE001 - leaving anyway: say why, keep leaving
+            print(f'bag: closing at exit: {exc}', file=sys.stderr)
+
     def close(self) -> None:
         """Send what is left and let the worker close the bag (``counts`` then holds it)."""
         if self._proc is None:
             return
+        atexit.unregister(self._close_at_exit)
         try:
             if not self._failed:
                 self._flush(('close',))

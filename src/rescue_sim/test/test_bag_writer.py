@@ -261,6 +261,30 @@ def _processes_naming(text: str) -> list[int]:
     return pids
 
 
+def test_a_program_that_leaves_without_closing_gets_its_bag_and_exits(tmp_path):
+    # multiprocessing's exit joins its daemons after a SIGTERM the worker ignores: without
+    # the BagProcess's own exit hook the program would wait for the worker forever.
+    _worker_or_skip()
+    bag = tmp_path / 'bag'
+    code = ('from rescue_sim.bag_worker import BagProcess\n'
+            'from rescue_sim.model import load_scenario, Simulation\n'
+            'from rescue_sim.resources import default_scenario_path\n'
+            'sc = load_scenario(default_scenario_path())\n'
+            'sim = Simulation(sc)\n'
+            f'w = BagProcess().open_bag({str(bag)!r})\n'
+            'for _ in range(3):\n'
+            '    w.write_output(sim.advance(), sc)\n')
+    proc = _recording([sys.executable, '-c', code], bag, stderr=subprocess.PIPE)
+    try:
+        _, err = proc.communicate(timeout=120)
+    finally:
+        proc.kill()
+    assert proc.returncode == 0, err.decode()
+    assert [t for _, t, _ in read_messages(bag, ['/clock'])] == [20_000_000, 40_000_000,
+                                                                 60_000_000]
+    assert len(list(read_messages(bag, ['/markers']))) == 3
+
+
 @pytest.mark.parametrize('sig, group', [('SIGKILL', False), ('SIGINT', True), ('SIGTERM', True)])
 def test_a_stopped_run_leaves_its_bag_closed(tmp_path, sig, group):
     """A killed run (its worker closes the bag), Ctrl-C or a SIGTERM to the process group."""
