@@ -153,8 +153,8 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
     Run ``scenario`` for ``duration`` [s] (default: its own); record to ``bag`` if given.
 
     ``progress(out)`` is called at every output; ``stop()`` (e.g. interrupts.Interrupts.asked)
-    too, and
-    when it returns True the run raises KeyboardInterrupt there (the bag is closed first).
+    too, and when it returns True the run raises KeyboardInterrupt there (the bag is closed
+    first).
     """
     if bag is not None and Path(bag).exists():
         raise FileExistsError(f'bag: {bag} exists already (rosbag2 does not overwrite)')

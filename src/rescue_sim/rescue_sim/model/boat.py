@@ -188,6 +188,8 @@ def loads_from_array(out: np.ndarray) -> HydroLoads:
     return HydroLoads(held[0:3], held[3:6], held[6:12], b, v, k, f)
 
 
+#: Where :func:`hydro_kernel`'s outputs hold the buoyancy and the keel clearance.
+HYDRO_BUOYANCY, HYDRO_KEEL_CLEARANCE = 12, 14
 #: Where Water's time is in the plain tuple.
 _WATER_T = Water._fields.index('t')
 
@@ -405,4 +407,4 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
 
 
 __all__ = ['Hull', 'HydroLoads', 'hydro_loads', 'hydro_kernel', 'kernel_inputs', 'water_time',
-           'loads_from_array', 'Water']
+           'loads_from_array', 'Water', 'HYDRO_BUOYANCY', 'HYDRO_KEEL_CLEARANCE']

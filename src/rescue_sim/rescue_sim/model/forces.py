@@ -172,6 +172,11 @@ def slow_loads(rg, quat, vg, wb, water, ship_rows, ship_rot, pp, pout, mass, ine
         a[3 + r] = hydro[3 + r] / i_tot[r]
 
 
+#: Where :func:`end_outputs`' ``end`` holds the wire's tension, tip-to-hook length, its rate
+#: and (three from there) the unit vector tip -> hook.
+END_TENSION, END_LENGTH, END_RATE, END_DIRECTION = 6, 7, 8, 9
+
+
 @njit(cache=True)
 def end_outputs(s, rg, quat, x, vg, wb, v, p, root, hydro, m_t_inv, f_end, end):
     """
@@ -191,8 +196,8 @@ def end_outputs(s, rg, quat, x, vg, wb, v, p, root, hydro, m_t_inv, f_end, end):
         end[3 + r] = (fb[3 + r] + hydro[3 + r]) / p[I_TOT + r]
     for k in range(6, 12):
         end[k] = fb[k]
-    return math.isfinite(end[8]) and math.isfinite(end[0])
+    return math.isfinite(end[END_RATE]) and math.isfinite(end[0])
 
 
 __all__ = ['root_at', 'boat_torque', 'tip_kinematics', 'fast_forces', 'mass_data', 'slow_loads',
-           'end_outputs']
+           'end_outputs', 'END_TENSION', 'END_LENGTH', 'END_RATE', 'END_DIRECTION']

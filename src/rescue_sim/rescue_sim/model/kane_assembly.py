@@ -31,7 +31,8 @@ from .boom import Boom
 from .constants import G
 from .contact import (contact_forces, ContactGeometry, effective_modulus, hertz_stiffness,
                       ShipSide, sphere_contacts)
-from .forces import end_outputs, slow_loads
+from .forces import (END_DIRECTION, END_LENGTH, end_outputs, END_RATE, END_TENSION,
+                     slow_loads)
 from .multirate_kernel import end_rows, root_rows
 from .painter import NO_PAINTER
 from .params import DAMPING, pack_params, set_inputs
@@ -280,9 +281,9 @@ class LaunchSystem:
 
     def sling_output(self, end: np.ndarray, r: Inputs, t: float) -> SlingForce:
         """Return the wire's outputs held in forces.end_outputs' ``end`` (T, l, dl/dt, e)."""
-        length = float(end[7])
-        return SlingForce(float(end[6]), length, float(end[8]), end[9:12].copy(),
-                          r.slack_at(length, t))
+        length = float(end[END_LENGTH])
+        return SlingForce(float(end[END_TENSION]), length, float(end[END_RATE]),
+                          end[END_DIRECTION:END_DIRECTION + 3].copy(), r.slack_at(length, t))
 
     def _rigid_boom_rows(self, root: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Return a rigid boom's positions and velocities, (2, 3) each: root, then tip."""

@@ -21,9 +21,9 @@ import math
 import numpy as np
 
 from ._jit import njit
-from .boat import water_time
+from .boat import HYDRO_BUOYANCY, HYDRO_KEEL_CLEARANCE, water_time
 from .contact import sphere_contacts
-from .forces import end_outputs, slow_loads
+from .forces import END_LENGTH, end_outputs, END_RATE, END_TENSION, slow_loads
 from .implicit_chain import chain_steps
 from .params import I_TOT, NODES
 from .rotations import cross_into, quat_matrix_into
@@ -217,12 +217,12 @@ class Carry:
     """
 
     def __init__(self, n_nodes: int, n_spheres: int = 0):
-        self.flat = np.zeros(int(carry_offsets(n_nodes, n_spheres)[-1]))
+        at = carry_offsets(n_nodes, n_spheres)
+        self.flat = np.zeros(int(at[-1]))
         self.jac, self.info, self.hydro, self.a, self.m_t, self.m_t_inv, self.i_tot, \
             self.ship, self.ship_rot, self.root, self.f_end, self.end, self.painter, \
             self.udot, self.boom, self.gap, self.rate, *_scratch = \
             carry_views(self.flat, n_nodes, n_spheres)
-        at = carry_offsets(n_nodes, n_spheres)
         first = _NAMES.index(OUTPUT_STRETCH[0])
         self._stretch = (int(at[first]), int(at[first + len(OUTPUT_STRETCH)]))
         self._cuts = [int(x) for x in at[first + 1:first + len(OUTPUT_STRETCH)] - at[first]]
@@ -246,30 +246,32 @@ class Carry:
         self.slow_valid = False
         self.end_t = math.nan
 
+    # (the numbers the stepping loop reads of a step, as an Evaluation gives them; EndOfStep
+    # reads the same places of its copies)
     @property
     def buoyancy(self) -> float:
         """Vertical buoyancy [N] at the end of the last step."""
-        return float(self.hydro[12])
+        return float(self.hydro[HYDRO_BUOYANCY])
 
     @property
     def keel_clearance(self) -> float:
         """Keel above the local water surface [m] at the end of the last step."""
-        return float(self.hydro[14])
+        return float(self.hydro[HYDRO_KEEL_CLEARANCE])
 
     @property
     def tension(self) -> float:
         """Wire tension [N] at the end of the last step."""
-        return float(self.end[6])
+        return float(self.end[END_TENSION])
 
     @property
     def wire_length(self) -> float:
         """Tip-to-hook distance [m] at the end of the last step."""
-        return float(self.end[7])
+        return float(self.end[END_LENGTH])
 
     @property
     def wire_rate(self) -> float:
         """Rate of the tip-to-hook distance [m/s] at the end of the last step."""
-        return float(self.end[8])
+        return float(self.end[END_RATE])
 
 
 __all__ = ['multirate_step', 'end_rows', 'root_rows', 'split_state', 'Carry', 'CARRY_LAYOUT',

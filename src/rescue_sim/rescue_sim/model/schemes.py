@@ -26,9 +26,9 @@ import math
 
 import numpy as np
 
-from .boat import HydroLoads, loads_from_array
+from .boat import HYDRO_BUOYANCY, HYDRO_KEEL_CLEARANCE, HydroLoads, loads_from_array
 from .constants import RHO_WATER
-from .forces import slow_loads
+from .forces import END_LENGTH, END_RATE, END_TENSION, slow_loads
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
 from .multirate_kernel import Carry, multirate_step
 from .ship_motion import ShipState
@@ -262,7 +262,7 @@ class EndOfStep(Evaluation):
         self.contact = None
         self._hydro = c.hydro.copy()
         self._rows, self._rot = c.ship[1].copy(), c.ship_rot[1].copy()
-        self._slack = r.slack_at(self._end.item(7), t)
+        self._slack = r.slack_at(self._end.item(END_LENGTH), t)
         self._system, self._r, self._t = system, r, t
         self._built: dict = {}
 
@@ -299,27 +299,27 @@ class EndOfStep(Evaluation):
     @property
     def buoyancy(self) -> float:
         """Vertical buoyancy [N]."""
-        return self._hydro.item(12)
+        return self._hydro.item(HYDRO_BUOYANCY)
 
     @property
     def keel_clearance(self) -> float:
         """Keel above the local water surface [m]."""
-        return self._hydro.item(14)
+        return self._hydro.item(HYDRO_KEEL_CLEARANCE)
 
     @property
     def tension(self) -> float:
         """Wire tension [N]."""
-        return self._end.item(6)
+        return self._end.item(END_TENSION)
 
     @property
     def wire_length(self) -> float:
         """Tip-to-hook distance [m]."""
-        return self._end.item(7)
+        return self._end.item(END_LENGTH)
 
     @property
     def wire_rate(self) -> float:
         """Rate of the tip-to-hook distance [m/s]."""
-        return self._end.item(8)
+        return self._end.item(END_RATE)
 
     @property
     def slack(self) -> bool:
