@@ -183,8 +183,8 @@ class BagProcess:
     ``write``, ``write_rows`` and ``write_output``, the same as bag.BagWriter's.
 
     Start it once numba is set up and template_fill.warm_up has run (runner.run_headless
-    does, after building the simulation): the fork then inherits both instead of repeating
-    them; then :meth:`open_bag`.
+    does, before building the simulation): the fork then inherits both instead of repeating
+    them; then :meth:`open_bag` (or :meth:`abandon`, for no bag after all).
     """
 
     def __init__(self):
@@ -297,6 +297,16 @@ class BagProcess:
             self.close()
         except Exception as exc:  # noqa: BLE001 - leaving anyway: say why, keep leaving
             print(f'bag: closing at exit: {exc}', file=sys.stderr)
+
+    def abandon(self) -> None:
+        """Let a worker that has not opened a bag go: it sees the pipe close and leaves."""
+        if self._proc is None:
+            return
+        atexit.unregister(self._close_at_exit)
+        self._calls.close()
+        self._replies.close()
+        self._proc.join(timeout=60)
+        self._proc = None
 
     def close(self) -> None:
         """Send what is left and let the worker close the bag (``counts`` then holds it)."""

@@ -158,17 +158,25 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
     """
     if bag is not None and Path(bag).exists():
         raise FileExistsError(f'bag: {bag} exists already (rosbag2 does not overwrite)')
-    sim = Simulation(scenario)
     writer = worker = None
     if bag is not None:
-        # The worker process (on a second core) starts once the simulation is built: forked
-        # then, it has numba's compiler set-up and the bag's compiled filler already loaded
-        # (0.37 s of its own CPU otherwise, which slows the run where the cores contend).
+        # The worker process (on a second core) is forked once numba is set up and the bag's
+        # compiled filler loaded (0.37 s of its own CPU otherwise, which slows the run where
+        # the cores contend), and before the simulation is built: its own start (rosbags'
+        # types) runs beside the simulation's set-up instead of beside the stepping, where a
+        # worker not yet reading would hold the run up on a full pipe.
         from .bag_worker import BagProcess, second_core
         if second_core():
             from .template_fill import warm_up
             warm_up()
             worker = BagProcess()
+    try:
+        sim = Simulation(scenario)
+    except BaseException:
+        if worker:
+            worker.abandon()              # no bag: the worker leaves before opening one
+        raise
+    if bag is not None:
         meta = {'scenario': yaml.dump(scenario_to_dict(scenario), Dumper=_DUMPER, sort_keys=False),
                 'seed': str(scenario.seed), 'generator': 'rescue_sim headless runner'}
         if worker:

@@ -14,7 +14,8 @@ rosbags = pytest.importorskip('rosbags')
 mcap_reader = pytest.importorskip('mcap.reader')
 
 from rescue_sim.bag import BagWriter, read_messages  # noqa: E402
-from rescue_sim.model import load_scenario, Simulation, with_overrides  # noqa: E402
+from rescue_sim.model import (load_scenario, ScenarioError, Simulation,  # noqa: E402
+                              with_overrides)
 from rescue_sim.resources import default_scenario_path  # noqa: E402
 from rescue_sim.runner import run_headless  # noqa: E402
 from rescue_sim.topics import (markers_records, SCENE, scene_row, STATE,  # noqa: E402
@@ -172,6 +173,23 @@ def test_the_worker_process_writes_the_same_bag(tmp_path, monkeypatch):
     for name in ('bag.mcap', 'metadata.yaml'):
         assert (tmp_path / 'worker' / 'bag' / name).read_bytes() == \
             (tmp_path / 'inline' / 'bag' / name).read_bytes(), name
+
+
+def test_a_scenario_refused_at_set_up_leaves_no_bag_and_no_worker(tmp_path):
+    # The worker is forked before the simulation is built: a launch the set-up refuses
+    # (a painter too short to reach the boat) sends it away before it opens a bag.
+    bw = _worker_or_skip()
+    import multiprocessing
+    sc = with_overrides(load_scenario(default_scenario_path()),
+                        {'painter': {'enabled': True, 'length': 0.5}})
+    with pytest.raises(ScenarioError, match='painter.length: shorter than'):
+        run_headless(sc, bag=tmp_path / 'bag', duration=1.0)
+    assert not (tmp_path / 'bag').exists()
+    assert multiprocessing.active_children() == []
+    w = bw.BagProcess()
+    w.abandon()
+    w.abandon()                                    # (a second time does nothing)
+    assert multiprocessing.active_children() == [] and list(tmp_path.iterdir()) == []
 
 
 def test_the_worker_names_a_bad_number_at_once_and_keeps_the_rest(tmp_path):

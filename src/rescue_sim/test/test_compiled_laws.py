@@ -251,3 +251,58 @@ def test_the_carry_buffer_holds_its_named_layout():
     copies = c.output_arrays()
     for name, got in zip(OUTPUT_STRETCH, copies, strict=True):
         assert np.array_equal(got, getattr(c, name)) and not np.shares_memory(got, c.flat)
+
+
+def test_the_quick_bounds_pass_and_the_named_divergence():
+    # within_bounds is the compiled quick pass of Simulation._check: True lets a state by;
+    # False hands it to the close look, which names the part (or lets a huge finite q by).
+    from rescue_sim.model._checks import DIVERGED_DEPTH, DIVERGED_SPEED, within_bounds
+    from rescue_sim.model.simulation import SimulationFault
+    sim = Simulation(scenario_from_dict({}))
+    q, u = sim.s.q.copy(), sim.s.u.copy()
+    assert within_bounds(q, u)
+    sim._check(q, u)
+    cases = [('u', 7, DIVERGED_SPEED * 1.01, 'diverged: speed .* in boom node 1'),
+             ('u', 0, -DIVERGED_SPEED * 1.01, 'diverged: speed .* in boat'),
+             ('q', 2, -DIVERGED_DEPTH * 1.01, 'diverged: boat .* below the surface'),
+             ('q', 9, math.nan, r'non-finite value in boat/boom coordinates q \(index 9\)'),
+             ('u', 4, math.inf, r'non-finite value in boat/boom speeds u \(index 4\)')]
+    for which, i, value, message in cases:
+        qq, uu = q.copy(), u.copy()
+        (qq if which == 'q' else uu)[i] = value
+        assert not within_bounds(qq, uu)
+        with pytest.raises(SimulationFault, match=message):
+            sim._check(qq, uu)
+    # Just within the speed bound on every speed at once: |u| is large, each speed is not.
+    uu = np.full_like(u, DIVERGED_SPEED * 0.99)
+    assert not within_bounds(q, uu)
+    sim._check(q, uu)
+    qq = q.copy()
+    qq[7:9] = 1e308                                # finite, but the quick sum overflows
+    assert not within_bounds(qq, u)
+    sim._check(qq, u)
+
+
+def test_the_kept_water_tuple_is_the_fresh_one_at_every_time():
+    # LaunchSystem.water keeps the tuple's parts between steps; a ramp, a new sea or a new
+    # propeller array must give what boat.kernel_inputs gives afresh.
+    from rescue_sim.model.boat import kernel_inputs, WATER_TIME
+    sim = Simulation(scenario_from_dict({'sea': {'ramp_time': 2.0}}))
+    sy = sim.system
+
+    def same(t):
+        kept = sy.water(t)
+        fresh = kernel_inputs(sy.hull, sy.boat_cfg, sy.waves, t, g=sy.g,
+                              propeller=sy.propeller)
+        assert len(kept) == len(fresh) and kept[WATER_TIME] == t
+        for a, b in zip(kept, fresh):
+            assert np.array_equal(a, b)
+    for t in (0.5, 0.52, 3.0, 3.02):                  # in the ramp and after it
+        same(t)
+    sim.advance(3.0)
+    sim.set_sea(Sea.from_scenario(scenario_from_dict({'sea': {'height': 1.0}})), 2.0)
+    same(sim.time + 0.5)
+    sy.propeller = sy.propeller.copy()
+    sy.propeller[0] = 123.0
+    same(sim.time + 0.5)
+    assert sy.water(sim.time)[-1][0] == 123.0

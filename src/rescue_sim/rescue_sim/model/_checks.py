@@ -6,7 +6,13 @@ import math
 
 import numpy as np
 
+from ._jit import njit
+
 LOG = logging.getLogger(__name__)
+
+#: Speeds [m/s] and depths [m] beyond which the state counts as diverged.
+DIVERGED_SPEED = 200.0
+DIVERGED_DEPTH = 100.0
 
 
 class ScenarioError(ValueError):
@@ -32,6 +38,24 @@ def check_finite_state(part: str, values: np.ndarray) -> None:
     if not np.all(np.isfinite(values)):
         bad = int(np.flatnonzero(~np.isfinite(np.ravel(values)))[0])
         raise SimulationFault(f'non-finite value in {part} (index {bad})')
+
+
+@njit(cache=True)
+def within_bounds(q: np.ndarray, u: np.ndarray) -> bool:
+    """
+    Return True when q and u are finite, within DIVERGED_SPEED and above -DIVERGED_DEPTH.
+
+    A quick pass, one compiled call a step: |u|^2 <= v_max^2 bounds every speed (and fails on
+    NaN), a finite sum of q means a finite q. False is not a verdict: the caller looks closer
+    (a huge but finite q can sum to inf).
+    """
+    uu = 0.0
+    for x in u:
+        uu += x * x
+    qs = 0.0
+    for x in q:
+        qs += x
+    return uu <= DIVERGED_SPEED * DIVERGED_SPEED and q[2] >= -DIVERGED_DEPTH and np.isfinite(qs)
 
 
 def is_real(value: object) -> bool:

@@ -191,13 +191,13 @@ def loads_from_array(out: np.ndarray) -> HydroLoads:
 #: Where :func:`hydro_kernel`'s outputs hold the buoyancy and the keel clearance.
 HYDRO_BUOYANCY, HYDRO_KEEL_CLEARANCE = 12, 14
 #: Where Water's time is in the plain tuple.
-_WATER_T = Water._fields.index('t')
+WATER_TIME = Water._fields.index('t')
 
 
 @njit(cache=True)
 def water_time(water):
     """Return the instant [s] of a :class:`Water` tuple."""
-    return water[_WATER_T]
+    return water[WATER_TIME]
 
 
 @njit(cache=True)
@@ -407,4 +407,5 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
 
 
 __all__ = ['Hull', 'HydroLoads', 'hydro_loads', 'hydro_kernel', 'kernel_inputs', 'water_time',
-           'loads_from_array', 'Water', 'HYDRO_BUOYANCY', 'HYDRO_KEEL_CLEARANCE']
+           'loads_from_array', 'Water', 'WATER_TIME', 'HYDRO_BUOYANCY',
+           'HYDRO_KEEL_CLEARANCE']

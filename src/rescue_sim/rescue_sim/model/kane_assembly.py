@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .boat import Hull, HydroLoads, kernel_inputs, loads_from_array
+from .boat import Hull, HydroLoads, kernel_inputs, loads_from_array, WATER_TIME
 from .boom import Boom
 from .constants import G
 from .contact import (contact_forces, ContactGeometry, effective_modulus, hertz_stiffness,
@@ -192,11 +192,25 @@ class LaunchSystem:
         #: The painter's vector (painter module layout); the Simulation sets it.
         self.painter = NO_PAINTER.copy()
         self._params: np.ndarray | None = None
+        self._water: tuple | None = None   # (amplitudes, waves, propeller, the tuple's parts)
 
     def water(self, t: float):
-        """Return the boat.Water of the slow loads at time t (this sea, hull, propeller)."""
-        return kernel_inputs(self.hull, self.boat_cfg, self.waves, t, g=self.g,
-                             propeller=self.propeller)
+        """
+        Return the boat.Water of the slow loads at time t (this sea, hull, propeller).
+
+        Away from a ramp only the time changes from step to step: the rest of the last tuple
+        is kept while the sea's amplitude array, the sea and the propeller are the same.
+        """
+        amp = self.waves.kernel_arrays(t)[0]
+        held = self._water
+        if held is not None and held[0] is amp and held[1] is self.waves \
+                and held[2] is self.propeller:
+            return held[3] + (float(t),) + held[4]
+        water = kernel_inputs(self.hull, self.boat_cfg, self.waves, t, g=self.g,
+                              propeller=self.propeller)
+        self._water = (amp, self.waves, self.propeller, water[:WATER_TIME],
+                       water[WATER_TIME + 1:])
+        return water
 
     # -- layout ------------------------------------------------------------------------
     def split(self, q: np.ndarray, u: np.ndarray):

@@ -18,7 +18,8 @@ import math
 
 import numpy as np
 
-from ._checks import check_finite_state, ScenarioError, SimulationFault
+from ._checks import (check_finite_state, DIVERGED_DEPTH, DIVERGED_SPEED, ScenarioError,
+                      SimulationFault, within_bounds)
 from .contact import any_near, contact_substep, ContactEvent, ContactTracker
 from .initial_state import hanging_start, waterborne_start
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
@@ -34,9 +35,6 @@ from .winch import ARM_ON_LOAD, HOIST, HOLD, LOWER, MODE_NAMES, RELEASE, TENSION
 
 LOG = logging.getLogger(__name__)
 
-#: Speeds [m/s] and depths [m] beyond which the state counts as diverged.
-DIVERGED_SPEED = 200.0
-DIVERGED_DEPTH = 100.0
 #: Bound on the speed of the ship's side plating in waves [m/s] (clearance scheduling).
 SIDE_SPEED = 3.0
 #: A sphere this close to the side [m] (besides what it closes in four steps) hands the
@@ -304,9 +302,7 @@ class Simulation:
         return [self.advance() for _ in range(n)]
 
     def _check(self, q: np.ndarray, u: np.ndarray) -> None:
-        # Quick pass: |u|^2 bounds every speed, and a NaN or inf makes either sum non-finite.
-        uu, qq = float(u.dot(u)), float(q.dot(q))
-        if uu <= DIVERGED_SPEED ** 2 and q[2] >= -DIVERGED_DEPTH and math.isfinite(qq):
+        if within_bounds(q, u):               # the quick pass (one compiled call)
             return
         speed = float(np.abs(u).max())        # NaN if any speed is NaN
         if speed <= DIVERGED_SPEED and q[2] >= -DIVERGED_DEPTH and np.isfinite(q).all():
