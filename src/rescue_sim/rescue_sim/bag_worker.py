@@ -28,6 +28,7 @@ import os
 import signal
 import sys
 import threading
+import time
 
 import numpy as np
 
@@ -38,6 +39,8 @@ from .topics import SCENE, STATE, state_row
 BATCH = 64
 #: The pipe's buffer [bytes]: about 20 batches in flight.
 PIPE_BYTES = 2 ** 20
+#: The worker's pause [s] when the pipe is empty (a default run sends about 4 batches in it).
+PAUSE = 0.04
 #: The row messages a worker knows, by name (a RowMessages holds functions: sent by name).
 _MESSAGES = {'state': STATE, 'scene': SCENE}
 _NAMES = {id(m): name for name, m in _MESSAGES.items()}
@@ -142,9 +145,14 @@ def _serve(calls, replies, run_ends: tuple, inherited: tuple) -> None:
     try:
         while True:
             try:
-                while not calls.poll(1.0):     # (a run that is gone may leave no EOF)
-                    if os.getppid() != run:
-                        raise EOFError
+                waited = 0.0
+                while not calls.poll():        # nothing sent yet: a pause, not a wait on
+                    time.sleep(PAUSE)          # the pipe, which the run would wake
+                    waited += PAUSE
+                    if waited >= 1.0:          # (a run that is gone may leave no EOF)
+                        waited = 0.0
+                        if os.getppid() != run:
+                            raise EOFError
                 batch = calls.recv()
             except EOFError:               # the run is gone: keep what it sent
                 writer.close()

@@ -251,27 +251,27 @@ class Carry:
     @property
     def buoyancy(self) -> float:
         """Vertical buoyancy [N] at the end of the last step."""
-        return float(self.hydro[HYDRO_BUOYANCY])
+        return self.hydro.item(HYDRO_BUOYANCY)
 
     @property
     def keel_clearance(self) -> float:
         """Keel above the local water surface [m] at the end of the last step."""
-        return float(self.hydro[HYDRO_KEEL_CLEARANCE])
+        return self.hydro.item(HYDRO_KEEL_CLEARANCE)
 
     @property
     def tension(self) -> float:
         """Wire tension [N] at the end of the last step."""
-        return float(self.end[END_TENSION])
+        return self.end.item(END_TENSION)
 
     @property
     def wire_length(self) -> float:
         """Tip-to-hook distance [m] at the end of the last step."""
-        return float(self.end[END_LENGTH])
+        return self.end.item(END_LENGTH)
 
     @property
     def wire_rate(self) -> float:
         """Rate of the tip-to-hook distance [m/s] at the end of the last step."""
-        return float(self.end[END_RATE])
+        return self.end.item(END_RATE)
 
 
 __all__ = ['multirate_step', 'end_rows', 'root_rows', 'split_state', 'Carry', 'CARRY_LAYOUT',

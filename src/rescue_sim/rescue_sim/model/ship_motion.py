@@ -78,6 +78,10 @@ def rotation_zyx(roll: float, pitch: float, yaw: float) -> np.ndarray:
     ])
 
 
+#: Where :func:`ship_state_kernel`'s rows (7, 3) hold the ship's Euler angles (module doc).
+EULER_ROW = 5
+
+
 @dataclass
 class ShipState:
     """
@@ -100,7 +104,7 @@ class ShipState:
     @classmethod
     def from_rows(cls, rows: np.ndarray, rotation: np.ndarray) -> 'ShipState':
         """Build the state held in :func:`ship_state_kernel`'s rows (7, 3), as views of them."""
-        return cls(rows[0], rotation, rows[1], rows[3], rows[2], rows[4], rows[5], rows)
+        return cls(rows[0], rotation, rows[1], rows[3], rows[2], rows[4], rows[EULER_ROW], rows)
 
     def rows(self) -> np.ndarray:
         """Return the state laid out as :func:`ship_state_kernel`'s 7 x 3 (last one unused)."""
@@ -360,4 +364,4 @@ def ship_state_kernel(t, rao, rows, rot):
 
 
 __all__ = ['ShipMotion', 'ShipState', 'imo_roll_period', 'rotation_zyx', 'ship_state_kernel',
-           'ship_point_kernel', 'ShipRao']
+           'ship_point_kernel', 'ShipRao', 'EULER_ROW']

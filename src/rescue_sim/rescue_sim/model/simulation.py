@@ -30,6 +30,7 @@ from .release_gear import ReleaseGear
 from .rotations import quat_to_matrix, quat_yaw
 from .schemes import create_schemes, stable_step
 from .sea import Sea
+from .ship_motion import EULER_ROW
 from .sling import axial_tension
 from .winch import ARM_ON_LOAD, HOIST, HOLD, LOWER, MODE_NAMES, RELEASE, TENSION, Winch
 
@@ -90,6 +91,7 @@ class Simulation:
         self._names = [f'p{i}' for i in range(len(self.system.contact_points))]
         self._target_sea: tuple[Sea, float] | None = None
         self._near_key: tuple | None = None
+        self._autopilot = scenario.boat.propulsion.autopilot
         self.reset()
 
     # -- set-up --------------------------------------------------------------------------
@@ -245,8 +247,8 @@ class Simulation:
                 self.hook_on()
             if self.control.before_step(s.t):
                 self._reset_schemes()
-            if self.hook.released and self.sc.boat.propulsion.autopilot:
-                self.control.drive(quat_yaw(s.q[3:7]), float(self.last.ship.euler[2]))
+            if self._autopilot and self.hook.released:
+                self.control.drive(quat_yaw(s.q[3:7]), self.last.ship_rows().item(EULER_ROW, 2))
             p_start = self.winch.wire_payout
             speed = self.control.advance(s.t, dt, *self._wire)
             # (a scheme that steps contact keeps the contact memory of its step's start)
