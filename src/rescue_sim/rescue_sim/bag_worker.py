@@ -153,12 +153,12 @@ def _serve(calls, replies, run_ends: tuple, inherited: tuple) -> None:
                         waited = 0.0
                         if os.getppid() != run:
                             raise EOFError
-                batch = calls.recv()
+                batch, width = calls.recv()
+                # (the batch's Output rows follow as one message of their bytes)
+                rows = np.frombuffer(calls.recv_bytes()).reshape((-1, width)) if width else None
             except EOFError:               # the run is gone: keep what it sent
                 writer.close()
                 return
-            batch, raw, width = batch
-            rows = np.frombuffer(raw).reshape((-1, width)) if width else None
             for call in batch:
                 if call[0] == 'out':
                     _, i, phase, hook, mode, faults, message, marker = call
@@ -269,17 +269,20 @@ class BagProcess:
             self._flush()
 
     def _flush(self, *last: tuple) -> None:
-        """Send the batch (and ``last`` calls after it) with its block of Output rows."""
+        """Send the batch (and ``last`` calls after it), then its block of Output rows."""
         n = self._n_rows
-        raw = self._rows[:n].tobytes() if n else b''
         calls = self._batch + list(last)
         self._batch, self._n_rows = [], 0
-        self._send((calls, raw, self._rows.shape[1] if n else 0))
+        # The rows go as their bytes, written from the block itself: no copy, no pickle.
+        self._send((calls, self._rows.shape[1] if n else 0),
+                   memoryview(self._rows[:n]).cast('B') if n else None)
 
-    def _send(self, obj) -> None:
+    def _send(self, obj, raw=None) -> None:
         self._raise_pending()
         try:
             self._calls.send(obj)
+            if raw is not None:
+                self._calls.send_bytes(raw)
         except OSError:                   # the worker is gone: its error, else this one
             self._raise_pending()
             self._fail(RuntimeError('bag: the writer process died'))
