@@ -22,7 +22,6 @@ threads) runs write in their own process as before (runner.run_headless decides,
 from __future__ import annotations
 
 import atexit
-import math
 import multiprocessing
 import os
 import signal
@@ -32,6 +31,7 @@ import time
 
 import numpy as np
 
+from .model._checks import all_finite
 from .model.output import Output
 from .topics import SCENE, STATE, state_row
 
@@ -244,7 +244,7 @@ class BagProcess:
         travels in the batch's block of rows, its strings in the call.
         """
         row = out.row
-        if not math.isfinite(row.sum()):
+        if not all_finite(row):
             STATE.layout.check(state_row(out)[0])
         if self._failed:
             return

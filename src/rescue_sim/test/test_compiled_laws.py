@@ -306,3 +306,14 @@ def test_the_kept_water_tuple_is_the_fresh_one_at_every_time():
     sy.propeller[0] = 123.0
     same(sim.time + 0.5)
     assert sy.water(sim.time)[-1][0] == 123.0
+
+
+def test_all_finite_finds_any_nan_or_infinity():
+    from rescue_sim.model._checks import all_finite
+    row = np.linspace(-1e300, 1e300, 120)             # (their sum is finite, their squares not)
+    assert all_finite(row) and all_finite(np.zeros(0))
+    for bad in (math.nan, math.inf, -math.inf):
+        for i in (0, 57, 119):
+            r = row.copy()
+            r[i] = bad
+            assert not all_finite(r)

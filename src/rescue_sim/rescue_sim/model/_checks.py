@@ -58,6 +58,15 @@ def within_bounds(q: np.ndarray, u: np.ndarray) -> bool:
     return uu <= DIVERGED_SPEED * DIVERGED_SPEED and q[2] >= -DIVERGED_DEPTH and np.isfinite(qs)
 
 
+@njit(cache=True)
+def all_finite(values: np.ndarray) -> bool:
+    """Return True when no number of the 1-D ``values`` is NaN or infinite (one compiled call)."""
+    for x in values:
+        if not np.isfinite(x):
+            return False
+    return True
+
+
 def is_real(value: object) -> bool:
     """Return True for int or float (not bool) that is finite."""
     return (isinstance(value, (int, float)) and not isinstance(value, bool)
