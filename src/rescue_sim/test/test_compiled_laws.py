@@ -283,29 +283,30 @@ def test_the_quick_bounds_pass_and_the_named_divergence():
     sim._check(qq, u)
 
 
-def test_the_kept_water_tuple_is_the_fresh_one_at_every_time():
-    # LaunchSystem.water keeps the tuple's parts between steps; a ramp, a new sea or a new
-    # propeller array must give what boat.kernel_inputs gives afresh.
-    from rescue_sim.model.boat import kernel_inputs, WATER_TIME
+def test_the_packed_sea_is_the_fresh_water_and_ship_at_every_time():
+    # The outer step reads the sea from packed buffers (LaunchSystem.water_buffer,
+    # ShipMotion.kernel_buffer), kept between steps: through a ramp and a new sea they must
+    # unpack to what boat.kernel_inputs and ShipMotion.kernel_arrays give afresh.
+    from rescue_sim.model.boat import kernel_inputs, water_views
+    from rescue_sim.model.ship_motion import rao_views
     sim = Simulation(scenario_from_dict({'sea': {'ramp_time': 2.0}}))
     sy = sim.system
 
     def same(t):
-        kept = sy.water(t)
+        got = water_views(*sy.water_buffer(t), t, sy.propeller)
         fresh = kernel_inputs(sy.hull, sy.boat_cfg, sy.waves, t, g=sy.g,
                               propeller=sy.propeller)
-        assert len(kept) == len(fresh) and kept[WATER_TIME] == t
-        for a, b in zip(kept, fresh):
-            assert np.array_equal(a, b)
-    for t in (0.5, 0.52, 3.0, 3.02):                  # in the ramp and after it
+        got_rao, fresh_rao = rao_views(*sy.ship.kernel_buffer(t)), sy.ship.kernel_arrays(t)
+        for kept, new in ((got, fresh), (got_rao, fresh_rao)):
+            assert len(kept) == len(new)
+            for a, b in zip(kept, new, strict=True):
+                assert np.shape(a) == np.shape(b) and np.array_equal(a, b)
+    for t in (0.5, 0.52, 3.0, 3.02, 0.7):              # in the ramp, after it, in it again
         same(t)
     sim.advance(3.0)
     sim.set_sea(Sea.from_scenario(scenario_from_dict({'sea': {'height': 1.0}})), 2.0)
     same(sim.time + 0.5)
-    sy.propeller = sy.propeller.copy()
-    sy.propeller[0] = 123.0
-    same(sim.time + 0.5)
-    assert sy.water(sim.time)[-1][0] == 123.0
+    same(sim.time + 2.5)
 
 
 def test_all_finite_finds_any_nan_or_infinity():

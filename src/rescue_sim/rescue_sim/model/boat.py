@@ -195,9 +195,17 @@ WATER_TIME = Water._fields.index('t')
 
 
 @njit(cache=True)
-def water_time(water):
-    """Return the instant [s] of a :class:`Water` tuple."""
-    return water[WATER_TIME]
+def water_views(buf, at, t, propeller):
+    """
+    Return the :class:`Water` tuple at time t of its other fields packed in ``buf``.
+
+    buf, at: params.pack_fields of the Water fields without t and the propeller, in order
+    (LaunchSystem.water_buffer); the arrays are views of buf, cols (C, 2).
+    """
+    return (buf[at[0]:at[1]].reshape(((at[1] - at[0]) // 2, 2)), buf[at[1]:at[2]],
+            buf[at[2]:at[3]], buf[at[3]:at[4]], buf[at[4]:at[5]], buf[at[5]:at[6]],
+            buf[at[6]:at[7]], buf[at[7]:at[8]], buf[at[8]:at[9]], buf[at[9]:at[10]],
+            buf[at[10]:at[11]], buf[at[11]:at[12]], buf[at[12]], t, buf[at[13]], propeller)
 
 
 @njit(cache=True)
@@ -406,6 +414,7 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
     out[15] = f_w
 
 
-__all__ = ['Hull', 'HydroLoads', 'hydro_loads', 'hydro_kernel', 'kernel_inputs', 'water_time',
+__all__ = ['Hull', 'HydroLoads', 'hydro_loads', 'hydro_kernel', 'kernel_inputs',
+           'water_views',
            'loads_from_array', 'Water', 'WATER_TIME', 'HYDRO_BUOYANCY',
            'HYDRO_KEEL_CLEARANCE']

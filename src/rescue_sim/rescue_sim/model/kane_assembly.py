@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .boat import Hull, HydroLoads, kernel_inputs, loads_from_array, WATER_TIME
+from .boat import Hull, HydroLoads, kernel_inputs, loads_from_array, Water, WATER_TIME
 from .boom import Boom
 from .constants import G
 from .contact import (contact_forces, ContactGeometry, effective_modulus, hertz_stiffness,
@@ -35,11 +35,14 @@ from .forces import (END_DIRECTION, END_LENGTH, end_outputs, END_RATE, END_TENSI
                      slow_loads)
 from .multirate_kernel import end_rows, root_rows
 from .painter import NO_PAINTER
-from .params import DAMPING, pack_params, set_inputs
+from .params import DAMPING, pack_fields, pack_params, set_inputs
 from .rotations import cross, quat_matrix_into, quat_rate, quat_step, quat_to_matrix
 from .ship_motion import ShipMotion, ShipState
 from .sling import Sling, SlingForce
 from .waves import WaveField
+
+#: Where the amplitudes are among the packed Water fields (LaunchSystem.water_buffer).
+_WATER_AMP = Water._fields.index('amp')
 
 
 @dataclass
@@ -192,25 +195,31 @@ class LaunchSystem:
         #: The painter's vector (painter module layout); the Simulation sets it.
         self.painter = NO_PAINTER.copy()
         self._params: np.ndarray | None = None
-        self._water: tuple | None = None   # (amplitudes, waves, propeller, the tuple's parts)
+        self._water: tuple | None = None   # (amplitudes, waves, water_buffer's two arrays)
 
     def water(self, t: float):
-        """
-        Return the boat.Water of the slow loads at time t (this sea, hull, propeller).
+        """Return the boat.Water of the slow loads at time t (this sea, hull, propeller)."""
+        return kernel_inputs(self.hull, self.boat_cfg, self.waves, t, g=self.g,
+                             propeller=self.propeller)
 
-        Away from a ramp only the time changes from step to step: the rest of the last tuple
-        is kept while the sea's amplitude array, the sea and the propeller are the same.
+    def water_buffer(self, t: float) -> tuple[np.ndarray, np.ndarray]:
+        """
+        Return the boat.Water fields at t but the time and the propeller, packed.
+
+        params.pack_fields of them in order; boat.water_views makes the Water again. Packed
+        once a sea: in a ramp only the amplitudes change, and are written in place.
         """
         amp = self.waves.kernel_arrays(t)[0]
         held = self._water
-        if held is not None and held[0] is amp and held[1] is self.waves \
-                and held[2] is self.propeller:
-            return held[3] + (float(t),) + held[4]
-        water = kernel_inputs(self.hull, self.boat_cfg, self.waves, t, g=self.g,
-                              propeller=self.propeller)
-        self._water = (amp, self.waves, self.propeller, water[:WATER_TIME],
-                       water[WATER_TIME + 1:])
-        return water
+        if held is None or held[1] is not self.waves:
+            water = self.water(t)
+            held = (amp, self.waves, *pack_fields(water[:WATER_TIME] + water[WATER_TIME + 1:-1]))
+        elif held[0] is not amp:
+            buf, at = held[2], held[3]
+            buf[at[_WATER_AMP]:at[_WATER_AMP + 1]] = amp
+            held = (amp, *held[1:])
+        self._water = held
+        return held[2], held[3]
 
     # -- layout ------------------------------------------------------------------------
     def split(self, q: np.ndarray, u: np.ndarray):

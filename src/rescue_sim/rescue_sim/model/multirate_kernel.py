@@ -21,13 +21,13 @@ import math
 import numpy as np
 
 from ._jit import njit
-from .boat import HYDRO_BUOYANCY, HYDRO_KEEL_CLEARANCE, water_time
+from .boat import HYDRO_BUOYANCY, HYDRO_KEEL_CLEARANCE, water_views
 from .contact import sphere_contacts
 from .forces import END_LENGTH, end_outputs, END_RATE, END_TENSION, slow_loads
 from .implicit_chain import chain_steps
 from .params import I_TOT, NODES
 from .rotations import cross_into, quat_matrix_into
-from .ship_motion import ship_point_kernel, ship_state_kernel
+from .ship_motion import rao_views, ship_point_kernel, ship_state_kernel
 
 
 @njit(cache=True)
@@ -133,15 +133,17 @@ def carry_views(flat, n, p):
 
 
 @njit(cache=True)
-def multirate_step(dt, n_fast, q, u, p, rao, root_ship, tangent_ship, water, pp, mass, inertia,
-                   spheres, radius, side, carry):
+def multirate_step(dt, n_fast, q, u, p, rao_buf, rao_at, root_ship, tangent_ship, water_buf,
+                   water_at, t1, propeller, pp, mass, inertia, spheres, radius, side, carry):
     """
-    One outer step of dt (the state q, u in place); False when the chain's Newton failed.
+    One outer step of dt to t1 (the state q, u in place); False when the chain's Newton failed.
 
     q, u: the state (:func:`split_state`); p: the params vector (its I_TOT receives the new added
-    inertia); rao: the ship_motion.ShipRao fields at t1, the end of the step; root_ship,
-    tangent_ship: the boom root and its tangent in the ship frame; water: the boat.Water
-    fields at t1; pp: the painter's vector (painter module); mass, inertia: the boat's;
+    inertia); rao_buf, rao_at: the ship_motion.ShipRao fields at t1 packed
+    (ShipMotion.kernel_buffer); root_ship, tangent_ship: the boom root and its tangent in the
+    ship frame; water_buf, water_at: the boat.Water fields packed (LaunchSystem.water_buffer),
+    with propeller the Water at t1; pp: the painter's vector (painter module); mass, inertia:
+    the boat's;
     spheres (P, 3), radius, side: the contact spheres (boat frame), their radius and the hull
     (contact.ShipSide.params); carry: the :class:`Carry`'s buffer (:data:`CARRY_LAYOUT`;
     ship[0], ship_rot[0]: the ship at the start; out: the ship at t1, the step's root rows,
@@ -152,7 +154,8 @@ def multirate_step(dt, n_fast, q, u, p, rao, root_ship, tangent_ship, water, pp,
     jac, info, hydro, a, m_t, m_t_inv, i_tot, ship, ship_rot, root, f_end, end, painter, \
         udot, boom, gap, rate, rot, point, normal, v_rel = carry_views(
             carry, x.shape[0], spheres.shape[0])
-    ship_state_kernel(water_time(water), rao, ship[1], ship_rot[1])
+    water = water_views(water_buf, water_at, t1, propeller)
+    ship_state_kernel(t1, rao_views(rao_buf, rao_at), ship[1], ship_rot[1])
     root_rows(ship[0], ship_rot[0], ship[1], ship_rot[1], root_ship, tangent_ship, dt, root)
     for r in range(3):
         vg[r] += 0.5 * dt * a[r]

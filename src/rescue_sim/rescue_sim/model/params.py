@@ -65,6 +65,20 @@ def pack_params(system, payout: float, payout_rate: float, hooked: bool,
     return p
 
 
+def pack_fields(fields) -> tuple[np.ndarray, np.ndarray]:
+    """
+    Return (buffer, starts) of a tuple of arrays and numbers laid end to end, in its order.
+
+    starts (n + 1,) int64: where each field begins in the float64 buffer, then its end. The
+    compiled code reads the fields back as views (boat.water_views, ship_motion.rao_views):
+    one array to type per call instead of a tuple of them (2.7 us of each outer step).
+    """
+    parts = [np.ravel(np.asarray(f, dtype=float)) for f in fields]
+    starts = np.zeros(len(parts) + 1, dtype=np.int64)
+    starts[1:] = np.cumsum([part.size for part in parts])
+    return np.concatenate(parts), starts
+
+
 def set_inputs(p: np.ndarray, payout: float, payout_rate: float, hooked: bool,
                i_tot: np.ndarray) -> None:
     """Update the per-step entries of a :func:`pack_params` vector in place."""
@@ -72,6 +86,6 @@ def set_inputs(p: np.ndarray, payout: float, payout_rate: float, hooked: bool,
     p[I_TOT:I_TOT + 3] = i_tot
 
 
-__all__ = ['pack_params', 'set_inputs', 'size', 'K_AXIAL', 'C_AXIAL', 'ALPHA', 'G', 'EA_WIRE',
-           'ZC_WIRE', 'PAYOUT', 'PAYOUT_RATE', 'HOOKED', 'DAMPING', 'HOOK_B', 'I_TOT', 'L0',
-           'WEIGHT', 'NODES']
+__all__ = ['pack_params', 'pack_fields', 'set_inputs', 'size', 'K_AXIAL', 'C_AXIAL', 'ALPHA',
+           'G', 'EA_WIRE', 'ZC_WIRE', 'PAYOUT', 'PAYOUT_RATE', 'HOOKED', 'DAMPING', 'HOOK_B',
+           'I_TOT', 'L0', 'WEIGHT', 'NODES']

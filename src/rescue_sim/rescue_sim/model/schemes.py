@@ -207,10 +207,10 @@ class MultiRate(Scheme):
         params = sys.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, c.i_tot)
         t1 = t + dt
         ship = sys.ship
-        ok = multirate_step(dt, n_sub, q1, u1, params, ship.kernel_arrays(t1), sys.root_ship,
-                            sys.tangent_ship, sys.water(t1), sys.painter, sys.mass,
-                            sys.inertia, sys.contact_points, sys.sc.contact.radius,
-                            sys.side.params, c.flat)
+        ok = multirate_step(dt, n_sub, q1, u1, params, *ship.kernel_buffer(t1), sys.root_ship,
+                            sys.tangent_ship, *sys.water_buffer(t1), t1, sys.propeller,
+                            sys.painter, sys.mass, sys.inertia, sys.contact_points,
+                            sys.sc.contact.radius, sys.side.params, c.flat)
         if not ok:
             c.invalidate()
             raise FloatingPointError('implicit boom step: Newton did not converge')

@@ -42,6 +42,7 @@ import numpy as np
 from ._jit import njit
 from .constants import G, RHO_WATER
 from .elementary import sincos_into
+from .params import pack_fields
 from .rotations import cross, cross_into
 from .waves import WaveField
 
@@ -183,6 +184,7 @@ class ShipMotion:
         self._amp_im = np.ascontiguousarray(self._amplitudes.imag)
         self._cache: tuple | None = None       # (t, ShipState) or (t, None, rows, rotation)
         self._rao_held: tuple | None = None    # (the weights, their ShipRao)
+        self._buffer_held: tuple | None = None  # (a ShipRao, it packed: buffer, starts)
 
     def raos(self, omega: np.ndarray, k: np.ndarray, direction: np.ndarray) -> np.ndarray:
         """
@@ -245,6 +247,7 @@ class ShipMotion:
         ship._amp_im = np.ascontiguousarray(ship._amplitudes.imag)
         ship._cache = None
         ship._rao_held = None
+        ship._buffer_held = None
         return ship
 
     def state(self, t: float) -> ShipState:
@@ -277,9 +280,26 @@ class ShipMotion:
         self._rao_held = (weights, rao)
         return rao
 
+    def kernel_buffer(self, t: float) -> tuple[np.ndarray, np.ndarray]:
+        """Return the :class:`ShipRao` fields at t packed (params.pack_fields; rao_views)."""
+        rao = self.kernel_arrays(t)
+        held = self._buffer_held
+        if held is None or held[0] is not rao:
+            self._buffer_held = held = (rao, *pack_fields(rao))
+        return held[1], held[2]
+
     def remember(self, t: float, rows: np.ndarray, rot: np.ndarray) -> None:
         """Cache the state at t that compiled code found with ship_state_kernel (copies)."""
         self._cache = (t, None, rows.copy(), rot.copy())
+
+
+@njit(cache=True)
+def rao_views(buf, at):
+    """Return the :class:`ShipRao` tuple packed in ``buf`` (ShipMotion.kernel_buffer), as views."""
+    m = at[3] - at[2]
+    return (buf[at[0]:at[1]].reshape((6, m)), buf[at[1]:at[2]].reshape((6, m)),
+            buf[at[2]:at[3]], buf[at[3]:at[4]], buf[at[4]:at[5]], buf[at[5]:at[6]],
+            buf[at[6]:at[7]])
 
 
 @njit(cache=True)
@@ -364,4 +384,4 @@ def ship_state_kernel(t, rao, rows, rot):
 
 
 __all__ = ['ShipMotion', 'ShipState', 'imo_roll_period', 'rotation_zyx', 'ship_state_kernel',
-           'ship_point_kernel', 'ShipRao', 'EULER_ROW']
+           'ship_point_kernel', 'ShipRao', 'EULER_ROW', 'rao_views']
