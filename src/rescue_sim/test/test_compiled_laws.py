@@ -318,3 +318,21 @@ def test_all_finite_finds_any_nan_or_infinity():
             r = row.copy()
             r[i] = bad
             assert not all_finite(r)
+
+
+def test_the_ship_state_remembered_from_a_step_is_its_own_copy():
+    # ShipMotion.remember holds the compiled step's rows as they are; the state it hands out
+    # is a copy, so the next step (which writes those rows) leaves it as it was.
+    from rescue_sim.model.ship_motion import EULER_ROW
+    sim = Simulation(scenario_from_dict({}))
+    sim.advance(1.0)
+    ship, carry = sim.system.ship, sim.free.carry
+    st = ship.state(sim.time)
+    assert np.array_equal(st.rows(), carry.ship_end) and st.euler[2] == \
+        carry.ship_end[EULER_ROW, 2]
+    assert not np.shares_memory(st.rows(), carry.flat)
+    assert not np.shares_memory(st.rotation, carry.flat)
+    kept, t = st.rows().copy(), sim.time
+    sim.advance()
+    assert np.array_equal(st.rows(), kept) and not np.array_equal(carry.ship_end, kept)
+    assert ship.state(t).rows().tolist() == kept.tolist()   # (asked again: computed afresh)

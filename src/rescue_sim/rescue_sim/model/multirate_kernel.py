@@ -226,6 +226,7 @@ class Carry:
             self.ship, self.ship_rot, self.root, self.f_end, self.end, self.painter, \
             self.udot, self.boom, self.gap, self.rate, *_scratch = \
             carry_views(self.flat, n_nodes, n_spheres)
+        self.ship_end, self.ship_rot_end = self.ship[1], self.ship_rot[1]  # (views: at t1)
         first = _NAMES.index(OUTPUT_STRETCH[0])
         self._stretch = (int(at[first]), int(at[first + len(OUTPUT_STRETCH)]))
         self._cuts = [int(x) for x in at[first + 1:first + len(OUTPUT_STRETCH)] - at[first]]

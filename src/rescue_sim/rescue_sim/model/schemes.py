@@ -207,6 +207,7 @@ class MultiRate(Scheme):
         params = sys.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, c.i_tot)
         t1 = t + dt
         ship = sys.ship
+        ship.forget()                      # (it may hold the carry's rows, written now)
         ok = multirate_step(dt, n_sub, q1, u1, params, *ship.kernel_buffer(t1), sys.root_ship,
                             sys.tangent_ship, *sys.water_buffer(t1), t1, sys.propeller,
                             sys.painter, sys.mass, sys.inertia, sys.contact_points,
@@ -214,7 +215,7 @@ class MultiRate(Scheme):
         if not ok:
             c.invalidate()
             raise FloatingPointError('implicit boom step: Newton did not converge')
-        ship.remember(t1, c.ship[1], c.ship_rot[1])
+        ship.remember(t1, c.ship_end, c.ship_rot_end)
         c.end_t = t1
         return q1, u1, c
 
@@ -261,7 +262,7 @@ class EndOfStep(Evaluation):
         self.boom_x, self.boom_v = boom[0], boom[1]
         self.contact = None
         self._hydro = c.hydro.copy()
-        self._rows, self._rot = c.ship[1].copy(), c.ship_rot[1].copy()
+        self._rows, self._rot = c.ship_end.copy(), c.ship_rot_end.copy()
         self._slack = r.slack_at(self._end.item(END_LENGTH), t)
         self._system, self._r, self._t = system, r, t
         self._built: dict = {}

@@ -255,7 +255,8 @@ class ShipMotion:
         cache = self._cache
         if cache is not None and cache[0] == t:
             if cache[1] is None:               # remembered rows, not yet a ShipState
-                self._cache = cache = (t, ShipState.from_rows(cache[2], cache[3]))
+                self._cache = cache = (t, ShipState.from_rows(cache[2].copy(),
+                                                              cache[3].copy()))
             return cache[1]
         rows = np.empty((7, 3))
         rot = np.empty((3, 3))
@@ -289,8 +290,17 @@ class ShipMotion:
         return held[1], held[2]
 
     def remember(self, t: float, rows: np.ndarray, rot: np.ndarray) -> None:
-        """Cache the state at t that compiled code found with ship_state_kernel (copies)."""
-        self._cache = (t, None, rows.copy(), rot.copy())
+        """
+        Cache the state at t that compiled code found with ship_state_kernel in rows, rot.
+
+        They are that code's own arrays, held as they are (copied only if the state is asked
+        for): the caller :meth:`forget` s before it writes them again.
+        """
+        self._cache = (t, None, rows, rot)
+
+    def forget(self) -> None:
+        """Drop the cached state (compiled code is about to write the arrays remembered)."""
+        self._cache = None
 
 
 @njit(cache=True)
