@@ -44,16 +44,16 @@ class LaunchControl:
         Wire paid out at the start [m].
     weight : float
         The boat's weight [N] (the interlock's reference).
-    tension : callable
-        The wire law T(length, rate, l0, l0_rate) [N] for the drum (winch.Winch).
+    wire : tuple
+        The wire law's constants (EA, 2 zeta sqrt(m), damping on) for the drum (winch.Winch).
 
     """
 
-    def __init__(self, scenario, payout: float, weight: float, tension):
+    def __init__(self, scenario, payout: float, weight: float, wire):
         self.sc = scenario
         self.weight = weight
         self.winch = Winch(scenario.winch, payout, scenario.lowering_speed(),
-                           scenario.working_load(), tension)
+                           scenario.working_load(), wire)
         self.gear = ReleaseGear(scenario.winch)
         self.engine = Propulsion(scenario.boat.propulsion, scenario.outboard())
         self.painter = Painter(scenario, scenario.boat.mass)
@@ -188,7 +188,7 @@ class LaunchControl:
         self._t = t
         speed = self.winch.advance(dt, length, rate, not self.gear.released)
         self.engine.advance(dt)
-        if self.winch.loads.slipping and not self._slip_logged and self.winch.speed > 0 \
+        if self.winch.slipping and not self._slip_logged and self.winch.speed > 0 \
                 and self.winch.faults.brake_scale < 1.0:
             self._slip_logged = True
             self.faults.log(t, 'consequence', 'brake_failure' if self.winch.faults.brake_scale

@@ -31,7 +31,6 @@ from .rotations import quat_to_matrix, quat_yaw
 from .schemes import create_schemes, stable_step
 from .sea import Sea
 from .ship_motion import EULER_ROW
-from .sling import axial_tension
 from .winch import ARM_ON_LOAD, HOIST, HOLD, LOWER, MODE_NAMES, RELEASE, TENSION, Winch
 
 LOG = logging.getLogger(__name__)
@@ -113,7 +112,7 @@ class Simulation:
         start = waterborne_start if sc.initial.mode == 'waterborne' else hanging_start
         self.s.q, self.s.u, payout = start(self.sc, self.system)
         self.control = LaunchControl(sc, payout, self.system.mass * self.system.g,
-                                     self._tension_law())
+                                     self._wire_law())
         if sc.initial.mode == 'hanging':      # the absorber starts at its static stroke
             self.control.winch.settle_absorber(self.system.mass * self.system.g)
         else:
@@ -153,14 +152,10 @@ class Simulation:
         self._set_gaps(*self._contact_gaps(self.last))
         self._gap_due = self.s.t
 
-    def _tension_law(self):
-        """Return T(length, rate, l0, l0_rate) of this wire (sling.axial_tension)."""
-        sl, damping = self.system.sling, self.system.damping
-        zc = 2 * sl.zeta * math.sqrt(sl.boat_mass)
-
-        def tension(length: float, rate: float, l0: float, l0_rate: float) -> float:
-            return axial_tension(length, rate, l0, l0_rate, sl.ea, zc, damping)
-        return tension
+    def _wire_law(self) -> tuple[float, float, bool]:
+        """Return this wire's (EA, 2 zeta sqrt(m), damping on) for sling.axial_tension."""
+        sl = self.system.sling
+        return sl.ea, 2 * sl.zeta * math.sqrt(sl.boat_mass), bool(self.system.damping)
 
     # -- stepping ------------------------------------------------------------------------
     @property

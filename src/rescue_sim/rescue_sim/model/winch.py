@@ -39,7 +39,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 import math
-from typing import Callable
+
+import numpy as np
+
+from ._jit import njit
+from .sling import axial_tension
 
 #: WinchCommand modes (rescue_msgs/WinchCommand).
 HOLD, LOWER, HOIST, RELEASE, ARM_ON_LOAD, RECOVER = 0, 1, 2, 3, 4, 5
@@ -56,6 +60,38 @@ MIN_PAYOUT = 0.3
 MIN_STEP = 2.0e-4
 #: Speed step [m/s] of the finite difference that linearizes the wire tension in v.
 _DV = 1e-3
+
+#: The drum's float vector ``d`` (Winch.drum), what :func:`drum_step` takes, one entry each:
+#:
+#: ==  ===============  ======  ==========================================================
+#:  0  DRUM_MASS        kg      m_d = J / r^2, the drum's inertia referred to the wire
+#:  1  BRAKE_CAPACITY   N       brake_factor x the working load W
+#:  2  GOVERNOR_SPEED   m/s     v_g, where the governor holds W
+#:  3  ENGAGE_SPEED     m/s     v_e, where its shoes touch
+#:  4  WORKING_LOAD     N       W
+#:  5  MOTOR_PULL       N       the hoist motor's torque / r
+#:  6  MOTOR_SPEED      m/s     its top wire speed
+#:  7  SETPOINT         N       constant-tension setpoint T_set
+#:  8  ACCELERATION     m/s^2   the controller's ramp
+#:  9  LEAST_PAYOUT     m       the shortest payout the winch hoists to (Winch.min_payout)
+#: 10  WIRE_EA          N       the wire law's EA (sling.axial_tension)
+#: 11  WIRE_ZC          kg^0.5  its 2 zeta sqrt(m)
+#: 12  WIRE_DAMPING     1 / 0   its damper on
+#: 13  ABSORBER_K       N/m     the shock absorber's spring (0: no absorber)
+#: 14  ABSORBER_C       N s/m   its damper
+#: 15  ABSORBER_TRAVEL  m       its stroke
+#: 16  BRAKE_SCALE      -       fault: the fraction of the brake's capacity left *
+#: 17  GOVERNOR_ON      1 / 0   fault: the governor works *
+#: 18  MOTOR_POWER      1 / 0   fault: the hoist motor has power *
+#: 19  BLOCKED          1 / 0   fault: the drum is blocked (wire snag) *
+#: ==  ===============  ======  ==========================================================
+#:
+#: Entries marked * are the instructor's faults (:class:`DrumFaults` writes them).
+(DRUM_MASS, BRAKE_CAPACITY, GOVERNOR_SPEED, ENGAGE_SPEED, WORKING_LOAD, MOTOR_PULL,
+ MOTOR_SPEED, SETPOINT, ACCELERATION, LEAST_PAYOUT, WIRE_EA, WIRE_ZC, WIRE_DAMPING,
+ ABSORBER_K, ABSORBER_C, ABSORBER_TRAVEL, BRAKE_SCALE, GOVERNOR_ON, MOTOR_POWER,
+ BLOCKED) = range(20)
+DRUM_SIZE = 20
 
 
 class CommandError(ValueError):
@@ -93,14 +129,50 @@ class DrumLoads:
     slipping: bool = False      # the drum moves against what brake or motor asked
 
 
-@dataclass
 class DrumFaults:
-    """What the instructor's faults do to the winch (launch_control sets them each step)."""
+    """What the instructor's faults do to the winch (launch_control sets them): in its vector."""
 
-    brake_scale: float = 1.0    # fraction of the brake's capacity left
-    governor: bool = True       # the governor works
-    motor: bool = True          # the hoist motor has power
-    blocked: bool = False       # the drum is blocked (wire snag)
+    __slots__ = ('_d',)
+
+    def __init__(self, drum: np.ndarray):
+        self._d = drum
+        drum[BRAKE_SCALE], drum[GOVERNOR_ON], drum[MOTOR_POWER], drum[BLOCKED] = 1, 1, 1, 0
+
+    @property
+    def brake_scale(self) -> float:
+        """Return the fraction of the brake's capacity left."""
+        return self._d.item(BRAKE_SCALE)
+
+    @brake_scale.setter
+    def brake_scale(self, value: float) -> None:
+        self._d[BRAKE_SCALE] = value
+
+    @property
+    def governor(self) -> bool:
+        """Return True while the governor works."""
+        return self._d.item(GOVERNOR_ON) > 0.5
+
+    @governor.setter
+    def governor(self, value: bool) -> None:
+        self._d[GOVERNOR_ON] = 1.0 if value else 0.0
+
+    @property
+    def motor(self) -> bool:
+        """Return True while the hoist motor has power."""
+        return self._d.item(MOTOR_POWER) > 0.5
+
+    @motor.setter
+    def motor(self, value: bool) -> None:
+        self._d[MOTOR_POWER] = 1.0 if value else 0.0
+
+    @property
+    def blocked(self) -> bool:
+        """Return True while a wire snag holds the drum."""
+        return self._d.item(BLOCKED) > 0.5
+
+    @blocked.setter
+    def blocked(self, value: bool) -> None:
+        self._d[BLOCKED] = 1.0 if value else 0.0
 
 
 class Winch:
@@ -117,14 +189,14 @@ class Winch:
         The default LOWER speed [m/s].
     working_load : float
         The working load W [N] (``winch.working_load`` or the boat's weight).
-    tension : callable
-        The wire law T(length, rate, l0, l0_rate) [N] (sling.axial_tension with the wire's
-        constants).
+    wire : tuple
+        The wire law's (EA [N], 2 zeta sqrt(m) [kg^0.5], damping on) for
+        sling.axial_tension.
 
     """
 
     def __init__(self, cfg, payout: float, lowering_speed: float, working_load: float,
-                 tension: Callable[[float, float, float, float], float]):
+                 wire: tuple[float, float, bool]):
         self.cfg = cfg
         self.payout = float(payout)
         # The winch hoists no shorter than MIN_PAYOUT, but a launch may start shorter.
@@ -135,7 +207,6 @@ class Winch:
         self.lever = 0.0
         self.lowering_speed = float(lowering_speed)
         self.working_load = float(working_load)
-        self.tension = tension
         self.radius = cfg.drum_radius
         self.drum_mass = cfg.drum_inertia / cfg.drum_radius ** 2
         self.brake_capacity = cfg.brake_factor * self.working_load
@@ -146,14 +217,25 @@ class Winch:
             else 1.25 * self.working_load * self.radius
         self.motor_pull = torque / self.radius
         self.motor_speed = cfg.motor_speed if cfg.motor_speed is not None else cfg.hoist_speed
-        self.faults = DrumFaults()
-        self.loads = DrumLoads()
         setpoint = cfg.tension_setpoint
         self.tension_setpoint = setpoint if setpoint is not None else 0.2 * self.working_load
         # The shock absorber in series with the wire: its stroke x lets out wire (module doc).
         self.absorber = cfg.shock_absorber
         self.absorber_x = 0.0
         self.absorber_rate = 0.0
+        self.drum = np.zeros(DRUM_SIZE)
+        d, ab = self.drum, self.absorber
+        d[DRUM_MASS], d[BRAKE_CAPACITY] = self.drum_mass, self.brake_capacity
+        d[GOVERNOR_SPEED], d[ENGAGE_SPEED] = self.governor_speed, self.engage_speed
+        d[WORKING_LOAD], d[MOTOR_PULL] = self.working_load, self.motor_pull
+        d[MOTOR_SPEED], d[SETPOINT] = self.motor_speed, self.tension_setpoint
+        d[ACCELERATION], d[LEAST_PAYOUT] = cfg.acceleration, self.min_payout
+        d[WIRE_EA], d[WIRE_ZC], d[WIRE_DAMPING] = wire[0], wire[1], 1.0 if wire[2] else 0.0
+        d[ABSORBER_K] = ab.stiffness if ab.stiffness is not None else 0.0
+        d[ABSORBER_C], d[ABSORBER_TRAVEL] = ab.damping, ab.travel
+        self.faults = DrumFaults(d)
+        self._loads = (0.0, 0.0, 0.0, 0.0, False)
+        self.slipping = False       # the drum moved against what brake or motor asked
 
     # -- commands ----------------------------------------------------------------------
     def command(self, mode: int, speed: float | None = None) -> None:
@@ -181,7 +263,12 @@ class Winch:
     @property
     def drum_free(self) -> bool:
         """Return True while the drum runs free against the wire (slipping, or tensioning)."""
-        return self.loads.slipping or (self.mode == TENSION and self.faults.motor)
+        return self.slipping or (self.mode == TENSION and self.faults.motor)
+
+    @property
+    def loads(self) -> DrumLoads:
+        """Return the forces on the drum over the last step."""
+        return DrumLoads(*self._loads)
 
     @property
     def wire_payout(self) -> float:
@@ -207,14 +294,6 @@ class Winch:
         self.target = 0.0
 
     # -- the machine -------------------------------------------------------------------
-    def governor(self, v: float) -> tuple[float, float]:
-        """Return the governor's force G(v) [N] and its slope dG/dv (module doc)."""
-        if not self.faults.governor or v <= self.engage_speed:
-            return 0.0, 0.0
-        span = self.governor_speed ** 2 - self.engage_speed ** 2
-        return (self.working_load * (v * v - self.engage_speed ** 2) / span,
-                2.0 * self.working_load * v / span)
-
     @property
     def governor_active(self) -> bool:
         """Return True while the governor's shoes touch."""
@@ -235,8 +314,7 @@ class Winch:
     @property
     def capacity(self) -> float:
         """Return the brake's holding force now [N] at the wire (lever and faults included)."""
-        lever = self.lever if self.mode == LEVER else 0.0
-        return self.brake_capacity * self.faults.brake_scale * (1.0 - lever)
+        return brake_capacity(self.drum, self.mode, self.lever)
 
     def advance(self, dt: float, length: float, rate: float, hooked: bool) -> float:
         """
@@ -244,121 +322,15 @@ class Winch:
 
         length, rate: the tip-to-hook distance [m] and its rate [m/s] at the step's start;
         the boat is taken to keep that rate over the step. The payout grows by the trapezoid
-        (v_start + v_end) dt / 2 exactly, the speed the step's Inputs carry.
+        (v_start + v_end) dt / 2 exactly, the speed the step's Inputs carry (drum_step).
         """
-        v0, l0 = self.speed, self.payout + self.absorber_x
-        m_h = self.drum_mass / dt
-        wire, slope = 0.0, 0.0
-        if hooked:
-            ahead = length + dt * rate
-
-            def tension(v1):
-                return self.tension(ahead, rate, l0 + 0.5 * dt * (v0 + v1), 0.5 * (v0 + v1))
-            wire = tension(v0)
-            slope = max(0.0, (wire - tension(v0 + _DV)) / _DV)
-        g0, g1 = self.governor(v0)
-        a = m_h + slope + g1
-        b = m_h * v0 + wire + slope * v0 - g0 + g1 * v0
-        brake, motor, slipping = 0.0, 0.0, False
-        if self.faults.blocked:
-            v1, brake = 0.0, b
-        elif self.mode == HOIST and self.faults.motor:
-            vt = self._ramp(v0, self.target, dt)
-            motor = min(self.motor_pull, max(-self.motor_pull, a * vt - b))
-            v1 = (b + motor) / a
-            slipping = abs(v1 - vt) > 1e-9
-            if v1 > 0.0:                  # the motor cannot hold the load: the brake sets in
-                v1, brake = self._coulomb(a, b + motor, self.capacity)
-        elif self.mode == TENSION and self.faults.motor:
-            # m_d v' = T - T_set - G(v): the drum pays out above the setpoint, hauls in below,
-            # hauling no faster than the motor's top speed.
-            motor = -min(self.motor_pull, self.tension_setpoint)
-            v1 = (b + motor) / a
-            if v1 < -self.motor_speed:
-                v1 = -self.motor_speed
-                motor = max(-self.motor_pull, a * v1 - b)
-        elif self.mode == LOWER and not hooked:
-            v1 = self._ramp(v0, self.target, dt)     # the hook block overhauls the empty fall
-        elif self.mode == LOWER:
-            vt = self._ramp(v0, self.target, dt)
-            cap = self.capacity
-            lo = 0.0 if vt > 0 else -cap
-            hi = cap if vt >= 0 else 0.0
-            brake = min(hi, max(lo, b - a * vt))
-            v1 = (b - brake) / a
-            slipping = abs(v1 - vt) > 1e-9
-        else:                             # HOLD, LEVER, or HOIST without power
-            v1, brake = self._coulomb(a, b, self.capacity)
-            slipping = v1 != 0.0
-        if self.payout <= self.min_payout and v1 < 0:
-            v1 = 0.0
-        mean = 0.5 * (v0 + v1)
-        self.speed = v1
-        self.payout = max(self.min_payout, self.payout + mean * dt)
-        gov = g0 + g1 * (v1 - v0) if g0 > 0 else 0.0
-        self.loads = DrumLoads(wire + slope * (v0 - v1), brake, gov, motor, slipping)
-        self.absorber_rate = self._absorb(dt, length + dt * rate, rate, self.payout, mean) \
-            if hooked and self.absorber.stiffness is not None else 0.0
-        return mean + self.absorber_rate
-
-    def _absorb(self, dt: float, length: float, rate: float, l0: float, l0_rate: float) -> float:
-        """
-        Move the absorber over dt; return its stroke rate [m/s] (the wire paid out by it).
-
-        length, rate: tip to hook at the step's end and its rate; l0, l0_rate: the drum's
-        payout at the step's end and its mean speed (the absorber's stroke comes on top).
-
-        The massless spring and damper carry the wire's tension: k x1 + c (x1 - x0) / dt =
-        T(l0 + x1, l0' + (x1 - x0) / dt), implicit in the stroke x1, solved on [0, travel]
-        by bracketed secant steps (the residual rises with x1; the wire law has a kink where
-        it goes slack, so a single linearization would overshoot). A spring bottomed out at
-        its travel is solid.
-        """
-        k, c, travel = self.absorber.stiffness, self.absorber.damping, self.absorber.travel
-        x0 = self.absorber_x
-
-        def residual(x: float) -> float:
-            xr = (x - x0) / dt
-            return k * x + c * xr - self.tension(length, rate, l0 + x, l0_rate + xr)
-        lo, hi = 0.0, travel
-        f_lo, f_hi = residual(lo), residual(hi)
-        if f_lo >= 0.0:
-            x1 = 0.0
-        elif f_hi <= 0.0:
-            x1 = travel
-        else:
-            x1 = lo
-            side = 0
-            for _ in range(60):             # Illinois regula falsi: a few steps at most
-                x1 = (lo * f_hi - hi * f_lo) / (f_hi - f_lo)
-                f = residual(x1)
-                if abs(f) <= 1e-6 * k * travel or hi - lo < 1e-12:
-                    break
-                if f < 0.0:
-                    lo, f_lo = x1, f
-                    if side == -1:
-                        f_hi *= 0.5
-                    side = -1
-                else:
-                    hi, f_hi = x1, f
-                    if side == 1:
-                        f_lo *= 0.5
-                    side = 1
-        self.absorber_x = x1
-        return (x1 - x0) / dt
-
-    @staticmethod
-    def _coulomb(a: float, b: float, cap: float) -> tuple[float, float]:
-        """Return (v1, friction) of a brake holding up to cap: stick, or slide at cap."""
-        if abs(b) <= cap:
-            return 0.0, b
-        brake = math.copysign(cap, b)
-        return (b - brake) / a, brake
-
-    def _ramp(self, v0: float, target: float, dt: float) -> float:
-        """Return the speed the controller asks at the step's end (acceleration limit)."""
-        step = self.cfg.acceleration * dt
-        return v0 + max(-step, min(step, target - v0))
+        self.speed, self.payout, self.absorber_x, self.absorber_rate, mean, wire, brake, \
+            gov, motor, slipping = drum_step(self.drum, dt, length, rate, hooked, self.mode,
+                                             self.target, self.lever, self.speed, self.payout,
+                                             self.absorber_x)
+        self._loads = (wire, brake, gov, motor, slipping)
+        self.slipping = slipping
+        return mean
 
     def stable_step(self, stiffness: float, boat_mass: float) -> float:
         """
@@ -373,6 +345,166 @@ class Winch:
         return max(0.2 / omega, MIN_STEP)
 
 
+# -- the compiled machine (the drum vector d: DRUM_MASS .. BLOCKED) -------------------------
+@njit(cache=True)
+def drum_tension(d, length, rate, l0, l0_rate):
+    """Return the wire's tension [N] at (length, rate) over the payout (l0, l0_rate)."""
+    return axial_tension(length, rate, l0, l0_rate, d[WIRE_EA], d[WIRE_ZC],
+                         d[WIRE_DAMPING] > 0.5)
+
+
+@njit(cache=True)
+def governor_force(d, v):
+    """Return the governor's G(v) = W (v^2 - v_e^2) / (v_g^2 - v_e^2) [N] and dG/dv."""
+    ve = d[ENGAGE_SPEED]
+    if d[GOVERNOR_ON] < 0.5 or v <= ve:
+        return 0.0, 0.0
+    span = d[GOVERNOR_SPEED] ** 2 - ve ** 2
+    return d[WORKING_LOAD] * (v * v - ve ** 2) / span, 2.0 * d[WORKING_LOAD] * v / span
+
+
+@njit(cache=True)
+def brake_capacity(d, mode, lever):
+    """Return the brake's holding force [N]: capacity x fault scale x (1 - the lever)."""
+    held = lever if mode == LEVER else 0.0
+    return d[BRAKE_CAPACITY] * d[BRAKE_SCALE] * (1.0 - held)
+
+
+@njit(cache=True)
+def coulomb(a, b, cap):
+    """Return (v1, friction) of A v1 = b - friction with a brake holding up to cap."""
+    if abs(b) <= cap:
+        return 0.0, b
+    brake = math.copysign(cap, b)
+    return (b - brake) / a, brake
+
+
+@njit(cache=True)
+def ramp(d, v0, target, dt):
+    """Return the speed the controller asks at the step's end (the acceleration limit)."""
+    step = d[ACCELERATION] * dt
+    return v0 + max(-step, min(step, target - v0))
+
+
+@njit(cache=True)
+def drum_step(d, dt, length, rate, hooked, mode, target, lever, v0, payout, x0):
+    """
+    One implicit step of the drum (module doc): A v1 = b + M - B with the mode's B and M.
+
+    d: the drum vector; length, rate: tip to hook at the step's start and its rate (kept over
+    the step); mode, target, lever: the winch's; v0, payout, x0: the drum's speed, payout and
+    the absorber's stroke at the start. Return (v1, payout, x1, the absorber's stroke rate,
+    the mean payout speed the step's Inputs carry, then the loads: wire, brake, governor,
+    motor, slipping).
+    """
+    l0 = payout + x0
+    m_h = d[DRUM_MASS] / dt
+    wire, slope = 0.0, 0.0
+    if hooked:
+        ahead = length + dt * rate
+        wire = drum_tension(d, ahead, rate, l0 + 0.5 * dt * (v0 + v0), 0.5 * (v0 + v0))
+        v1 = v0 + _DV
+        slope = max(0.0, (wire - drum_tension(d, ahead, rate, l0 + 0.5 * dt * (v0 + v1),
+                                              0.5 * (v0 + v1))) / _DV)
+    g0, g1 = governor_force(d, v0)
+    a = m_h + slope + g1
+    b = m_h * v0 + wire + slope * v0 - g0 + g1 * v0
+    brake, motor, slipping = 0.0, 0.0, False
+    powered = d[MOTOR_POWER] > 0.5
+    if d[BLOCKED] > 0.5:
+        v1, brake = 0.0, b
+    elif mode == HOIST and powered:
+        vt = ramp(d, v0, target, dt)
+        pull = d[MOTOR_PULL]
+        motor = min(pull, max(-pull, a * vt - b))
+        v1 = (b + motor) / a
+        slipping = abs(v1 - vt) > 1e-9
+        if v1 > 0.0:                  # the motor cannot hold the load: the brake sets in
+            v1, brake = coulomb(a, b + motor, brake_capacity(d, mode, lever))
+    elif mode == TENSION and powered:
+        # m_d v' = T - T_set - G(v): the drum pays out above the setpoint, hauls in below,
+        # hauling no faster than the motor's top speed.
+        motor = -min(d[MOTOR_PULL], d[SETPOINT])
+        v1 = (b + motor) / a
+        if v1 < -d[MOTOR_SPEED]:
+            v1 = -d[MOTOR_SPEED]
+            motor = max(-d[MOTOR_PULL], a * v1 - b)
+    elif mode == LOWER and not hooked:
+        v1 = ramp(d, v0, target, dt)     # the hook block overhauls the empty fall
+    elif mode == LOWER:
+        vt = ramp(d, v0, target, dt)
+        cap = brake_capacity(d, mode, lever)
+        lo = 0.0 if vt > 0 else -cap
+        hi = cap if vt >= 0 else 0.0
+        brake = min(hi, max(lo, b - a * vt))
+        v1 = (b - brake) / a
+        slipping = abs(v1 - vt) > 1e-9
+    else:                             # HOLD, LEVER, or HOIST without power
+        v1, brake = coulomb(a, b, brake_capacity(d, mode, lever))
+        slipping = v1 != 0.0
+    if payout <= d[LEAST_PAYOUT] and v1 < 0:
+        v1 = 0.0
+    mean = 0.5 * (v0 + v1)
+    payout = max(d[LEAST_PAYOUT], payout + mean * dt)
+    gov = g0 + g1 * (v1 - v0) if g0 > 0 else 0.0
+    x1, stroke_rate = x0, 0.0
+    if hooked and d[ABSORBER_K] > 0.0:
+        x1 = absorber_stroke(d, dt, length + dt * rate, rate, payout, mean, x0)
+        stroke_rate = (x1 - x0) / dt
+    return (v1, payout, x1, stroke_rate, mean + stroke_rate, wire + slope * (v0 - v1), brake,
+            gov, motor, slipping)
+
+
+@njit(cache=True)
+def absorber_stroke(d, dt, length, rate, l0, l0_rate, x0):
+    """
+    Return the absorber's stroke x1 [m] at the step's end (the wire it lets out).
+
+    length, rate: tip to hook at the step's end and its rate; l0, l0_rate: the drum's
+    payout at the step's end and its mean speed (the absorber's stroke comes on top).
+
+    The massless spring and damper carry the wire's tension: k x1 + c (x1 - x0) / dt =
+    T(l0 + x1, l0' + (x1 - x0) / dt), implicit in the stroke x1, solved on [0, travel]
+    by bracketed secant steps (the residual rises with x1; the wire law has a kink where
+    it goes slack, so a single linearization would overshoot). A spring bottomed out at
+    its travel is solid.
+    """
+    k, travel = d[ABSORBER_K], d[ABSORBER_TRAVEL]
+    lo, hi = 0.0, travel
+    f_lo = absorber_residual(d, lo, x0, dt, length, rate, l0, l0_rate)
+    f_hi = absorber_residual(d, hi, x0, dt, length, rate, l0, l0_rate)
+    if f_lo >= 0.0:
+        return 0.0
+    if f_hi <= 0.0:
+        return travel
+    x1 = lo
+    side = 0
+    for _ in range(60):             # Illinois regula falsi: a few steps at most
+        x1 = (lo * f_hi - hi * f_lo) / (f_hi - f_lo)
+        f = absorber_residual(d, x1, x0, dt, length, rate, l0, l0_rate)
+        if abs(f) <= 1e-6 * k * travel or hi - lo < 1e-12:
+            break
+        if f < 0.0:
+            lo, f_lo = x1, f
+            if side == -1:
+                f_hi *= 0.5
+            side = -1
+        else:
+            hi, f_hi = x1, f
+            if side == 1:
+                f_lo *= 0.5
+            side = 1
+    return x1
+
+
+@njit(cache=True)
+def absorber_residual(d, x, x0, dt, length, rate, l0, l0_rate):
+    """Return k x + c (x - x0) / dt - T(l0 + x, l0' + (x - x0) / dt) [N] (absorber_stroke)."""
+    xr = (x - x0) / dt
+    return d[ABSORBER_K] * x + d[ABSORBER_C] * xr - drum_tension(d, length, rate, l0 + x,
+                                                                 l0_rate + xr)
+
+
 __all__ = ['Winch', 'DrumLoads', 'DrumFaults', 'CommandError', 'speed_error', 'lever_error',
-           'HOLD', 'LOWER', 'HOIST',
-           'RELEASE', 'ARM_ON_LOAD', 'RECOVER', 'LEVER', 'TENSION', 'MODE_NAMES']
+           'drum_step', 'HOLD', 'LOWER', 'HOIST',
+           'RELEASE', 'ARM_ON_LOAD', 'RECOVER', 'LEVER', 'TENSION', 'MODE_NAMES', 'DRUM_SIZE']
