@@ -209,13 +209,16 @@ def test_the_lightest_boat_accepted_rides_the_waves_on_a_shorter_outer_step():
     default = Simulation(load_scenario(_default()))
     assert default.free.step_size == OUTER_STEP          # a real boat: unchanged
     # 100 kg, inertia a tenth of the solid box's, areas twice the faces, ten times the added
-    # mass, drag 10: it diverged at water entry (11.3 s) on the 20 ms outer step.
+    # mass, drag 10: it diverged after water entry on the 20 ms outer step (at 11.3 s from
+    # the default 5 m; from the 1 m here, released at 2.6 s, at 4.8 s). Its step is 26 us.
     light = {'mass': 100.0, 'inertia': [5.05, 18.7, 23.0],
              'cross_section_areas': [4.8, 10.1, 20.2], 'drag_coefficient_water': 10.0,
              'added_mass': [1000.0, 1000.0, 1000.0, 50.0, 187.0, 230.0]}
-    sim = Simulation(scenario_from_dict({'boat': light, 'winch': {'speed': 1.0}}))
+    sim = Simulation(scenario_from_dict({'boat': light, 'winch': {'speed': 1.0,
+                                                                  'start_delay': 0.5},
+                                         'initial': {'height_above_water': 1.0}}))
     assert sim.free.step_size < 0.5 * OUTER_STEP
-    outs = sim.run(20.0)
+    outs = sim.run(6.0)
     assert outs[-1].phase == 'released' and sim.s.fault == ''
     assert max(abs(o.boat_velocity).max() for o in outs) < 5.0
     draft = 100.0 / (1025.0 * 4.6 * 2.2)                   # 1 cm: it floats on the surface

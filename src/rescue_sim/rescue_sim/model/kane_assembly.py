@@ -35,7 +35,7 @@ from .forces import (END_DIRECTION, END_LENGTH, end_outputs, END_RATE, END_TENSI
                      slow_loads)
 from .multirate_kernel import end_rows, root_rows
 from .painter import NO_PAINTER
-from .params import DAMPING, pack_fields, pack_params, set_inputs
+from .params import pack_fields, pack_params, set_inputs
 from .rotations import cross, quat_matrix_into, quat_rate, quat_step, quat_to_matrix
 from .ship_motion import ShipMotion, ShipState
 from .sling import Sling, SlingForce
@@ -195,6 +195,7 @@ class LaunchSystem:
         #: The painter's vector (painter module layout); the Simulation sets it.
         self.painter = NO_PAINTER.copy()
         self._params: np.ndarray | None = None
+        self._params_damping = self.damping      # what the vector's DAMPING was packed from
         self._water: tuple | None = None   # (amplitudes, waves, water_buffer's two arrays)
 
     def water(self, t: float):
@@ -318,10 +319,21 @@ class LaunchSystem:
     def kernel_params(self, payout: float, payout_rate: float, hooked: bool,
                       i_tot: np.ndarray) -> np.ndarray:
         """Parameter vector of the compiled laws (params.pack_params), reused."""
-        if self._params is None or self._params[DAMPING] != float(self.damping):
+        p = self.params_vector(payout, payout_rate, hooked, i_tot)
+        set_inputs(p, payout, payout_rate, hooked, i_tot)
+        return p
+
+    def params_vector(self, payout: float, payout_rate: float, hooked: bool,
+                      i_tot: np.ndarray) -> np.ndarray:
+        """
+        Return the parameter vector as it stands; packed anew (with these inputs) if needed.
+
+        Its per-step entries are the last step's: the caller (or the compiled step) sets them
+        (params.set_inputs).
+        """
+        if self._params is None or self._params_damping != self.damping:
             self._params = pack_params(self, payout, payout_rate, hooked, i_tot)
-        else:
-            set_inputs(self._params, payout, payout_rate, hooked, i_tot)
+            self._params_damping = self.damping
         return self._params
 
     def _root_rows(self, start: ShipState, end: ShipState | None = None,

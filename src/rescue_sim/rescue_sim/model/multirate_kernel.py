@@ -25,7 +25,7 @@ from .boat import HYDRO_BUOYANCY, HYDRO_KEEL_CLEARANCE, water_views
 from .contact import sphere_contacts
 from .forces import END_LENGTH, end_outputs, END_RATE, END_TENSION, slow_loads
 from .implicit_chain import chain_steps
-from .params import I_TOT, NODES
+from .params import I_TOT, NODES, set_inputs
 from .rotations import cross_into, quat_matrix_into
 from .ship_motion import rao_views, ship_point_kernel, ship_state_kernel
 
@@ -133,13 +133,15 @@ def carry_views(flat, n, p):
 
 
 @njit(cache=True)
-def multirate_step(dt, n_fast, q, u, p, rao_buf, rao_at, root_ship, tangent_ship, water_buf,
-                   water_at, t1, propeller, pp, mass, inertia, spheres, radius, side, carry):
+def multirate_step(dt, n_fast, q, u, p, payout, payout_rate, hooked, rao_buf, rao_at, root_ship,
+                   tangent_ship, water_buf, water_at, t1, propeller, pp, mass, inertia, spheres,
+                   radius, side, carry):
     """
     One outer step of dt to t1 (the state q, u in place); False when the chain's Newton failed.
 
-    q, u: the state (:func:`split_state`); p: the params vector (its I_TOT receives the new added
-    inertia); rao_buf, rao_at: the ship_motion.ShipRao fields at t1 packed
+    q, u: the state (:func:`split_state`); p: the params vector, whose per-step entries the step
+    sets (params.set_inputs: payout [m] and payout_rate [m/s] at the step's start, hooked, the
+    carry's added inertia; I_TOT receives the new added inertia at the end); rao_buf, rao_at: the ship_motion.ShipRao fields at t1 packed
     (ShipMotion.kernel_buffer); root_ship, tangent_ship: the boom root and its tangent in the
     ship frame; water_buf, water_at: the boat.Water fields packed (LaunchSystem.water_buffer),
     with propeller the Water at t1; pp: the painter's vector (painter module); mass, inertia:
@@ -154,6 +156,7 @@ def multirate_step(dt, n_fast, q, u, p, rao_buf, rao_at, root_ship, tangent_ship
     jac, info, hydro, a, m_t, m_t_inv, i_tot, ship, ship_rot, root, f_end, end, painter, \
         udot, boom, gap, rate, rot, point, normal, v_rel = carry_views(
             carry, x.shape[0], spheres.shape[0])
+    set_inputs(p, payout, payout_rate, hooked, i_tot)
     water = water_views(water_buf, water_at, t1, propeller)
     ship_state_kernel(t1, rao_views(rao_buf, rao_at), ship[1], ship_rot[1])
     root_rows(ship[0], ship_rot[0], ship[1], ship_rot[1], root_ship, tangent_ship, dt, root)

@@ -32,6 +32,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._jit import njit
+
 K_AXIAL, C_AXIAL, ALPHA, G = 0, 1, 2, 3
 EA_WIRE, ZC_WIRE, PAYOUT, PAYOUT_RATE, HOOKED, DAMPING = 4, 5, 6, 7, 8, 9
 HOOK_B = 10
@@ -79,11 +81,14 @@ def pack_fields(fields) -> tuple[np.ndarray, np.ndarray]:
     return np.concatenate(parts), starts
 
 
-def set_inputs(p: np.ndarray, payout: float, payout_rate: float, hooked: bool,
-               i_tot: np.ndarray) -> None:
+@njit(cache=True)
+def set_inputs(p, payout, payout_rate, hooked, i_tot):
     """Update the per-step entries of a :func:`pack_params` vector in place."""
-    p[PAYOUT], p[PAYOUT_RATE], p[HOOKED] = payout, payout_rate, 1.0 if hooked else 0.0
-    p[I_TOT:I_TOT + 3] = i_tot
+    p[PAYOUT] = payout
+    p[PAYOUT_RATE] = payout_rate
+    p[HOOKED] = 1.0 if hooked else 0.0
+    for r in range(3):
+        p[I_TOT + r] = i_tot[r]
 
 
 __all__ = ['pack_params', 'pack_fields', 'set_inputs', 'size', 'K_AXIAL', 'C_AXIAL', 'ALPHA',

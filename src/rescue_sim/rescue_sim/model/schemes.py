@@ -204,11 +204,13 @@ class MultiRate(Scheme):
                        c.ship_rot[0], sys.painter, c.painter, sys.mass, sys.inertia, c.hydro,
                        c.a, c.m_t, c.m_t_inv, c.i_tot)
             c.slow_valid = True
-        params = sys.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, c.i_tot)
+        payout = r.payout_at(t)
+        params = sys.params_vector(payout, r.payout_rate, r.hooked, c.i_tot)
         t1 = t + dt
         ship = sys.ship
         ship.forget()                      # (it may hold the carry's rows, written now)
-        ok = multirate_step(dt, n_sub, q1, u1, params, *ship.kernel_buffer(t1), sys.root_ship,
+        ok = multirate_step(dt, n_sub, q1, u1, params, payout, r.payout_rate, r.hooked,
+                            *ship.kernel_buffer(t1), sys.root_ship,
                             sys.tangent_ship, *sys.water_buffer(t1), t1, sys.propeller,
                             sys.painter, sys.mass, sys.inertia, sys.contact_points,
                             sys.sc.contact.radius, sys.side.params, c.flat)
