@@ -141,11 +141,11 @@ def multirate_step(dt, n_fast, q, u, p, payout, payout_rate, hooked, rao_buf, ra
 
     q, u: the state (:func:`split_state`); p: the params vector, whose per-step entries the step
     sets (params.set_inputs: payout [m] and payout_rate [m/s] at the step's start, hooked, the
-    carry's added inertia; I_TOT receives the new added inertia at the end); rao_buf, rao_at: the ship_motion.ShipRao fields at t1 packed
-    (ShipMotion.kernel_buffer); root_ship, tangent_ship: the boom root and its tangent in the
-    ship frame; water_buf, water_at: the boat.Water fields packed (LaunchSystem.water_buffer),
-    with propeller the Water at t1; pp: the painter's vector (painter module); mass, inertia:
-    the boat's;
+    carry's added inertia; I_TOT receives the new added inertia at the end); rao_buf, rao_at:
+    the ship_motion.ShipRao fields at t1 packed (ShipMotion.kernel_buffer); root_ship,
+    tangent_ship: the boom root and its tangent in the ship frame; water_buf, water_at: the
+    boat.Water fields packed (LaunchSystem.water_buffer), with propeller the Water at t1; pp:
+    the painter's vector (painter module); mass, inertia: the boat's;
     spheres (P, 3), radius, side: the contact spheres (boat frame), their radius and the hull
     (contact.ShipSide.params); carry: the :class:`Carry`'s buffer (:data:`CARRY_LAYOUT`;
     ship[0], ship_rot[0]: the ship at the start; out: the ship at t1, the step's root rows,

@@ -169,9 +169,9 @@ class Simulation:
         return self.s.phase
 
     def _inputs(self, t: float) -> Inputs:
-        return Inputs(self.winch.wire_payout, self.winch.speed + self.winch.absorber_rate,
-                      not self.hook.released,
-                      self.tracker.delta_max.copy(), t_ref=t)
+        w = self.control.winch
+        return Inputs(w.payout + w.absorber_x, w.speed + w.absorber_rate,
+                      not self.control.gear.released, self.tracker.delta_max.copy(), t_ref=t)
 
     def _near_contact(self, dt: float) -> bool:
         if not self.system.contact_enabled or self._gap.size == 0:
@@ -218,7 +218,8 @@ class Simulation:
         """
         if self.s.fault:
             raise SimulationFault(self.s.fault)
-        s = self.s
+        s, ctl = self.s, self.control
+        w, gear = ctl.winch, ctl.gear         # (the same machines until a reset)
         t_end = s.t + (self.output_interval if duration is None else duration)
         full = True
         while t_end - s.t > 1e-12:
@@ -231,24 +232,24 @@ class Simulation:
                 scheme.reset()
                 self._active = scheme
             base = self.dt_contact if fine else scheme.step_size
-            if self.winch.drum_free:              # the drum bounces against the boat
-                base = min(base, self.winch.stable_step(
-                    self.system.sling.stiffness(self.winch.wire_payout), self.system.mass))
+            if w.drum_free:                       # the drum bounces against the boat
+                base = min(base, w.stable_step(self.system.sling.stiffness(w.wire_payout),
+                                               self.system.mass))
             remaining = t_end - s.t
             n = max(1, math.ceil(remaining / base - 1e-9))
             dt = remaining / n
             if self._hook_on_due is not None and s.t >= self._hook_on_due - 1e-9:
                 self._hook_on_due = None          # winch.hook_on_at: the crew tries once
                 self.hook_on()
-            if self.control.before_step(s.t):
+            if ctl.before_step(s.t):
                 self._reset_schemes()
-            if self._autopilot and self.hook.released:
-                self.control.drive(quat_yaw(s.q[3:7]), self.last.ship_rows().item(EULER_ROW, 2))
-            p_start = self.winch.wire_payout
-            speed = self.control.advance(s.t, dt, *self._wire)
+            if self._autopilot and gear.released:
+                ctl.drive(quat_yaw(s.q[3:7]), self.last.ship_rows().item(EULER_ROW, 2))
+            p_start = w.payout + w.absorber_x     # (the wire paid out: Winch.wire_payout)
+            speed = ctl.advance(s.t, dt, *self._wire)
             # (a scheme that steps contact keeps the contact memory of its step's start)
             delta = self.tracker.delta_max
-            r = Inputs(p_start, speed, not self.hook.released,
+            r = Inputs(p_start, speed, not gear.released,
                        delta.copy() if scheme.resolves_contact else delta, t_ref=s.t)
             try:
                 q, u, ev = scheme.step(s.t, s.q, s.u, dt, r)
@@ -278,8 +279,7 @@ class Simulation:
                     self.events.extend(new)
                     if fine or self.tracker.any_active():
                         self.accel_samples.append(AccelSample(s.t, ev.udot[0:3].copy()))
-            s.phase = self.control.update(s.t, ev.buoyancy, ev.keel_clearance, ev.tension,
-                                          float(u[2]))
+            s.phase = ctl.update(s.t, ev.buoyancy, ev.keel_clearance, ev.tension, u.item(2))
         if not full:
             self.last = self.free.outputs(s.t, s.q, s.u, self._inputs(s.t))
             if self._gap.size:
