@@ -209,3 +209,45 @@ def test_autopilot_drives_away_from_the_side_after_the_release():
         ends[auto] = (released[0].clearance, outs[-1].clearance, outs[-1].thrust)
     assert ends[True][2] == pytest.approx(4000.0, rel=0.01) and ends[False][2] == 0.0
     assert ends[True][1] > ends[False][1] + 10.0     # ten metres further from the side
+
+
+@pytest.mark.parametrize('case', ['free', 'slipping brake', 'constant tension', 'governor'])
+def test_the_compiled_drum_step_solves_the_drum_equation_of_its_mode(case):
+    # winch module doc: m_d (v1 - v0) / h = T - B + M - G, the wire's tension T at the step's
+    # mean payout l0 + h (v0 + v1) / 2 and speed (v0 + v1) / 2 (linearized in the step).
+    from rescue_sim.model.sling import axial_tension
+    from rescue_sim.model.winch import drum_step, TENSION
+    sim = _sim()
+    w, d = sim.winch, sim.winch.drum
+    ea, zc, damping = sim._wire_law()
+    h, v0, mode, target = 1e-4, 0.0, HOLD, 0.0      # (a short step: the wire stays taut)
+    w.faults.governor = case == 'governor'
+    w.faults.brake_scale = {'free': 0.0, 'slipping brake': 0.3}.get(case, 0.0)
+    if case == 'constant tension':
+        mode, v0 = TENSION, -0.1
+    if case == 'governor':
+        v0 = 0.95 * w.governor_speed
+    length, rate = w.payout + 0.01, 0.05            # the wire stretched 1 cm, opening
+    v1, payout, _, _, mean, wire, brake, gov, motor, slipping = drum_step(
+        d, h, length, rate, True, mode, target, 0.0, v0, w.payout, 0.0)
+    ahead = length + h * rate
+    tension = axial_tension(ahead, rate, w.payout + 0.5 * h * (v0 + v1), 0.5 * (v0 + v1),
+                            ea, zc, damping)
+    assert tension > 0.5 * sim.sc.boat.mass * G                 # a loaded wire
+    expected = {'free': 0.0, 'slipping brake': 0.3 * w.brake_capacity,
+                'constant tension': w.tension_setpoint, 'governor': 0.0}[case]
+    governor = 0.0
+    if case == 'governor':   # G(v) = W (v^2 - ve^2) / (vg^2 - ve^2), linearized about v0
+        ve, vg = w.engage_speed, w.governor_speed
+        span = vg ** 2 - ve ** 2
+        governor = w.working_load * ((v0 ** 2 - ve ** 2) + 2 * v0 * (v1 - v0)) / span
+        assert gov == pytest.approx(governor, rel=1e-9)
+        assert v1 > v0 > ve
+    assert w.drum_mass * (v1 - v0) / h == pytest.approx(tension - expected - governor,
+                                                        rel=1e-4, abs=1e-3 * tension)
+    assert mean == pytest.approx(0.5 * (v0 + v1), rel=1e-12)
+    assert payout == pytest.approx(w.payout + mean * h, rel=1e-12)
+    assert wire == pytest.approx(tension, rel=1e-4)
+    assert abs(brake) == pytest.approx(expected if case == 'slipping brake' else 0.0, abs=1e-9)
+    assert slipping == (mode == HOLD)                 # (held, the drum moved: it slipped)
+    assert motor == pytest.approx(-w.tension_setpoint if case == 'constant tension' else 0.0)
