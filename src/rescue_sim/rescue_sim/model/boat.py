@@ -414,7 +414,5 @@ def hydro_kernel(r_g, rot, v_g, w_b, water, out):
     out[15] = f_w
 
 
-__all__ = ['Hull', 'HydroLoads', 'hydro_loads', 'hydro_kernel', 'kernel_inputs',
-           'water_views',
-           'loads_from_array', 'Water', 'WATER_TIME', 'HYDRO_BUOYANCY',
-           'HYDRO_KEEL_CLEARANCE']
+__all__ = ['Hull', 'HydroLoads', 'hydro_loads', 'hydro_kernel', 'kernel_inputs', 'water_views',
+           'loads_from_array', 'Water', 'WATER_TIME', 'HYDRO_BUOYANCY', 'HYDRO_KEEL_CLEARANCE']

@@ -210,7 +210,7 @@ class LaunchSystem:
         params.pack_fields of them in order; boat.water_views makes the Water again. Packed
         once a sea: in a ramp only the amplitudes change, and are written in place.
         """
-        amp = self.waves.kernel_arrays(t)[0]
+        amp = self.waves.amplitudes(t)
         held = self._water
         if held is None or held[1] is not self.waves:
             water = self.water(t)

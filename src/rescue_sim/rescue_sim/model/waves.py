@@ -247,12 +247,16 @@ class WaveField:
                 np.concatenate([(1 - r) * wa2 - 2 * r1 * wa1 - r2 * wa,
                                 r * wb2 + 2 * r1 * wb1 + r2 * wb]))
 
+    def amplitudes(self, t: float) -> np.ndarray:
+        """Return amplitude * weight at t: the components' own array once ramped in."""
+        w = self.weights(t)
+        return self.components.amplitude if w is self._full else self.components.amplitude * w[0]
+
     def kernel_arrays(self, t: float) -> tuple:
         """(amplitude * weight, omega, kx, ky, k, cos dir, sin dir, phase) for compiled code."""
         c = self.components
-        w = self.weights(t)
-        amp = c.amplitude if w is self._full else c.amplitude * w[0]
-        return (amp, c.omega, self._kx, self._ky, c.k, self._cos, self._sin, c.phase)
+        return (self.amplitudes(t), c.omega, self._kx, self._ky, c.k, self._cos, self._sin,
+                c.phase)
 
     def max_elevation(self) -> float:
         """Upper bound of the surface elevation [m]: the sum of the amplitudes."""

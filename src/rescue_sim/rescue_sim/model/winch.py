@@ -34,6 +34,11 @@ a snatch meets 1 / (1 / k_w + 1 / k) instead of the wire's k_w = EA / l0).
 
 Lowering speed default: LSA Code 6.1.2, S >= 0.4 + 0.02 H m/s with H the davit head height
 above the waterline; the maximum is left to the Administration (configurable).
+
+Code: the step is one compiled call, :func:`drum_step` (with the absorber's
+:func:`absorber_stroke`), on the drum's float vector (``Winch.drum``, layout DRUM_MASS ..
+BLOCKED below, the faults' entries written through :class:`DrumFaults`); :class:`Winch` keeps
+the state and the commands.
 """
 from __future__ import annotations
 
