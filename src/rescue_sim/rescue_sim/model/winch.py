@@ -134,6 +134,23 @@ class DrumLoads:
     slipping: bool = False      # the drum moves against what brake or motor asked
 
 
+def _drum_entry(at: int, flag: bool, doc: str) -> property:
+    """Return a property reading and writing entry ``at`` of the drum vector (a 1 / 0 flag)."""
+    if flag:
+        def get(self):
+            return self._d.item(at) > 0.5
+
+        def put(self, value):
+            self._d[at] = 1.0 if value else 0.0
+    else:
+        def get(self):
+            return self._d.item(at)
+
+        def put(self, value):
+            self._d[at] = value
+    return property(get, put, doc=doc)
+
+
 class DrumFaults:
     """What the instructor's faults do to the winch (launch_control sets them): in its vector."""
 
@@ -143,41 +160,10 @@ class DrumFaults:
         self._d = drum
         drum[BRAKE_SCALE], drum[GOVERNOR_ON], drum[MOTOR_POWER], drum[BLOCKED] = 1, 1, 1, 0
 
-    @property
-    def brake_scale(self) -> float:
-        """Return the fraction of the brake's capacity left."""
-        return self._d.item(BRAKE_SCALE)
-
-    @brake_scale.setter
-    def brake_scale(self, value: float) -> None:
-        self._d[BRAKE_SCALE] = value
-
-    @property
-    def governor(self) -> bool:
-        """Return True while the governor works."""
-        return self._d.item(GOVERNOR_ON) > 0.5
-
-    @governor.setter
-    def governor(self, value: bool) -> None:
-        self._d[GOVERNOR_ON] = 1.0 if value else 0.0
-
-    @property
-    def motor(self) -> bool:
-        """Return True while the hoist motor has power."""
-        return self._d.item(MOTOR_POWER) > 0.5
-
-    @motor.setter
-    def motor(self, value: bool) -> None:
-        self._d[MOTOR_POWER] = 1.0 if value else 0.0
-
-    @property
-    def blocked(self) -> bool:
-        """Return True while a wire snag holds the drum."""
-        return self._d.item(BLOCKED) > 0.5
-
-    @blocked.setter
-    def blocked(self, value: bool) -> None:
-        self._d[BLOCKED] = 1.0 if value else 0.0
+    brake_scale = _drum_entry(BRAKE_SCALE, False, "the fraction of the brake's capacity left")
+    governor = _drum_entry(GOVERNOR_ON, True, 'the governor works')
+    motor = _drum_entry(MOTOR_POWER, True, 'the hoist motor has power')
+    blocked = _drum_entry(BLOCKED, True, 'a wire snag holds the drum')
 
 
 class Winch:
