@@ -170,7 +170,7 @@ class Simulation:
 
     def _inputs(self, t: float) -> Inputs:
         w = self.control.winch
-        return Inputs(w.payout + w.absorber_x, w.speed + w.absorber_rate,
+        return Inputs(w.wire_payout, w.speed + w.absorber_rate,
                       not self.control.gear.released, self.tracker.delta_max.copy(), t_ref=t)
 
     def _near_contact(self, dt: float) -> bool:
@@ -245,7 +245,7 @@ class Simulation:
                 self._reset_schemes()
             if self._autopilot and gear.released:
                 ctl.drive(quat_yaw(s.q[3:7]), self.last.ship_rows().item(EULER_ROW, 2))
-            p_start = w.payout + w.absorber_x     # (the wire paid out: Winch.wire_payout)
+            p_start = w.wire_payout
             speed = ctl.advance(s.t, dt, *self._wire)
             # (a scheme that steps contact keeps the contact memory of its step's start)
             delta = self.tracker.delta_max
