@@ -111,6 +111,10 @@ class Scheme:
         """Return the gaps and closing rates a step ending at t found, or None (ask the system)."""
         return None
 
+    def carry_holds(self, t: float) -> bool:
+        """Return True when a compiled step's Carry holds the end of a step ending at t."""
+        return False
+
     def outputs(self, t: float, q: np.ndarray, u: np.ndarray, r: Inputs) -> Evaluation:
         """Return the evaluation at the end of the last step (or a new one at (t, q, u))."""
         return self.last if self.last is not None else self.system.evaluate(t, q, u, r)
@@ -232,6 +236,10 @@ class MultiRate(Scheme):
         if c.end_t != t:
             return None
         return c.gap.copy(), c.rate.copy()
+
+    def carry_holds(self, t: float) -> bool:
+        """Return True when the carry holds the end of the step that ended at t."""
+        return self.carry.end_t == t
 
     def outputs(self, t: float, q: np.ndarray, u: np.ndarray, r: Inputs) -> Evaluation:
         """

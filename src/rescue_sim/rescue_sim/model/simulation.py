@@ -91,6 +91,10 @@ class Simulation:
         self._target_sea: tuple[Sea, float] | None = None
         self._near_key: tuple | None = None
         self._autopilot = scenario.boat.propulsion.autopilot
+        # The evaluation at the last output instant (``last``). After a multi-rate step it
+        # is the step's Carry, copied out only when read (an output reads the carry itself).
+        self._last: Evaluation | None = None
+        self._last_in_carry = False
         self.reset()
 
     # -- set-up --------------------------------------------------------------------------
@@ -105,6 +109,7 @@ class Simulation:
                                       self._names)
         self.events: list[ContactEvent] = []
         self.accel_samples: list[AccelSample] = []
+        self._last_in_carry = False
         self._reset_schemes()
         self._active = None
         self.s = _State()
@@ -168,6 +173,35 @@ class Simulation:
         """Return the current launch phase."""
         return self.s.phase
 
+    @property
+    def last(self) -> Evaluation:
+        """Return the evaluation at the last output instant (the last step's end)."""
+        if self._last_in_carry:             # copy the step's end out of the carry now
+            self._last_in_carry = False
+            s = self.s
+            self._last = self.free.outputs(s.t, s.q, s.u, self._inputs(s.t))
+        elif self._last is None:            # (dropped by a step: a fault cut the interval)
+            s = self.s
+            self._last = self.system.evaluate(s.t, s.q, s.u, self._inputs(s.t))
+        return self._last
+
+    @last.setter
+    def last(self, ev: Evaluation) -> None:
+        self._last, self._last_in_carry = ev, False
+
+    def _step_over_last(self) -> None:
+        """
+        Before a step overwrites the carry: copy ``last`` out if this interval may read it.
+
+        Within an interval only the autopilot (the ship's heading) and a due hook-on read
+        the last output's evaluation; otherwise the interval's end replaces it unread.
+        """
+        if self._last_in_carry:
+            if self._autopilot or self._hook_on_due is not None:
+                self.last
+            else:
+                self._last, self._last_in_carry = None, False
+
     def _inputs(self, t: float) -> Inputs:
         w = self.control.winch
         return Inputs(w.wire_payout, w.speed + w.absorber_rate,
@@ -223,6 +257,7 @@ class Simulation:
         t_end = s.t + (self.output_interval if duration is None else duration)
         full = True
         while t_end - s.t > 1e-12:
+            self._step_over_last()
             if self._target_sea is not None and s.t >= self._target_sea[1]:
                 self._install_sea(self._target_sea[0])
                 self._target_sea = None
@@ -281,7 +316,10 @@ class Simulation:
                         self.accel_samples.append(AccelSample(s.t, ev.udot[0:3].copy()))
             s.phase = ctl.update(s.t, ev.buoyancy, ev.keel_clearance, ev.tension, u.item(2))
         if not full:
-            self.last = self.free.outputs(s.t, s.q, s.u, self._inputs(s.t))
+            if self.free.carry_holds(s.t):
+                self._last, self._last_in_carry = None, True
+            else:
+                self.last = self.free.outputs(s.t, s.q, s.u, self._inputs(s.t))
             if self._gap.size:
                 self._set_gaps(*self._free_clearance())
                 self._schedule_gap_check(s.u)
@@ -314,6 +352,8 @@ class Simulation:
             raise SimulationFault(f'diverged: boat {-q[2]:.3g} m below the surface')
 
     def _reset_schemes(self) -> None:
+        if self._last_in_carry:               # (the reset forgets the carry)
+            self.last
         self.free.reset()
         self.contact_scheme.reset()
 
@@ -417,20 +457,31 @@ class Simulation:
     # -- outputs -------------------------------------------------------------------------
     def output(self) -> Output:
         """Return the state now (output.Output: its numbers in one row of their own)."""
-        s, ev, ctl = self.s, self.last, self.control
+        s, ctl = self.s, self.control
         w, gear = ctl.winch, ctl.gear
-        row = np.empty(NODES_AT + ev.boom_x.size)
-        pack_motion(row, s.t, s.steps, s.q, s.u, ev.udot, ev.ship_rows(), ev.boom_x)
-        loads, painter = w.loads, ev.painter
+        if self._last_in_carry:             # the multi-rate step's end, read where it lies
+            c = self.free.carry
+            udot, rows, boom_x, painter = c.udot, c.ship_end, c.boom[0], c.painter
+            length, tension = c.wire_length, c.tension
+            buoyancy, keel = c.buoyancy, c.keel_clearance
+            slack = gear.released or length <= w.wire_payout    # (Inputs.slack_at, now)
+        else:
+            ev = self.last
+            udot, rows, boom_x, painter = ev.udot, ev.ship_rows(), ev.boom_x, ev.painter
+            length, tension, slack = ev.wire_length, ev.tension, ev.slack
+            buoyancy, keel = ev.buoyancy, ev.keel_clearance
+        row = np.empty(NODES_AT + boom_x.size)
+        pack_motion(row, s.t, s.steps, s.q, s.u, udot, rows, boom_x)
+        loads = w.loads
         radius, pull = w.radius, float(painter[0])      # (the painter's tension)
         # (the numbers from payout to tension_setpoint, in output.FIELDS order)
         row[SCALARS:NODES_AT] = [
-            w.payout, w.speed, ev.wire_length, ev.tension, ev.slack, not gear.released,
+            w.payout, w.speed, length, tension, slack, not gear.released,
             gear.waterborne, gear.override, gear.pin_in, w.speed / radius, w.lever_position,
             loads.brake * radius, loads.governor * radius, -loads.motor * radius,
             w.governor_active, w.motor_on, loads.slipping, ctl.engine.thrust,
             ctl.engine.steering, ctl.painter.attached, float(painter[1]), pull,
-            ctl.painter.length, pull <= 0.0, ev.buoyancy, ev.keel_clearance,
+            ctl.painter.length, pull <= 0.0, buoyancy, keel,
             self._clearance, self.tracker.count, self.tracker.max_force, s.min_clearance,
             ctl.peak_tension, ctl.peak_tension / ctl.weight, ctl.slack_taut, w.absorber_x,
             w.tension_setpoint if w.mode == TENSION else 0.0]
