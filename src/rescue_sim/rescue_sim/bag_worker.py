@@ -5,7 +5,10 @@ bag.BagWriter packs and writes a recorded run's messages in the run's own proces
 fifth of each output's time. On a machine with a second core that work can run beside the
 stepping: :class:`BagProcess` forks a process that owns the BagWriter and takes the same
 calls (``write``, ``write_rows``, ``write_output``) in order, a batch at a time over a pipe,
-so the bag is the same file byte for byte. An Output travels as its row (in one block of
+so the bag is the same file byte for byte. A reader thread in the worker takes each batch
+off the pipe as it comes, so the run never waits on a full pipe while the worker starts or
+catches up (what waits is in the worker's memory: at most the run's whole stream, about
+7 MB a simulated minute of a default run). An Output travels as its row (in one block of
 rows a batch) and its strings: the worker builds its state and scene rows, so the run's own
 share of a recorded output is a check and a copy. What must fail at once still does, in the
 run's process: a non-finite number bound for a message raises ValueError naming its field
@@ -24,10 +27,10 @@ from __future__ import annotations
 import atexit
 import multiprocessing
 import os
+import queue
 import signal
 import sys
 import threading
-import time
 
 import numpy as np
 
@@ -39,8 +42,6 @@ from .topics import SCENE, STATE, state_row
 BATCH = 64
 #: The pipe's buffer [bytes]: about 20 batches in flight.
 PIPE_BYTES = 2 ** 20
-#: The worker's pause [s] when the pipe is empty (a default run sends about 4 batches in it).
-PAUSE = 0.04
 #: The row messages a worker knows, by name (a RowMessages holds functions: sent by name).
 _MESSAGES = {'state': STATE, 'scene': SCENE}
 _NAMES = {id(m): name for name, m in _MESSAGES.items()}
@@ -107,17 +108,34 @@ def _let_go(fds: tuple) -> None:
         os.close(null)
 
 
+def _drain(calls, inbox: queue.SimpleQueue) -> None:
+    """
+    Move what the run sends into ``inbox`` as it comes (the worker's reader thread).
+
+    The run never waits on a full pipe while the worker starts (its imports, the bag's
+    types) or catches up: the calls wait here instead. Each batch is its calls, then the
+    bytes of its rows; the end of the pipe puts None.
+    """
+    try:
+        while True:
+            obj = calls.recv()
+            inbox.put((obj, calls.recv_bytes() if isinstance(obj, tuple) and len(obj) == 2
+                       and isinstance(obj[0], list) and obj[1] else None))
+    except (EOFError, OSError):
+        inbox.put(None)
+
+
 def _serve(calls, replies, run_ends: tuple, inherited: tuple) -> None:
     """
-    Run the worker: warm up, open the bag it is asked to, apply each batch, close at the end.
+    Run the worker: open the bag it is asked to, apply each batch, close at the end.
 
-    It loads what its first write needs (rosbags' types, the compiled filler: at no cost
-    when the run loaded the filler before the fork) while the run steps; a pipe closed
-    before the bag was opened leaves no bag. The run's ends of the pipes, inherited by the
-    fork, are closed first: else the worker would hold its own pipe open and never see the
-    run go. The descriptors the run had open before it started the worker (``inherited``)
-    are let go too: the run's files and pipes are then the run's alone, as if no worker
-    were there.
+    A reader thread (:func:`_drain`) takes the run's calls off the pipe from the start, while
+    the worker loads what its first write needs (rosbags' types, the compiled filler: at no
+    cost when the run loaded the filler before the fork); a pipe closed before the bag was
+    opened leaves no bag. The run's ends of the pipes, inherited by the fork, are closed
+    first: else the worker would hold its own pipe open and never see the run go. The
+    descriptors the run had open before it started the worker (``inherited``) are let go
+    too: the run's files and pipes are then the run's alone, as if no worker were there.
     """
     for end in run_ends:
         end.close()
@@ -127,38 +145,42 @@ def _serve(calls, replies, run_ends: tuple, inherited: tuple) -> None:
     # writes everything first.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_IGN)
+    inbox: queue.SimpleQueue = queue.SimpleQueue()
+    threading.Thread(target=_drain, args=(calls, inbox), name='rescue_sim bag reader',
+                     daemon=True).start()
     from . import template_fill
     from .bag import BagWriter, typestore
     typestore()
     template_fill.warm_up()
-    try:
-        _, path, storage, metadata = calls.recv()
-    except EOFError:                       # abandoned before the bag was opened
+    run = os.getppid()
+
+    def take():
+        """Return the next thing the run sent, or None once it is gone."""
+        while True:
+            try:
+                return inbox.get(timeout=1.0)
+            except queue.Empty:            # (a run that is gone may leave no end of pipe)
+                if os.getppid() != run:
+                    return None
+
+    first = take()
+    if first is None:                      # abandoned before the bag was opened
         return
+    _, path, storage, metadata = first[0]
     try:
         writer = BagWriter(path, storage=storage, metadata=metadata)
     except Exception as exc:  # noqa: BLE001 - handed to the run, which raises it
         replies.send(('error', exc))
         return
-    run = os.getppid()
     scene = None                           # the Scenario of the scene rows (write_output)
     try:
         while True:
-            try:
-                waited = 0.0
-                while not calls.poll():        # nothing sent yet: a pause, not a wait on
-                    time.sleep(PAUSE)          # the pipe, which the run would wake
-                    waited += PAUSE
-                    if waited >= 1.0:          # (a run that is gone may leave no EOF)
-                        waited = 0.0
-                        if os.getppid() != run:
-                            raise EOFError
-                batch, width = calls.recv()
-                # (the batch's Output rows follow as one message of their bytes)
-                rows = np.frombuffer(calls.recv_bytes()).reshape((-1, width)) if width else None
-            except EOFError:               # the run is gone: keep what it sent
+            got = take()
+            if got is None:                # the run is gone: keep what it sent
                 writer.close()
                 return
+            (batch, width), raw = got
+            rows = np.frombuffer(raw).reshape((-1, width)) if width else None
             for call in batch:
                 if call[0] == 'out':
                     _, i, phase, hook, mode, faults, message, marker = call

@@ -342,8 +342,11 @@ def test_a_worker_that_fails_is_raised_once_and_the_run_cleans_up(tmp_path):
     (tmp_path / 'file').write_text('')             # a file where the bag's folder should go
     w = bw.BagProcess().open_bag(tmp_path / 'file' / 'bag')
     with pytest.raises(NotADirectoryError, match='file/bag'):
-        for i in range(20 * bw.BATCH):            # the worker's error comes back at a batch
-            w.write_rows(i, STATE, *state_row(out))
+        deadline = time.monotonic() + 60.0
+        while time.monotonic() < deadline:        # the worker's error comes back at a batch
+            for i in range(bw.BATCH):
+                w.write_rows(i, STATE, *state_row(out))
+            time.sleep(0.01)
     w.write('/assessment', 1, {})                 # what a run's clean-up does: no second raise
     w.close()
     assert w.counts == {}
