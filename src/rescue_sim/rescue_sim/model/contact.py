@@ -180,6 +180,27 @@ def any_near(gap, rate, horizon, margin):
     return False
 
 
+@njit(cache=True)
+def gap_horizon(gap, u, side_speed):
+    """
+    Return the least gap [m] (+inf: no spheres) and how long [s] it surely stays above half.
+
+    It cannot close faster than the boat's CG speed plus 3 m x its rotation rate plus
+    ``side_speed`` (the ship's side): 0.5 g / (|v_G| + 3 |w| + side_speed); 0 when the least
+    gap is not positive and finite (check again at once). u: the state's speeds (kane_assembly
+    layout: v_G, then the body rates).
+    """
+    least = np.inf
+    for i in range(gap.shape[0]):
+        if gap[i] < least:
+            least = gap[i]
+    if not (math.isfinite(least) and least > 0):
+        return least, 0.0
+    speed = math.sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) + 3.0 * math.sqrt(
+        u[3] * u[3] + u[4] * u[4] + u[5] * u[5]) + side_speed
+    return least, 0.5 * least / speed
+
+
 def contact_forces(geo: ContactGeometry, delta_max: np.ndarray, k: float, e: float,
                    mu: float) -> tuple[np.ndarray, np.ndarray]:
     """World forces (P, 3) on the boat at the contact points, and normal forces (P,)."""
@@ -359,7 +380,8 @@ def sphere_contacts(points_b, radius, r_g, rot, v_g, w_b, ship_rows, ship_rot, s
         rate[i] = closing
 
 
-__all__ = ['any_near', 'effective_modulus', 'hertz_stiffness', 'hertz_max_penetration',
+__all__ = ['any_near', 'gap_horizon',
+           'effective_modulus', 'hertz_stiffness', 'hertz_max_penetration',
            'hertz_contact_time',
            'contact_substep', 'normal_force', 'ShipSide', 'ContactGeometry', 'contact_forces',
            'section_distance', 'sphere_contacts',

@@ -20,7 +20,7 @@ import numpy as np
 
 from ._checks import (check_finite_state, DIVERGED_DEPTH, DIVERGED_SPEED, ScenarioError,
                       SimulationFault, within_bounds)
-from .contact import any_near, contact_substep, ContactEvent, ContactTracker
+from .contact import any_near, contact_substep, ContactEvent, ContactTracker, gap_horizon
 from .initial_state import hanging_start, waterborne_start
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
 from .launch_control import LaunchControl
@@ -222,21 +222,18 @@ class Simulation:
             return np.zeros(0), np.zeros(0)
         return -ev.contact.delta, ev.contact.rate
 
-    def _schedule_gap_check(self, u: np.ndarray) -> None:
+    def _take_free_gaps(self, u: np.ndarray) -> None:
         """
-        Set the next time the clearance must be recomputed.
+        Take the free step's gaps now (:meth:`_free_clearance`) and when to look again.
 
-        The gap cannot close by more than half in the meantime (boat speed plus a bound on
-        the side's speed and swing).
+        The gap cannot close by more than half in the meantime (contact.gap_horizon: boat
+        speed plus a bound on the side's speed and swing).
         """
-        gap = self._clearance
-        if not math.isfinite(gap) or gap <= 0:
-            self._gap_due = self.s.t
-            return
-        v0, v1, v2, w0, w1, w2 = u[0:6].tolist()
-        speed = math.sqrt(v0 * v0 + v1 * v1 + v2 * v2) + 3.0 * math.sqrt(
-            w0 * w0 + w1 * w1 + w2 * w2) + SIDE_SPEED
-        self._gap_due = self.s.t + 0.5 * gap / speed
+        gap, rate = self._free_clearance()
+        least, horizon = gap_horizon(gap, u, SIDE_SPEED)
+        self._gap, self._rate, self._clearance = gap, rate, least
+        self.s.min_clearance = min(self.s.min_clearance, least)
+        self._gap_due = self.s.t + horizon
 
     def _set_gaps(self, gap: np.ndarray, rate: np.ndarray) -> None:
         """Keep the spheres' gaps and closing rates, the clearance (least gap) and its least."""
@@ -302,8 +299,7 @@ class Simulation:
                 full = False
                 # (after the last step of the interval the gaps are refreshed below anyway)
                 if s.t >= self._gap_due and t_end - s.t > 1e-12:
-                    self._set_gaps(*self._free_clearance())
-                    self._schedule_gap_check(u)
+                    self._take_free_gaps(u)
             else:
                 full = True
                 self.last = ev
@@ -321,8 +317,7 @@ class Simulation:
             else:
                 self.last = self.free.outputs(s.t, s.q, s.u, self._inputs(s.t))
             if self._gap.size:
-                self._set_gaps(*self._free_clearance())
-                self._schedule_gap_check(s.u)
+                self._take_free_gaps(s.u)
         return self.output()
 
     def _free_clearance(self) -> tuple[np.ndarray, np.ndarray]:
@@ -472,14 +467,14 @@ class Simulation:
             buoyancy, keel = ev.buoyancy, ev.keel_clearance
         row = np.empty(NODES_AT + boom_x.size)
         pack_motion(row, s.t, s.steps, s.q, s.u, udot, rows, boom_x)
-        loads = w.loads
+        _, brake, governor, motor = w.forces
         radius, pull = w.radius, float(painter[0])      # (the painter's tension)
         # (the numbers from payout to tension_setpoint, in output.FIELDS order)
         row[SCALARS:NODES_AT] = [
             w.payout, w.speed, length, tension, slack, not gear.released,
             gear.waterborne, gear.override, gear.pin_in, w.speed / radius, w.lever_position,
-            loads.brake * radius, loads.governor * radius, -loads.motor * radius,
-            w.governor_active, w.motor_on, loads.slipping, ctl.engine.thrust,
+            brake * radius, governor * radius, -motor * radius,
+            w.governor_active, w.motor_on, w.slipping, ctl.engine.thrust,
             ctl.engine.steering, ctl.painter.attached, float(painter[1]), pull,
             ctl.painter.length, pull <= 0.0, buoyancy, keel,
             self._clearance, self.tracker.count, self.tracker.max_force, s.min_clearance,

@@ -225,7 +225,8 @@ class Winch:
         d[ABSORBER_K] = ab.stiffness if ab.stiffness is not None else 0.0
         d[ABSORBER_C], d[ABSORBER_TRAVEL] = ab.damping, ab.travel
         self.faults = DrumFaults(d)
-        self._loads = (0.0, 0.0, 0.0, 0.0)      # wire, brake, governor, motor (DrumLoads)
+        #: The forces of the last step [N]: wire, brake, governor, motor (DrumLoads' order).
+        self.forces = (0.0, 0.0, 0.0, 0.0)
         self.slipping = False       # the drum moved against what brake or motor asked
 
     # -- commands ----------------------------------------------------------------------
@@ -259,7 +260,7 @@ class Winch:
     @property
     def loads(self) -> DrumLoads:
         """Return the forces on the drum over the last step."""
-        return DrumLoads(*self._loads, self.slipping)
+        return DrumLoads(*self.forces, self.slipping)
 
     @property
     def wire_payout(self) -> float:
@@ -319,7 +320,7 @@ class Winch:
             gov, motor, slipping = drum_step(self.drum, dt, length, rate, hooked, self.mode,
                                              self.target, self.lever, self.speed, self.payout,
                                              self.absorber_x)
-        self._loads = (wire, brake, gov, motor)
+        self.forces = (wire, brake, gov, motor)
         self.slipping = slipping
         return mean
 
