@@ -132,6 +132,9 @@ def test_physics_restart_under_running_recorder_and_winch(nodes, probe, tmp_path
     # Lowering at 0.5 m/s takes the boat to the water about 11 s after the command.
     assert spin_until(probe, lambda: status[-1].phase == 'lowering'
                       and status[-1].sim_time > 5.0, 30.0), nodes.log('winch')
+    # (under load the recorder lags the probe: let it catch up before the node goes)
+    seen = len(status)
+    assert spin_until(probe, lambda: recorded_status() >= seen, 30.0), nodes.log('recorder')
     assert nodes.stop(phys) == 0
     n_before = len(status)
     spin_for(probe, 1.0)

@@ -91,8 +91,23 @@ def spin_until_shutdown(executor, min_period: float = 0.0) -> None:
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except (_rclpy.RCLError, RuntimeError):
-        if executor.context.ok():
+        if _stays_valid(executor.context):
             raise
+
+
+def _stays_valid(context, wait: float = 0.5) -> bool:
+    """
+    Return True if ``context`` is still valid after ``wait`` [s].
+
+    rclpy shuts the context down from its own signal thread: a Ctrl-C that cuts a take in
+    half (pybind's RuntimeError) can be seen a moment before the context reads shut down.
+    """
+    deadline = time.monotonic() + wait
+    while context.ok():
+        if time.monotonic() >= deadline:
+            return True
+        time.sleep(0.01)
+    return False
 
 
 def run_node(node_factory, args=None, *, stop_between_callbacks: bool = False) -> int:
