@@ -567,8 +567,21 @@ def leave(code: int | None) -> None:
     os._exit(code)
 
 
+def _without_coverage_hook() -> None:
+    """
+    Keep numba from loading coverage.py into a run that nothing measures (60 ms a start).
+
+    numba imports coverage, where it is installed, to report compiled lines to a running
+    measurement (numba.misc.coverage_support). A ``rescue-sim`` started under coverage
+    (COVERAGE_PROCESS_START set, or coverage loaded already) keeps it.
+    """
+    if 'coverage' not in sys.modules and 'COVERAGE_PROCESS_START' not in os.environ:
+        sys.modules['coverage'] = None          # (``import coverage`` raises ImportError)
+
+
 def entry() -> None:
     """Run ``rescue-sim`` as a process: :func:`main`, then :func:`leave` with its code."""
+    _without_coverage_hook()
     try:
         code = main()
     except SystemExit as exc:               # argparse and _load exit this way
