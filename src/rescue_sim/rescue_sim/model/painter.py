@@ -128,12 +128,12 @@ class Painter:
     @property
     def length(self) -> float:
         """Return the unstretched length L [m]."""
-        return float(self.pp[LENGTH])
+        return self.pp.item(LENGTH)
 
     @property
     def attached(self) -> bool:
         """Return True while the line is made fast at both ends."""
-        return self.pp[ATTACHED] > 0.5
+        return self.pp.item(ATTACHED) > 0.5
 
     def release(self) -> None:
         """Let the painter go (or part it)."""

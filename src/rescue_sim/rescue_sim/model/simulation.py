@@ -468,14 +468,14 @@ class Simulation:
         row = np.empty(NODES_AT + boom_x.size)
         pack_motion(row, s.t, s.steps, s.q, s.u, udot, rows, boom_x)
         _, brake, governor, motor = w.forces
-        radius, pull = w.radius, float(painter[0])      # (the painter's tension)
+        radius, pull = w.radius, painter.item(0)        # (the painter's tension)
         # (the numbers from payout to tension_setpoint, in output.FIELDS order)
         row[SCALARS:NODES_AT] = [
             w.payout, w.speed, length, tension, slack, not gear.released,
             gear.waterborne, gear.override, gear.pin_in, w.speed / radius, w.lever_position,
             brake * radius, governor * radius, -motor * radius,
             w.governor_active, w.motor_on, w.slipping, ctl.engine.thrust,
-            ctl.engine.steering, ctl.painter.attached, float(painter[1]), pull,
+            ctl.engine.steering, ctl.painter.attached, painter.item(1), pull,
             ctl.painter.length, pull <= 0.0, buoyancy, keel,
             self._clearance, self.tracker.count, self.tracker.max_force, s.min_clearance,
             ctl.peak_tension, ctl.peak_tension / ctl.weight, ctl.slack_taut, w.absorber_x,
