@@ -224,16 +224,18 @@ def test_wire_tension_is_the_energy_gradient_and_its_damper_the_strain_rate():
 def test_the_carry_buffer_holds_its_named_layout():
     from rescue_sim.model.multirate_kernel import (Carry, CARRY_LAYOUT, carry_views,
                                                    OUTPUT_STRETCH)
+    from rescue_sim.model.output import NODES_AT
     n, p = 3, 2
     c = Carry(n, p)
     views = carry_views(c.flat, n, p)
     assert [name for name, _, _ in CARRY_LAYOUT] == [
         'jac', 'info', 'hydro', 'a', 'm_t', 'm_t_inv', 'i_tot', 'ship', 'ship_rot', 'root',
-        'f_end', 'end', 'painter', 'udot', 'boom', 'gap', 'rate', 'rot', 'point', 'normal',
-        'v_rel']
+        'f_end', 'end', 'painter', 'udot', 'boom', 'gap', 'rate', 'row', 'rot', 'point',
+        'normal', 'v_rel']
     at = 0
     for (name, shape, _), view in zip(CARRY_LAYOUT, views, strict=True):
-        want = eval(re.sub(r'(\d)([NP(])', r'\1*\2', shape), {'N': n, 'P': p})  # noqa: S307
+        want = eval(re.sub(r'(\d)([NP(])', r'\1*\2', shape),  # noqa: S307
+                    {'N': n, 'P': p, 'R': NODES_AT + 3 * (n + 1)})
         assert view.shape == want, name
         # Each array is the next stretch of the one buffer, and the Carry's field is it.
         assert np.shares_memory(view, c.flat[at:at + view.size]), name

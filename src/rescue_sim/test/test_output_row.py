@@ -85,3 +85,18 @@ def test_every_field_is_its_source_and_setting_one_writes_the_row():
     nxt = sim.advance()
     assert nxt.row is not out.row and np.array_equal(out.row, kept)
     assert math.isfinite(nxt.time) and nxt.time > out.time
+
+
+def test_an_output_read_from_the_step_equals_one_built_from_its_copied_end():
+    # After a multi-rate step an output reads the step's carry (its motion packed there by
+    # the compiled step); reading Simulation.last copies the end out, and the output is then
+    # built from the copy: the same row, bit for bit, and the same strings.
+    sim = Simulation(load_scenario(default_scenario_path()))
+    for _ in range(60):
+        from_carry = sim.advance()
+        assert sim._last_in_carry
+        sim.last                                  # (copies the end out of the carry)
+        from_copy = sim.output()
+        assert from_carry.row.tobytes() == from_copy.row.tobytes()
+        strings = [(getattr(from_carry, k), getattr(from_copy, k)) for k in STRINGS]
+        assert all(a == b for a, b in strings)

@@ -25,6 +25,8 @@ from .boat import HYDRO_BUOYANCY, HYDRO_KEEL_CLEARANCE, water_views
 from .contact import sphere_contacts
 from .forces import END_LENGTH, end_outputs, END_RATE, END_TENSION, slow_loads
 from .implicit_chain import chain_steps
+from .output import NODES_AT
+from .output_kernel import pack_motion
 from .params import I_TOT, NODES, set_inputs
 from .rotations import cross_into, quat_matrix_into
 from .ship_motion import rao_views, ship_point_kernel, ship_state_kernel
@@ -90,6 +92,8 @@ CARRY_LAYOUT = (
     ('boom', '(2, N+1, 3)', 'boom positions and velocities at the end, root first'),
     ('gap', '(P,)', "each contact sphere's gap to the hull at the end [m]"),
     ('rate', '(P,)', 'its closing rate [m/s]'),
+    ('row', '(R,)', "an Output row's motion and boom at the end (output_kernel.pack_motion; "
+                    'R = output.NODES_AT + 3(N+1), steps 0)'),
     ('rot', '(3, 3)', "scratch: the boat's attitude at the end"),
     ('point', '(P, 3)', 'scratch of sphere_contacts: contact points,'),
     ('normal', '(P, 3)', 'normals,'),
@@ -107,7 +111,7 @@ def carry_offsets(n, p):
     """Return where each array of :data:`CARRY_LAYOUT` starts in the buffer, then its size."""
     nc = n + 1
     sizes = ((3 * nc) * (3 * nc), 5, 16, 6, 9, 9, 3, 42, 18, 45, 3 * n, 12, 3, 6 + 3 * n,
-             6 * nc, p, p, 9, 3 * p, 3 * p, 3 * p)
+             6 * nc, p, p, NODES_AT + 3 * nc, 9, 3 * p, 3 * p, 3 * p)
     at = np.empty(len(sizes) + 1, dtype=np.int64)
     at[0] = 0
     for i in range(len(sizes)):
@@ -127,9 +131,9 @@ def carry_views(flat, n, p):
             flat[at[9]:at[10]].reshape((15, 3)), flat[at[10]:at[11]].reshape((n, 3)),
             flat[at[11]:at[12]], flat[at[12]:at[13]], flat[at[13]:at[14]],
             flat[at[14]:at[15]].reshape((2, nc, 3)), flat[at[15]:at[16]],
-            flat[at[16]:at[17]], flat[at[17]:at[18]].reshape((3, 3)),
-            flat[at[18]:at[19]].reshape((p, 3)), flat[at[19]:at[20]].reshape((p, 3)),
-            flat[at[20]:at[21]].reshape((p, 3)))
+            flat[at[16]:at[17]], flat[at[17]:at[18]], flat[at[18]:at[19]].reshape((3, 3)),
+            flat[at[19]:at[20]].reshape((p, 3)), flat[at[20]:at[21]].reshape((p, 3)),
+            flat[at[21]:at[22]].reshape((p, 3)))
 
 
 @njit(cache=True)
@@ -149,12 +153,13 @@ def multirate_step(dt, n_fast, q, u, p, payout, payout_rate, hooked, rao_buf, ra
     spheres (P, 3), radius, side: the contact spheres (boat frame), their radius and the hull
     (contact.ShipSide.params); carry: the :class:`Carry`'s buffer (:data:`CARRY_LAYOUT`;
     ship[0], ship_rot[0]: the ship at the start; out: the ship at t1, the step's root rows,
-    the end-of-step outputs and clearances; after a step that succeeded ship[0] holds t1's
+    the end-of-step outputs, an Output row's motion and clearances; after a step that
+    succeeded ship[0] holds t1's
     ship too, the start of the next step).
     """
     rg, quat, x, vg, wb, v = split_state(q, u)
     jac, info, hydro, a, m_t, m_t_inv, i_tot, ship, ship_rot, root, f_end, end, painter, \
-        udot, boom, gap, rate, rot, point, normal, v_rel = carry_views(
+        udot, boom, gap, rate, row, rot, point, normal, v_rel = carry_views(
             carry, x.shape[0], spheres.shape[0])
     set_inputs(p, payout, payout_rate, hooked, i_tot)
     water = water_views(water_buf, water_at, t1, propeller)
@@ -179,6 +184,7 @@ def multirate_step(dt, n_fast, q, u, p, payout, payout_rate, hooked, rao_buf, ra
         wb[r] += 0.5 * dt * a[3 + r]
     ok = end_outputs(dt, rg, quat, x, vg, wb, v, p, root, hydro, m_t_inv, f_end, end)
     end_rows(end, f_end, p, root, x, v, udot, boom)
+    pack_motion(row, t1, 0, q, u, udot, ship[1], boom[0])
     if spheres.shape[0]:
         quat_matrix_into(quat, rot)
         sphere_contacts(spheres, radius, rg, rot, vg, wb, ship[1], ship_rot[1], side, gap, rate,
@@ -227,7 +233,7 @@ class Carry:
         self.flat = np.zeros(int(at[-1]))
         self.jac, self.info, self.hydro, self.a, self.m_t, self.m_t_inv, self.i_tot, \
             self.ship, self.ship_rot, self.root, self.f_end, self.end, self.painter, \
-            self.udot, self.boom, self.gap, self.rate, *_scratch = \
+            self.udot, self.boom, self.gap, self.rate, self.row, *_scratch = \
             carry_views(self.flat, n_nodes, n_spheres)
         self.ship_end, self.ship_rot_end = self.ship[1], self.ship_rot[1]  # (views: at t1)
         first = _NAMES.index(OUTPUT_STRETCH[0])

@@ -24,7 +24,7 @@ from .contact import any_near, contact_substep, ContactEvent, ContactTracker, ga
 from .initial_state import hanging_start, waterborne_start
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
 from .launch_control import LaunchControl
-from .output import NODES_AT, Output, SCALARS
+from .output import NODES_AT, Output, OUTPUT_ROW, SCALARS
 from .output_kernel import pack_motion
 from .release_gear import ReleaseGear
 from .rotations import quat_to_matrix, quat_yaw
@@ -37,6 +37,8 @@ LOG = logging.getLogger(__name__)
 
 #: Bound on the speed of the ship's side plating in waves [m/s] (clearance scheduling).
 SIDE_SPEED = 3.0
+#: Where an Output's row holds the steps taken.
+_STEPS = OUTPUT_ROW.at.steps
 #: A sphere this close to the side [m] (besides what it closes in four steps) hands the
 #: stepping to the contact scheme.
 NEAR_MARGIN = 2e-3
@@ -456,17 +458,17 @@ class Simulation:
         w, gear = ctl.winch, ctl.gear
         if self._last_in_carry:             # the multi-rate step's end, read where it lies
             c = self.free.carry
-            udot, rows, boom_x, painter = c.udot, c.ship_end, c.boom[0], c.painter
-            length, tension = c.wire_length, c.tension
+            row = c.row.copy()              # (its motion packed by the step: pack_motion)
+            row[_STEPS] = s.steps
+            painter, length, tension = c.painter, c.wire_length, c.tension
             buoyancy, keel = c.buoyancy, c.keel_clearance
             slack = gear.released or length <= w.wire_payout    # (Inputs.slack_at, now)
         else:
             ev = self.last
-            udot, rows, boom_x, painter = ev.udot, ev.ship_rows(), ev.boom_x, ev.painter
-            length, tension, slack = ev.wire_length, ev.tension, ev.slack
+            row = np.empty(NODES_AT + ev.boom_x.size)
+            pack_motion(row, s.t, s.steps, s.q, s.u, ev.udot, ev.ship_rows(), ev.boom_x)
+            painter, length, tension, slack = ev.painter, ev.wire_length, ev.tension, ev.slack
             buoyancy, keel = ev.buoyancy, ev.keel_clearance
-        row = np.empty(NODES_AT + boom_x.size)
-        pack_motion(row, s.t, s.steps, s.q, s.u, udot, rows, boom_x)
         _, brake, governor, motor = w.forces
         radius, pull = w.radius, painter.item(0)        # (the painter's tension)
         # (the numbers from payout to tension_setpoint, in output.FIELDS order)
