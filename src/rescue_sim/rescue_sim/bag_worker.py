@@ -5,7 +5,10 @@ bag.BagWriter packs and writes a recorded run's messages in the run's own proces
 fifth of each output's time. On a machine with a second core that work can run beside the
 stepping: :class:`BagProcess` forks a process that owns the BagWriter and takes the same
 calls (``write``, ``write_rows``, ``write_output``) in order, a batch at a time over a pipe,
-so the bag is the same file byte for byte. A reader thread in the worker takes each batch
+so the bag is the same file byte for byte. A headless run's whole record goes there too
+(run_record.RunRecord: the assessment and the summary's extremes beside the bag, through
+:meth:`BagProcess.start`, ``step``, ``fault`` and ``finish``), so the run's own process only
+steps and hands each output's row over. A reader thread in the worker takes each batch
 off the pipe as it comes, so the run never waits on a full pipe while the worker starts or
 catches up (what waits is in the worker's memory: at most the run's whole stream, about
 7 MB a simulated minute of a default run). An Output travels as its row (in one block of
@@ -45,6 +48,9 @@ PIPE_BYTES = 2 ** 20
 #: The row messages a worker knows, by name (a RowMessages holds functions: sent by name).
 _MESSAGES = {'state': STATE, 'scene': SCENE}
 _NAMES = {id(m): name for name, m in _MESSAGES.items()}
+#: The calls that carry an Output (its row in the batch's block, its strings in the call):
+#: BagProcess.write_output's, and the run record's (run_record.RunRecord) start, step, fault.
+_OUTPUT_CALLS = frozenset(('out', 'start', 'step', 'fault'))
 
 
 def second_core() -> bool:
@@ -166,12 +172,14 @@ def _serve(calls, replies, run_ends: tuple, inherited: tuple) -> None:
     first = take()
     if first is None:                      # abandoned before the bag was opened
         return
-    _, path, storage, metadata = first[0]
+    _, path, storage, metadata, scenario = first[0]
     try:
         writer = BagWriter(path, storage=storage, metadata=metadata)
     except Exception as exc:  # noqa: BLE001 - handed to the run, which raises it
         replies.send(('error', exc))
         return
+    from .run_record import RunRecord
+    record = RunRecord(scenario, writer) if scenario is not None else None
     scene = None                           # the Scenario of the scene rows (write_output)
     try:
         while True:
@@ -182,24 +190,35 @@ def _serve(calls, replies, run_ends: tuple, inherited: tuple) -> None:
             (batch, width), raw = got
             rows = np.frombuffer(raw).reshape((-1, width)) if width else None
             for call in batch:
-                if call[0] == 'out':
-                    _, i, phase, hook, mode, faults, message, marker = call
-                    writer.write_output(Output(rows[i], phase, hook, mode, faults, message),
-                                        scene if marker else None)
-                elif call[0] == 'scenario':
+                kind = call[0]
+                if kind in _OUTPUT_CALLS:
+                    _, i, phase, hook, mode, faults, message, *rest = call
+                    out = Output(rows[i], phase, hook, mode, faults, message)
+                    if kind == 'out':
+                        writer.write_output(out, scene if rest[0] else None)
+                    else:                  # the record's start, step or fault
+                        getattr(record, kind)(out, *rest)
+                elif kind == 'scenario':
                     scene = call[1]
-                elif call[0] == 'rows':
+                elif kind == 'rows':
                     row = call[3]
                     writer.write_rows(call[1], _MESSAGES[call[2]], np.frombuffer(row)
                                       if isinstance(row, bytes) else row, call[4])
-                elif call[0] == 'write':
+                elif kind == 'write':
                     writer.write(call[1], call[2], call[3])
+                elif kind == 'finish':     # the record's last words, then the bag closed
+                    result = record.finish(call[1])
+                    replies.send(('closed', writer.counts, result))
+                    return
                 else:                      # 'close'
                     writer.close()
-                    replies.send(('closed', writer.counts))
+                    replies.send(('closed', writer.counts, None))
                     return
     except Exception as exc:  # noqa: BLE001 - handed to the run, which raises it
-        writer.close()                     # (a batch cut short by a killed run lands here)
+        try:
+            writer.close()                 # (a batch cut short by a killed run lands here)
+        except Exception:  # noqa: BLE001 - closed already; the first error is the one
+            pass
         try:
             replies.send(('error', exc))
         except OSError:
@@ -239,11 +258,18 @@ class BagProcess:
         self._scene = None                # the Scenario the worker holds for scene rows
         self._failed = self._closed = False
         self.counts: dict[str, int] = {}      # the messages per topic, once closed
+        self.result = None                # the run record's RecordResult, once finished
 
-    def open_bag(self, path, *, storage: str = 'mcap', metadata: dict | None = None
-                 ) -> 'BagProcess':
-        """Have the worker open the bag at ``path`` (rosbags' Writer: it must not exist)."""
-        self._send(('open', str(path), storage, dict(metadata or {})))
+    def open_bag(self, path, *, storage: str = 'mcap', metadata: dict | None = None,
+                 record=None) -> 'BagProcess':
+        """
+        Have the worker open the bag at ``path`` (rosbags' Writer: it must not exist).
+
+        record: a model.scenario.Scenario; the worker then keeps that run's
+        run_record.RunRecord beside the bag, and :meth:`start`, :meth:`step`, :meth:`fault`
+        and :meth:`finish` stand for the record's own.
+        """
+        self._send(('open', str(path), storage, dict(metadata or {}), record))
         return self
 
     def write(self, topic: str, t_ns: int, data: dict) -> None:
@@ -265,28 +291,61 @@ class BagProcess:
         state row and passes); the worker builds the state and scene rows. The Output's row
         travels in the batch's block of rows, its strings in the call.
         """
+        if scene is not None and scene is not self._scene and not self._failed:
+            self._add(('scenario', scene))
+            self._scene = scene
+        self._add_output('out', out, scene is not None)
+
+    # -- the run record's calls (open_bag with ``record``), run in the worker --------------
+    def start(self, out, sea_state: dict, tf_static: dict) -> None:
+        """Hand the record the run's first output (run_record.RunRecord.start)."""
+        self._add_output('start', out, sea_state, tf_static)
+
+    def step(self, out, contacts=(), instructor=(), accel=()) -> None:
+        """Hand the record one output and its events (run_record.RunRecord.step)."""
+        self._add_output('step', out, contacts, instructor, accel)
+
+    def fault(self, out) -> None:
+        """Hand the record a faulted run's last good state (run_record.RunRecord.fault)."""
+        self._add_output('fault', out)
+
+    def finish(self, time: float):
+        """
+        End the record and close the bag; return its run_record.RecordResult.
+
+        The worker writes the final /assessment, closes the bag and hands the result back.
+        """
+        if self._proc is None:
+            return self.result
+        atexit.unregister(self._close_at_exit)
+        try:
+            if not self._failed:
+                self._flush(('finish', time))
+                self._await_closed()
+        finally:
+            self._release()
+        return self.result
+
+    def _add_output(self, kind: str, out, *rest) -> None:
+        """Add a call carrying ``out``: its numbers checked here, its row in the block."""
         row = out.row
         if not all_finite(row):
             STATE.layout.check(state_row(out)[0])
         if self._failed:
             return
-        if scene is not None and scene is not self._scene:
-            self._add(('scenario', scene))
-            self._scene = scene
         if self._rows is None or self._rows.shape[1] != row.size:
             if self._n_rows:
                 self._flush()
             self._rows = np.empty((BATCH, row.size))
         self._rows[self._n_rows] = row
-        self._add(('out', self._n_rows, out.phase, out.hook_state, out.winch_mode,
-                   tuple(out.active_faults), out.message, scene is not None))
+        self._n_rows += 1
+        self._add((kind, self._n_rows - 1, out.phase, out.hook_state, out.winch_mode,
+                   tuple(out.active_faults), out.message) + rest)
 
     def _add(self, call: tuple) -> None:
         if self._failed:                  # raised once; the run's clean-up writes on
             return
         self._batch.append(call)
-        if call[0] == 'out':
-            self._n_rows += 1
         if len(self._batch) >= BATCH:
             self._flush()
 
@@ -313,13 +372,14 @@ class BagProcess:
         """Raise the worker's error if it sent one; take its counts when it has closed."""
         while not self._closed and self._replies.poll():
             try:
-                kind, value = self._replies.recv()
+                reply = self._replies.recv()
             except EOFError:
                 self._fail(RuntimeError('bag: the writer process died'))
-            if kind == 'error':
-                self._fail(value)
-            if kind == 'closed':
-                self.counts, self._closed = dict(value), True
+            if reply[0] == 'error':
+                self._fail(reply[1])
+            if reply[0] == 'closed':
+                _, counts, self.result = reply
+                self.counts, self._closed = dict(counts), True
 
     def _fail(self, exc: BaseException) -> None:
         self._failed = True
@@ -349,15 +409,21 @@ class BagProcess:
         try:
             if not self._failed:
                 self._flush(('close',))
-                while not self._closed:   # until its 'closed' (or its error)
-                    if not self._replies.poll(60.0):
-                        self._fail(RuntimeError('bag: the writer process did not close'))
-                    self._raise_pending()
+                self._await_closed()
         finally:
-            self._calls.close()
-            self._replies.close()
-            self._proc.join(timeout=60)
-            self._proc = None
+            self._release()
+
+    def _await_closed(self) -> None:
+        while not self._closed:           # until its 'closed' (or its error)
+            if not self._replies.poll(60.0):
+                self._fail(RuntimeError('bag: the writer process did not close'))
+            self._raise_pending()
+
+    def _release(self) -> None:
+        self._calls.close()
+        self._replies.close()
+        self._proc.join(timeout=60)
+        self._proc = None
 
 
 __all__ = ['BagProcess', 'second_core', 'BATCH']

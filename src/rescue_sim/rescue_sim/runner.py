@@ -6,13 +6,11 @@ import math
 from pathlib import Path
 import time
 
-import numpy as np
 import yaml
 
-from .assessment import Assessor, Sample
 from .model import scenario_to_dict, Simulation, SimulationFault
-from .topics import (accel_message, assessment_message, contact_message,
-                     instructor_event_message, MARKER_RATE, sea_state_message, tf_static_message)
+from .run_record import RunRecord
+from .topics import sea_state_message, tf_static_message
 
 #: YAML's C emitter where PyYAML has it (the same text as safe_dump's, 5 x faster).
 _DUMPER = getattr(yaml, 'CSafeDumper', yaml.SafeDumper)
@@ -158,7 +156,7 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
     """
     if bag is not None and Path(bag).exists():
         raise FileExistsError(f'bag: {bag} exists already (rosbag2 does not overwrite)')
-    writer = worker = None
+    worker = None
     if bag is not None:
         # The worker process (on a second core) is forked once numba is set up and the bag's
         # compiled filler loaded (0.37 s of its own CPU otherwise, which slows the run where
@@ -179,29 +177,24 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
     if bag is not None:
         meta = {'scenario': yaml.dump(scenario_to_dict(scenario), Dumper=_DUMPER, sort_keys=False),
                 'seed': str(scenario.seed), 'generator': 'rescue_sim headless runner'}
-        if worker:
-            writer = worker.open_bag(bag, storage=storage, metadata=meta)
+        if worker:                         # the record runs in the worker, beside the bag
+            record = worker.open_bag(bag, storage=storage, metadata=meta, record=scenario)
         else:
             from .bag import BagWriter  # rosbags only when recording here
-            writer = BagWriter(bag, storage=storage, metadata=meta)
-    assessor = Assessor.for_scenario(scenario)
+            record = RunRecord(scenario, BagWriter(bag, storage=storage, metadata=meta))
+    else:
+        record = RunRecord(scenario)
     duration = scenario.duration if duration is None else duration
     n_out = int(round(duration * scenario.output_rate))
     summary = RunSummary(name, 0.0, 0.0, 0, sim.phase)
     t_wall = time.perf_counter()
+    result = None
     try:
         out = sim.output()
-        if writer:
-            h, tp = scenario.sea_height_period()
-            writer.write('/sea_state', 0, sea_state_message(0.0, scenario.sea, h, tp,
-                                                            sim.sea.waves.components,
-                                                            scenario.seed))
-            writer.write('/tf_static', 0, tf_static_message(scenario))
-            writer.write_output(out, scenario)
-        next_marker = 1.0 / MARKER_RATE
+        h, tp = scenario.sea_height_period()
+        record.start(out, sea_state_message(0.0, scenario.sea, h, tp, sim.sea.waves.components,
+                                            scenario.seed), tf_static_message(scenario))
         summary.phase_times[out.phase] = 0.0
-        assessor.add(Sample.from_output(out))
-        next_assessment = 1.0
         for _ in range(n_out):
             if stop is not None and stop():
                 raise KeyboardInterrupt
@@ -211,61 +204,28 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
                 summary.fault = str(exc)
                 out = sim.output()
                 out.phase = 'fault'
-                assessor.add(Sample.from_output(out))
-                if writer:
-                    writer.write_output(out)
+                record.fault(out)
                 break
-            sample = Sample.from_output(out)
-            assessor.add(sample)
-            contacts = sim.take_events()
-            if contacts:
-                assessor.add_contacts(contacts)
-            for ev in contacts:
-                summary.max_contact_force = max(summary.max_contact_force, ev.peak_force)
-                if writer:
-                    writer.write('/contact', int(round(ev.time * 1e9)), contact_message(ev))
-            for iev in sim.take_instructor_events():
-                assessor.add_event(iev.time, iev.kind, iev.fault)
-                summary.events.append(iev)
-                if writer:
-                    writer.write('/instructor/events', int(round(iev.time * 1e9)),
-                                 instructor_event_message(iev))
-            for smp in sim.take_accel_samples():
-                summary.max_boat_accel = max(summary.max_boat_accel,
-                                             float(np.linalg.norm(smp.accel)))
-                if abs(smp.time - out.time) > 1e-9:
-                    assessor.add_accel(float(np.linalg.norm(smp.accel)))
-                if writer and abs(smp.time - out.time) > 1e-9:
-                    writer.write('/boat/accel', int(round(smp.time * 1e9)),
-                                 accel_message(smp.time, smp.accel, np.zeros(3)))
+            events = sim.take_instructor_events()
+            record.step(out, sim.take_events(), events, sim.take_accel_samples())
+            if events:
+                summary.events.extend(events)
             if out.phase not in summary.phase_times:
                 summary.phase_times[out.phase] = out.time
-            summary.max_tension = max(summary.max_tension, sample.tension)
-            summary.max_boat_accel = max(summary.max_boat_accel, sample.accel)
-            if writer:
-                marker = out.time >= next_marker - 1e-9
-                if marker:
-                    next_marker += 1.0 / MARKER_RATE
-                writer.write_output(out, scenario if marker else None)
-                if out.time >= next_assessment - 1e-9:
-                    next_assessment += 1.0
-                    writer.write('/assessment', int(round(out.time * 1e9)),
-                                 assessment_message(out.time, assessor.result()))
             if progress:
                 progress(out)
     finally:
-        summary.assessment = assessor.result()
-        if writer:
-            writer.write('/assessment', int(round(out.time * 1e9)) + 1,
-                         assessment_message(out.time, summary.assessment, final=True))
-            writer.close()
-            summary.messages = dict(writer.counts)
+        result = record.finish(out.time)
+    summary.assessment = result.assessment
+    summary.messages = result.messages
+    summary.max_tension = result.max_tension
+    summary.max_boat_accel = result.max_boat_accel
     summary.wall_time = time.perf_counter() - t_wall
     summary.sim_time = out.time
     summary.steps = out.steps
     summary.final_phase = out.phase
     summary.contacts = out.contacts
-    summary.max_contact_force = max(summary.max_contact_force, out.max_contact_force)
+    summary.max_contact_force = max(result.max_contact_force, out.max_contact_force)
     summary.min_clearance = out.min_clearance
     return summary
 

@@ -1,4 +1,5 @@
 """The bag writer's packed steps: the bytes one write a message gives, read by two readers."""
+import json
 import math
 import os
 from pathlib import Path
@@ -170,6 +171,12 @@ def test_the_worker_process_writes_the_same_bag(tmp_path, monkeypatch):
     monkeypatch.setattr(bw, 'second_core', lambda: False)
     want = run_headless(sc, bag=tmp_path / 'inline' / 'bag', duration=4.0)
     assert got.messages == want.messages and sum(got.messages.values()) > 11 * 200
+    # The worker kept the run's record too: the same verdict and extremes as the run's own.
+    assert got.assessment['criteria'] and \
+        json.dumps(got.assessment) == json.dumps(want.assessment)   # (NaN: not measured)
+    assert (got.max_tension, got.max_boat_accel, got.max_contact_force) == \
+        (want.max_tension, want.max_boat_accel, want.max_contact_force)
+    assert got.max_tension > 0.9 * sc.boat.mass * 9.81
     for name in ('bag.mcap', 'metadata.yaml'):
         assert (tmp_path / 'worker' / 'bag' / name).read_bytes() == \
             (tmp_path / 'inline' / 'bag' / name).read_bytes(), name
