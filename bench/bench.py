@@ -374,6 +374,8 @@ def main() -> int:
                    help='simulated seconds of the one-call Simulation.advance figure')
     p.add_argument('--headless-duration', type=float, default=600.0,
                    help='simulated seconds of the headless process runs')
+    p.add_argument('--headless-repeats', type=int, default=5,
+                   help='alternating pairs of headless process runs (they spread by 15 %%)')
     p.add_argument('--quick', action='store_true', help='short runs, one repeat')
     args = p.parse_args()
     if args.case:
@@ -384,6 +386,7 @@ def main() -> int:
         return 0
     if args.quick:
         args.duration, args.repeats, args.live_seconds = 5.0, 1, 4.0
+        args.headless_repeats = 1
         args.block, args.headless_duration = 20.0, 60.0
     import numpy as np
     results = {'machine': {'cpus': os.cpu_count(), 'python': sys.version.split()[0]},
@@ -438,7 +441,7 @@ def main() -> int:
                           for r in (50.0, 200.0, 500.0) for ex in ('split', 'multi')]
     # What users run: the headless run as a whole process, its bag against no bag.
     hd = args.headless_duration
-    results['headless'] = headless_processes(hd, args.repeats)
+    results['headless'] = headless_processes(hd, args.headless_repeats)
     results['recorder'] = recorder_throughput(200.0, args.live_seconds)
     results['instructions'] = None if args.no_count else instruction_counts()
     print()
