@@ -45,7 +45,7 @@ class RunRecord:
         self._next_marker = 0.0            # [s] the next output that carries /markers
         self._next_assessment = 1.0        # [s] the next running /assessment (1 Hz)
 
-    def start(self, out, sea_state: dict, tf_static: dict) -> None:
+    def start(self, out, sea_state: dict | None, tf_static: dict | None) -> None:
         """Take the run's first output, with the bag's sea state and static frames."""
         if self.writer:
             self.writer.write('/sea_state', 0, sea_state)

@@ -188,12 +188,15 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
     n_out = int(round(duration * scenario.output_rate))
     summary = RunSummary(name, 0.0, 0.0, 0, sim.phase)
     t_wall = time.perf_counter()
-    result = None
     try:
         out = sim.output()
-        h, tp = scenario.sea_height_period()
-        record.start(out, sea_state_message(0.0, scenario.sea, h, tp, sim.sea.waves.components,
-                                            scenario.seed), tf_static_message(scenario))
+        sea = frames = None                # (the bag's first messages; none without a bag)
+        if bag is not None:
+            h, tp = scenario.sea_height_period()
+            sea = sea_state_message(0.0, scenario.sea, h, tp, sim.sea.waves.components,
+                                    scenario.seed)
+            frames = tf_static_message(scenario)
+        record.start(out, sea, frames)
         summary.phase_times[out.phase] = 0.0
         for _ in range(n_out):
             if stop is not None and stop():
