@@ -315,15 +315,7 @@ class BagProcess:
 
         The worker writes the final /assessment, closes the bag and hands the result back.
         """
-        if self._proc is None:
-            return self.result
-        atexit.unregister(self._close_at_exit)
-        try:
-            if not self._failed:
-                self._flush(('finish', time))
-                self._await_closed()
-        finally:
-            self._release()
+        self._end(('finish', time))
         return self.result
 
     def _add_output(self, kind: str, out, *rest) -> None:
@@ -403,27 +395,25 @@ class BagProcess:
 
     def close(self) -> None:
         """Send what is left and let the worker close the bag (``counts`` then holds it)."""
+        self._end(('close',))
+
+    def _end(self, last: tuple) -> None:
+        """Send what is left with ``last`` ('close' or 'finish'); wait for the worker's end."""
         if self._proc is None:
             return
         atexit.unregister(self._close_at_exit)
         try:
             if not self._failed:
-                self._flush(('close',))
-                self._await_closed()
+                self._flush(last)
+                while not self._closed:   # until its 'closed' (or its error)
+                    if not self._replies.poll(60.0):
+                        self._fail(RuntimeError('bag: the writer process did not close'))
+                    self._raise_pending()
         finally:
-            self._release()
-
-    def _await_closed(self) -> None:
-        while not self._closed:           # until its 'closed' (or its error)
-            if not self._replies.poll(60.0):
-                self._fail(RuntimeError('bag: the writer process did not close'))
-            self._raise_pending()
-
-    def _release(self) -> None:
-        self._calls.close()
-        self._replies.close()
-        self._proc.join(timeout=60)
-        self._proc = None
+            self._calls.close()
+            self._replies.close()
+            self._proc.join(timeout=60)
+            self._proc = None
 
 
 __all__ = ['BagProcess', 'second_core', 'BATCH']

@@ -154,8 +154,7 @@ def multirate_step(dt, n_fast, q, u, p, payout, payout_rate, hooked, rao_buf, ra
     (contact.ShipSide.params); carry: the :class:`Carry`'s buffer (:data:`CARRY_LAYOUT`;
     ship[0], ship_rot[0]: the ship at the start; out: the ship at t1, the step's root rows,
     the end-of-step outputs, an Output row's motion and clearances; after a step that
-    succeeded ship[0] holds t1's
-    ship too, the start of the next step).
+    succeeded ship[0] holds t1's ship too, the start of the next step).
     """
     rg, quat, x, vg, wb, v = split_state(q, u)
     jac, info, hydro, a, m_t, m_t_inv, i_tot, ship, ship_rot, root, f_end, end, painter, \
