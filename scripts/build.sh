@@ -27,9 +27,14 @@ WS="$here/ros2_ws" colcon --log-base log build --base-paths ../src "${ignore[@]}
 # Write the install tree's bytecode (where PYTHONDONTWRITEBYTECODE is set, as on this
 # machine, Python would compile every module from source at each start: 0.08 s of each run).
 python -m compileall -q -j 2 "$here"/ros2_ws/install/*/lib/python3*/site-packages
-# Compile the numba kernels into the install tree's cache once, so nodes start fast.
+# Compile the numba kernels into the install tree's cache once (what runs where the build
+# below does not reach), then build the kernels a launch calls ahead of time into the install
+# tree (rescue_sim.model.aot: a run then starts without numba, half a second sooner).
 set +u
 # shellcheck disable=SC1091
 source "$here/ros2_ws/install/setup.bash"
 set -u
-python -m rescue_sim.warmup
+RESCUE_SIM_JIT=1 python -m rescue_sim.warmup
+if ! python -m rescue_sim.model.aot; then
+  echo "build: the ahead-of-time kernels did not build; runs compile them with numba" >&2
+fi

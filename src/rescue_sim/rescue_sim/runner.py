@@ -146,9 +146,12 @@ def estimate_cost(scenario, *, sample: float = 1.0, budget: float = 0.5) -> Cost
 
 def run_headless(scenario, *, bag: str | Path | None = None, duration: float | None = None,
                  storage: str = 'mcap', name: str = 'scenario', progress=None,
-                 stop=None) -> RunSummary:
+                 stop=None, worker: bool = True) -> RunSummary:
     """
     Run ``scenario`` for ``duration`` [s] (default: its own); record to ``bag`` if given.
+
+    ``worker``: record in a second process where a second core is free (bag_worker); False:
+    always in this one.
 
     ``progress(out)`` is called at every output; ``stop()`` (e.g. interrupts.Interrupts.asked)
     too, and when it returns True the run raises KeyboardInterrupt there (the bag is closed
@@ -156,8 +159,8 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
     """
     if bag is not None and Path(bag).exists():
         raise FileExistsError(f'bag: {bag} exists already (rosbag2 does not overwrite)')
-    worker = None
-    if bag is not None:
+    use_worker, worker = worker, None
+    if bag is not None and use_worker:
         # The worker process (on a second core) is forked once numba is set up and the bag's
         # compiled filler loaded (0.37 s of its own CPU otherwise, which slows the run where
         # the cores contend), and before the simulation is built: its own start (rosbags'

@@ -1,12 +1,25 @@
 """
-numba's ``njit`` for the compiled physics, with one cache folder per version of its sources.
+The compiled physics' decorator: numba's ``njit``, or the same laws compiled ahead of time.
 
 Every file of :mod:`rescue_sim.model` that compiles a function imports ``njit`` from here and is
-listed in COMPILED_SOURCES (a test checks the list).
+listed in COMPILED_SOURCES (a test checks the list). ``njit`` returns a :class:`Kernel`: it
+imports nothing at definition (numba's import and its first cache load are half a second of
+every start), and on its first call binds what it runs:
+
+- the ahead-of-time build of the same function (:mod:`.aot`, ``make build`` writes it into the
+  install tree: a plain extension module, no numba at run time), for the argument types the
+  build saw, when the build belongs to these sources (:func:`build_digest`);
+- numba's ``njit`` of the function otherwise (numba imported then, its cache in
+  :func:`cache_dir`), and for any call whose arguments the build did not compile for.
+
+A compiled caller reaches a callee through numba's ``_numba_type_`` hook, so the kernels call
+one another in compiled code as numba dispatchers do. ``RESCUE_SIM_JIT=1`` ignores the build.
 """
 from __future__ import annotations
 
 import hashlib
+import json
+import operator
 import os
 from pathlib import Path
 
@@ -17,6 +30,33 @@ COMPILED_SOURCES = ('_checks.py', 'boat.py', 'boom.py', 'contact.py', 'elementar
                     'waves.py', 'winch.py')
 #: Files without compiled code whose constants compiled code takes (frozen when compiled).
 CONSTANT_SOURCES = ('constants.py', 'output.py')
+#: Compiled sources outside this package (the bag's packer): the build holds theirs too.
+OTHER_SOURCES = ('../template_fill.py',)
+#: The ahead-of-time build's module (beside this file) and its manifest (what it holds).
+AOT_MODULE = '_aot_kernels'
+AOT_MANIFEST = AOT_MODULE + '.json'
+
+_HERE = Path(__file__).resolve().parent
+_digest: str | None = None
+
+
+def source_digest() -> str:
+    """Return the hash of every compiled source and the constants they take (16 hex digits)."""
+    global _digest
+    if _digest is None:
+        digest = hashlib.sha1()
+        for name in COMPILED_SOURCES + CONSTANT_SOURCES:
+            digest.update((_HERE / name).read_bytes())
+        _digest = digest.hexdigest()[:16]
+    return _digest
+
+
+def build_digest() -> str:
+    """Return the hash an ahead-of-time build must carry: every compiled source's."""
+    digest = hashlib.sha1(source_digest().encode())
+    for name in OTHER_SOURCES:
+        digest.update((_HERE / name).read_bytes())
+    return digest.hexdigest()[:16]
 
 
 def cache_dir() -> Path:
@@ -28,18 +68,122 @@ def cache_dir() -> Path:
     hydro_kernel), so a stale cache would run old code. One folder per hash of all the
     compiled sources makes every change start from a clean cache.
     """
-    here = Path(__file__).resolve().parent
-    digest = hashlib.sha1()
-    for name in COMPILED_SOURCES + CONSTANT_SOURCES:
-        digest.update((here / name).read_bytes())
-    return here / '__pycache__' / f'numba-{digest.hexdigest()[:16]}'
+    return _HERE / '__pycache__' / f'numba-{source_digest()}'
 
 
-import numba  # noqa: E402 - required (package.xml, requirements.txt): no silent fallback
-from numba import njit  # noqa: E402
+_numba = None
 
-if not os.environ.get('NUMBA_CACHE_DIR'):     # an explicit choice of the user wins
-    numba.config.CACHE_DIR = str(cache_dir())
-HAVE_NUMBA = True
 
-__all__ = ['njit', 'cache_dir', 'COMPILED_SOURCES', 'CONSTANT_SOURCES', 'HAVE_NUMBA']
+def numba_module():
+    """Import numba (once) with its cache folder set; return it."""
+    global _numba
+    if _numba is None:
+        import numba  # required (package.xml, requirements.txt): no silent fallback
+        if not os.environ.get('NUMBA_CACHE_DIR'):     # an explicit choice of the user wins
+            numba.config.CACHE_DIR = str(cache_dir())
+        _numba = numba
+    return _numba
+
+
+_aot = None          # (module, manifest) of the build, or False: none for these sources
+
+
+def aot_build():
+    """Return (module, its manifest) of the ahead-of-time build for these sources, or None."""
+    global _aot
+    if _aot is None:
+        _aot = False
+        manifest = _HERE / AOT_MANIFEST
+        if not os.environ.get('RESCUE_SIM_JIT') and manifest.exists():
+            held = json.loads(manifest.read_text())
+            if held.get('digest') == build_digest() and held.get('numpy') == _numpy_version():
+                from importlib import import_module
+                try:
+                    _aot = (import_module(f'{__package__}.{AOT_MODULE}'), held)
+                except ImportError:            # (a build for another Python: numba's then)
+                    _aot = False
+    return _aot or None
+
+
+def _numpy_version() -> str:
+    import numpy
+    return numpy.__version__
+
+
+class Kernel:
+    """
+    A compiled function: its Python source ``py_func`` and numba's options (module doc).
+
+    Called like the function: the call goes straight to what the first call bound (the
+    build's checked entry or numba's dispatcher; ``__call__`` is that attribute, read in C).
+    ``dispatcher`` is numba's njit of it (made on first use); ``aot`` is True once calls run
+    the ahead-of-time build.
+    """
+
+    __call__ = property(operator.attrgetter('_call'))
+
+    def __init__(self, py_func, options: dict):
+        self.py_func = py_func
+        self.options = options
+        self.__name__, self.__qualname__ = py_func.__name__, py_func.__qualname__
+        self.__module__, self.__doc__ = py_func.__module__, py_func.__doc__
+        self.__wrapped__ = py_func
+        self._dispatcher = None
+        self._call = self._first_call
+        self.aot = False
+
+    @property
+    def dispatcher(self):
+        """Return numba's dispatcher of the function (numba imported on first use)."""
+        if self._dispatcher is None:
+            self._dispatcher = numba_module().njit(**self.options)(self.py_func)
+        return self._dispatcher
+
+    @property
+    def _numba_type_(self):
+        # numba types a global by this hook: a compiled caller calls the dispatcher.
+        from numba.core import types
+        return types.Dispatcher(self.dispatcher)
+
+    def _first_call(self, *args):
+        self._call = self._bind()
+        return self._call(*args)
+
+    def _bind(self):
+        """Return what calls run: the build's checked entry where there is one, else numba."""
+        build = aot_build()
+        if build is not None:
+            module, manifest = build
+            entries = manifest['kernels'].get(f'{self.__module__}.{self.__qualname__}')
+            if entries:
+                from .aot import guarded_entry
+                self.aot = True
+                return guarded_entry(self, module, entries)
+        return self.dispatcher
+
+    def __repr__(self) -> str:
+        return f'<Kernel {self.__module__}.{self.__qualname__}>'
+
+
+def njit(**options):
+    """Decorate a function as a :class:`Kernel` compiled with numba's ``options``."""
+    def wrap(func) -> Kernel:
+        return Kernel(func, options)
+    return wrap
+
+
+def kernels() -> list[Kernel]:
+    """Return every Kernel of the loaded rescue_sim modules, once each."""
+    import sys
+    seen: dict[int, Kernel] = {}
+    for name, module in list(sys.modules.items()):
+        if name.startswith('rescue_sim') and module is not None:
+            for value in vars(module).values():
+                if isinstance(value, Kernel):
+                    seen[id(value)] = value
+    return list(seen.values())
+
+
+__all__ = ['njit', 'Kernel', 'kernels', 'cache_dir', 'source_digest', 'build_digest',
+           'numba_module', 'aot_build', 'COMPILED_SOURCES', 'CONSTANT_SOURCES', 'OTHER_SOURCES',
+           'AOT_MODULE', 'AOT_MANIFEST']

@@ -1,0 +1,268 @@
+"""
+The compiled laws built ahead of time: one extension module, so a run starts without numba.
+
+numba's import and its first cache load take about half a second of every process (a fifth
+of a recorded 600 s headless run). ``python -m rescue_sim.model.aot`` (``make build`` runs it
+in the install tree) runs short launches that reach every kernel a launch calls from Python
+(:data:`LAUNCHES`), takes the argument types numba compiled for each, and compiles those
+entries with numba's pycc into ``_aot_kernels`` beside the model, with a manifest: the
+sources' digest (_jit.build_digest) and each entry's argument types.
+
+An ahead-of-time entry does not check its arguments (a non-contiguous array would be read as
+a contiguous one), so :func:`guarded_entry` checks them in Python before each call: an array
+the previous call passed is the same object and passes at once, any other is checked for its
+dtype, dimensions, C order, alignment and writability, a scalar for its type; arguments the
+build did not compile for go to numba's dispatcher, which compiles for them as before.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+import sys
+import time
+
+import numpy as np
+
+from . import _jit
+
+#: The launches whose kernels the build compiles (scenario overrides of the default launch;
+#: those of the system tests' bit-for-bit check): every path a launch takes from Python.
+LAUNCHES = {
+    'default': {},
+    'recover': {'winch': {'mode': 'recover'}},
+    'faults': {'faults': [{'type': 'brake_slip', 'at': 3.0, 'severity': 0.6},
+                          {'type': 'hook_fails_to_open', 'at': 1.0}]},
+    'governor': {'faults': [{'type': 'governor_failure', 'at': 2.0}]},
+    'absorber': {'winch': {'shock_absorber': {'stiffness': 2.0e5}}},
+    'propulsion': {'boat': {'propulsion': {'autopilot': True}}},
+    'impact': {'initial': {'distance_boat_widths': 0.3}},
+    'painter': {'painter': {'enabled': True}},
+}
+#: Simulated time of each launch [s] (past the release and the first contact).
+LAUNCH_TIME = 20.0
+
+_DTYPES = {'float64': np.dtype(np.float64), 'int64': np.dtype(np.int64),
+           'uint8': np.dtype(np.uint8)}
+
+
+def arg_spec(ty) -> object:
+    """Return a numba type as the manifest holds it, or None when the build does not take it."""
+    from numba.core import types
+    if isinstance(ty, types.Array):
+        if (ty.layout == 'C' and ty.aligned and ty.mutable and str(ty.dtype) in _DTYPES):
+            return ['array', str(ty.dtype), ty.ndim]
+        return None
+    if isinstance(ty, types.BaseTuple) and not isinstance(ty, types.BaseNamedTuple):
+        parts = [arg_spec(t) for t in ty.types]
+        return None if any(p is None for p in parts) else ['tuple', parts]
+    if ty == types.float64:
+        return 'float'
+    if ty == types.int64:
+        return 'int'
+    if ty == types.boolean:
+        return 'bool'
+    return None
+
+
+# -- at run time: the checked entry ---------------------------------------------------------
+def _array_ok(value, dtype: np.dtype, ndim: int) -> bool:
+    if type(value) is not np.ndarray or value.ndim != ndim or value.dtype != dtype:
+        return False
+    flags = value.flags
+    return flags.c_contiguous and flags.aligned and flags.writeable
+
+
+def _scalar_ok(value, kind: str) -> bool:
+    if kind == 'float':
+        return isinstance(value, (float, np.floating)) or (
+            isinstance(value, (int, np.integer)) and not isinstance(value, (bool, np.bool_)))
+    if kind == 'int':
+        return isinstance(value, (int, np.integer)) and not isinstance(value, (bool, np.bool_))
+    return isinstance(value, (bool, np.bool_))
+
+
+def _check(value, spec, held: list, slot: int) -> bool:
+    """Whether ``value`` has the type of ``spec`` (an array found ok is held in held[slot])."""
+    if isinstance(spec, str):
+        return _scalar_ok(value, spec)
+    if spec[0] == 'array':
+        if _array_ok(value, _DTYPES[spec[1]], spec[2]):
+            held[slot] = value
+            return True
+        return False
+    parts = spec[1]
+    if (type(value) is tuple and len(value) == len(parts)
+            and all(_check(v, p, [None], 0) for v, p in zip(value, parts))):
+        held[slot] = value                # (a tuple's arrays cannot change: held as it is)
+        return True
+    return False
+
+
+_FAST = {'int': 'type({a}) is int', 'bool': 'type({a}) is bool'}
+#: numpy's flags an array passed to an entry must have: C-contiguous, aligned, writeable.
+_ARRAY_FLAGS = 0x0001 | 0x0100 | 0x0400
+
+
+def _entry_source(n_args: int, specs: list) -> str:
+    """
+    Return the source of one signature's checked call (straight-line, one test an argument).
+
+    An array is the previous call's (held) or passes an inline test of its type, dimensions,
+    dtype and flags (then it is held); anything the inline tests miss goes to :func:`_check`
+    before the call goes to numba. A float argument is not tested: the entry converts any
+    real number (int, bool, numpy's) to a float as Python's float() does and raises
+    TypeError for anything else.
+    """
+    args = ', '.join(f'a{i}' for i in range(n_args))
+    lines = [f'def entry({args}):']
+    for i, spec in enumerate(specs):
+        a, slow = f'a{i}', f'check(a{i}, specs[{i}], held, {i})'
+        if spec == 'float':
+            continue
+        if isinstance(spec, str):
+            lines += [f'    if not ({_FAST[spec].format(a=a)} or {slow}):',
+                      f'        return fallback({args})']
+        elif spec[0] == 'array':
+            dtype, ndim = spec[1], spec[2]
+            inline = (f'type({a}) is ndarray and {a}.ndim == {ndim} and '
+                      f'({a}.dtype is {dtype} or {a}.dtype == {dtype}) and '
+                      f'{a}.flags.num & {_ARRAY_FLAGS} == {_ARRAY_FLAGS}')
+            lines += [f'    if {a} is not held[{i}]:',
+                      f'        if {inline}:',
+                      f'            held[{i}] = {a}',
+                      f'        elif not {slow}:',
+                      f'            return fallback({args})']
+        else:
+            lines += [f'    if not ({a} is held[{i}] or {slow}):',
+                      f'        return fallback({args})']
+    lines.append(f'    return compiled({args})')
+    return '\n'.join(lines)
+
+
+def guarded_entry(kernel, module, entries: list):
+    """
+    Return the call a Kernel runs with the build: the compiled entry after the checks.
+
+    entries: the manifest's [(exported name, argument specs)] of the kernel; with more than
+    one signature, the first whose checks pass runs; arguments none fits go to numba.
+    """
+    def fallback(*args):
+        return kernel.dispatcher(*args)
+
+    call = fallback
+    for name, specs in reversed(entries):
+        scope = {'check': _check, 'specs': specs, 'held': [None] * len(specs),
+                 'fallback': call, 'compiled': getattr(module, name), 'ndarray': np.ndarray,
+                 **_DTYPES}
+        exec(_entry_source(len(specs), specs), scope)       # noqa: S102 - our own source
+        call = scope['entry']
+    return call
+
+
+# -- at build time ----------------------------------------------------------------------------
+def run_launches(duration: float = LAUNCH_TIME) -> None:
+    """
+    Run the warm-up, :data:`LAUNCHES` and a recorded headless run under numba.
+
+    So every entry has its argument types (the recorded runs: the bag's packer and checks,
+    recorded in this process and in a worker).
+    """
+    import tempfile
+    from ..resources import default_scenario_path
+    from ..runner import run_headless
+    from ..warmup import warm_up
+    from .scenario import load_scenario, with_overrides
+    from .simulation import Simulation
+    warm_up()
+    base = load_scenario(default_scenario_path())
+    with tempfile.TemporaryDirectory() as tmp:
+        run_headless(base, bag=Path(tmp) / 'here', duration=2.0, worker=False)
+        run_headless(base, bag=Path(tmp) / 'worker', duration=2.0)
+    for overrides in LAUNCHES.values():
+        sc = with_overrides(base, overrides)
+        sim = Simulation(sc)
+        sim.run(duration)
+        sim.output()
+        sim.system.clearance(sim.time, sim.s.q, sim.s.u)
+
+
+def entries() -> dict:
+    """Return {kernel key: [(exported name, specs, numba signature)]} of what numba compiled."""
+    found: dict = {}
+    for kernel in _jit.kernels():
+        disp = kernel._dispatcher
+        if disp is None:
+            continue
+        key = f'{kernel.__module__}.{kernel.__qualname__}'
+        stem = key.replace('rescue_sim.', '').replace('.', '__')
+        for i, sig in enumerate(disp.signatures):
+            specs = [arg_spec(t) for t in sig]
+            if any(s is None for s in specs):
+                continue
+            ret = disp.overloads[sig].signature.return_type
+            found.setdefault(key, []).append((f'{stem}__{i}', specs, ret(*sig)))
+    return found
+
+
+def build(out_dir: Path | None = None, *, verbose: bool = True) -> Path:
+    """Compile the entries into ``_aot_kernels`` in out_dir (the model package); return it."""
+    import warnings
+    t0 = time.perf_counter()
+    out_dir = Path(out_dir) if out_dir is not None else Path(_jit.__file__).resolve().parent
+    for old in out_dir.glob(_jit.AOT_MODULE + '*'):   # (a stale build never runs)
+        old.unlink()
+    _jit._aot = False                       # the launches run numba's, whatever lies about
+    run_launches()
+    found = entries()
+    numba = _jit.numba_module()
+    with warnings.catch_warnings():
+        warnings.simplefilter('ignore', numba.NumbaPendingDeprecationWarning)
+        from numba.pycc import CC
+    cc = CC(_jit.AOT_MODULE)
+    cc.output_dir = str(out_dir)
+    cc.target_cpu = 'host'                  # the machine's own vector units, as numba's jit
+    cc.verbose = False
+    for key, items in found.items():
+        kernel = next(k for k in _jit.kernels()
+                      if f'{k.__module__}.{k.__qualname__}' == key)
+        for name, _, sig in items:
+            cc.export(name, sig)(kernel.py_func)
+    cc.compile()
+    manifest = {'digest': _jit.build_digest(), 'python': sys.version.split()[0],
+                'numpy': np.__version__, 'numba': numba.__version__,
+                'kernels': {k: [(n, s) for n, s, _ in v] for k, v in found.items()}}
+    (out_dir / _jit.AOT_MANIFEST).write_text(json.dumps(manifest, indent=1))
+    if verbose:
+        n = sum(len(v) for v in found.values())
+        print(f'aot: {n} entries of {len(found)} kernels compiled into {out_dir} in '
+              f'{time.perf_counter() - t0:.0f} s')
+    return out_dir
+
+
+def up_to_date(out_dir: Path | None = None) -> bool:
+    """Whether out_dir (the model package) holds a build of these sources that imports."""
+    out_dir = Path(out_dir) if out_dir is not None else Path(_jit.__file__).resolve().parent
+    manifest = out_dir / _jit.AOT_MANIFEST
+    if not manifest.exists():
+        return False
+    held = json.loads(manifest.read_text())
+    return (held.get('digest') == _jit.build_digest() and held.get('numpy') == np.__version__
+            and held.get('python') == sys.version.split()[0]
+            and any(out_dir.glob(_jit.AOT_MODULE + '.*.so')))
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m rescue_sim.model.aot [DIR] [--force]``: build unless up to date."""
+    args = sys.argv[1:] if argv is None else argv
+    force = '--force' in args
+    rest = [a for a in args if a != '--force']
+    out_dir = Path(rest[0]) if rest else None
+    if not force and up_to_date(out_dir):
+        print('aot: the build is up to date')
+        return 0
+    build(out_dir)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

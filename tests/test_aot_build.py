@@ -1,0 +1,74 @@
+"""The installed ahead-of-time kernels: built by `make build`, taken, and numba's numbers."""
+import glob
+import json
+import os
+import subprocess
+import sys
+
+from ament_index_python.packages import get_package_prefix
+
+# Three launches (free flight, faults with contacts, an impact on the ship's side) and a
+# recorded headless run, in a fresh process: the hash of every output, whether numba was
+# imported, and which kernels ran numba's code.
+SCRIPT = '''
+import hashlib, json, sys, tempfile
+from pathlib import Path
+from rescue_sim.model import _jit, load_scenario, Simulation, with_overrides
+from rescue_sim.model.aot import LAUNCHES
+from rescue_sim.resources import default_scenario_path
+from rescue_sim.runner import run_headless
+base = load_scenario(default_scenario_path())
+found = {}
+for name in ('default', 'faults', 'impact'):
+    sc = with_overrides(base, LAUNCHES[name])
+    sim = Simulation(sc)
+    h = hashlib.sha256()
+    for _ in range(int(20 * sc.output_rate)):
+        o = sim.advance()
+        h.update(o.row.tobytes())
+        h.update(repr((o.phase, o.hook_state, o.winch_mode, o.active_faults)).encode())
+        h.update(repr(sim.take_events()).encode())
+    found[name] = h.hexdigest()
+with tempfile.TemporaryDirectory() as tmp:
+    summary = run_headless(base, bag=Path(tmp) / 'bag', duration=5.0)
+found['messages'] = summary.messages
+found['numba'] = 'numba' in sys.modules
+found['numba_kernels'] = sorted(k.__name__ for k in _jit.kernels() if k._dispatcher is not None)
+found['built'] = _jit.aot_build() is not None
+print(json.dumps(found))
+'''
+
+
+def _site() -> str:
+    prefix = get_package_prefix('rescue_sim')
+    return glob.glob(os.path.join(prefix, 'lib', 'python3*', 'site-packages'))[0]
+
+
+def _run(**env) -> dict:
+    full = {**os.environ, 'PYTHONPATH': _site() + os.pathsep + os.environ.get('PYTHONPATH', ''),
+            **env}
+    done = subprocess.run([sys.executable, '-c', SCRIPT], env=full, capture_output=True,
+                          text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-3000:]
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+def test_the_install_holds_an_up_to_date_build():
+    code = ('import sys; from rescue_sim.model import aot; '
+            'sys.exit(0 if aot.up_to_date() else 1)')
+    env = {**os.environ, 'PYTHONPATH': _site() + os.pathsep + os.environ.get('PYTHONPATH', '')}
+    assert subprocess.run([sys.executable, '-c', code], env=env).returncode == 0, \
+        'make build did not leave an ahead-of-time build of these sources in the install tree'
+
+
+def test_launches_run_without_numba_and_give_numbas_numbers():
+    built = _run()
+    jit = _run(RESCUE_SIM_JIT='1')
+    assert built['built'] and not jit['built']
+    # The build ran everything: numba was never imported, no kernel ran numba's code.
+    assert built['numba'] is False and built['numba_kernels'] == []
+    assert jit['numba'] is True and 'multirate_step' in jit['numba_kernels']
+    # The same compiled laws: every output bit for bit the same, and the same bag.
+    for name in ('default', 'faults', 'impact'):
+        assert built[name] == jit[name], name
+    assert built['messages'] == jit['messages'] and built['messages']['/boat/pose'] > 0
