@@ -53,6 +53,26 @@ def test_recorder_sigterm_also_closes_the_bag(nodes, tmp_path):
     assert sum(1 for _ in read_messages(out, ['/clock'])) > 10
 
 
+@pytest.mark.parametrize('delay', [0.3, 0.6, 0.9, 1.2])
+def test_recorder_stopped_while_it_starts_leaves_no_bag_or_a_closed_one(nodes, tmp_path, delay):
+    # A SIGTERM while the recorder built its subscriptions shut rclpy down under it: it left
+    # a traceback and its bag open (no metadata.yaml). Now a stop waits until the node has
+    # started: it exits 0 with its bag closed, or (a signal while Python still imports,
+    # before anything is opened) dies of the signal with no bag begun.
+    import time
+    out = tmp_path / 'early'
+    rec = nodes.start('recorder', output=str(out))
+    time.sleep(delay)
+    rc = nodes.stop(rec, signal.SIGTERM)
+    log = nodes.log('recorder')
+    assert 'Traceback' not in log, log
+    begun = (tmp_path / 'early.parts').exists() or out.exists()
+    if rc == -signal.SIGTERM:
+        assert not begun, log
+    else:
+        assert rc == 0 and (out / 'metadata.yaml').exists(), log
+
+
 def test_replay_publishes_the_bag_in_order(ros_domain, probe, headless_bag):
     import os
     import subprocess

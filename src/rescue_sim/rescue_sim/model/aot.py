@@ -1,8 +1,8 @@
 """
 The compiled laws built ahead of time: one extension module, so a run starts without numba.
 
-numba's import and its first cache load take about half a second of every process (a fifth
-of a recorded 600 s headless run). ``python -m rescue_sim.model.aot`` (``make build`` runs it
+numba's import and its first cache load take about half a second of every process (0.56 s
+of the 4.1 s a recorded 600 s headless run took). ``python -m rescue_sim.model.aot`` (``make build`` runs it
 in the install tree) runs short launches that reach every kernel a launch calls from Python
 (:data:`LAUNCHES`), takes the argument types numba compiled for each, and compiles those
 entries with numba's pycc into ``_aot_kernels`` beside the model, with a manifest: the
@@ -25,8 +25,8 @@ import numpy as np
 
 from . import _jit
 
-#: The launches whose kernels the build compiles (scenario overrides of the default launch;
-#: those of the system tests' bit-for-bit check): every path a launch takes from Python.
+#: The launches whose kernels the build compiles (scenario overrides of the default launch,
+#: the system test compares three of them both ways): the paths a launch takes from Python.
 LAUNCHES = {
     'default': {},
     'recover': {'winch': {'mode': 'recover'}},

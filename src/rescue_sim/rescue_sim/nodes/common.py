@@ -119,18 +119,26 @@ def run_node(node_factory, args=None, *, stop_between_callbacks: bool = False) -
     KeyboardInterrupt raised wherever the node is: for a node whose callbacks must not be
     cut in half (the recorder rolling its bag segment).
     """
+    asked = []                           # stops asked before rclpy's handlers took over
     if stop_between_callbacks:
         for sig in (signal.SIGINT, signal.SIGTERM):
-            signal.signal(sig, lambda signum, frame: None)
+            signal.signal(sig, lambda signum, frame: asked.append(signum))
     rclpy.init(args=args)
     node = None
     try:
-        node = node_factory()
         executor = SingleThreadedExecutor()
+        node = node_factory()
         executor.add_node(node)
-        spin_until_shutdown(executor)
+        if not asked and rclpy.ok():
+            spin_until_shutdown(executor)
     except KeyboardInterrupt:
         pass
+    except (_rclpy.RCLError, RuntimeError):
+        # Ctrl-C or SIGTERM while the node is built: rclpy shuts its context down under it
+        # ("node's context is invalid"). A stop, not an error: the node cleaned up on its
+        # way out (the recorder closes the bag it opened).
+        if _stays_valid(rclpy.get_default_context()):
+            raise
     finally:
         if node is not None:
             node.destroy_node()

@@ -80,16 +80,20 @@ class RecorderNode(Node):
         except FileExistsError as exc:
             self.get_logger().fatal(str(exc))
             raise SystemExit(2) from None
-        for name, msgtype, _ in specs:
-            kind = TOPICS[name].qos if name in TOPICS else EXTRA[name][1]
-            kind = 'sensor_record' if kind == 'sensor' else kind
-            self.create_subscription(msg_class(msgtype), name, self._writer_for(name),
-                                     QOS[kind], raw=True)
         self.closed = False
         self.dropped = 0
-        self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
-        self.create_timer(diag.PERIOD, self.publish_diagnostics,
-                          clock=Clock(clock_type=ClockType.STEADY_TIME))
+        try:
+            for name, msgtype, _ in specs:
+                kind = TOPICS[name].qos if name in TOPICS else EXTRA[name][1]
+                kind = 'sensor_record' if kind == 'sensor' else kind
+                self.create_subscription(msg_class(msgtype), name, self._writer_for(name),
+                                         QOS[kind], raw=True)
+            self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+            self.create_timer(diag.PERIOD, self.publish_diagnostics,
+                              clock=Clock(clock_type=ClockType.STEADY_TIME))
+        except BaseException:
+            self.close()      # (stopped while it starts: the bag it opened is closed, empty)
+            raise
         self.get_logger().info(f'recording {len(self.topics)} topics to {self.output}')
 
     def _writer_for(self, name: str):
