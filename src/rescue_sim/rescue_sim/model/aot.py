@@ -2,11 +2,11 @@
 The compiled laws built ahead of time: one extension module, so a run starts without numba.
 
 numba's import and its first cache load take about half a second of every process (0.56 s
-of the 4.1 s a recorded 600 s headless run took). ``python -m rescue_sim.model.aot`` (``make build`` runs it
-in the install tree) runs short launches that reach every kernel a launch calls from Python
-(:data:`LAUNCHES`), takes the argument types numba compiled for each, and compiles those
-entries with numba's pycc into ``_aot_kernels`` beside the model, with a manifest: the
-sources' digest (_jit.build_digest) and each entry's argument types.
+of the 4.1 s a recorded 600 s headless run took). ``python -m rescue_sim.model.aot``
+(``make build`` runs it in the install tree) runs short launches that reach every kernel a
+launch calls from Python (:data:`LAUNCHES`), takes the argument types numba compiled for
+each, and compiles those entries with numba's pycc into ``_aot_kernels`` beside the model,
+with a manifest: the sources' digest (_jit.build_digest) and each entry's argument types.
 
 An ahead-of-time entry does not check its arguments (a non-contiguous array would be read as
 a contiguous one), so :func:`guarded_entry` checks them in Python before each call: an array
