@@ -7,14 +7,15 @@ import sys
 
 from ament_index_python.packages import get_package_prefix
 
-# Three launches (free flight, faults with contacts, an impact on the ship's side) and a
-# recorded headless run, in a fresh process: the hash of every output, whether numba was
-# imported, and which kernels ran numba's code.
+# Three launches (free flight, faults with contacts, an impact on the ship's side), a
+# recorded headless run and the bag worker's side of one (its rows read-only), in a fresh
+# process: the hash of every output, whether numba was imported, and which kernels ran
+# numba's code.
 SCRIPT = '''
 import hashlib, json, sys, tempfile
 from pathlib import Path
 from rescue_sim.model import _jit, load_scenario, Simulation, with_overrides
-from rescue_sim.model.aot import LAUNCHES
+from rescue_sim.model.aot import LAUNCHES, record_as_the_worker
 from rescue_sim.resources import default_scenario_path
 from rescue_sim.runner import run_headless
 base = load_scenario(default_scenario_path())
@@ -31,6 +32,7 @@ for name in ('default', 'faults', 'impact'):
     found[name] = h.hexdigest()
 with tempfile.TemporaryDirectory() as tmp:
     summary = run_headless(base, bag=Path(tmp) / 'bag', duration=5.0)
+    record_as_the_worker(with_overrides(base, LAUNCHES['faults']), Path(tmp) / 'rows', 20.0)
 found['messages'] = summary.messages
 found['numba'] = 'numba' in sys.modules
 found['numba_kernels'] = sorted(k.__name__ for k in _jit.kernels() if k._dispatcher is not None)

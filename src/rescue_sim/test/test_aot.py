@@ -70,6 +70,15 @@ def test_a_read_only_array_goes_to_numba():
     assert call(*args) == 'numba'
 
 
+def test_an_entry_compiled_for_read_only_arrays_takes_both():
+    fake = _Fake()
+    call = aot.guarded_entry(fake, fake.module, [('k__0', [['array', 'float64', 1, 'readonly']])])
+    frozen = np.frombuffer(np.zeros(3).tobytes())      # (as the bag worker's rows)
+    assert not frozen.flags.writeable
+    assert call(frozen) == 'built' and call(np.zeros(3)) == 'built'
+    assert call(np.zeros(6)[::2]) == 'numba'
+
+
 def test_the_first_signature_that_fits_runs():
     fake = _Fake()
     call = aot.guarded_entry(fake, fake.module, [('k__0', [['array', 'float64', 1]]),

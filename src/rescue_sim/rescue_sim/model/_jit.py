@@ -30,8 +30,9 @@ COMPILED_SOURCES = ('_checks.py', 'boat.py', 'boom.py', 'contact.py', 'elementar
                     'waves.py', 'winch.py')
 #: Files without compiled code whose constants compiled code takes (frozen when compiled).
 CONSTANT_SOURCES = ('constants.py', 'output.py')
-#: Compiled sources outside this package (the bag's packer): the build holds theirs too.
-OTHER_SOURCES = ('../template_fill.py',)
+#: What else an ahead-of-time build depends on: the bag's packer (compiled code outside this
+#: package) and the build's own launches (which kernels and argument types it holds).
+OTHER_SOURCES = ('../template_fill.py', 'aot.py')
 #: The ahead-of-time build's module (beside this file) and its manifest (what it holds).
 AOT_MODULE = '_aot_kernels'
 AOT_MANIFEST = AOT_MODULE + '.json'

@@ -49,8 +49,8 @@ def arg_spec(ty) -> object:
     """Return a numba type as the manifest holds it, or None when the build does not take it."""
     from numba.core import types
     if isinstance(ty, types.Array):
-        if (ty.layout == 'C' and ty.aligned and ty.mutable and str(ty.dtype) in _DTYPES):
-            return ['array', str(ty.dtype), ty.ndim]
+        if ty.layout == 'C' and ty.aligned and str(ty.dtype) in _DTYPES:
+            return ['array', str(ty.dtype), ty.ndim] + ([] if ty.mutable else ['readonly'])
         return None
     if isinstance(ty, types.BaseTuple) and not isinstance(ty, types.BaseNamedTuple):
         parts = [arg_spec(t) for t in ty.types]
@@ -65,11 +65,17 @@ def arg_spec(ty) -> object:
 
 
 # -- at run time: the checked entry ---------------------------------------------------------
-def _array_ok(value, dtype: np.dtype, ndim: int) -> bool:
-    if type(value) is not np.ndarray or value.ndim != ndim or value.dtype != dtype:
+def _array_flags(spec: list) -> int:
+    """Return numpy's flags an array of ``spec`` must have (C order, aligned, writeable)."""
+    return _READ_FLAGS if spec[3:] == ['readonly'] else _READ_FLAGS | _WRITEABLE
+
+
+def _array_ok(value, spec: list) -> bool:
+    if (type(value) is not np.ndarray or value.ndim != spec[2]
+            or value.dtype != _DTYPES[spec[1]]):
         return False
-    flags = value.flags
-    return flags.c_contiguous and flags.aligned and flags.writeable
+    need = _array_flags(spec)
+    return value.flags.num & need == need
 
 
 def _scalar_ok(value, kind: str) -> bool:
@@ -82,61 +88,67 @@ def _scalar_ok(value, kind: str) -> bool:
 
 
 def _check(value, spec, held: list, slot: int) -> bool:
-    """Whether ``value`` has the type of ``spec`` (an array found ok is held in held[slot])."""
+    """Whether ``value`` has the type of a scalar or array ``spec`` (an array found ok is held)."""
     if isinstance(spec, str):
         return _scalar_ok(value, spec)
-    if spec[0] == 'array':
-        if _array_ok(value, _DTYPES[spec[1]], spec[2]):
-            held[slot] = value
-            return True
-        return False
-    parts = spec[1]
-    if (type(value) is tuple and len(value) == len(parts)
-            and all(_check(v, p, [None], 0) for v, p in zip(value, parts))):
-        held[slot] = value                # (a tuple's arrays cannot change: held as it is)
+    if _array_ok(value, spec):
+        held[slot] = value
         return True
     return False
 
 
 _FAST = {'int': 'type({a}) is int', 'bool': 'type({a}) is bool'}
-#: numpy's flags an array passed to an entry must have: C-contiguous, aligned, writeable.
-_ARRAY_FLAGS = 0x0001 | 0x0100 | 0x0400
+#: numpy's flags an array passed to an entry must have: C-contiguous and aligned, and
+#: writeable unless the entry was compiled for a read-only array (as the bag worker's rows).
+_READ_FLAGS, _WRITEABLE = 0x0001 | 0x0100, 0x0400
 
 
-def _entry_source(n_args: int, specs: list) -> str:
+def _entry_source(n_args: int, specs: list) -> tuple[str, list]:
     """
-    Return the source of one signature's checked call (straight-line, one test an argument).
+    Return the source of one signature's checked call, and the spec of each of its slots.
 
-    An array is the previous call's (held) or passes an inline test of its type, dimensions,
-    dtype and flags (then it is held); anything the inline tests miss goes to :func:`_check`
-    before the call goes to numba. A float argument is not tested: the entry converts any
-    real number (int, bool, numpy's) to a float as Python's float() does and raises
-    TypeError for anything else.
+    Straight-line, one test an argument (a tuple's elements each, as arguments): an array or
+    a tuple is the previous call's (held in its slot) or passes inline tests (an array's
+    type, dimensions, dtype and flags; a tuple's length and elements) and is held; anything
+    the inline tests miss goes to :func:`_check` before the call goes to numba. A float is
+    not tested: the entry converts any real number (int, bool, numpy's) to a float as
+    Python's float() does and raises TypeError for anything else.
     """
     args = ', '.join(f'a{i}' for i in range(n_args))
+    fallback = f'return fallback({args})'
     lines = [f'def entry({args}):']
-    for i, spec in enumerate(specs):
-        a, slow = f'a{i}', f'check(a{i}, specs[{i}], held, {i})'
+    slots: list = []
+
+    def emit(expr: str, spec, pad: str) -> None:
         if spec == 'float':
-            continue
+            return
+        k = len(slots)
+        slots.append(spec)
+        slow = f'check({expr}, specs[{k}], held, {k})'
         if isinstance(spec, str):
-            lines += [f'    if not ({_FAST[spec].format(a=a)} or {slow}):',
-                      f'        return fallback({args})']
+            lines.extend([f'{pad}if not ({_FAST[spec].format(a=expr)} or {slow}):',
+                          f'{pad}    {fallback}'])
         elif spec[0] == 'array':
-            dtype, ndim = spec[1], spec[2]
-            inline = (f'type({a}) is ndarray and {a}.ndim == {ndim} and '
-                      f'({a}.dtype is {dtype} or {a}.dtype == {dtype}) and '
-                      f'{a}.flags.num & {_ARRAY_FLAGS} == {_ARRAY_FLAGS}')
-            lines += [f'    if {a} is not held[{i}]:',
-                      f'        if {inline}:',
-                      f'            held[{i}] = {a}',
-                      f'        elif not {slow}:',
-                      f'            return fallback({args})']
+            dtype, ndim, need = spec[1], spec[2], _array_flags(spec)
+            inline = (f'type({expr}) is ndarray and {expr}.ndim == {ndim} and '
+                      f'({expr}.dtype is {dtype} or {expr}.dtype == {dtype}) and '
+                      f'{expr}.flags.num & {need} == {need}')
+            lines.extend([f'{pad}if {expr} is not held[{k}]:', f'{pad}    if {inline}:',
+                          f'{pad}        held[{k}] = {expr}', f'{pad}    elif not {slow}:',
+                          f'{pad}        {fallback}'])
         else:
-            lines += [f'    if not ({a} is held[{i}] or {slow}):',
-                      f'        return fallback({args})']
+            parts = spec[1]
+            lines.extend([f'{pad}if {expr} is not held[{k}]:',
+                          f'{pad}    if type({expr}) is not tuple or len({expr}) != {len(parts)}:',
+                          f'{pad}        {fallback}'])
+            for j, part in enumerate(parts):
+                emit(f'{expr}[{j}]', part, pad + '    ')
+            lines.append(f'{pad}    held[{k}] = {expr}')
+
+    for i, spec in enumerate(specs):
+        emit(f'a{i}', spec, '    ')
     lines.append(f'    return compiled({args})')
-    return '\n'.join(lines)
+    return '\n'.join(lines), slots
 
 
 def guarded_entry(kernel, module, entries: list):
@@ -151,10 +163,11 @@ def guarded_entry(kernel, module, entries: list):
 
     call = fallback
     for name, specs in reversed(entries):
-        scope = {'check': _check, 'specs': specs, 'held': [None] * len(specs),
+        source, slots = _entry_source(len(specs), specs)
+        scope = {'check': _check, 'specs': slots, 'held': [None] * len(slots),
                  'fallback': call, 'compiled': getattr(module, name), 'ndarray': np.ndarray,
                  **_DTYPES}
-        exec(_entry_source(len(specs), specs), scope)       # noqa: S102 - our own source
+        exec(source, scope)                                 # noqa: S102 - our own source
         call = scope['entry']
     return call
 
@@ -162,10 +175,11 @@ def guarded_entry(kernel, module, entries: list):
 # -- at build time ----------------------------------------------------------------------------
 def run_launches(duration: float = LAUNCH_TIME) -> None:
     """
-    Run the warm-up, :data:`LAUNCHES` and a recorded headless run under numba.
+    Run the warm-up, :data:`LAUNCHES` and recorded runs under numba: the argument types.
 
-    So every entry has its argument types (the recorded runs: the bag's packer and checks,
-    recorded in this process and in a worker).
+    The recorded runs: one recorded in this process, one through the bag worker (the run's
+    side of it: the checks of the rows it hands over) and the worker's side here
+    (:func:`record_as_the_worker`, on the launch with faults and contacts).
     """
     import tempfile
     from ..resources import default_scenario_path
@@ -178,12 +192,42 @@ def run_launches(duration: float = LAUNCH_TIME) -> None:
     with tempfile.TemporaryDirectory() as tmp:
         run_headless(base, bag=Path(tmp) / 'here', duration=2.0, worker=False)
         run_headless(base, bag=Path(tmp) / 'worker', duration=2.0)
+        record_as_the_worker(with_overrides(base, LAUNCHES['faults']), Path(tmp) / 'rows',
+                             duration)
     for overrides in LAUNCHES.values():
         sc = with_overrides(base, overrides)
         sim = Simulation(sc)
         sim.run(duration)
         sim.output()
         sim.system.clearance(sim.time, sim.s.q, sim.s.u)
+
+
+def record_as_the_worker(scenario, bag: Path, duration: float) -> None:
+    """
+    Record ``duration`` [s] of a launch to ``bag`` in this process as the bag worker does.
+
+    The worker's outputs hold read-only rows (the pipe's bytes, bag_worker), which the
+    kernels of the bag's messages take as a type of their own.
+    """
+    from ..bag import BagWriter
+    from ..run_record import RunRecord
+    from ..topics import sea_state_message, tf_static_message
+    from .output import Output
+    from .simulation import Simulation
+    sim = Simulation(scenario)
+    record = RunRecord(scenario, BagWriter(bag))
+    h, tp = scenario.sea_height_period()
+    sea = sea_state_message(0.0, scenario.sea, h, tp, sim.sea.waves.components, scenario.seed)
+    for i in range(int(round(duration * scenario.output_rate)) + 1):
+        out = sim.output() if i == 0 else sim.advance()
+        row = np.frombuffer(out.row.tobytes())
+        out = Output(row, out.phase, out.hook_state, out.winch_mode, out.active_faults)
+        if i == 0:
+            record.start(out, sea, tf_static_message(scenario))
+        else:
+            record.step(out, sim.take_events(), sim.take_instructor_events(),
+                        sim.take_accel_samples())
+    record.finish(out.time)
 
 
 def entries() -> dict:
