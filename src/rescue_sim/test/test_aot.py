@@ -88,16 +88,17 @@ def test_the_first_signature_that_fits_runs():
     assert call(np.zeros(2, dtype=np.uint8)) == 'numba'
 
 
-def test_a_build_of_other_sources_is_not_taken(tmp_path):
-    (tmp_path / _jit.AOT_MANIFEST).write_text(json.dumps(
-        {'digest': '0' * 16, 'numpy': np.__version__, 'python': sys.version.split()[0],
-         'kernels': {}}))
+def test_a_build_of_other_sources_or_for_another_cpu_is_not_taken(tmp_path):
+    manifest = tmp_path / _jit.AOT_MANIFEST
+    held = {'digest': _jit.build_digest(), 'cpu': _jit.cpu_key(), 'numpy': np.__version__,
+            'python': sys.version.split()[0], 'kernels': {}}
     (tmp_path / (_jit.AOT_MODULE + '.cpython-311-x86_64-linux-gnu.so')).write_bytes(b'')
-    assert not aot.up_to_date(tmp_path)
-    held = json.loads((tmp_path / _jit.AOT_MANIFEST).read_text())
-    held['digest'] = _jit.build_digest()
-    (tmp_path / _jit.AOT_MANIFEST).write_text(json.dumps(held))
+    manifest.write_text(json.dumps(held))
     assert aot.up_to_date(tmp_path)
+    # Other sources, another CPU (an install tree copied elsewhere), another numpy: not taken.
+    for key, other in (('digest', '0' * 16), ('cpu', 'another'), ('numpy', '0.0')):
+        manifest.write_text(json.dumps({**held, key: other}))
+        assert not aot.up_to_date(tmp_path), key
 
 
 def test_the_model_imports_without_numba():

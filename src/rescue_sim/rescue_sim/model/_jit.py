@@ -8,7 +8,8 @@ every start), and on its first call binds what it runs:
 
 - the ahead-of-time build of the same function (:mod:`.aot`, ``make build`` writes it into the
   install tree: a plain extension module, no numba at run time), for the argument types the
-  build saw, when the build belongs to these sources (:func:`build_digest`);
+  build saw, when the build belongs to these sources (:func:`build_digest`), this CPU and
+  this numpy;
 - numba's ``njit`` of the function otherwise (numba imported then, its cache in
   :func:`cache_dir`), and for any call whose arguments the build did not compile for.
 
@@ -97,7 +98,8 @@ def aot_build():
         manifest = _HERE / AOT_MANIFEST
         if not os.environ.get('RESCUE_SIM_JIT') and manifest.exists():
             held = json.loads(manifest.read_text())
-            if held.get('digest') == build_digest() and held.get('numpy') == _numpy_version():
+            if (held.get('digest') == build_digest() and held.get('cpu') == cpu_key()
+                    and held.get('numpy') == _numpy_version()):
                 from importlib import import_module
                 try:
                     _aot = (import_module(f'{__package__}.{AOT_MODULE}'), held)
@@ -109,6 +111,23 @@ def aot_build():
 def _numpy_version() -> str:
     import numpy
     return numpy.__version__
+
+
+def cpu_key() -> str:
+    """
+    Return a hash of this CPU's instruction-set flags ('' where /proc/cpuinfo has none).
+
+    The build compiles for the machine it runs on (its vector units, as numba's jit does): an
+    install tree copied to another CPU (a container image) must not run it there.
+    """
+    try:
+        with open('/proc/cpuinfo') as info:
+            for line in info:
+                if line.startswith(('flags', 'Features')):
+                    return hashlib.sha1(line.split(':', 1)[-1].strip().encode()).hexdigest()[:12]
+    except OSError:
+        pass
+    return ''
 
 
 class Kernel:
@@ -186,5 +205,5 @@ def kernels() -> list[Kernel]:
 
 
 __all__ = ['njit', 'Kernel', 'kernels', 'cache_dir', 'source_digest', 'build_digest',
-           'numba_module', 'aot_build', 'COMPILED_SOURCES', 'CONSTANT_SOURCES', 'OTHER_SOURCES',
-           'AOT_MODULE', 'AOT_MANIFEST']
+           'cpu_key', 'numba_module', 'aot_build', 'COMPILED_SOURCES', 'CONSTANT_SOURCES',
+           'OTHER_SOURCES', 'AOT_MODULE', 'AOT_MANIFEST']

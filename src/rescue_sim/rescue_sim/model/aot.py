@@ -272,7 +272,8 @@ def build(out_dir: Path | None = None, *, verbose: bool = True) -> Path:
         for name, _, sig in items:
             cc.export(name, sig)(kernel.py_func)
     cc.compile()
-    manifest = {'digest': _jit.build_digest(), 'python': sys.version.split()[0],
+    manifest = {'digest': _jit.build_digest(), 'cpu': _jit.cpu_key(),
+                'python': sys.version.split()[0],
                 'numpy': np.__version__, 'numba': numba.__version__,
                 'kernels': {k: [(n, s) for n, s, _ in v] for k, v in found.items()}}
     (out_dir / _jit.AOT_MANIFEST).write_text(json.dumps(manifest, indent=1))
@@ -290,7 +291,8 @@ def up_to_date(out_dir: Path | None = None) -> bool:
     if not manifest.exists():
         return False
     held = json.loads(manifest.read_text())
-    return (held.get('digest') == _jit.build_digest() and held.get('numpy') == np.__version__
+    return (held.get('digest') == _jit.build_digest() and held.get('cpu') == _jit.cpu_key()
+            and held.get('numpy') == np.__version__
             and held.get('python') == sys.version.split()[0]
             and any(out_dir.glob(_jit.AOT_MODULE + '.*.so')))
 
