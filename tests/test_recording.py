@@ -56,9 +56,9 @@ def test_recorder_sigterm_also_closes_the_bag(nodes, tmp_path):
 @pytest.mark.parametrize('delay', [0.3, 0.6, 0.9, 1.2])
 def test_recorder_stopped_while_it_starts_leaves_no_bag_or_a_closed_one(nodes, tmp_path, delay):
     # A SIGTERM while the recorder built its subscriptions shut rclpy down under it: it left
-    # a traceback and its bag open (no metadata.yaml). Now a stop waits until the node has
-    # started: it exits 0 with its bag closed, or (a signal while Python still imports,
-    # before anything is opened) dies of the signal with no bag begun.
+    # a traceback and its bag open (no metadata.yaml). Now, whenever the stop comes, the
+    # recorder exits 0 and a bag it began is closed; a signal while Python still imports,
+    # before anything is opened, kills it with no bag begun.
     import time
     out = tmp_path / 'early'
     rec = nodes.start('recorder', output=str(out))
@@ -67,10 +67,11 @@ def test_recorder_stopped_while_it_starts_leaves_no_bag_or_a_closed_one(nodes, t
     log = nodes.log('recorder')
     assert 'Traceback' not in log, log
     begun = (tmp_path / 'early.parts').exists() or out.exists()
+    assert rc in (0, -signal.SIGTERM), log
     if rc == -signal.SIGTERM:
         assert not begun, log
-    else:
-        assert rc == 0 and (out / 'metadata.yaml').exists(), log
+    elif begun:
+        assert (out / 'metadata.yaml').exists(), log
 
 
 def test_replay_publishes_the_bag_in_order(ros_domain, probe, headless_bag):

@@ -109,6 +109,9 @@ def test_launch_stops_its_nodes_on_sigterm(ros_domain, probe, tmp_path):
     try:
         assert spin_until(probe, lambda: len(status) > 5, 60.0), \
             (tmp_path / 'launch.log').read_text()
+        # (and the recorder's bag begun: a node stopped before it opened one leaves none)
+        assert spin_until(probe, lambda: (tmp_path / 'bag.parts').exists(), 30.0), \
+            (tmp_path / 'launch.log').read_text()
         kids = _children(parent.pid)
         assert len(kids) == 5, kids          # physics, wave, winch, recorder, station
         parent.send_signal(signal.SIGTERM)
