@@ -197,6 +197,12 @@ class LaunchSystem:
         self._params: np.ndarray | None = None
         self._params_damping = self.damping      # what the vector's DAMPING was packed from
         self._water: tuple | None = None   # (amplitudes, waves, water_buffer's two arrays)
+        #: evaluate's scratch, filled anew by each call and read only inside it (the same
+        #: arrays call after call: the compiled laws' argument checks pass them at once):
+        #: hydro outputs (16), m_t, m_t_inv (3, 3), i_tot (3), slow accelerations (6), node
+        #: forces (N, 3), end outputs (12).
+        self._scratch = (np.empty(16), np.empty((3, 3)), np.empty((3, 3)), np.empty(3),
+                         np.empty(6), np.empty((self.n_nodes, 3)), np.empty(12))
 
     def water(self, t: float):
         """Return the boat.Water of the slow loads at time t (this sea, hull, propeller)."""
@@ -266,16 +272,13 @@ class LaunchSystem:
         r_g, quat, nodes, v_g, w_b, v_nodes = self.split(q, u)
         rot = quat_to_matrix(quat)
         ship = self.ship.state(t)
-        hydro_out = np.empty(16)
-        m_t, m_t_inv, i_tot = np.empty((3, 3)), np.empty((3, 3)), np.empty(3)
-        a_slow = np.empty(6)
+        hydro_out, m_t, m_t_inv, i_tot, a_slow, f_nodes, end = self._scratch
         nodes, v_nodes = np.ascontiguousarray(nodes), np.ascontiguousarray(v_nodes)
         painter_out = np.empty(3)
         slow_loads(r_g, quat, v_g, w_b, self.water(t), ship.rows(), ship.rotation, self.painter,
                    painter_out, self.mass, self.inertia, hydro_out, a_slow, m_t, m_t_inv, i_tot)
         root = self._root_rows(ship)
         p = self.kernel_params(r.payout_at(t), r.payout_rate, r.hooked, i_tot)
-        f_nodes, end = np.empty((self.n_nodes, 3)), np.empty(12)
         end_outputs(0.0, r_g, quat, nodes, v_g, w_b, v_nodes, p, root, hydro_out, m_t_inv,
                     f_nodes, end)
         udot = np.empty(self.nu)
