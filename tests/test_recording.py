@@ -84,8 +84,9 @@ def test_replay_publishes_the_bag_in_order(ros_domain, probe, headless_bag):
     ref = [m for _, _, m in read_messages(headless_bag, ['/boat/pose'])]
     got = []
     probe.create_subscription(PoseStamped, '/boat/pose', got.append, QOS['sensor'])
+    # (at twice real time: at four times the probe, best effort, once took only 93 % of them)
     proc = subprocess.Popen([sys.executable, '-m', 'rescue_sim.cli.main', 'replay',
-                             str(headless_bag), '--rate', '4'], env=dict(os.environ))
+                             str(headless_bag), '--rate', '2'], env=dict(os.environ))
     try:
         assert spin_until(probe, lambda: proc.poll() is not None, 60.0)
         spin_for(probe, 0.5)

@@ -1,7 +1,7 @@
 """Bad input never crashes or corrupts: scenario files, winch commands, diverging states."""
 import math
 
-from hypothesis import given, HealthCheck, settings
+from hypothesis import example, given, HealthCheck, settings
 from hypothesis import strategies as st
 import numpy as np
 import pytest
@@ -16,7 +16,7 @@ LEAVES = [(sec, key) for sec, block in DEFAULTS.items() if isinstance(block, dic
 
 CROSS_FIELD_KEYS = {'initial.distance_boat_widths', 'initial.height_above_water', 'boom.length',
                     'boom.root', 'sea.height', 'sea.period', 'boat.cg_offset', 'ship.depth',
-                    'step'}
+                    'step', 'winch.max_speed'}
 
 nasty = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-10**12, 10**12),
                   st.text(max_size=5), st.booleans(), st.none(),
@@ -27,6 +27,8 @@ nasty = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-1
 @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(st.tuples(st.sampled_from(LEAVES), nasty), min_size=1, max_size=4),
        st.booleans())
+# (a higher davit head asks for a faster lowering than the default winch.max_speed allows)
+@example(edits=[(('boom', 'root'), [0.0, 0.5, 41.0])], typo=False)
 def test_any_scenario_loads_or_names_the_key(edits, typo):
     data: dict = {}
     for (sec, key), value in edits:
