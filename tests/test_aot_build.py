@@ -41,16 +41,17 @@ print(json.dumps(found))
 '''
 
 
-def _site() -> str:
+def _installed_env(**extra) -> dict:
+    """This environment with the install tree's rescue_sim first on the path, and ``extra``."""
     prefix = get_package_prefix('rescue_sim')
-    return glob.glob(os.path.join(prefix, 'lib', 'python3*', 'site-packages'))[0]
+    site = glob.glob(os.path.join(prefix, 'lib', 'python3*', 'site-packages'))[0]
+    return {**os.environ, 'PYTHONPATH': site + os.pathsep + os.environ.get('PYTHONPATH', ''),
+            **extra}
 
 
 def _run(**env) -> dict:
-    full = {**os.environ, 'PYTHONPATH': _site() + os.pathsep + os.environ.get('PYTHONPATH', ''),
-            **env}
-    done = subprocess.run([sys.executable, '-c', SCRIPT], env=full, capture_output=True,
-                          text=True, timeout=300)
+    done = subprocess.run([sys.executable, '-c', SCRIPT], env=_installed_env(**env),
+                          capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr[-3000:]
     return json.loads(done.stdout.strip().splitlines()[-1])
 
@@ -58,8 +59,7 @@ def _run(**env) -> dict:
 def test_the_install_holds_an_up_to_date_build():
     code = ('import sys; from rescue_sim.model import aot; '
             'sys.exit(0 if aot.up_to_date() else 1)')
-    env = {**os.environ, 'PYTHONPATH': _site() + os.pathsep + os.environ.get('PYTHONPATH', '')}
-    assert subprocess.run([sys.executable, '-c', code], env=env).returncode == 0, \
+    assert subprocess.run([sys.executable, '-c', code], env=_installed_env()).returncode == 0, \
         'make build did not leave an ahead-of-time build of these sources in the install tree'
 
 

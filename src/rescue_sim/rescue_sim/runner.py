@@ -159,29 +159,30 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
     """
     if bag is not None and Path(bag).exists():
         raise FileExistsError(f'bag: {bag} exists already (rosbag2 does not overwrite)')
-    use_worker, worker = worker, None
-    if bag is not None and use_worker:
-        # The worker process (on a second core) is forked once numba is set up and the bag's
-        # compiled filler loaded (0.37 s of its own CPU otherwise, which slows the run where
-        # the cores contend), and before the simulation is built: its own start (rosbags'
-        # types) runs beside the simulation's set-up instead of beside the stepping, where a
-        # worker not yet reading would hold the run up on a full pipe.
+    process = None                        # the bag worker (bag_worker.BagProcess), if any
+    if bag is not None and worker:
+        # The worker process (on a second core) is forked once the bag's compiled filler is
+        # bound (where numba runs it, numba set up and the filler loaded: 0.37 s of the
+        # worker's own CPU otherwise, which slows the run where the cores contend), and
+        # before the simulation is built: its own start (rosbags' types) runs beside the
+        # simulation's set-up instead of beside the stepping, where a worker not yet reading
+        # would hold the run up on a full pipe.
         from .bag_worker import BagProcess, second_core
         if second_core():
             from .template_fill import warm_up
             warm_up()
-            worker = BagProcess()
+            process = BagProcess()
     try:
         sim = Simulation(scenario)
     except BaseException:
-        if worker:
-            worker.abandon()              # no bag: the worker leaves before opening one
+        if process:
+            process.abandon()             # no bag: the worker leaves before opening one
         raise
     if bag is not None:
         meta = {'scenario': yaml.dump(scenario_to_dict(scenario), Dumper=_DUMPER, sort_keys=False),
                 'seed': str(scenario.seed), 'generator': 'rescue_sim headless runner'}
-        if worker:                         # the record runs in the worker, beside the bag
-            record = worker.open_bag(bag, storage=storage, metadata=meta, record=scenario)
+        if process:                        # the record runs in the worker, beside the bag
+            record = process.open_bag(bag, storage=storage, metadata=meta, record=scenario)
         else:
             from .bag import BagWriter  # rosbags only when recording here
             record = RunRecord(scenario, BagWriter(bag, storage=storage, metadata=meta))

@@ -90,21 +90,35 @@ def numba_module():
 _aot = None          # (module, manifest) of the build, or False: none for these sources
 
 
+def build_manifest(folder: Path = _HERE) -> dict | None:
+    """
+    Return the manifest of the ahead-of-time build in ``folder`` if it is one to run.
+
+    That is, one of these sources (:func:`build_digest`), this CPU (:func:`cpu_key`) and
+    this numpy; None otherwise, and where there is no build.
+    """
+    manifest = folder / AOT_MANIFEST
+    if not manifest.exists():
+        return None
+    held = json.loads(manifest.read_text())
+    if (held.get('digest') == build_digest() and held.get('cpu') == cpu_key()
+            and held.get('numpy') == _numpy_version()):
+        return held
+    return None
+
+
 def aot_build():
     """Return (module, its manifest) of the ahead-of-time build for these sources, or None."""
     global _aot
     if _aot is None:
         _aot = False
-        manifest = _HERE / AOT_MANIFEST
-        if not os.environ.get('RESCUE_SIM_JIT') and manifest.exists():
-            held = json.loads(manifest.read_text())
-            if (held.get('digest') == build_digest() and held.get('cpu') == cpu_key()
-                    and held.get('numpy') == _numpy_version()):
-                from importlib import import_module
-                try:
-                    _aot = (import_module(f'{__package__}.{AOT_MODULE}'), held)
-                except ImportError:            # (a build for another Python: numba's then)
-                    _aot = False
+        held = None if os.environ.get('RESCUE_SIM_JIT') else build_manifest()
+        if held is not None:
+            from importlib import import_module
+            try:
+                _aot = (import_module(f'{__package__}.{AOT_MODULE}'), held)
+            except ImportError:                # (a build for another Python: numba's then)
+                _aot = False
     return _aot or None
 
 
@@ -205,5 +219,5 @@ def kernels() -> list[Kernel]:
 
 
 __all__ = ['njit', 'Kernel', 'kernels', 'cache_dir', 'source_digest', 'build_digest',
-           'cpu_key', 'numba_module', 'aot_build', 'COMPILED_SOURCES', 'CONSTANT_SOURCES',
-           'OTHER_SOURCES', 'AOT_MODULE', 'AOT_MANIFEST']
+           'cpu_key', 'numba_module', 'build_manifest', 'aot_build', 'COMPILED_SOURCES',
+           'CONSTANT_SOURCES', 'OTHER_SOURCES', 'AOT_MODULE', 'AOT_MANIFEST']

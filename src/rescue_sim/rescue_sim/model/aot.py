@@ -79,9 +79,7 @@ def _array_ok(value, spec: list) -> bool:
 
 
 def _scalar_ok(value, kind: str) -> bool:
-    if kind == 'float':
-        return isinstance(value, (float, np.floating)) or (
-            isinstance(value, (int, np.integer)) and not isinstance(value, (bool, np.bool_)))
+    """Whether ``value`` is an int or a bool (``kind``), Python's or numpy's (not a float)."""
     if kind == 'int':
         return isinstance(value, (int, np.integer)) and not isinstance(value, (bool, np.bool_))
     return isinstance(value, (bool, np.bool_))
@@ -231,7 +229,7 @@ def record_as_the_worker(scenario, bag: Path, duration: float) -> None:
 
 
 def entries() -> dict:
-    """Return {kernel key: [(exported name, specs, numba signature)]} of what numba compiled."""
+    """Return what numba compiled: {kernel key: (kernel, [(export name, specs, signature)])}."""
     found: dict = {}
     for kernel in _jit.kernels():
         disp = kernel._dispatcher
@@ -244,7 +242,7 @@ def entries() -> dict:
             if any(s is None for s in specs):
                 continue
             ret = disp.overloads[sig].signature.return_type
-            found.setdefault(key, []).append((f'{stem}__{i}', specs, ret(*sig)))
+            found.setdefault(key, (kernel, []))[1].append((f'{stem}__{i}', specs, ret(*sig)))
     return found
 
 
@@ -252,7 +250,7 @@ def build(out_dir: Path | None = None, *, verbose: bool = True) -> Path:
     """Compile the entries into ``_aot_kernels`` in out_dir (the model package); return it."""
     import warnings
     t0 = time.perf_counter()
-    out_dir = Path(out_dir) if out_dir is not None else Path(_jit.__file__).resolve().parent
+    out_dir = Path(out_dir) if out_dir is not None else _jit._HERE
     for old in out_dir.glob(_jit.AOT_MODULE + '*'):   # (a stale build never runs)
         old.unlink()
     _jit._aot = False                       # the launches run numba's, whatever lies about
@@ -266,34 +264,27 @@ def build(out_dir: Path | None = None, *, verbose: bool = True) -> Path:
     cc.output_dir = str(out_dir)
     cc.target_cpu = 'host'                  # the machine's own vector units, as numba's jit
     cc.verbose = False
-    for key, items in found.items():
-        kernel = next(k for k in _jit.kernels()
-                      if f'{k.__module__}.{k.__qualname__}' == key)
+    for kernel, items in found.values():
         for name, _, sig in items:
             cc.export(name, sig)(kernel.py_func)
     cc.compile()
     manifest = {'digest': _jit.build_digest(), 'cpu': _jit.cpu_key(),
                 'python': sys.version.split()[0],
                 'numpy': np.__version__, 'numba': numba.__version__,
-                'kernels': {k: [(n, s) for n, s, _ in v] for k, v in found.items()}}
+                'kernels': {k: [(n, s) for n, s, _ in v] for k, (_, v) in found.items()}}
     (out_dir / _jit.AOT_MANIFEST).write_text(json.dumps(manifest, indent=1))
     if verbose:
-        n = sum(len(v) for v in found.values())
+        n = sum(len(v) for _, v in found.values())
         print(f'aot: {n} entries of {len(found)} kernels compiled into {out_dir} in '
               f'{time.perf_counter() - t0:.0f} s')
     return out_dir
 
 
 def up_to_date(out_dir: Path | None = None) -> bool:
-    """Whether out_dir (the model package) holds a build of these sources that imports."""
-    out_dir = Path(out_dir) if out_dir is not None else Path(_jit.__file__).resolve().parent
-    manifest = out_dir / _jit.AOT_MANIFEST
-    if not manifest.exists():
-        return False
-    held = json.loads(manifest.read_text())
-    return (held.get('digest') == _jit.build_digest() and held.get('cpu') == _jit.cpu_key()
-            and held.get('numpy') == np.__version__
-            and held.get('python') == sys.version.split()[0]
+    """Whether out_dir (the model package) holds a build that runs here, for this Python."""
+    out_dir = Path(out_dir) if out_dir is not None else _jit._HERE
+    held = _jit.build_manifest(out_dir)
+    return (held is not None and held.get('python') == sys.version.split()[0]
             and any(out_dir.glob(_jit.AOT_MODULE + '.*.so')))
 
 
