@@ -101,6 +101,13 @@ def test_a_build_of_other_sources_or_for_another_cpu_is_not_taken(tmp_path):
         assert not aot.up_to_date(tmp_path), key
 
 
+@pytest.mark.parametrize('text', ['{"digest": ', '[1, 2]', ''])
+def test_an_unreadable_manifest_means_no_build(tmp_path, text):
+    (tmp_path / _jit.AOT_MANIFEST).write_text(text)
+    assert _jit.build_manifest(tmp_path) is None
+    assert _jit.build_manifest(tmp_path / 'absent') is None
+
+
 def test_the_model_imports_without_numba():
     # numba is imported when a kernel first needs it, not by importing the model.
     code = ('import sys; import rescue_sim.model.simulation, rescue_sim.runner; '

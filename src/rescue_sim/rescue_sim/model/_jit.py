@@ -95,14 +95,15 @@ def build_manifest(folder: Path = _HERE) -> dict | None:
     Return the manifest of the ahead-of-time build in ``folder`` if it is one to run.
 
     That is, one of these sources (:func:`build_digest`), this CPU (:func:`cpu_key`) and
-    this numpy; None otherwise, and where there is no build.
+    this numpy; None otherwise, where there is no build, and where its manifest cannot be
+    read (a run then takes numba's code instead of failing at its first kernel).
     """
-    manifest = folder / AOT_MANIFEST
-    if not manifest.exists():
+    try:
+        held = json.loads((folder / AOT_MANIFEST).read_text())
+    except (OSError, ValueError):
         return None
-    held = json.loads(manifest.read_text())
-    if (held.get('digest') == build_digest() and held.get('cpu') == cpu_key()
-            and held.get('numpy') == _numpy_version()):
+    if (isinstance(held, dict) and held.get('digest') == build_digest()
+            and held.get('cpu') == cpu_key() and held.get('numpy') == _numpy_version()):
         return held
     return None
 
