@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """Benchmarks of rescue_sim: headless speed, cost per evaluation, scaling, live node timing.
 
 Run through ``bench/run`` (it activates the workspace). Prints a table and writes
@@ -233,7 +247,7 @@ def _count_parts() -> None:
     import tempfile
 
     from rescue_sim.model import load_scenario, Simulation
-    from rescue_sim.runner import run_headless
+    from rescue_sim.apps.runner import run_headless
     pid = os.getpid()
     sc = load_scenario(CONFIG / 'default.yaml')
     sim = Simulation(sc)
@@ -304,7 +318,7 @@ def recorder_throughput(rate: float, seconds: float) -> dict:
     """Physics at ``rate`` with reliable state QoS and the recorder: bag count against steps."""
     import tempfile
 
-    from rescue_sim.bag import read_messages
+    from rescue_sim.messages.bag import read_messages
     from ament_index_python.packages import get_package_prefix
     env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST', ROS_DOMAIN_ID='149')
     lib = os.path.join(get_package_prefix('rescue_sim'), 'lib', 'rescue_sim')

@@ -29,12 +29,12 @@ WS="$here/ros2_ws" colcon --log-base log build --base-paths ../src "${ignore[@]}
 python -m compileall -q -j 2 "$here"/ros2_ws/install/*/lib/python3*/site-packages
 # Compile the numba kernels into the install tree's cache once (what runs where the build
 # below does not reach), then build the kernels a launch calls ahead of time into the install
-# tree (rescue_sim.model.aot: a run then starts without numba, half a second sooner).
+# tree (rescue_sim.tools.aot_build: a run then starts without numba, half a second sooner).
 set +u
 # shellcheck disable=SC1091
 source "$here/ros2_ws/install/setup.bash"
 set -u
-RESCUE_SIM_JIT=1 python -m rescue_sim.warmup
-if ! python -m rescue_sim.model.aot; then
+RESCUE_SIM_JIT=1 python -m rescue_sim.apps.warmup
+if ! python -m rescue_sim.tools.aot_build; then
   echo "build: the ahead-of-time kernels did not build; runs compile them with numba" >&2
 fi

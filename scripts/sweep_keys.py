@@ -1,4 +1,18 @@
 #!/usr/bin/env python3
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 Every scenario a user could write near the edges: `rescue-sim check` refuses it, or it runs.
 
@@ -25,8 +39,8 @@ import signal
 import sys
 import traceback
 
+from rescue_sim.messages.resources import default_scenario_path
 from rescue_sim.model import scenario as schema, ScenarioError, Simulation, SimulationFault
-from rescue_sim.resources import default_scenario_path
 from tqdm import tqdm
 
 #: Wall time [s] after which a case counts as slow and stops.

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """Fixtures for the system tests: nodes as real processes over DDS, kept on loopback.
 
 Every process started here, and rclpy in the test process, runs with
@@ -24,6 +38,15 @@ if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
     signal.signal(signal.SIGINT, signal.default_int_handler)
 
 REPO = Path(__file__).resolve().parents[1]
+
+
+def pytest_collection_modifyitems(config, items):
+    """Mark every system test ``ros`` (``-m 'not ros'`` runs the ROS-free tests alone)."""
+    here = Path(__file__).resolve().parent
+    for item in items:
+        if Path(str(item.fspath)).resolve().is_relative_to(here):
+            item.add_marker(pytest.mark.ros)
+
 CONFIG = REPO / 'src' / 'rescue_sim' / 'config'
 _domains = itertools.count(random.Random(os.getpid()).randrange(20, 150))
 
@@ -138,7 +161,7 @@ def assert_bag_has_every_status(bag, seen, *, late_start_limit: int = 200) -> se
     replayed), so up to ``late_start_limit`` messages may be missing at the start; from the
     recorder's first message on, nothing the probe saw may be missing.
     """
-    from rescue_sim.bag import read_messages
+    from rescue_sim.messages.bag import read_messages
     got = {(m.header.stamp.sec, m.header.stamp.nanosec)
            for _, _, m in read_messages(bag, ['/sim/status'])}
     sent = {(m.header.stamp.sec, m.header.stamp.nanosec) for m in seen}

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """The installed ahead-of-time kernels: built by `make build`, taken, and numba's numbers."""
 import glob
 import json
@@ -14,10 +28,10 @@ from ament_index_python.packages import get_package_prefix
 SCRIPT = '''
 import hashlib, json, sys, tempfile
 from pathlib import Path
+from rescue_sim.apps.runner import run_headless
+from rescue_sim.messages.resources import default_scenario_path
 from rescue_sim.model import _jit, load_scenario, Simulation, with_overrides
-from rescue_sim.model.aot import LAUNCHES, record_as_the_worker
-from rescue_sim.resources import default_scenario_path
-from rescue_sim.runner import run_headless
+from rescue_sim.tools.aot_build import LAUNCHES, record_as_the_worker
 base = load_scenario(default_scenario_path())
 found = {}
 for name in ('default', 'faults', 'impact'):
@@ -57,7 +71,7 @@ def _run(**env) -> dict:
 
 
 def test_the_install_holds_an_up_to_date_build():
-    code = ('import sys; from rescue_sim.model import aot; '
+    code = ('import sys; from rescue_sim.tools import aot_build as aot; '
             'sys.exit(0 if aot.up_to_date() else 1)')
     assert subprocess.run([sys.executable, '-c', code], env=_installed_env()).returncode == 0, \
         'make build did not leave an ahead-of-time build of these sources in the install tree'

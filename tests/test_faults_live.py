@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """The instructor's faults and the trainee's equipment live, over DDS (loopback)."""
 import math
 
@@ -99,7 +113,7 @@ def test_faults_injected_refused_and_cleared_live_with_their_consequences(nodes,
 
     # The instructor's log is in the bag, every line of it.
     import signal
-    from rescue_sim.bag import read_messages
+    from rescue_sim.messages.bag import read_messages
     assert nodes.stop(rec, signal.SIGINT) == 0, nodes.log('recorder')
     logged = [m.detail for _, _, m in read_messages(bag, ['/instructor/events'])]
     assert logged == [e.detail for e in events], (logged, [e.detail for e in events])

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """Load: 20 subscribers on every topic and operator commands at 1 kHz, on loopback."""
 import os
 import subprocess
@@ -12,7 +26,7 @@ SUBSCRIBERS = textwrap.dedent('''
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.node import Node
     from rescue_sim.nodes.common import QOS, msg_class
-    from rescue_sim.topics import TOPICS
+    from rescue_sim.messages.topics import TOPICS
     rclpy.init()
     node = Node('load_subscribers')
     count = [0]
@@ -53,7 +67,7 @@ COMMANDER = textwrap.dedent('''
 
 def test_rate_and_recording_hold_under_load(nodes, probe, tmp_path):
     from rescue_msgs.msg import SimStatus
-    from rescue_sim.bag import read_messages
+    from rescue_sim.messages.bag import read_messages
     from rescue_sim.nodes.common import QOS
     out = tmp_path / 'load'
     rec = nodes.start('recorder', output=str(out))

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """The nodes as separate processes over DDS (loopback): rate, action, sea changes, contacts."""
 import math
 
@@ -119,10 +133,10 @@ def test_contact_events_close_to_the_side_in_sea_state_5(nodes, probe, tmp_path)
 def test_live_topics_match_the_headless_bag(nodes, probe, tmp_path):
     from geometry_msgs.msg import PoseStamped
 
-    from rescue_sim.bag import read_messages
+    from rescue_sim.messages.bag import read_messages
     from rescue_sim.model import load_scenario
     from rescue_sim.nodes.common import QOS
-    from rescue_sim.runner import run_headless
+    from rescue_sim.apps.runner import run_headless
     scenario = CONFIG / 'default.yaml'
     bag = tmp_path / 'headless'
     run_headless(load_scenario(scenario), bag=bag, duration=2.5)

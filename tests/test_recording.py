@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """Recorder through SIGINT, replay, plots, report and CSV export."""
 import signal
 import struct
@@ -9,7 +23,7 @@ import pytest
 @pytest.fixture(scope='module')
 def headless_bag(tmp_path_factory):
     from rescue_sim.model import load_scenario
-    from rescue_sim.runner import run_headless
+    from rescue_sim.apps.runner import run_headless
     bag = tmp_path_factory.mktemp('rec') / 'headless'
     run_headless(load_scenario(CONFIG / 'default.yaml'), bag=bag, duration=13.0)
     return bag
@@ -17,8 +31,8 @@ def headless_bag(tmp_path_factory):
 
 def test_recorder_keeps_every_message_through_sigint(nodes, probe, tmp_path):
     from rescue_msgs.msg import SimStatus
-    from rescue_sim.analysis import load_run
-    from rescue_sim.bag import custom_data, read_messages
+    from rescue_sim.apps.analysis import load_run
+    from rescue_sim.messages.bag import custom_data, read_messages
     from rescue_sim.nodes.common import QOS
     out = tmp_path / 'live'
     rec = nodes.start('recorder', output=str(out))
@@ -42,7 +56,7 @@ def test_recorder_keeps_every_message_through_sigint(nodes, probe, tmp_path):
 
 
 def test_recorder_sigterm_also_closes_the_bag(nodes, tmp_path):
-    from rescue_sim.bag import read_messages
+    from rescue_sim.messages.bag import read_messages
     out = tmp_path / 'term'
     rec = nodes.start('recorder', output=str(out), storage='sqlite3')
     nodes.start('physics', real_time_factor=2.0)
@@ -79,7 +93,7 @@ def test_replay_publishes_the_bag_in_order(ros_domain, probe, headless_bag):
     import subprocess
     import sys
     from geometry_msgs.msg import PoseStamped
-    from rescue_sim.bag import read_messages
+    from rescue_sim.messages.bag import read_messages
     from rescue_sim.nodes.common import QOS
     ref = [m for _, _, m in read_messages(headless_bag, ['/boat/pose'])]
     got = []
@@ -102,10 +116,10 @@ def test_replay_publishes_the_bag_in_order(ros_domain, probe, headless_bag):
 
 
 def test_plots_and_report_are_valid_files(headless_bag, tmp_path):
-    from rescue_sim.analysis import load_run
-    from rescue_sim.export import export_csv
-    from rescue_sim.plots import write_all
-    from rescue_sim.report import write_report
+    from rescue_sim.apps.analysis import load_run
+    from rescue_sim.apps.export import export_csv
+    from rescue_sim.apps.plots import write_all
+    from rescue_sim.apps.report import write_report
     run = load_run(headless_bag)
     for png in write_all(run, tmp_path / 'png'):
         data = png.read_bytes()
@@ -127,7 +141,7 @@ def test_plots_and_report_are_valid_files(headless_bag, tmp_path):
 def test_plot_fails_clearly_on_a_bag_without_the_topics(tmp_path):
     import subprocess
     import sys
-    from rescue_sim.bag import BagWriter
+    from rescue_sim.messages.bag import BagWriter
     bag = tmp_path / 'empty'
     with BagWriter(bag, topics=['/clock']) as w:
         w.write('/clock', 0, {'clock': {'sec': 0, 'nanosec': 0}})
@@ -142,7 +156,7 @@ def test_sigkilled_recorder_leaves_a_recoverable_bag(nodes, probe, tmp_path):
     import subprocess
     import sys
     from rescue_msgs.msg import SimStatus
-    from rescue_sim.bag import read_messages
+    from rescue_sim.messages.bag import read_messages
     from rescue_sim.nodes.common import QOS
     out = tmp_path / 'killed'
     rec = nodes.start('recorder', output=str(out), segment_period=0.5)

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """Faults and bad messages at the node level: the physics stays up and keeps its word."""
 import math
 
@@ -106,7 +120,7 @@ def test_params_file_and_out_of_range_parameter_updates(nodes, probe, tmp_path):
 def test_physics_restart_under_running_recorder_and_winch(nodes, probe, tmp_path):
     from diagnostic_msgs.msg import DiagnosticArray
     from rescue_msgs.msg import SimStatus, WinchCommand
-    from rescue_sim.bag import read_messages
+    from rescue_sim.messages.bag import read_messages
     from rescue_sim.nodes.common import QOS
     out = tmp_path / 'restart'
     rec = nodes.start('recorder', output=str(out))

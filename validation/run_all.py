@@ -1,4 +1,18 @@
 #!/usr/bin/env python3
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """Regenerate docs/validation.md, docs/validation.json and docs/figures/ in one command.
 
     validation/run_all.py            # after `source ros2_ws/activate` (or make validation)
@@ -36,12 +50,12 @@ import numpy as np  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / 'src' / 'rescue_sim'))
 
+from rescue_sim.apps.study import PAPER_SAFE  # noqa: E402
 from rescue_sim.model import load_scenario, Simulation, with_overrides  # noqa: E402
 from rescue_sim.model import contact as ct  # noqa: E402
 from rescue_sim.model.reference_models import (bisshopp_drucker,  # noqa: E402
                                                elastica_with_self_weight, hanging_cantilever,
                                                isolated, pendulum_on_moving_support)
-from rescue_sim.study import PAPER_SAFE  # noqa: E402
 
 DOCS = ROOT / 'docs'
 FIG = DOCS / 'figures'

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """The ahead-of-time kernels' checks: only arguments of the compiled types reach a build."""
 import json
 import subprocess
@@ -6,7 +20,7 @@ import sys
 import numpy as np
 import pytest
 
-from rescue_sim.model import _jit, aot
+from rescue_sim.model import _entries as aot, _jit
 
 SPECS = ['float', 'int', ['array', 'float64', 1], ['array', 'int64', 2], 'bool',
          ['tuple', [['array', 'float64', 1], 'float']]]
@@ -89,16 +103,25 @@ def test_the_first_signature_that_fits_runs():
 
 
 def test_a_build_of_other_sources_or_for_another_cpu_is_not_taken(tmp_path):
-    manifest = tmp_path / _jit.AOT_MANIFEST
-    held = {'digest': _jit.build_digest(), 'cpu': _jit.cpu_key(), 'numpy': np.__version__,
+    folder = tmp_path / 'model'
+    folder.mkdir()
+    (tmp_path / 'packer.py').write_text('x = 1\n')          # a file outside the model it names
+    manifest = folder / _jit.AOT_MANIFEST
+    held = {'digest': _jit.source_digest(), 'cpu': _jit.cpu_key(), 'numpy': np.__version__,
+            'extra': {'packer.py': _jit.file_digest(tmp_path / 'packer.py')},
             'python': sys.version.split()[0], 'kernels': {}}
-    (tmp_path / (_jit.AOT_MODULE + '.cpython-311-x86_64-linux-gnu.so')).write_bytes(b'')
     manifest.write_text(json.dumps(held))
-    assert aot.up_to_date(tmp_path)
-    # Other sources, another CPU (an install tree copied elsewhere), another numpy: not taken.
-    for key, other in (('digest', '0' * 16), ('cpu', 'another'), ('numpy', '0.0')):
+    assert _jit.build_manifest(folder) == held
+    # Other sources, another CPU (an install tree copied elsewhere), another numpy, a named
+    # file changed or gone, no list of them: not taken.
+    for key, other in (('digest', '0' * 16), ('cpu', 'another'), ('numpy', '0.0'),
+                       ('extra', {'packer.py': '0' * 16}), ('extra', {'gone.py': ''}),
+                       ('extra', None)):
         manifest.write_text(json.dumps({**held, key: other}))
-        assert not aot.up_to_date(tmp_path), key
+        assert _jit.build_manifest(folder) is None, (key, other)
+    manifest.write_text(json.dumps(held))
+    (tmp_path / 'packer.py').write_text('x = 2\n')
+    assert _jit.build_manifest(folder) is None
 
 
 @pytest.mark.parametrize('text', ['{"digest": ', '[1, 2]', ''])
@@ -110,17 +133,18 @@ def test_an_unreadable_manifest_means_no_build(tmp_path, text):
 
 def test_the_model_imports_without_numba():
     # numba is imported when a kernel first needs it, not by importing the model.
-    code = ('import sys; import rescue_sim.model.simulation, rescue_sim.runner; '
+    code = ('import sys; import rescue_sim.model.simulation, rescue_sim.apps.runner; '
             "assert 'numba' not in sys.modules, 'numba imported'")
     subprocess.run([sys.executable, '-c', code], check=True,
-                   env={'PYTHONPATH': str(_jit._HERE.parents[1]), 'PATH': '/usr/bin:/bin'})
+                   env={'PYTHONPATH': str(_jit.PACKAGE_DIR.parent), 'PATH': '/usr/bin:/bin'})
 
 
 def test_a_kernel_called_from_python_and_from_compiled_code_runs_numbas(monkeypatch):
     # Without a build (or with RESCUE_SIM_JIT) a kernel is numba's dispatcher, and a compiled
     # caller reaches its callees through them: the same numbers as the Python source.
     from rescue_sim.model import rotations
-    monkeypatch.setattr(_jit, '_aot', False)
+    monkeypatch.setattr(_jit, '_aot', None)
+    _jit.use_numba()
     kernel = _jit.Kernel(rotations.quat_matrix_into.py_func, {'cache': False})
     q = np.array([0.9, 0.1, -0.3, 0.2])
     q /= np.linalg.norm(q)

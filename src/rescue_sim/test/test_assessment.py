@@ -1,11 +1,25 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """The assessment of a launch: criteria on hand-made traces, on real runs, live against bag."""
 import math
 
 import pytest
 
-from rescue_sim.assessment import Assessor, Limits, Sample
+from rescue_sim.messages.resources import default_scenario_path
 from rescue_sim.model import load_scenario, scenario_from_dict, Simulation, with_overrides
-from rescue_sim.resources import default_scenario_path
+from rescue_sim.record.assessment import Assessor, Limits, Sample
 
 G = 9.81
 
@@ -72,9 +86,9 @@ def test_a_run_whose_simulation_faulted_does_not_pass():
 
 def test_a_faulted_headless_run_fails_live_and_from_its_bag(tmp_path, monkeypatch):
     pytest.importorskip('rosbags')
-    from rescue_sim.assessment import assess_bag
+    from rescue_sim.apps.bag_assessment import assess_bag
     from rescue_sim.model import SimulationFault
-    from rescue_sim.runner import run_headless
+    from rescue_sim.apps.runner import run_headless
     real = Simulation.advance
 
     def diverging(self, duration=None):           # the state "diverges" after 2 s
@@ -154,8 +168,8 @@ def test_a_premature_release_fails_the_water_entry_at_sqrt_2gh():
 
 def test_the_live_verdict_and_the_bag_verdict_agree(tmp_path):
     pytest.importorskip('rosbags')
-    from rescue_sim.assessment import assess_bag
-    from rescue_sim.runner import run_headless
+    from rescue_sim.apps.bag_assessment import assess_bag
+    from rescue_sim.apps.runner import run_headless
     sc = with_overrides(load_scenario(default_scenario_path()), {
         'duration': 20.0, 'faults': [{'type': 'brake_slip', 'at': 5.0, 'severity': 0.6}]})
     summary = run_headless(sc, bag=tmp_path / 'bag')
@@ -170,7 +184,7 @@ def test_the_live_verdict_and_the_bag_verdict_agree(tmp_path):
             assert y['value'] == pytest.approx(x['value'], rel=1e-9, abs=1e-9), x['name']
     assert after['score'] == pytest.approx(live['score']) and after['passed'] == live['passed']
     # The bag carries the scene like a live recording (Foxglove): frames and markers.
-    from rescue_sim.bag import read_messages
+    from rescue_sim.messages.bag import read_messages
     counts = {}
     for topic, _, m in read_messages(tmp_path / 'bag', ['/tf', '/tf_static', '/markers']):
         counts[topic] = counts.get(topic, 0) + 1
@@ -184,7 +198,7 @@ def test_rescue_sim_assess_prints_writes_json_and_compares_sessions(tmp_path, ca
     import csv
     import json
     from rescue_sim.cli.main import main
-    from rescue_sim.runner import run_headless
+    from rescue_sim.apps.runner import run_headless
     base = load_scenario(default_scenario_path())
     run_headless(with_overrides(base, {'duration': 15.0}), bag=tmp_path / 'good')
     run_headless(with_overrides(base, {'duration': 15.0, 'winch': {'speed': 0.2}}),

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """The bag writer's packed steps: the bytes one write a message gives, read by two readers."""
 import json
 import math
@@ -11,23 +25,19 @@ import time
 import numpy as np
 import pytest
 
-rosbags = pytest.importorskip('rosbags')
-mcap_reader = pytest.importorskip('mcap.reader')
-
-from rescue_sim.bag import BagWriter, read_messages  # noqa: E402
-from rescue_sim.model import (load_scenario, ScenarioError, Simulation,  # noqa: E402
-                              with_overrides)
-from rescue_sim.resources import default_scenario_path  # noqa: E402
-from rescue_sim.runner import run_headless  # noqa: E402
-from rescue_sim.topics import (markers_records, SCENE, scene_row, STATE,  # noqa: E402
-                               state_records, state_row)
+from rescue_sim.apps.runner import run_headless
+from rescue_sim.messages.bag import BagWriter, read_messages
+from rescue_sim.messages.resources import default_scenario_path
+from rescue_sim.messages.topics import (markers_records, SCENE, scene_row, STATE, state_records,
+                                        state_row)
+from rescue_sim.model import load_scenario, ScenarioError, Simulation, with_overrides
 
 
 def _raw(path: Path) -> list[tuple[str, int, bytes]]:
     """(topic, log time, payload) of every message, read with the MCAP reference reader."""
     (mcap_file,) = path.glob('*.mcap')
     with mcap_file.open('rb') as fh:
-        reader = mcap_reader.make_reader(fh)
+        reader = pytest.importorskip('mcap.reader').make_reader(fh)
         return [(channel.topic, message.log_time, bytes(message.data))
                 for _, channel, message in reader.iter_messages(log_time_order=False)]
 
@@ -128,7 +138,7 @@ def test_a_non_finite_number_names_its_field_and_writes_nothing(tmp_path):
 
 
 def test_state_row_fields_are_the_outputs_by_name():
-    from rescue_sim.topics import STATE_ROW
+    from rescue_sim.messages.topics import STATE_ROW
     sc = with_overrides(load_scenario(default_scenario_path()), {'boom': {'nodes': 7}})
     out = Simulation(sc).advance()
     row, strings = state_row(out, real_time_factor=0.5)
@@ -158,7 +168,7 @@ def test_state_row_fields_are_the_outputs_by_name():
 
 
 def _worker_or_skip():
-    import rescue_sim.bag_worker as bw
+    import rescue_sim.messages.bag_worker as bw
     if not bw.second_core():
         pytest.skip('no second core (or threads running): runs record in their own process')
     return bw
@@ -291,9 +301,9 @@ def test_a_program_that_leaves_without_closing_gets_its_bag_and_exits(tmp_path):
     # the BagProcess's own exit hook the program would wait for the worker forever.
     _worker_or_skip()
     bag = tmp_path / 'bag'
-    code = ('from rescue_sim.bag_worker import BagProcess\n'
+    code = ('from rescue_sim.messages.bag_worker import BagProcess\n'
             'from rescue_sim.model import load_scenario, Simulation\n'
-            'from rescue_sim.resources import default_scenario_path\n'
+            'from rescue_sim.messages.resources import default_scenario_path\n'
             'sc = load_scenario(default_scenario_path())\n'
             'sim = Simulation(sc)\n'
             f'w = BagProcess().open_bag({str(bag)!r})\n'
@@ -316,8 +326,8 @@ def test_a_stopped_run_leaves_its_bag_closed(tmp_path, sig, group):
     _worker_or_skip()
     bag = tmp_path / 'bag'
     code = ('from rescue_sim.model import load_scenario\n'
-            'from rescue_sim.resources import default_scenario_path\n'
-            'from rescue_sim.runner import run_headless\n'
+            'from rescue_sim.messages.resources import default_scenario_path\n'
+            'from rescue_sim.apps.runner import run_headless\n'
             f'run_headless(load_scenario(default_scenario_path()), bag={str(bag)!r}, '
             'duration=3000.0)\n')
     proc = _recording([sys.executable, '-c', code], bag, start_new_session=True,
@@ -386,7 +396,7 @@ def test_an_interrupt_lost_in_a_compiled_callback_still_stops_the_run(tmp_path):
     # closed with the final assessment.
     import ctypes
 
-    from rescue_sim.interrupts import Interrupts
+    from rescue_sim.apps.interrupts import Interrupts
     old = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
     try:
         interrupts = Interrupts()
@@ -431,7 +441,7 @@ def test_the_worker_holds_none_of_the_runs_pipes(tmp_path):
 def test_a_recorder_segment_interrupted_in_its_roll_still_closes_into_a_bag(tmp_path):
     # A Ctrl-C between closing one segment and opening the next left the closed writer in
     # place; close() closed it again (rosbags: AssertionError) and no bag was made.
-    from rescue_sim.bag import read_messages, SegmentedBag, typestore
+    from rescue_sim.messages.bag import read_messages, SegmentedBag, typestore
     ts = typestore()
     msg = ts.types['std_msgs/msg/String'](data='x')
     raw = bytes(ts.serialize_cdr(msg, 'std_msgs/msg/String'))

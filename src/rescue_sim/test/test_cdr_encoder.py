@@ -1,17 +1,28 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """The bag's CDR encoder gives the bytes rosbags' own serializer gives, for every topic."""
 import numpy as np
-import pytest
 
-rosbags = pytest.importorskip('rosbags')
-
-from rescue_sim.bag import typestore  # noqa: E402
-from rescue_sim.cdr import Encoder  # noqa: E402
-from rescue_sim.model import load_scenario, Simulation, with_overrides  # noqa: E402
-from rescue_sim.model.faults import InstructorEvent  # noqa: E402
-from rescue_sim.resources import default_scenario_path  # noqa: E402
-from rescue_sim.topics import (accel_message, assessment_message, contact_message,  # noqa: E402
-                               instructor_event_message, sea_state_message, state_records,
-                               to_rosbags, TOPICS)
+from rescue_sim.messages.bag import typestore
+from rescue_sim.messages.cdr import Encoder
+from rescue_sim.messages.resources import default_scenario_path
+from rescue_sim.messages.topics import (accel_message, assessment_message, contact_message,
+                                        instructor_event_message, sea_state_message,
+                                        state_records, to_rosbags, TOPICS)
+from rescue_sim.model import load_scenario, Simulation, with_overrides
+from rescue_sim.model.faults import InstructorEvent
 
 
 def _same(ts, msgtype, data):
@@ -42,7 +53,7 @@ def _pose(p):
 def _check_markers(ts, out, sc):
     """Hold the scene's MarkerArray record to rosbags' bytes, and its fields by name."""
     from rescue_sim.model.rotations import quat_to_matrix
-    from rescue_sim.topics import markers_records
+    from rescue_sim.messages.topics import markers_records
     msgtype = TOPICS['/markers'].msgtype
     raw = Encoder(ts, msgtype).pack(*markers_records(out, sc))
     msg = ts.deserialize_cdr(raw, msgtype)
@@ -155,12 +166,12 @@ def test_every_recorded_message_encodes_like_rosbags():
         InstructorEvent(3.02, 'consequence', 'premature_release',
                         'hook opened on load at 3.02 s, keel 4.1 m above water')))
     # The assessment: a sequence of messages with strings, a criterion not measured yet.
-    from rescue_sim.assessment import Assessor, Sample
+    from rescue_sim.record.assessment import Assessor, Sample
     a = Assessor.for_scenario(sc)
     a.add(Sample.from_output(out))
     _same(ts, TOPICS['/assessment'].msgtype, assessment_message(1.0, a.result(), final=True))
     # The scene for Foxglove: markers (a record, like the state) and static frames.
-    from rescue_sim.topics import tf_static_message
+    from rescue_sim.messages.topics import tf_static_message
     _check_markers(ts, out, sc)
     out.hooked = False                            # released: the sling marker has no points
     _check_markers(ts, out, sc)

@@ -1,12 +1,26 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """The Output's row: each field where output.OUTPUT_ROW puts it, read from its source."""
 import math
 
 import numpy as np
+from rescue_sim.messages.resources import default_scenario_path
 from rescue_sim.model import load_scenario, Simulation, with_overrides
 from rescue_sim.model.output import FIELDS, NODES_AT, Output, OUTPUT_ROW, SCALARS, STRINGS
 from rescue_sim.model.rotations import quat_from_euler, quat_rotate
 from rescue_sim.model.winch import MODE_NAMES
-from rescue_sim.resources import default_scenario_path
 
 
 def test_the_layout_covers_the_row_once_and_the_boom_takes_the_rest():

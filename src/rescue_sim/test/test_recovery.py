@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 Recovery in waves: the waterborne start, snatch loads, constant tension, the SS4 recovery.
 
@@ -13,9 +27,9 @@ import re
 import numpy as np
 import pytest
 
+from rescue_sim.messages.resources import default_scenario_path
 from rescue_sim.model import load_scenario, scenario_from_dict, Simulation, with_overrides
 from rescue_sim.model.constants import G
-from rescue_sim.resources import default_scenario_path
 
 
 def _calm(**blocks):

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """Bad input never crashes or corrupts: scenario files, winch commands, diverging states."""
 import math
 
@@ -88,7 +102,7 @@ def test_diverging_state_is_a_fault_and_reset_recovers():
 
 
 def test_nan_never_reaches_a_message():
-    from rescue_sim.topics import state_records
+    from rescue_sim.messages.topics import state_records
     sim = Simulation(isolated())
     out = sim.output()
     out.boat_position = np.array([0.0, math.nan, 1.0])
@@ -105,7 +119,7 @@ def test_nan_never_reaches_a_message():
 
 def test_same_seed_gives_byte_identical_bags(tmp_path):
     from rescue_sim.model import load_scenario
-    from rescue_sim.runner import run_headless
+    from rescue_sim.apps.runner import run_headless
     sc = load_scenario(__import__('pathlib').Path(__file__).parents[1] / 'config' /
                        'default.yaml')
     blobs = []

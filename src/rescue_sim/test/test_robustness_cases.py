@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """The valid scenarios that used to end in a fault or a traceback, as fixed tests."""
 import subprocess
 import sys
@@ -265,7 +279,7 @@ def test_a_boat_that_drifted_round_the_ship_s_end_meets_the_hull_from_outside():
 
 
 def _default():
-    from rescue_sim.resources import default_scenario_path
+    from rescue_sim.messages.resources import default_scenario_path
     return default_scenario_path()
 
 

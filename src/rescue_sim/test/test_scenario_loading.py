@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """Scenario files: defaults from the paper's tables, strict errors naming the key path."""
 import math
 from pathlib import Path
@@ -91,7 +105,7 @@ def test_bad_file_exits_nonzero_with_key_path(tmp_path):
 def test_check_reports_the_steps_and_what_stepping_the_start_costs(tmp_path):
     # The estimate steps the real start: its sample is what was simulated, the steps those
     # the schemes took, and the whole run's wall time is the duration at the sampled rate.
-    from rescue_sim.runner import CostEstimate, estimate_cost
+    from rescue_sim.apps.runner import CostEstimate, estimate_cost
     sc = scenario_from_dict({'duration': 30.0})
     cost = estimate_cost(sc, sample=0.2, budget=60.0)
     assert cost.sampled == pytest.approx(0.2, abs=1e-9)

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """The stations without ROS: command checks, teleop keys, the hull section, the web server."""
 from __future__ import annotations
 
@@ -9,12 +23,10 @@ import math
 import numpy as np
 import pytest
 
+from rescue_sim.messages.resources import default_scenario_path
 from rescue_sim.model import load_scenario
-from rescue_sim.resources import default_scenario_path
 from rescue_sim.station.commands import Limits, parse, StationError
 from rescue_sim.station.scene import hull_section
-
-aiohttp = pytest.importorskip('aiohttp')
 
 
 @pytest.fixture(scope='module')
@@ -109,7 +121,13 @@ def _server(snapshot, handle, token=''):
     return srv
 
 
-async def _session(url, commands, n_states=5):
+@pytest.fixture
+def aiohttp():
+    """Return the web server's client library (the server tests need it, the checks do not)."""
+    return pytest.importorskip('aiohttp')
+
+
+async def _session(aiohttp, url, commands, n_states=5):
     got, states, raw = [], [], []
     async with aiohttp.ClientSession() as s:
         async with s.ws_connect(url) as ws:
@@ -127,7 +145,7 @@ async def _session(url, commands, n_states=5):
     return got, states, raw
 
 
-def test_server_checks_the_token_and_never_sends_nan():
+def test_server_checks_the_token_and_never_sends_nan(aiohttp):
     calls = []
     frames = iter(range(10**6))
 
@@ -144,7 +162,7 @@ def test_server_checks_the_token_and_never_sends_nan():
     try:
         url = f'http://127.0.0.1:{srv.port}/ws'
         assert 'token=s3cret' in srv.url
-        got, states, raw = asyncio.run(_session(url, [
+        got, states, raw = asyncio.run(_session(aiohttp, url, [
             {'id': 1, 'cmd': 'hold'}, {'id': 2, 'cmd': 'hold', 'token': 'wrong'},
             {'id': 3, 'cmd': 'hold', 'token': 's3cret'}]))
     finally:
@@ -160,7 +178,7 @@ def test_server_checks_the_token_and_never_sends_nan():
     assert hello['type'] == 'hello' and hello['token_required'] is True
 
 
-def test_server_serves_the_page_and_its_files_locally():
+def test_server_serves_the_page_and_its_files_locally(aiohttp):
     srv = _server(lambda: {}, None)
 
     async def fetch():

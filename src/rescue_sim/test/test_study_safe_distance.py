@@ -1,7 +1,21 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """Safe-distance study: deterministic launches, identical on a process pool and on Dask."""
 import pytest
 
-from rescue_sim.study import dist_key, make_tasks, run_tasks, summarize
+from rescue_sim.apps.study import dist_key, make_tasks, run_tasks, summarize
 
 
 def _tasks():
@@ -43,14 +57,14 @@ def test_dist_keys():
 def test_wilson_interval_matches_scipy(k, n):
     from scipy.stats import binomtest
 
-    from rescue_sim.study import wilson_interval
+    from rescue_sim.apps.study import wilson_interval
     ref = binomtest(k, n).proportion_ci(confidence_level=0.95, method='wilson')
     lo, hi = wilson_interval(k, n)
     assert lo == pytest.approx(ref.low, abs=1e-12) and hi == pytest.approx(ref.high, abs=1e-12)
 
 
 def test_safe_distance_rule_and_its_interval():
-    from rescue_sim.study import safe_distance, straddling
+    from rescue_sim.apps.study import safe_distance, straddling
     # 0/20 has an upper bound of 0.161: never below 5 %; 0/100 has 0.037.
     counts = {1.0: (12, 20), 1.5: (2, 100), 2.0: (0, 100), 2.5: (0, 100), 3.0: (0, 20)}
     rule = safe_distance(counts, 0.05)
@@ -63,7 +77,7 @@ def test_safe_distance_rule_and_its_interval():
 
 
 def test_adaptive_study_adds_seeds_only_where_undecided_and_resumes(tmp_path):
-    from rescue_sim.study import RunStream, run_study
+    from rescue_sim.apps.study import RunStream, run_study
     base = make_tasks([5], [0.5], [1], 14.0)[0].base
     path = tmp_path / 'runs.jsonl'
     stream = RunStream(path, base, resume=False)
@@ -90,7 +104,7 @@ def test_adaptive_study_adds_seeds_only_where_undecided_and_resumes(tmp_path):
 
 def test_sensitivity_inputs_change_only_their_key(tmp_path):
     from rescue_sim.model import scenario_from_dict
-    from rescue_sim.study import point_safe_distance, SENSITIVITY_INPUTS, with_input
+    from rescue_sim.apps.study import point_safe_distance, SENSITIVITY_INPUTS, with_input
     base = make_tasks([4], [1.0], [1], 10.0)[0].base
     ref = scenario_from_dict(base)
     for name, (path, lo, hi, _) in SENSITIVITY_INPUTS.items():
@@ -110,8 +124,8 @@ def test_sensitivity_inputs_change_only_their_key(tmp_path):
 
 def test_envelope_refuses_bad_seas_and_its_figures_draw(tmp_path):
     from rescue_sim.model import ScenarioError
-    from rescue_sim.plots import envelope_figure, tornado_figure
-    from rescue_sim.study import envelope
+    from rescue_sim.apps.plots import envelope_figure, tornado_figure
+    from rescue_sim.apps.study import envelope
     with pytest.raises(ScenarioError, match='sea.height'):
         envelope([-1.0], [8.0], 2.0, [1], 10.0)
     with pytest.raises(ScenarioError, match='sea.period'):
@@ -145,7 +159,7 @@ def _dies_on_the_third(task):
 
 
 def test_a_dead_worker_is_named_after_the_runs_before_it(monkeypatch):
-    import rescue_sim.study as study
+    import rescue_sim.apps.study as study
     monkeypatch.setattr(study, 'launch_outcome', _dies_on_the_third)
     got = []
     with pytest.raises(study.WorkerDied) as err:

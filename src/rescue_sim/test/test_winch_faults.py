@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 The winch as a machine and the instructor's faults, against closed forms.
 
@@ -198,7 +212,7 @@ def test_thrust_lags_the_throttle_by_one_minus_exp():
 
 def test_autopilot_drives_away_from_the_side_after_the_release():
     from rescue_sim.model import load_scenario, with_overrides
-    from rescue_sim.resources import default_scenario_path
+    from rescue_sim.messages.resources import default_scenario_path
     base = load_scenario(default_scenario_path())
     ends = {}
     for auto in (False, True):

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 ``rescue-sim launch``: the default launch over DDS, as ``make run`` runs it.
 
@@ -24,7 +38,7 @@ def run_launch(scenario: str, bag: str | None, rtf: float, after: float,
                timeout: float, *, station_port: int = 8080, stay: bool = False,
                manual: bool = False) -> int:
     """Run the default launch over DDS; SIGINT or SIGTERM stops every node cleanly."""
-    from ..interrupts import Interrupts
+    from ..apps.interrupts import Interrupts
     from ..nodes.bringup import start_processes, stop_processes
 
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
@@ -187,13 +201,13 @@ def _summary(bag: str, result, st, exits: dict, code: int = 0) -> int:
         print(f"  min clearance {st.min_clearance:.2f} m to the ship's side")
     print(f'  node exits    {exits}')
     if Path(bag, 'metadata.yaml').exists():
-        from ..bag import read_messages
+        from ..messages.bag import read_messages
         counts = Counter(topic for topic, _, _ in read_messages(bag))
         print(f'  bag           {bag}: {sum(counts.values())} messages')
         for topic in sorted(counts):
             print(f'                {topic:14s} {counts[topic]}')
-        from ..analysis import BagError, load_run
-        from ..report import verdict, write_report
+        from ..apps.analysis import BagError, load_run
+        from ..apps.report import verdict, write_report
         try:
             run = load_run(bag)
             report = write_report(run, Path(bag) / 'report.html')

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """``rescue-sim``: command-line entry to the simulator (headless runs, nodes, checks)."""
 from __future__ import annotations
 
@@ -9,7 +23,7 @@ from pathlib import Path
 import sys
 import threading
 
-from ..resources import default_scenario_path
+from ..messages.resources import default_scenario_path
 
 
 def _load(path: str):
@@ -31,7 +45,7 @@ def _set_up(path: str, sc):
     Return what stepping its start costs (runner.estimate_cost).
     """
     from ..model import ScenarioError
-    from ..runner import estimate_cost
+    from ..apps.runner import estimate_cost
     try:
         return estimate_cost(sc)
     except ScenarioError as exc:
@@ -54,8 +68,8 @@ def cmd_check(args) -> int:
 
 
 def cmd_run(args) -> int:
-    from ..interrupts import Interrupts
-    from ..runner import run_headless
+    from ..apps.interrupts import Interrupts
+    from ..apps.runner import run_headless
     interrupts = Interrupts()             # Ctrl-C or SIGTERM: the run stops, its bag closed
     sc = _load(args.scenario)
     bar = None
@@ -105,7 +119,7 @@ def cmd_sensitivity(args) -> int:
     from tqdm import tqdm
 
     from ..model import ScenarioError
-    from ..study import PAPER_SAFE, sensitivity, WorkerDied
+    from ..apps.study import PAPER_SAFE, sensitivity, WorkerDied
     if not (0.0 < args.target < 1.0 and args.seeds >= 1 and args.step > 0
             and args.max_distance >= args.min_distance):
         print('rescue-sim study sensitivity: --target in (0, 1), --seeds >= 1, --step > 0, '
@@ -153,7 +167,7 @@ def _write_study(args, res: dict, figure: str) -> int:
     if args.json:
         Path(args.json).write_text(json.dumps(res, indent=1))
     if args.png:
-        from .. import plots
+        from ..apps import plots
         print(f'figure        {getattr(plots, figure)(res, args.png)}')
     return 0
 
@@ -162,7 +176,7 @@ def cmd_envelope(args) -> int:
     from tqdm import tqdm
 
     from ..model import ScenarioError
-    from ..study import envelope, WorkerDied
+    from ..apps.study import envelope, WorkerDied
     if args.seeds < 1:
         print('rescue-sim study envelope: --seeds must be >= 1', file=sys.stderr)
         return 2
@@ -202,7 +216,7 @@ def cmd_launch(args) -> int:
 
 
 def _run_of(bag: str):
-    from ..analysis import BagError, load_run
+    from ..apps.analysis import BagError, load_run
     try:
         return load_run(bag)
     except BagError as exc:
@@ -211,7 +225,7 @@ def _run_of(bag: str):
 
 
 def cmd_plot(args) -> int:
-    from ..plots import write_all
+    from ..apps.plots import write_all
     run = _run_of(args.bag)
     out = args.out or str(Path(args.bag) / 'plots')
     for p in write_all(run, out):
@@ -220,7 +234,7 @@ def cmd_plot(args) -> int:
 
 
 def cmd_report(args) -> int:
-    from ..report import write_report
+    from ..apps.report import write_report
     run = _run_of(args.bag)
     out = args.out or str(Path(args.bag) / 'report.html')
     print(write_report(run, out))
@@ -228,7 +242,7 @@ def cmd_report(args) -> int:
 
 
 def cmd_export(args) -> int:
-    from ..export import export_csv
+    from ..apps.export import export_csv
     _run_of(args.bag)
     for p in export_csv(args.bag, args.csv):
         print(p)
@@ -247,14 +261,16 @@ def cmd_assess(args) -> int:
 
     import yaml
 
-    from ..analysis import BagError
-    from ..assessment import assess_bag, table
-    from ..bag import custom_data
+    from ..apps.analysis import BagError
+    from ..apps.bag_assessment import assess_bag
+    from ..record.assessment import table
+    from ..messages.bag import custom_data
     from ..model import scenario_from_dict, ScenarioError, with_overrides
+    from ..model.scenario import yaml_load
     override = None
     if args.criteria:
         try:
-            data = yaml.safe_load(Path(args.criteria).read_text()) or {}
+            data = yaml_load(Path(args.criteria).read_text()) or {}
         except (OSError, yaml.YAMLError) as exc:
             print(f'rescue-sim assess: {args.criteria}: {exc}', file=sys.stderr)
             return 2
@@ -263,7 +279,7 @@ def cmd_assess(args) -> int:
     for bag in args.bag:
         try:
             text = custom_data(bag).get('scenario', '')
-            sc = scenario_from_dict(yaml.safe_load(text) if text else None)
+            sc = scenario_from_dict(yaml_load(text) if text else None)
             if override is not None:
                 sc = with_overrides(sc, {'assessment': override})
             result = assess_bag(bag, sc)
@@ -301,7 +317,7 @@ def cmd_study(args) -> int:
     from tqdm import tqdm
 
     from ..model import ScenarioError
-    from ..study import dist_key, PAPER_SAFE, run_study, RunStream, summarize, WorkerDied
+    from ..apps.study import dist_key, PAPER_SAFE, run_study, RunStream, summarize, WorkerDied
     distances = [round(float(d), 4) for d in np.arange(args.min_distance,
                                                        args.max_distance + 1e-9, args.step)]
     from ..model import scenario_from_dict, scenario_to_dict, with_overrides
@@ -381,13 +397,13 @@ def cmd_study(args) -> int:
             w.writeheader()
             w.writerows(results)
     if args.png:
-        from ..plots import study_figure
+        from ..apps.plots import study_figure
         study_figure(summary, distances, args.png)
     return 0
 
 
 def cmd_recover(args) -> int:
-    from ..bag import recover
+    from ..messages.bag import recover
     try:
         print(recover(args.bag))
     except FileNotFoundError as exc:

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 ``rescue-sim replay BAG``: publish a recorded run back on its topics, with /clock.
 
@@ -32,7 +46,7 @@ def replay(bag: str, rate: float) -> int:
     from rosbags.rosbag2 import Reader
 
     from ..nodes.common import msg_class, QOS
-    from ..topics import TOPICS
+    from ..messages.topics import TOPICS
     if rate <= 0:
         print('rescue-sim replay: --rate must be > 0', file=sys.stderr)
         return 2

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 r"""
 ``rescue-sim teleop``: the winch, the release and the helm from a terminal.
 
@@ -21,17 +35,6 @@ import select
 import sys
 import time
 
-HELP = """\
-rescue_sim teleop: keys
-  winch    d lower   u hoist   s / space hold   + / - speed +-0.1 m/s
-  brake    b lift the lever a step (+0.1)   v apply a step (-0.1)   0 apply fully
-  release  r operate the release   o arm the on-load override (step one of two)
-  helm     i throttle +0.1   , throttle -0.1   j steer to port   l steer to starboard
-           k stop (throttle 0, rudder amidships)   p let the painter go
-  recovery c hook on   y recover (hoist to the stow, lifting on a crest)
-  other    h or ? this help   q quit
-"""
-
 SPEED_STEP = 0.1
 LEVER_STEP = 0.1
 THROTTLE_STEP = 0.1
@@ -40,8 +43,12 @@ STEER_STEP = 0.1
 ANSWER_WAIT = 6.0
 
 
+def _clip(value: float, lo: float, hi: float) -> float:
+    return round(min(hi, max(lo, value)), 3)
+
+
 class Teleop:
-    """The key-to-command table and the state it steps (speed, lever, throttle, steering)."""
+    """The key table (:data:`KEYS`) and the state its keys step (speed, lever, throttle, helm)."""
 
     def __init__(self, limits):
         self.limits = limits
@@ -50,50 +57,98 @@ class Teleop:
         self.throttle = 0.0
         self.steering = 0.0
 
-    def command(self, key: str) -> dict | None:
+    def command(self, key: str) -> dict:
         """Return the station command of a key ('quit', 'help' and 'info' stay here)."""
-        lim = self.limits
-        if key == 'd':
-            return {'cmd': 'lower', 'speed': self.speed}
-        if key == 'u':
-            return {'cmd': 'hoist', 'speed': min(self.speed, lim.hoist_speed)}
-        if key in ('s', ' '):
-            return {'cmd': 'hold'}
-        if key in '+-':
-            step = SPEED_STEP if key == '+' else -SPEED_STEP
-            self.speed = round(min(lim.max_speed, max(SPEED_STEP, self.speed + step)), 3)
-            return {'cmd': 'info', 'text': f'speed {self.speed:.2f} m/s (next d or u)'}
-        if key in 'bv0':
-            self.lever = 0.0 if key == '0' else round(
-                min(1.0, max(0.0, self.lever + (LEVER_STEP if key == 'b' else -LEVER_STEP))), 3)
-            return {'cmd': 'brake', 'lever': self.lever}
-        if key == 'r':
-            return {'cmd': 'release'}
-        if key == 'o':
-            return {'cmd': 'arm_on_load'}
-        if key == 'p':
-            return {'cmd': 'painter_release'}
-        if key == 'c':
-            return {'cmd': 'hook_on'}
-        if key == 'y':
-            return {'cmd': 'recover', 'speed': min(self.speed, lim.hoist_speed),
-                    'lift_on_crest': True}
-        if key in 'i,jlk':
-            if key == 'k':
-                self.throttle = self.steering = 0.0
-            elif key in 'i,':
-                step = THROTTLE_STEP if key == 'i' else -THROTTLE_STEP
-                self.throttle = round(min(1.0, max(-1.0, self.throttle + step)), 3)
-            else:
-                step = STEER_STEP if key == 'j' else -STEER_STEP
-                m = lim.max_steering
-                self.steering = round(min(m, max(-m, self.steering + step)), 3)
-            return {'cmd': 'helm', 'throttle': self.throttle, 'steering': self.steering}
-        if key in 'h?':
-            return {'cmd': 'help'}
-        if key == 'q':
-            return {'cmd': 'quit'}
+        for keys, _, _, action in KEYS:
+            if key in keys:
+                return action(self, key)
         return {'cmd': 'info', 'text': f'key {key!r}: not bound (h for help)'}
+
+    # -- the keys' actions (KEYS) ----------------------------------------------------------
+    def lower(self, key):
+        return {'cmd': 'lower', 'speed': self.speed}
+
+    def hoist(self, key):
+        return {'cmd': 'hoist', 'speed': min(self.speed, self.limits.hoist_speed)}
+
+    def step_speed(self, key):
+        step = SPEED_STEP if key == '+' else -SPEED_STEP
+        self.speed = _clip(self.speed + step, SPEED_STEP, self.limits.max_speed)
+        return {'cmd': 'info', 'text': f'speed {self.speed:.2f} m/s (next d or u)'}
+
+    def step_lever(self, key):
+        step = LEVER_STEP if key == 'b' else -LEVER_STEP
+        self.lever = 0.0 if key == '0' else _clip(self.lever + step, 0.0, 1.0)
+        return {'cmd': 'brake', 'lever': self.lever}
+
+    def recover(self, key):
+        return {'cmd': 'recover', 'speed': min(self.speed, self.limits.hoist_speed),
+                'lift_on_crest': True}
+
+    def step_throttle(self, key):
+        step = THROTTLE_STEP if key == 'i' else -THROTTLE_STEP
+        self.throttle = _clip(self.throttle + step, -1.0, 1.0)
+        return self._helm()
+
+    def steer(self, key):
+        m = self.limits.max_steering
+        self.steering = _clip(self.steering + (STEER_STEP if key == 'j' else -STEER_STEP), -m, m)
+        return self._helm()
+
+    def stop(self, key):
+        self.throttle = self.steering = 0.0
+        return self._helm()
+
+    def _helm(self):
+        return {'cmd': 'helm', 'throttle': self.throttle, 'steering': self.steering}
+
+
+def _say(cmd: str):
+    """Return a key action that makes the station command ``cmd`` with no fields."""
+    return lambda pad, key: {'cmd': cmd}
+
+
+#: The keys, one row each: (keys, group, words for the help, action). The help and the
+#: dispatch (Teleop.command) both read this table.
+KEYS = (
+    ('d', 'winch', 'd lower', Teleop.lower),
+    ('u', 'winch', 'u hoist', Teleop.hoist),
+    ('s ', 'winch', 's / space hold', _say('hold')),
+    ('+-', 'winch', '+ / - speed +-0.1 m/s', Teleop.step_speed),
+    ('bv0', 'brake', 'b lift the lever a step (+0.1)   v apply a step (-0.1)   0 apply fully',
+     Teleop.step_lever),
+    ('r', 'release', 'r operate the release', _say('release')),
+    ('o', 'release', 'o arm the on-load override (step one of two)', _say('arm_on_load')),
+    ('i,', 'helm', 'i throttle +0.1   , throttle -0.1', Teleop.step_throttle),
+    ('jl', 'helm', 'j steer to port   l steer to starboard', Teleop.steer),
+    ('k', 'helm', 'k stop (throttle 0, rudder amidships)', Teleop.stop),
+    ('p', 'helm', 'p let the painter go', _say('painter_release')),
+    ('c', 'recovery', 'c hook on', _say('hook_on')),
+    ('y', 'recovery', 'y recover (hoist to the stow, lifting on a crest)', Teleop.recover),
+    ('h?', 'other', 'h or ? this help', _say('help')),
+    ('q', 'other', 'q quit', _say('quit')),
+)
+
+
+def help_text() -> str:
+    """Return the help: the key table's words, a line per group."""
+    groups: dict[str, list[str]] = {}
+    for _, group, words, _ in KEYS:
+        groups.setdefault(group, []).append(words)
+    lines = ['rescue_sim teleop: keys']
+    for group, words in groups.items():
+        line = f'  {group:8s} {words[0]}'
+        for w in words[1:]:
+            if len(line) + 3 + len(w) > 90:
+                lines.append(line)
+                line = ' ' * 11 + w
+            else:
+                line += '   ' + w
+        lines.append(line)
+    return '\n'.join(lines) + '\n'
+
+
+HELP = help_text()
 
 
 def _keys_tty(fd: int, wait):
@@ -224,7 +279,7 @@ def run(scenario: str) -> int:
 
 def main(argv=None) -> int:
     """Entry point of lib/rescue_sim/teleop and ``rescue-sim teleop``."""
-    from ..resources import default_scenario_path
+    from ..messages.resources import default_scenario_path
     parser = argparse.ArgumentParser(prog='teleop', description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument('--scenario', default=default_scenario_path(),

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 The compiled physics' decorator: numba's ``njit``, or the same laws compiled ahead of time.
 
@@ -6,10 +20,11 @@ listed in COMPILED_SOURCES (a test checks the list). ``njit`` returns a :class:`
 imports nothing at definition (numba's import and its first cache load are half a second of
 every start), and on its first call binds what it runs:
 
-- the ahead-of-time build of the same function (:mod:`.aot`, ``make build`` writes it into the
-  install tree: a plain extension module, no numba at run time), for the argument types the
-  build saw, when the build belongs to these sources (:func:`build_digest`), this CPU and
-  this numpy;
+- the ahead-of-time build of the same function (the build tool rescue_sim.tools.aot_build,
+  which ``make build`` runs, writes it into the install tree: a plain extension module, no
+  numba at run time), behind the argument checks of :mod:`._entries`, for the argument types
+  the build saw, when the build belongs to these sources (:func:`source_digest` and the
+  other files its manifest names, :func:`build_manifest`), this CPU and this numpy;
 - numba's ``njit`` of the function otherwise (numba imported then, its cache in
   :func:`cache_dir`), and for any call whose arguments the build did not compile for.
 
@@ -24,6 +39,8 @@ import operator
 import os
 from pathlib import Path
 
+from ._entries import guarded_entry
+
 #: The files whose compiled functions call one another (their caches must move together).
 COMPILED_SOURCES = ('_checks.py', 'boat.py', 'boom.py', 'contact.py', 'elementary.py',
                     'forces.py', 'implicit_chain.py', 'multirate_kernel.py', 'output_kernel.py',
@@ -31,14 +48,14 @@ COMPILED_SOURCES = ('_checks.py', 'boat.py', 'boom.py', 'contact.py', 'elementar
                     'waves.py', 'winch.py')
 #: Files without compiled code whose constants compiled code takes (frozen when compiled).
 CONSTANT_SOURCES = ('constants.py', 'output.py')
-#: What else an ahead-of-time build depends on: the bag's packer (compiled code outside this
-#: package) and the build's own launches (which kernels and argument types it holds).
-OTHER_SOURCES = ('../template_fill.py', 'aot.py')
 #: The ahead-of-time build's module (beside this file) and its manifest (what it holds).
 AOT_MODULE = '_aot_kernels'
 AOT_MANIFEST = AOT_MODULE + '.json'
 
-_HERE = Path(__file__).resolve().parent
+#: This folder (where the build lies) and the package's (what a manifest's other files are under).
+MODEL_DIR = Path(__file__).resolve().parent
+PACKAGE_DIR = MODEL_DIR.parent
+_HERE = MODEL_DIR
 _digest: str | None = None
 
 
@@ -53,12 +70,12 @@ def source_digest() -> str:
     return _digest
 
 
-def build_digest() -> str:
-    """Return the hash an ahead-of-time build must carry: every compiled source's."""
-    digest = hashlib.sha1(source_digest().encode())
-    for name in OTHER_SOURCES:
-        digest.update((_HERE / name).read_bytes())
-    return digest.hexdigest()[:16]
+def file_digest(path: Path) -> str:
+    """Return the hash of one file's bytes (16 hex digits; '' where it cannot be read)."""
+    try:
+        return hashlib.sha1(Path(path).read_bytes()).hexdigest()[:16]
+    except OSError:
+        return ''
 
 
 def cache_dir() -> Path:
@@ -94,18 +111,25 @@ def build_manifest(folder: Path = _HERE) -> dict | None:
     """
     Return the manifest of the ahead-of-time build in ``folder`` if it is one to run.
 
-    That is, one of these sources (:func:`build_digest`), this CPU (:func:`cpu_key`) and
-    this numpy; None otherwise, where there is no build, and where its manifest cannot be
-    read (a run then takes numba's code instead of failing at its first kernel).
+    That is, one of these sources (:func:`source_digest`) and of the other files its
+    manifest names under ``extra`` ({path under the package folder: hash}: the build tool
+    says which files outside the model it depends on, the core only checks them), this CPU
+    (:func:`cpu_key`) and this numpy; None otherwise, where there is no build, and where its
+    manifest cannot be read (a run then takes numba's code instead of failing at its first
+    kernel).
     """
     try:
         held = json.loads((folder / AOT_MANIFEST).read_text())
     except (OSError, ValueError):
         return None
-    if (isinstance(held, dict) and held.get('digest') == build_digest()
-            and held.get('cpu') == cpu_key() and held.get('numpy') == _numpy_version()):
-        return held
-    return None
+    if not (isinstance(held, dict) and held.get('digest') == source_digest()
+            and held.get('cpu') == cpu_key() and held.get('numpy') == _numpy_version()
+            and isinstance(held.get('extra'), dict)):
+        return None
+    package = Path(folder).resolve().parent
+    if any(not h or file_digest(package / rel) != h for rel, h in held['extra'].items()):
+        return None
+    return held
 
 
 def aot_build():
@@ -121,6 +145,12 @@ def aot_build():
             except ImportError:                # (a build for another Python: numba's then)
                 _aot = False
     return _aot or None
+
+
+def use_numba() -> None:
+    """Make every Kernel not yet bound run numba's code, whatever build lies about (the build)."""
+    global _aot
+    _aot = False
 
 
 def _numpy_version() -> str:
@@ -166,6 +196,7 @@ class Kernel:
         self._dispatcher = None
         self._call = self._first_call
         self.aot = False
+        _KERNELS.append(self)
 
     @property
     def dispatcher(self):
@@ -191,7 +222,6 @@ class Kernel:
             module, manifest = build
             entries = manifest['kernels'].get(f'{self.__module__}.{self.__qualname__}')
             if entries:
-                from .aot import guarded_entry
                 self.aot = True
                 return guarded_entry(self, module, entries)
         return self.dispatcher
@@ -207,18 +237,16 @@ def njit(**options):
     return wrap
 
 
+#: Every Kernel made so far, in the order their modules defined them.
+_KERNELS: list[Kernel] = []
+
+
 def kernels() -> list[Kernel]:
-    """Return every Kernel of the loaded rescue_sim modules, once each."""
-    import sys
-    seen: dict[int, Kernel] = {}
-    for name, module in list(sys.modules.items()):
-        if name.startswith('rescue_sim') and module is not None:
-            for value in vars(module).values():
-                if isinstance(value, Kernel):
-                    seen[id(value)] = value
-    return list(seen.values())
+    """Return every Kernel defined so far (by the modules imported), once each."""
+    return list(_KERNELS)
 
 
-__all__ = ['njit', 'Kernel', 'kernels', 'cache_dir', 'source_digest', 'build_digest',
-           'cpu_key', 'numba_module', 'build_manifest', 'aot_build', 'COMPILED_SOURCES',
-           'CONSTANT_SOURCES', 'OTHER_SOURCES', 'AOT_MODULE', 'AOT_MANIFEST']
+__all__ = ['njit', 'Kernel', 'kernels', 'cache_dir', 'source_digest', 'file_digest',
+           'cpu_key', 'numba_module', 'build_manifest', 'aot_build', 'use_numba',
+           'COMPILED_SOURCES', 'CONSTANT_SOURCES', 'AOT_MODULE', 'AOT_MANIFEST', 'MODEL_DIR',
+           'PACKAGE_DIR']

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 The instructor's faults: their names, what each does, the schedule and the event log.
 
@@ -68,6 +82,21 @@ class Fault:
                                         or t < self.at + self.duration - 1e-9)
 
 
+def _number(value) -> bool:
+    return not isinstance(value, bool) and isinstance(value, (int, float))
+
+
+def fault_request_error(type_, severity, duration) -> str:
+    """Return '' for an instructor's fault request, else the reason naming the field."""
+    if type_ not in FAULT_TYPES:
+        return f'type: unknown fault {type_!r} (one of {", ".join(FAULT_TYPES)})'
+    if not _number(severity) or not math.isfinite(severity) or not 0.0 <= severity <= 1.0:
+        return f'severity: must be in [0, 1] (got {severity!r})'
+    if not _number(duration) or not math.isfinite(duration) or duration < 0:
+        return f'duration: must be >= 0 s, 0 = until cleared (got {duration!r})'
+    return ''
+
+
 def check_fault(type_: str, severity: float, duration: float | None, at: float = 0.0,
                 where: str = '') -> Fault:
     """Return the Fault or raise FaultError naming ``where`` + the field and the reason."""
@@ -109,11 +138,12 @@ class FaultBook:
         self.steady_until = -math.inf   # no fault starts or ends before this time [s]
 
     def inject(self, t: float, type_: str, severity: float, duration: float) -> Fault:
-        """Add a fault from now; duration <= 0 means until cleared. Raise FaultError."""
-        dur = None if isinstance(duration, (int, float)) and not isinstance(duration, bool) \
-            and math.isfinite(duration) and duration <= 0 else duration
+        """Add a fault from now; duration 0 means until cleared. Raise FaultError (the field)."""
         try:
-            fault = check_fault(type_, severity, dur, t)
+            why = fault_request_error(type_, severity, duration)
+            if why:
+                raise FaultError(why)
+            fault = check_fault(type_, severity, None if duration == 0 else duration, t)
         except FaultError as exc:
             self.log(t, 'refused', str(type_), str(exc))
             raise
@@ -169,4 +199,5 @@ class FaultBook:
         return out
 
 
-__all__ = ['FAULT_TYPES', 'Fault', 'FaultBook', 'FaultError', 'InstructorEvent', 'check_fault']
+__all__ = ['FAULT_TYPES', 'fault_request_error', 'Fault', 'FaultBook', 'FaultError',
+           'InstructorEvent', 'check_fault']

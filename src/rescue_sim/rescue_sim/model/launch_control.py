@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 The launch controller: winch, release gear, propulsion, faults and phases, apart from the stepping.
 
@@ -326,7 +340,7 @@ class LaunchControl:
         return True, 'painter let go'
 
     def inject(self, t: float, type_: str, severity: float, duration: float) -> tuple[bool, str]:
-        """Inject a fault now (duration <= 0: until cleared); return (accepted, message)."""
+        """Inject a fault now (duration 0: until cleared); return (accepted, message)."""
         try:
             f = self.faults.inject(t, type_, severity, duration)
         except FaultError as exc:

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 The release hook's gear, as LSA Code 4.4.7.6 (amended by MSC.320(89)) describes it.
 
@@ -15,6 +29,34 @@ Faults: ``interlock_failure`` makes the interlock read waterborne whatever the b
 (:meth:`ReleaseGear.open_on_load`).
 """
 from __future__ import annotations
+
+
+def release_refusal(state: str, cfg) -> str:
+    """
+    Return why the release handle may not open a hook in ``state`` (SlingState.hook_state), or ''.
+
+    The rule of LSA Code 4.4.7.6: off-load (the hydrostatic interlock reads waterborne:
+    ``armed``) or on load after the deliberate first action (``override``); never with
+    ``winch.release: never``. A released hook is '' too (nothing to refuse).
+    """
+    if state == 'released':
+        return ''
+    if cfg.release == 'never':
+        return 'refused: winch.release is never'
+    if state not in ('armed', 'override'):
+        extra = 'arm the on-load override first (/winch/arm_on_load)' \
+            if cfg.on_load_release else 'winch.on_load_release is false'
+        return f'refused: boat not waterborne (hydrostatic interlock); {extra}'
+    return ''
+
+
+def arm_refusal(state: str, cfg) -> str:
+    """Return why the on-load override may not be armed in hook ``state``, or ''."""
+    if state == 'released':
+        return 'refused: hook already released'
+    if not cfg.on_load_release:
+        return 'refused: winch.on_load_release is false (off-load release only)'
+    return ''
 
 
 class ReleaseGear:
@@ -54,10 +96,9 @@ class ReleaseGear:
 
     def arm_on_load(self) -> tuple[bool, str]:
         """Arm the on-load override (the first of the two deliberate actions)."""
-        if self.released:
-            return False, 'refused: hook already released'
-        if not self.cfg.on_load_release:
-            return False, 'refused: winch.on_load_release is false (off-load release only)'
+        why = arm_refusal(self.state, self.cfg)
+        if why:
+            return False, why
         self.override = True
         return True, 'on-load override armed: the release handle now opens the hook on load'
 
@@ -65,12 +106,9 @@ class ReleaseGear:
         """Operate the handle (pin first); return (opened, reason)."""
         if self.released:
             return True, 'hook already released'
-        if self.cfg.release == 'never':
-            return False, 'refused: winch.release is never'
-        if not self.waterborne and not self.override:
-            extra = 'arm the on-load override first (/winch/arm_on_load)' \
-                if self.cfg.on_load_release else 'winch.on_load_release is false'
-            return False, f'refused: boat not waterborne (hydrostatic interlock); {extra}'
+        why = release_refusal(self.state, self.cfg)
+        if why:
+            return False, why
         self.pin_in = False
         if self.jammed:
             return False, 'release handle operated but the hook did not open'
@@ -88,4 +126,4 @@ class ReleaseGear:
         self.released = True
 
 
-__all__ = ['ReleaseGear']
+__all__ = ['ReleaseGear', 'release_refusal', 'arm_refusal']

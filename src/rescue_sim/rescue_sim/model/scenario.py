@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 Scenario files: typed dataclasses with the paper's Tables 1 and 2 as defaults; a strict loader.
 
@@ -40,7 +54,7 @@ import yaml
 
 from ._checks import ScenarioError
 from .constants import G, RHO_WATER
-from .waves import dispersion_k, dispersion_omega
+from .waves import dispersion_k, dispersion_omega, SPECTRA
 
 
 def _p(default: Any, doc: str, *, lo: float | None = None, hi: float | None = None,
@@ -71,7 +85,7 @@ class SeaConfig:
     """The sea: regular Airy waves or an irregular sea from a spectrum."""
 
     spectrum: str = _p('jonswap', 'calm | regular | jonswap | pierson_moskowitz',
-                       choices=('calm', 'regular', 'jonswap', 'pierson_moskowitz'))
+                       choices=SPECTRA)
     sea_state: Optional[int] = _p(4, 'WMO sea state code 0-9; fills height and period from '
                                   'the table where they are null', lo=0, hi=9)
     height: Optional[float] = _p(None, 'wave height H (regular) or Hs (irregular) [m]; '
@@ -768,12 +782,23 @@ def scenario_from_dict(data: dict | None) -> Scenario:
 
 
 class _Yaml12Loader(yaml.SafeLoader):
-    """PyYAML's safe loader with the YAML 1.2 core schema's floats (2.1e11, 1e-6, .5)."""
+    """
+    PyYAML's safe loader with the YAML 1.2 core schema's floats (2.1e11, 1e-6, .5) and booleans.
+
+    YAML 1.1 (PyYAML's default) also reads on, off, yes, no, y and n as booleans; YAML 1.2
+    (spec 10.3.2) only true and false (any case as the spec lists: true, True, TRUE), so
+    ``winch.tensioning: off`` is the string it documents.
+    """
 
 
 _Yaml12Loader.yaml_implicit_resolvers = {
-    k: [(tag, rx) for tag, rx in v if tag != 'tag:yaml.org,2002:float']
+    k: [(tag, rx) for tag, rx in v
+        if tag not in ('tag:yaml.org,2002:float', 'tag:yaml.org,2002:bool')]
     for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()}
+# YAML 1.2 core schema bool (spec 10.3.2).
+_Yaml12Loader.add_implicit_resolver(
+    'tag:yaml.org,2002:bool', re.compile(r'^(?:true|True|TRUE|false|False|FALSE)$'),
+    list('tTfF'))
 # YAML 1.2 core schema float (spec 10.3.2), plus YAML 1.1's 1_000.5 underscores.
 _Yaml12Loader.add_implicit_resolver(
     'tag:yaml.org,2002:float',
@@ -786,7 +811,7 @@ _Yaml12Loader.add_implicit_resolver(
 
 
 def yaml_load(text: str):
-    """Parse YAML text with YAML 1.2 numbers (exponent forms without a dot are floats)."""
+    """Parse YAML text with YAML 1.2 numbers and booleans (1e5 a float, off a string)."""
     return yaml.load(text, Loader=_Yaml12Loader)   # noqa: S506 - a SafeLoader subclass
 
 

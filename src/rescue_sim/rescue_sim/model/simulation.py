@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 The stepping API: a launch built from a scenario, advanced by output intervals.
 
@@ -427,7 +441,7 @@ class Simulation:
 
     def inject_fault(self, type_: str, severity: float = 1.0,
                      duration: float = 0.0) -> tuple[bool, str]:
-        """Inject an instructor's fault now (duration <= 0: until cleared)."""
+        """Inject an instructor's fault now (0 s: until cleared; faults.fault_request_error)."""
         return self.control.inject(self.s.t, type_, severity, duration)
 
     def clear_faults(self) -> int:

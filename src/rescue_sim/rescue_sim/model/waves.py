@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 r"""
 Linear (Airy) waves: dispersion, spectra, seeded random-phase synthesis, vectorized kinematics.
 
@@ -25,6 +39,9 @@ from ._jit import njit
 from .constants import G, RHO_WATER
 from .elementary import exp_into, sincos_into
 
+#: The seas a scenario or a request may name (rescue_msgs/SeaState's spectrum: a test holds the
+#: message's comment to this list).
+SPECTRA = ('calm', 'regular', 'jonswap', 'pierson_moskowitz')
 #: Range of synthesized frequencies around the peak, as multiples of omega_p.
 SPECTRUM_RANGE = (0.5, 4.0)
 
@@ -463,7 +480,8 @@ def grid_phases(r_g, rot, cols, keel_z, t, omega, kx, ky, phase, ec, es, gamma):
     sincos_into(theta, ec.reshape(m * nc), es.reshape(m * nc))
 
 
-__all__ = ['dispersion_k', 'dispersion_omega', 'pierson_moskowitz', 'jonswap', 'wave_eta',
+__all__ = ['SPECTRA', 'dispersion_k', 'dispersion_omega', 'pierson_moskowitz', 'jonswap',
+           'wave_eta',
            'wave_points', 'wave_coefficients', 'grid_phases', 'WAVE_COEF_ROWS',
            'WaveComponents', 'WaveField', 'WaveKinematics', 'calm', 'regular', 'irregular',
            'components_from_sea', 'half_cosine_ramp']

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 r"""
 The davit winch as a machine: drum, spring-applied brake, centrifugal governor, hoist motor.
 
@@ -56,9 +70,13 @@ HOLD, LOWER, HOIST, RELEASE, ARM_ON_LOAD, RECOVER = 0, 1, 2, 3, 4, 5
 LEVER = 10
 #: Internal mode: constant tension (``winch.tensioning``), the motor holding the setpoint.
 TENSION = 11
-MODE_NAMES = {HOLD: 'hold', LOWER: 'lower', HOIST: 'hoist', RELEASE: 'release',
-              ARM_ON_LOAD: 'arm_on_load', RECOVER: 'recover', LEVER: 'lever',
-              TENSION: 'tension'}
+#: The modes a WinchCommand may carry, by name (rescue_msgs/WinchCommand's constants: a test
+#: holds the message to this table).
+COMMAND_MODES = {HOLD: 'hold', LOWER: 'lower', HOIST: 'hoist', RELEASE: 'release',
+                 ARM_ON_LOAD: 'arm_on_load', RECOVER: 'recover'}
+#: The commands whose speed counts (the others ignore it).
+SPEED_MODES = (LOWER, HOIST, RECOVER)
+MODE_NAMES = {**COMMAND_MODES, LEVER: 'lever', TENSION: 'tension'}
 #: Shortest wire the winch hoists to [m].
 MIN_PAYOUT = 0.3
 #: Smallest step [s] the drum asks for while it slips (Winch.stable_step).
@@ -499,4 +517,5 @@ def absorber_residual(d, x, x0, dt, length, rate, l0, l0_rate):
 
 __all__ = ['Winch', 'DrumLoads', 'DrumFaults', 'CommandError', 'speed_error', 'lever_error',
            'drum_step', 'HOLD', 'LOWER', 'HOIST',
-           'RELEASE', 'ARM_ON_LOAD', 'RECOVER', 'LEVER', 'TENSION', 'MODE_NAMES', 'DRUM_SIZE']
+           'RELEASE', 'ARM_ON_LOAD', 'RECOVER', 'LEVER', 'TENSION', 'MODE_NAMES', 'DRUM_SIZE',
+           'COMMAND_MODES', 'SPEED_MODES']

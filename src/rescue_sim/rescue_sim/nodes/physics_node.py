@@ -1,7 +1,21 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 ``physics`` node: steps the coupled model at a fixed rate and publishes the scene.
 
-Publishes (frame ``world`` throughout, see rescue_sim.topics): /ship/pose, /boat/pose,
+Publishes (frame ``world`` throughout, see rescue_sim.messages.topics): /ship/pose, /boat/pose,
 /boat/twist, /boat/accel, /boom/nodes, /sling/state, /winch/state, /contact, /sim/status,
 /instructor/events and /assessment (reliable, transient local), /clock, /tf (world ->
 ship, boom_tip, boat) and /markers. Subscribes /winch/command, /winch/brake
@@ -19,7 +33,6 @@ phase; WARN when real time lags more than 5 %, ERROR on a fault.
 """
 from __future__ import annotations
 
-import math
 import sys
 import time
 
@@ -37,14 +50,52 @@ from std_srvs.srv import SetBool, Trigger
 
 from . import diagnostics as diag
 from .common import describe, msg_class, QOS, run_node
-from ..assessment import Assessor, Sample
-from ..cdr import Encoder
+from ..messages.bag import typestore
+from ..messages.cdr import Encoder
+from ..messages.resources import default_scenario_path
+from ..messages.topics import (accel_message, assessment_message, contact_message,
+                               instructor_event_message, markers_records, state_records,
+                               tf_static_message, TOPICS)
 from ..model import (load_scenario, ScenarioError, Sea, Simulation, SimulationFault,
                      WaveComponents, with_overrides)
-from ..resources import default_scenario_path
-from ..topics import (accel_message, assessment_message, contact_message,
-                      instructor_event_message, MARKER_RATE, markers_records, state_records,
-                      tf_static_message, TOPICS)
+from ..model.inputs import sea_components_error, winch_command_error
+from ..model.winch import ARM_ON_LOAD, RECOVER, RELEASE, SPEED_MODES
+from ..record.run_record import RunRecord
+
+
+class PublisherSink:
+    """A run record's messages published (record.run_record.Sink): CDR bytes, one encode each."""
+
+    def __init__(self, node: 'PhysicsNode'):
+        self.node = node
+        self.counts: dict = {}
+
+    def output(self, out, scene) -> None:
+        """Publish the state topics (with the measured real-time factor); markers with scene."""
+        node = self.node
+        for topic, record in state_records(out, node.rtf_measured).items():
+            node.send_record(topic, record)
+        if scene is not None:
+            node.send_record('/markers', markers_records(out, scene))
+
+    def contact(self, event) -> None:
+        """Publish /contact."""
+        self.node.send('/contact', contact_message(event))
+
+    def instructor_event(self, event) -> None:
+        """Publish /instructor/events."""
+        self.node.send('/instructor/events', instructor_event_message(event))
+
+    def accel(self, time: float, accel, alpha) -> None:
+        """Publish a fine /boat/accel sample."""
+        self.node.send('/boat/accel', accel_message(time, accel, alpha))
+
+    def assessment(self, time: float, result: dict, final: bool) -> None:
+        """Publish /assessment."""
+        self.node.send('/assessment', assessment_message(time, result, final))
+
+    def close(self) -> None:
+        """Keep the publishers (nothing to close)."""
 
 
 class PhysicsNode(Node):
@@ -103,7 +154,6 @@ class PhysicsNode(Node):
                      for name, t in TOPICS.items() if name != '/sea_state'}
         # Messages go out as CDR bytes from the bag's encoders (cdr.Encoder, one plan per
         # layout): an rclpy message object per field cost ten times the step.
-        from ..bag import typestore
         ts = typestore()
         self.encoders = {name: Encoder(ts, t.msgtype) for name, t in TOPICS.items()}
         self.create_subscription(WinchCommand, '/winch/command', self.on_winch_command,
@@ -123,19 +173,15 @@ class PhysicsNode(Node):
         self.add_on_set_parameters_callback(self.on_parameters)
         self._wall_mark = time.monotonic()
         self._sim_mark = 0.0
-        self._rtf_measured = 0.0
-        self._last_marker = -math.inf
+        self.rtf_measured = 0.0
         self.timer = None
         self._make_timer()
         self.step_timer = diag.StepTimer()
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
         self.create_timer(diag.PERIOD, self.publish_diagnostics,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
-        self._new_assessor()
         self.send('/tf_static', tf_static_message(self.scenario))
-        self.create_timer(1.0, self.publish_assessment,
-                          clock=Clock(clock_type=ClockType.STEADY_TIME))
-        self.publish(self.sim.output())
+        self._new_record()
         self.get_logger().info(
             f'scenario {self.scenario_path}: {self.scenario.sea.spectrum} sea, boom '
             f'{self.scenario.boom_length():.2f} m, gap {self.scenario.initial_gap():.2f} m; '
@@ -186,52 +232,33 @@ class PhysicsNode(Node):
             out = self.sim.output()
             out.phase = 'fault'
             out.message = str(exc)
-            self._publish_status(out)
-            self.assessor.add(Sample.from_output(out))
-            self.publish_assessment()
+            self.record.fault(out)
             return
-        self.assessor.add(Sample.from_output(out))
-        contacts = self.sim.take_events()
-        news = self.assessor.add_contacts(contacts)
-        for ev in contacts:
-            self.send('/contact', contact_message(ev))
-        for smp in self.sim.take_accel_samples():
-            if abs(smp.time - out.time) > 1e-9:
-                self.assessor.add_accel(float(np.linalg.norm(smp.accel)))
-                self.send('/boat/accel', accel_message(smp.time, smp.accel, np.zeros(3)))
-        self.publish(out)
-        if news:
-            self.publish_assessment()
-        if not self._final_sent and out.time >= self.scenario.duration - 1e-9:
-            self._final_sent = True
-            self.publish_assessment(final=True)
+        self._measure(out.time)
+        self.record.step(out, self.sim.take_events(), self.sim.take_instructor_events(),
+                         self.sim.take_accel_samples())
 
-    def _new_assessor(self) -> None:
-        self.assessor = Assessor.for_scenario(self.scenario)
-        self.assessor.add(Sample.from_output(self.sim.output()))
-        self._final_sent = False
-
-    def publish_assessment(self, final: bool = False) -> None:
-        """Put the running assessment on /assessment (1 Hz, on events, final at the end)."""
-        self.send('/assessment', assessment_message(self.sim.time, self.assessor.result(),
-                                                    final))
+    def _new_record(self) -> None:
+        """Start the run's record (at start and reset) with the present output."""
+        self.record = RunRecord(self.scenario, PublisherSink(self), live=True)
+        self.record.start(self.sim.output())
 
     def publish_diagnostics(self) -> None:
         """Real-time factor, step cost p50/p99, overruns and fault state on /diagnostics."""
         st = self.step_timer
         fault = self.sim.s.fault
         target = self.rtf
-        lag = (target - self._rtf_measured) / target if target > 0 else 0.0
+        lag = (target - self.rtf_measured) / target if target > 0 else 0.0
         if fault:
             level, text = diag.ERROR, f'fault: {fault}'
         elif self.paused:
             level, text = diag.OK, 'paused'
         elif target > 0 and st.steps > 0 and lag > diag.LAG_WARN:
-            level, text = diag.WARN, (f'behind real time: {self._rtf_measured:.3f} of the '
+            level, text = diag.WARN, (f'behind real time: {self.rtf_measured:.3f} of the '
                                       f'asked {target:g}')
         else:
             level, text = diag.OK, 'stepping'
-        values = {'sim_time_s': float(self.sim.time), 'real_time_factor': self._rtf_measured,
+        values = {'sim_time_s': float(self.sim.time), 'real_time_factor': self.rtf_measured,
                   'real_time_factor_target': float(target), 'rate_hz': float(self.rate),
                   'step_cost_p50_ms': 1e3 * st.percentile(50),
                   'step_cost_p99_ms': 1e3 * st.percentile(99), 'steps': st.steps,
@@ -240,13 +267,8 @@ class PhysicsNode(Node):
                                                             values)]))
 
     def publish_events(self) -> None:
-        """Put the instructor events since the last call on /instructor/events."""
-        events = self.sim.take_instructor_events()
-        for ev in events:
-            self.assessor.add_event(ev.time, ev.kind, ev.fault)
-            self.send('/instructor/events', instructor_event_message(ev))
-        if events:
-            self.publish_assessment()
+        """Hand the record the instructor events that came between steps (services, refusals)."""
+        self.record.events(self.sim.take_instructor_events(), time=self.sim.time)
 
     def send(self, topic: str, data: dict) -> None:
         """Publish one message given as a nested dict (topics module), serialized once."""
@@ -256,39 +278,30 @@ class PhysicsNode(Node):
         """Publish one state record (shape, values) of topics.state_records."""
         self.pubs[topic].publish(self.encoders[topic].pack(*record))
 
-    def publish(self, out) -> None:
-        self.publish_events()
+    def _measure(self, sim_time: float) -> None:
+        """Update the measured real-time factor once a wall second."""
         now = time.monotonic()
         if now - self._wall_mark >= 1.0:
-            self._rtf_measured = (out.time - self._sim_mark) / (now - self._wall_mark)
-            self._wall_mark, self._sim_mark = now, out.time
-        for topic, record in state_records(out, self._rtf_measured).items():
-            self.send_record(topic, record)
-        if out.time - self._last_marker >= 1.0 / MARKER_RATE - 1e-9:
-            self._last_marker = out.time
-            self.send_record('/markers', markers_records(out, self.scenario))
-
-    def _publish_status(self, out) -> None:
-        self.send_record('/sim/status', state_records(out)['/sim/status'])
+            self.rtf_measured = (sim_time - self._sim_mark) / (now - self._wall_mark)
+            self._wall_mark, self._sim_mark = now, sim_time
 
     # -- inputs ------------------------------------------------------------------------
     def on_winch_command(self, msg: WinchCommand) -> None:
-        if msg.mode not in (WinchCommand.HOLD, WinchCommand.LOWER, WinchCommand.HOIST,
-                            WinchCommand.RELEASE, WinchCommand.ARM_ON_LOAD,
-                            WinchCommand.RECOVER):
-            self.get_logger().warning(f'winch command refused: mode: unknown mode {msg.mode}')
-            return
         speed = float(msg.speed)
+        why = winch_command_error(int(msg.mode), speed if msg.mode in SPEED_MODES else 0.0,
+                                  self.scenario.winch.max_speed)
+        if why.startswith('mode:'):       # (a speed the simulation refuses, naming it, below)
+            self.get_logger().warning(f'winch command refused: {why}')
+            return
         key = (int(msg.mode), speed, bool(msg.lift_on_crest))
         if self.sim.control.lever_mode and self._lever_since is not None:
             sent = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
             if sent < self._lever_since:
                 return                 # a setpoint repeated from before the lever took over
-        if key == self._last_command and msg.mode not in (WinchCommand.RELEASE,
-                                                          WinchCommand.ARM_ON_LOAD):
+        if key == self._last_command and msg.mode not in (RELEASE, ARM_ON_LOAD):
             return                     # the winch node repeats its setpoint
-        ok, why = self.sim.command(int(msg.mode), speed if msg.mode in (1, 2, 5) else None,
-                                   bool(msg.lift_on_crest) if msg.mode == 5 else None)
+        ok, why = self.sim.command(int(msg.mode), speed if msg.mode in SPEED_MODES else None,
+                                   bool(msg.lift_on_crest) if msg.mode == RECOVER else None)
         if key != self._last_command:
             if ok:
                 self.get_logger().info(f'winch command: {why}')
@@ -300,12 +313,9 @@ class PhysicsNode(Node):
         comps = msg.components
         arr = np.array([[c.amplitude, c.omega, c.wavenumber, c.phase, c.direction]
                         for c in comps], dtype=float).reshape(-1, 5)
-        if not np.all(np.isfinite(arr)) or np.any(arr[:, 0] < 0) or np.any(arr[:, 1:3] <= 0):
-            self.get_logger().error('sea state refused: components must be finite with '
-                                    'amplitude >= 0, omega > 0, wavenumber > 0')
-            return
-        if not math.isfinite(msg.ramp_time) or msg.ramp_time < 0:
-            self.get_logger().error(f'sea state refused: ramp_time: {msg.ramp_time}')
+        why = sea_components_error(arr, float(msg.ramp_time))
+        if why:
+            self.get_logger().error(f'sea state refused: {why}')
             return
         new = WaveComponents(arr[:, 0].copy(), arr[:, 1].copy(), arr[:, 2].copy(),
                              arr[:, 3].copy(), arr[:, 4].copy())
@@ -375,11 +385,9 @@ class PhysicsNode(Node):
 
     def on_reset(self, request, response):
         self.sim.reset()
-        self._last_marker = -math.inf
         self._last_command = None
         self._lever_since = None
-        self._new_assessor()
-        self.publish(self.sim.output())
+        self._new_record()
         response.success, response.message = True, 'simulation reset to t = 0'
         return response
 

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 ``recorder`` node: records rescue_sim topics into a rosbag2 bag with the rosbags library.
 
@@ -6,7 +20,7 @@ and the scenario and seed in the bag's custom metadata. MCAP by default (``stora
 ``mcap`` | ``sqlite3``). On SIGINT or SIGTERM the bag is closed so that it opens in
 ``ros2 bag info`` and in rosbags. Data reach the disk in closed segments every
 ``segment_period`` seconds; after a crash (SIGKILL, power loss) ``rescue-sim recover OUTPUT``
-rebuilds the bag from them (see rescue_sim.bag.SegmentedBag). /diagnostics once a second:
+rebuilds the bag from them (see rescue_sim.messages.bag.SegmentedBag). /diagnostics once a second:
 messages written (per topic) and dropped (arrived but not written).
 """
 from __future__ import annotations
@@ -21,11 +35,11 @@ from rclpy.node import Node
 
 from . import diagnostics as diag
 from .common import describe, msg_class, QOS, run_node
-from ..bag import SegmentedBag
-from ..resources import default_scenario_path
-from ..topics import TOPICS
+from ..messages.bag import SegmentedBag
+from ..messages.resources import default_scenario_path
+from ..messages.topics import TOPICS
 
-#: Topics recorded beside rescue_sim.topics.TOPICS (name -> (type, QoS kind)).
+#: Topics recorded beside rescue_sim.messages.topics.TOPICS (name -> (type, QoS kind)).
 EXTRA: dict[str, tuple[str, str]] = {}
 
 

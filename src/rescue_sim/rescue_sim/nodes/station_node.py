@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 ``station`` node: the trainee's and the instructor's web page, a thin client of the topics.
 
@@ -36,11 +50,11 @@ from rescue_msgs.msg import (Assessment, ContactEvent, InstructorEvent, PainterS
 
 from .command_outlet import CommandOutlet, DISCOVERY_WAIT
 from .common import describe, QOS, run_node
+from ..messages.resources import default_scenario_path
 from ..model import load_scenario, ScenarioError
 from ..model.faults import FAULT_TYPES
 from ..model.rotations import quat_to_matrix
 from ..model.waves import WaveComponents, WaveField
-from ..resources import default_scenario_path
 from ..station.commands import COMMANDS, Limits, parse, StationError
 from ..station.scene import hull_section
 from ..station.server import StationServer

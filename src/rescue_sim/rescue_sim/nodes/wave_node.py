@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 ``wave`` node: owns the sea. Publishes /sea_state (transient local) and serves set_sea_state.
 
@@ -8,7 +22,6 @@ blends it in. Frame of /sea_state: ``world``.
 """
 from __future__ import annotations
 
-import math
 import sys
 
 from rclpy.node import Node
@@ -16,10 +29,11 @@ from rescue_msgs.msg import SeaState
 from rescue_msgs.srv import SetSeaState
 
 from .common import describe, QOS, run_node
+from ..messages.resources import default_scenario_path
+from ..messages.topics import sea_state_message, to_rclpy
 from ..model import load_scenario, ScenarioError, with_overrides
+from ..model.inputs import sea_request
 from ..model.waves import components_from_sea
-from ..resources import default_scenario_path
-from ..topics import sea_state_message, to_rclpy
 
 
 class WaveNode(Node):
@@ -62,33 +76,12 @@ class WaveNode(Node):
 
     def on_set_sea_state(self, request, response):
         req = request.sea
-        sea = {'spectrum': req.spectrum, 'direction': req.direction, 'depth': req.depth,
-               'gamma': req.gamma if req.gamma > 0 else self.scenario.sea.gamma,
-               'sea_state': None if req.sea_state_code == 255 else int(req.sea_state_code),
-               'height': req.height if req.height > 0 or req.spectrum == 'calm' else None,
-               'period': req.period if req.period > 0 else None,
-               'wavelength': req.wavelength if req.wavelength > 0 else None}
-        if req.spectrum == 'calm':
-            sea.update(height=0.0, period=None, wavelength=None)
-        for key in ('height', 'period', 'wavelength', 'direction', 'depth', 'gamma',
-                    'ramp_time'):
-            value = getattr(req, key)
-            if not math.isfinite(value):
-                response.accepted = False
-                response.message = f'sea.{key}: must be finite (got {value})'
-                return response
-        for key in ('height', 'period', 'wavelength', 'depth', 'ramp_time'):
-            if getattr(req, key) < 0:
-                response.accepted = False
-                response.message = f'sea.{key}: must be >= 0, 0 = not given ' \
-                    f'(got {getattr(req, key)})'
-                self.get_logger().warning(f'set_sea_state refused: {response.message}')
-                return response
-        overrides = {'sea': sea}
-        if req.seed > 0:
-            overrides['seed'] = int(req.seed)
+        fields = {key: getattr(req, key) for key in (
+            'spectrum', 'height', 'period', 'wavelength', 'direction', 'depth', 'gamma',
+            'ramp_time', 'seed')}
+        fields['sea_state'] = int(req.sea_state_code)
         try:
-            sc = with_overrides(self.scenario, overrides)
+            sc = sea_request(self.scenario, fields)
         except ScenarioError as exc:
             response.accepted, response.message = False, str(exc)
             self.get_logger().warning(f'set_sea_state refused: {exc}')

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 ``winch`` node: the single point of control of the davit winch and the release hook.
 
@@ -41,9 +55,10 @@ from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
 
 from .common import describe, LATEST, QOS, spin_until_shutdown
+from ..messages.resources import default_scenario_path
 from ..model import load_scenario, ScenarioError
-from ..model.winch import speed_error
-from ..resources import default_scenario_path
+from ..model.inputs import winch_command_error
+from ..model.release_gear import arm_refusal, release_refusal
 
 POLL = 0.02          # [s] wall time between checks inside the action
 REPEAT = 0.2         # [s] the current setpoint is re-sent this often (late joiners, restarts)
@@ -145,11 +160,7 @@ class WinchNode(Node):
     # -- commands ----------------------------------------------------------------------
     def check(self, mode: int, speed: float) -> str:
         """Return '' when the command is within limits, else the reason (naming the field)."""
-        if mode not in (WinchCommand.HOLD, WinchCommand.LOWER, WinchCommand.HOIST,
-                        WinchCommand.RELEASE, WinchCommand.ARM_ON_LOAD, WinchCommand.RECOVER):
-            return (f'mode: unknown mode {mode} (HOLD=0, LOWER=1, HOIST=2, RELEASE=3, '
-                    'ARM_ON_LOAD=4, RECOVER=5)')
-        return speed_error(speed, self.cfg.max_speed)
+        return winch_command_error(mode, speed, self.cfg.max_speed)
 
     def send(self, mode: int, speed: float = 0.0, lift_on_crest: bool = False) -> None:
         """Make (mode, speed) the setpoint and publish it now (and every REPEAT s)."""
@@ -205,17 +216,13 @@ class WinchNode(Node):
     async def on_release(self, request, response):
         with self.lock:
             sling = self.sling
-        if sling is not None and sling.hook_state == 'released':
+        state = sling.hook_state if sling is not None else 'locked'
+        if state == 'released':
             response.success, response.message = True, 'hook already released'
             return response
-        if self.cfg.release == 'never':
-            response.success, response.message = False, 'refused: winch.release is never'
-            return response
-        if sling is None or sling.hook_state not in ('armed', 'override'):
-            extra = 'arm the on-load override first (/winch/arm_on_load)' \
-                if self.cfg.on_load_release else 'winch.on_load_release is false'
-            response.success = False
-            response.message = f'refused: boat not waterborne (hydrostatic interlock); {extra}'
+        why = release_refusal(state, self.cfg)
+        if why:
+            response.success, response.message = False, why
             return response
         self.send(WinchCommand.RELEASE)
         ok = await self._wait_hook('released')
@@ -227,9 +234,11 @@ class WinchNode(Node):
         return response
 
     async def on_arm_on_load(self, request, response):
-        if not self.cfg.on_load_release:
-            response.success = False
-            response.message = 'refused: winch.on_load_release is false (off-load release only)'
+        with self.lock:
+            sling = self.sling
+        why = arm_refusal(sling.hook_state if sling is not None else 'locked', self.cfg)
+        if why:
+            response.success, response.message = False, why
             return response
         self._publish(WinchCommand.ARM_ON_LOAD, 0.0)
         ok = await self._wait_hook('override', 'armed', 'released')

@@ -1,21 +1,35 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 Commands of the stations (web page and terminal teleop), checked before they reach ROS.
 
 A command is a dict ``{"cmd": name, field: value, ...}``; :func:`parse` returns the command
 name and its checked fields, or raises :class:`StationError` naming the field and the reason.
-The rules are the model's own (winch.speed_error, winch.lever_error, propulsion.helm_error,
-faults.FAULT_TYPES), so a station refuses exactly what the physics would; what only the
+The rules are the model's own (model.inputs: one check per kind of input, the same the nodes
+call), so a station refuses exactly what the physics would; what only the
 running simulation can judge (is the hook armed? may this fault act now?) the node serving
 the command answers, and the station shows that answer.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 import math
 
-from ..model.faults import FAULT_TYPES
-from ..model.propulsion import helm_error
-from ..model.winch import lever_error, speed_error
+from ..model import ScenarioError
+from ..model.inputs import fault_request_error, helm_error, lever_error, NO_SEA_STATE, \
+    sea_request, speed_error
 
 
 class StationError(ValueError):
@@ -31,12 +45,13 @@ class Limits:
     hoist_speed: float          # winch.hoist_speed [m/s]
     max_steering: float         # boat.propulsion.max_steering [rad]
     on_load_release: bool       # winch.on_load_release
+    scenario: object = field(compare=False)   # the Scenario a sea request is checked on
 
     @classmethod
     def from_scenario(cls, sc) -> 'Limits':
         return cls(float(sc.winch.max_speed), float(sc.lowering_speed()),
                    float(sc.winch.hoist_speed), float(sc.boat.propulsion.max_steering),
-                   bool(sc.winch.on_load_release))
+                   bool(sc.winch.on_load_release), sc)
 
 
 #: Command name -> what it does (the teleop's help and the page's tooltips use this).
@@ -59,8 +74,6 @@ COMMANDS = {
     'pause': 'paused: true | false',
     'reset': 'reset the simulation to t = 0',
 }
-
-SPECTRA = ('calm', 'regular', 'jonswap', 'pierson_moskowitz')
 
 
 def number(msg: dict, field: str, default: float | None = None) -> float:
@@ -115,18 +128,12 @@ def parse(msg: dict, limits: Limits) -> tuple[str, dict]:
         return cmd, {'throttle': throttle, 'steering': steering}
     if cmd == 'inject_fault':
         kind = msg.get('type')
-        if kind not in FAULT_TYPES:
-            raise StationError(f'type: unknown fault {kind!r} (one of '
-                               f'{", ".join(FAULT_TYPES)})')
-        severity = number(msg, 'severity', 1.0)
-        if not 0.0 <= severity <= 1.0:
-            raise StationError(f'severity: must be in [0, 1] (got {severity})')
-        duration = number(msg, 'duration', 0.0)
-        if duration < 0:
-            raise StationError(f'duration: must be >= 0 s, 0 = until cleared (got {duration})')
+        _check(fault_request_error(kind, 0.0, 0.0))
+        severity, duration = number(msg, 'severity', 1.0), number(msg, 'duration', 0.0)
+        _check(fault_request_error(kind, severity, duration))
         return cmd, {'type': kind, 'severity': severity, 'duration': duration}
     if cmd == 'sea':
-        return cmd, _sea(msg)
+        return cmd, _sea(msg, limits.scenario)
     if cmd == 'pause':
         paused = msg.get('paused')
         if not isinstance(paused, bool):
@@ -135,33 +142,33 @@ def parse(msg: dict, limits: Limits) -> tuple[str, dict]:
     return cmd, {}
 
 
-def _sea(msg: dict) -> dict:
-    """Check a new sea: a WMO code, or a spectrum with height and period."""
+def _sea(msg: dict, scenario) -> dict:
+    """
+    Return a new sea's fields (a WMO code, or a spectrum with height and period), checked.
+
+    The page's form: numbers may come as text; no spectrum means a regular wave, and a code
+    with it an irregular (JONSWAP) sea; direction -pi/2 (toward starboard), ramp 10 s. The sea
+    itself is checked by model.inputs.sea_request, as the wave node checks it.
+    """
     spectrum = msg.get('spectrum') or 'regular'
-    if spectrum not in SPECTRA:
-        raise StationError(f'spectrum: must be one of {", ".join(SPECTRA)} (got {spectrum!r})')
     out = {'spectrum': spectrum, 'direction': number(msg, 'direction', -math.pi / 2),
            'ramp_time': number(msg, 'ramp_time', 10.0), 'sea_state': None,
            'height': 0.0, 'period': 0.0}
-    if out['ramp_time'] < 0:
-        raise StationError(f'ramp_time: must be >= 0 s (got {out["ramp_time"]})')
     code = msg.get('sea_state')
     if code not in (None, ''):
         code = number(msg, 'sea_state')
-        if code != int(code) or not 0 <= code <= 9:
-            raise StationError(f'sea_state: must be a WMO code 0-9 (got {code:g})')
         if spectrum == 'regular':
             out['spectrum'] = 'jonswap'       # a code names an irregular sea
-        out['sea_state'] = int(code)
-        return out
-    if spectrum == 'calm':
-        return out
-    for field in ('height', 'period'):
-        value = number(msg, field)
-        if value <= 0:
-            raise StationError(f'{field}: must be > 0 (got {value})')
-        out[field] = value
+        out['sea_state'] = int(code) if code == int(code) else code
+    elif spectrum != 'calm':                  # (none: 0, not given, which the check names)
+        out['height'], out['period'] = number(msg, 'height', 0.0), number(msg, 'period', 0.0)
+    request = {**out, 'sea_state': NO_SEA_STATE if out['sea_state'] is None
+               else out['sea_state']}
+    try:
+        sea_request(scenario, request)
+    except ScenarioError as exc:
+        raise StationError(str(exc)) from None
     return out
 
 
-__all__ = ['StationError', 'Limits', 'COMMANDS', 'SPECTRA', 'number', 'parse']
+__all__ = ['StationError', 'Limits', 'COMMANDS', 'number', 'parse']

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 The topics rescue_sim publishes and records, and the one translation from the core to them.
 
@@ -23,7 +37,8 @@ from typing import Callable
 import numpy as np
 
 from .cdr import string_bytes
-from .model.output import FIELDS as OUTPUT_FIELDS
+from ..model.output import FIELDS as OUTPUT_FIELDS
+from ..record import run_record
 
 WORLD = 'world'
 
@@ -72,8 +87,8 @@ TOPICS: dict[str, Topic] = {t.name: t for t in [
 
 #: The topics the state builders publish at a lower rate or once (not in state_records).
 SCENE_TOPICS = ('/tf_static', '/markers')
-#: Rate of /markers [Hz].
-MARKER_RATE = 10.0
+#: Rate of /markers [Hz] (the run record's schedule).
+MARKER_RATE = run_record.MARKER_RATE
 
 #: Topics written by the headless runner (the live node adds /tf and /markers).
 BAG_TOPICS = list(TOPICS)
@@ -356,7 +371,7 @@ def scene_row(out, sc) -> tuple[list, tuple]:
     what fixes the shape and the constants: hooked (a sling drawn) and the hull's and the
     boat's box sizes.
     """
-    from .model.rotations import body_point_into
+    from ..model.rotations import body_point_into
     ship, boat = sc.ship, sc.boat
     hull, hook = np.empty(3), np.zeros(3)
     body_point_into(out.ship_position, out.ship_quaternion,

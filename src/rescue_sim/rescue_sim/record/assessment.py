@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 Assessment of a trainee's launch against stated criteria, live and from a bag: one code path.
 
@@ -39,8 +53,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 import math
 
-from .model.contact import COMPRESSION
-from .model.output import OUTPUT_ROW
+from ..model.contact import COMPRESSION
+from ..model.output import OUTPUT_ROW
 
 #: Gravity for the drop-height speed [m/s^2].
 G = 9.81
@@ -348,58 +362,6 @@ class Assessor:
         return worst, lim, 's', "a centre's choice", ok, '; '.join(parts)
 
 
-def assess_bag(path, scenario=None) -> dict:
-    """
-    Return the result of a recorded launch, fed to an Assessor as the live run feeds it.
-
-    scenario: the model.scenario.Scenario whose limits apply (default: the one in the bag's
-    metadata). The state topics share each output's stamp; fine /boat/accel samples between
-    outputs go to add_accel, like the live run's contact sub-steps.
-    """
-    import yaml
-
-    from .bag import custom_data, read_messages
-    from .model import scenario_from_dict
-    if scenario is None:
-        text = custom_data(path).get('scenario', '')
-        scenario = scenario_from_dict(yaml.safe_load(text) if text else None)
-    a = Assessor.for_scenario(scenario)
-    topics = ['/sim/status', '/sling/state', '/boat/twist', '/boat/accel', '/winch/state',
-              '/contact', '/instructor/events']
-    parts: dict[int, dict] = {}
-    order: list[tuple[int, str, object]] = []
-    for topic, _, m in read_messages(path, topics):
-        ns = m.header.stamp.sec * 1_000_000_000 + m.header.stamp.nanosec
-        if topic in ('/contact', '/instructor/events'):
-            order.append((ns, topic, m))
-        else:
-            parts.setdefault(ns, {})[topic] = m
-    for ns, p in parts.items():
-        order.append((ns, 'state', p))
-    rank = {'state': 0, '/contact': 1, '/instructor/events': 2}
-    for ns, kind, m in sorted(order, key=lambda x: (x[0], rank[x[1]])):
-        if kind == '/contact':
-            a.add_contacts([m])
-        elif kind == '/instructor/events':
-            a.add_event(ns * 1e-9, m.kind, m.fault)
-        elif {'/sim/status', '/sling/state', '/boat/twist'} <= set(m):
-            st, sl, tw = m['/sim/status'], m['/sling/state'], m['/boat/twist']
-            acc = m.get('/boat/accel')
-            ws = m.get('/winch/state')
-            acc_n = math.sqrt(acc.accel.linear.x ** 2 + acc.accel.linear.y ** 2
-                              + acc.accel.linear.z ** 2) if acc is not None else 0.0
-            a.add(Sample(st.sim_time, st.phase, sl.payout_speed, st.height_above_water,
-                         tw.twist.linear.z, acc_n, sl.tension,
-                         st.clearance if st.clearance >= 0 else math.inf, sl.hooked,
-                         ws.mode if ws is not None else 'hold',
-                         ws.brake_lever if ws is not None else 0.0,
-                         getattr(sl, 'peak_tension', 0.0), getattr(sl, 'slack_taut_events', 0)))
-        elif '/boat/accel' in m:
-            acc = m['/boat/accel'].accel.linear
-            a.add_accel(math.sqrt(acc.x ** 2 + acc.y ** 2 + acc.z ** 2))
-    return a.result()
-
-
 def table(result: dict) -> str:
     """Return the criteria as a text table with the score and the verdict."""
     rows = [f'{"criterion":20s} {"value":>10s} {"limit":>10s} {"unit":6s} verdict  detail']
@@ -414,5 +376,4 @@ def table(result: dict) -> str:
     return '\n'.join(rows)
 
 
-__all__ = ['Assessor', 'Criterion', 'Limits', 'Sample', 'CRITERIA', 'RIGHT_ACTIONS', 'table',
-           'assess_bag']
+__all__ = ['Assessor', 'Criterion', 'Limits', 'Sample', 'CRITERIA', 'RIGHT_ACTIONS', 'table']

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """PNG figures of a recorded launch (matplotlib, no display needed)."""
 from __future__ import annotations
 
@@ -181,7 +195,7 @@ def tornado_figure(res: dict, path: str | Path) -> Path:
 
 def envelope_figure(res: dict, path: str | Path) -> Path:
     """Draw the launch-limit diagram: contact probability over Hs x Tp, the paper's points."""
-    from .model.scenario import SEA_STATE_TABLE
+    from ..model.scenario import SEA_STATE_TABLE
     from .study import PAPER_SAFE
     p = np.array([[np.nan if c['contact_probability'] is None else c['contact_probability']
                    for c in row] for row in res['grid']], dtype=float)

@@ -1,9 +1,24 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 The debrief of a recorded launch: one self-contained HTML page.
 
-Scenario and sea in words, the assessment (criteria table, score, verdict: rescue_sim.assessment,
-the same as live), a timeline of phases, winch modes, faults and contacts, the plots with the
-limits drawn, a filmstrip of the launch from astern, and the earlier figures.
+Scenario and sea in words, the assessment (criteria table, score, verdict:
+rescue_sim.record.assessment, the same as live), a timeline of phases, winch modes, faults and
+contacts, the plots with the limits drawn, a filmstrip of the launch from astern, and the
+earlier figures.
 """
 from __future__ import annotations
 
@@ -14,7 +29,7 @@ from pathlib import Path
 import tempfile
 
 from .analysis import Run
-from .model.scenario import SafetyConfig
+from ..model.scenario import SafetyConfig
 
 
 def verdict(run: Run) -> list[tuple[str, bool, str]]:
@@ -59,7 +74,7 @@ def write_report(run: Run, out: str | Path) -> Path:
     out = Path(out)
     sc = run.scenario
     init = sc.get('initial', {})
-    from .assessment import assess_bag
+    from .bag_assessment import assess_bag
     from .debrief import describe_sea, filmstrip, limits_figure, timeline
     checks = verdict(run)
     try:

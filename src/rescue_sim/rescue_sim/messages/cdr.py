@@ -1,9 +1,24 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 CDR (XCDR1, little endian) encoding of messages, one encoder a layout.
 
-The headless runner and the live node write the same messages (rescue_sim.topics): the state
-of every step as flat field lists in CDR order with their *shape* (the length of every
-string and sequence), the occasional messages as nested dicts. Turning either into rosbags
+The headless runner and the live node write the same messages
+(rescue_sim.messages.topics): the state of every step as flat field lists in CDR order with
+their *shape* (the length of every string and sequence), the occasional messages as nested
+dicts. Turning either into rosbags
 or rclpy message objects cost more than the physics step; here each message type's layout
 is read once from the rosbags typestore and compiled into two pieces:
 

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 rosbag2 bags written and read with the ``rosbags`` library (no rclpy needed).
 
@@ -45,7 +59,7 @@ def msg_dir() -> Path:
             return d
     except Exception:  # noqa: BLE001 - not built or no ament index: use the source tree
         pass
-    return Path(__file__).resolve().parents[2] / 'rescue_msgs' / 'msg'
+    return Path(__file__).resolve().parents[3] / 'rescue_msgs' / 'msg'
 
 
 def typestore():

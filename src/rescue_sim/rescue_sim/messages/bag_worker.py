@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """
 A bag written by a second process: the headless run hands it rows and messages in batches.
 
@@ -37,9 +51,9 @@ import threading
 
 import numpy as np
 
-from .model._checks import all_finite
-from .model.output import Output
 from .topics import SCENE, STATE, state_row
+from ..model._checks import all_finite
+from ..model.output import Output
 
 #: Calls gathered before one send (about 50 kB, 10 ms of a default run's wall time).
 BATCH = 64
@@ -156,6 +170,8 @@ def _serve(calls, replies, run_ends: tuple, inherited: tuple) -> None:
                      daemon=True).start()
     from . import template_fill
     from .bag import BagWriter, typestore
+    from .record_sink import BagSink
+    from ..record.run_record import RunRecord
     typestore()
     template_fill.warm_up()
     run = os.getppid()
@@ -178,8 +194,7 @@ def _serve(calls, replies, run_ends: tuple, inherited: tuple) -> None:
     except Exception as exc:  # noqa: BLE001 - handed to the run, which raises it
         replies.send(('error', exc))
         return
-    from .run_record import RunRecord
-    record = RunRecord(scenario, writer) if scenario is not None else None
+    record = RunRecord(scenario, BagSink(writer)) if scenario is not None else None
     scene = None                           # the Scenario of the scene rows (write_output)
     try:
         while True:
@@ -297,9 +312,9 @@ class BagProcess:
         self._add_output('out', out, scene is not None)
 
     # -- the run record's calls (open_bag with ``record``), run in the worker --------------
-    def start(self, out, sea_state: dict, tf_static: dict) -> None:
+    def start(self, out) -> None:
         """Hand the record the run's first output (run_record.RunRecord.start)."""
-        self._add_output('start', out, sea_state, tf_static)
+        self._add_output('start', out)
 
     def step(self, out, contacts=(), instructor=(), accel=()) -> None:
         """Hand the record one output and its events (run_record.RunRecord.step)."""

@@ -1,3 +1,17 @@
+# Copyright 2026 rescue_sim developers
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
 """Headless runs: step the core as fast as it goes and record a rosbag2 bag (no ROS needed)."""
 from __future__ import annotations
 
@@ -8,9 +22,10 @@ import time
 
 import yaml
 
-from .model import scenario_to_dict, Simulation, SimulationFault
-from .run_record import RunRecord
-from .topics import sea_state_message, tf_static_message
+from ..messages.record_sink import BagSink
+from ..messages.topics import sea_state_message, tf_static_message
+from ..model import scenario_to_dict, Simulation, SimulationFault
+from ..record.run_record import RunRecord
 
 #: YAML's C emitter where PyYAML has it (the same text as safe_dump's, 5 x faster).
 _DUMPER = getattr(yaml, 'CSafeDumper', yaml.SafeDumper)
@@ -167,9 +182,9 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
         # before the simulation is built: its own start (rosbags' types) runs beside the
         # simulation's set-up instead of beside the stepping, where a worker not yet reading
         # would hold the run up on a full pipe.
-        from .bag_worker import BagProcess, second_core
+        from ..messages.bag_worker import BagProcess, second_core
         if second_core():
-            from .template_fill import warm_up
+            from ..messages.template_fill import warm_up
             warm_up()
             process = BagProcess()
     try:
@@ -182,25 +197,26 @@ def run_headless(scenario, *, bag: str | Path | None = None, duration: float | N
         meta = {'scenario': yaml.dump(scenario_to_dict(scenario), Dumper=_DUMPER, sort_keys=False),
                 'seed': str(scenario.seed), 'generator': 'rescue_sim headless runner'}
         if process:                        # the record runs in the worker, beside the bag
-            record = process.open_bag(bag, storage=storage, metadata=meta, record=scenario)
+            record = writer = process.open_bag(bag, storage=storage, metadata=meta,
+                                               record=scenario)
         else:
-            from .bag import BagWriter  # rosbags only when recording here
-            record = RunRecord(scenario, BagWriter(bag, storage=storage, metadata=meta))
+            from ..messages.bag import BagWriter  # rosbags only when recording here
+            writer = BagWriter(bag, storage=storage, metadata=meta)
+            record = RunRecord(scenario, BagSink(writer))
     else:
-        record = RunRecord(scenario)
+        record, writer = RunRecord(scenario), None
     duration = scenario.duration if duration is None else duration
     n_out = int(round(duration * scenario.output_rate))
     summary = RunSummary(name, 0.0, 0.0, 0, sim.phase)
     t_wall = time.perf_counter()
     try:
         out = sim.output()
-        sea = frames = None                # (the bag's first messages; none without a bag)
-        if bag is not None:
+        if writer is not None:             # the bag's first messages: the sea, static frames
             h, tp = scenario.sea_height_period()
-            sea = sea_state_message(0.0, scenario.sea, h, tp, sim.sea.waves.components,
-                                    scenario.seed)
-            frames = tf_static_message(scenario)
-        record.start(out, sea, frames)
+            writer.write('/sea_state', 0, sea_state_message(
+                0.0, scenario.sea, h, tp, sim.sea.waves.components, scenario.seed))
+            writer.write('/tf_static', 0, tf_static_message(scenario))
+        record.start(out)
         summary.phase_times[out.phase] = 0.0
         for _ in range(n_out):
             if stop is not None and stop():
