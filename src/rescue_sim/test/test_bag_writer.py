@@ -461,3 +461,24 @@ def test_a_recorder_segment_interrupted_in_its_roll_still_closes_into_a_bag(tmp_
     bag._open_segment = real
     out = bag.close()
     assert [t for _, t, _ in read_messages(out)] == [0, 1, 2]
+
+
+def test_a_stop_during_a_batch_write_waits_for_the_write(tmp_path):
+    # A Ctrl-C or SIGTERM whose handler raises, landing inside the pipe's write, would leave
+    # half a message in the pipe: the write finishes first, then the handler runs.
+    from rescue_sim.messages.bag_worker import _stops_held
+    seen = []
+
+    def handler(signum, frame):
+        seen.append(signum)
+        raise KeyboardInterrupt
+    old = signal.signal(signal.SIGTERM, handler)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            with _stops_held():
+                os.kill(os.getpid(), signal.SIGTERM)
+                time.sleep(0.05)
+                seen.append('written')
+        assert seen == ['written', signal.SIGTERM]
+    finally:
+        signal.signal(signal.SIGTERM, old)

@@ -67,6 +67,40 @@ _NAMES = {id(m): name for name, m in _MESSAGES.items()}
 _OUTPUT_CALLS = frozenset(('out', 'start', 'step', 'fault'))
 
 
+class _stops_held:
+    """
+    Hold Ctrl-C and SIGTERM while a batch goes down the pipe, then act on them.
+
+    A stop's handler that raises (apps.interrupts) inside the pipe's write leaves half a
+    message in the pipe, and the worker reads the next one from the middle of it (seen: a
+    SIGTERM between a batch's calls and its rows). Here a stop that comes during the write is
+    noted and its own handler called once the write is done. Main thread only (where
+    Python's handlers run); elsewhere it holds nothing.
+    """
+
+    SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+    def __enter__(self):
+        self.came: list[int] = []
+        self.handlers = {}
+        if threading.current_thread() is threading.main_thread():
+            for sig in self.SIGNALS:
+                handler = signal.getsignal(sig)
+                if callable(handler):
+                    self.handlers[sig] = handler
+                    signal.signal(sig, self._note)
+        return self
+
+    def _note(self, signum, frame) -> None:
+        self.came.append(signum)
+
+    def __exit__(self, *exc) -> None:
+        for sig, handler in self.handlers.items():
+            signal.signal(sig, handler)
+        for sig in self.came:
+            self.handlers[sig](sig, None)
+
+
 def second_core() -> bool:
     """
     Return True when a worker process can run beside this one.
@@ -368,9 +402,10 @@ class BagProcess:
     def _send(self, obj, raw=None) -> None:
         self._raise_pending()
         try:
-            self._calls.send(obj)
-            if raw is not None:
-                self._calls.send_bytes(raw)
+            with _stops_held():           # (a message cut in half would garble the rest)
+                self._calls.send(obj)
+                if raw is not None:
+                    self._calls.send_bytes(raw)
         except OSError:                   # the worker is gone: its error, else this one
             self._raise_pending()
             self._fail(RuntimeError('bag: the writer process died'))
