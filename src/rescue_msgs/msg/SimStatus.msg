@@ -2,7 +2,7 @@
 std_msgs/Header header
 float64 sim_time                 # [s] simulated time since start
 float64 real_time_factor         # [-] simulated seconds per wall second over the last interval
-string phase                     # launch: "hanging", "lowering", "waterborne", "released"; recovery: "waterborne_hooked", "lifting", "hoisting", "stowed"; or "fault"
+string phase                     # launch: "hanging", "lowering", "slipping" (the drum pays out while the winch holds), "waterborne", "released"; recovery: "waterborne_hooked", "lifting", "hoisting", "stowed"; or "fault"
 uint64 steps                     # integrator steps since start
 uint32 contacts                  # contacts with the ship's side so far
 float64 max_contact_force        # [N] largest contact force so far

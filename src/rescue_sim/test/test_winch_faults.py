@@ -117,6 +117,28 @@ def test_brake_slip_creeps_where_brake_and_governor_balance_the_load():
     assert creep < 0.9 * w.governor_speed
 
 
+def test_a_brake_slipping_under_a_hold_is_slipping_not_a_lowering():
+    # The winch holds; the slipping brake pays the wire out at its creep: the phase says
+    # slipping, and the lowering-speed criterion takes none of it as a slow lowering.
+    from rescue_sim.record.assessment import Assessor, Sample
+    sim = _sim([{'type': 'brake_slip', 'at': 0.2, 'severity': 0.5}])
+    a = Assessor.for_scenario(sim.sc)
+    outs = sim.run(3.0)
+    for o in outs:
+        a.add(Sample.from_output(o))
+    phases = {o.phase for o in outs if o.time > 1.0}
+    assert phases == {'slipping'} and all(o.payout_speed > 0.1 for o in outs if o.time > 1.0)
+    assert outs[0].phase == 'hanging' and outs[0].winch_mode == 'hold'
+    speed = next(c for c in a.criteria() if c.name == 'lowering_speed')
+    assert math.isnan(speed.value) and speed.detail == 'no lowering yet'
+    # Lowering on the trainee's lever is a lowering; a hold that holds is hanging.
+    from rescue_sim.model.launch_control import hanging_phase
+    from rescue_sim.model.winch import LEVER
+    assert hanging_phase(LEVER, 0.5) == 'lowering' and hanging_phase(LEVER, 0.0) == 'hanging'
+    assert hanging_phase(LOWER, 0.0) == 'lowering' and hanging_phase(HOLD, 0.0) == 'hanging'
+    assert hanging_phase(HOLD, 0.01) == 'slipping'
+
+
 def test_a_light_brake_slip_still_holds_the_boat():
     sim = _sim([{'type': 'brake_slip', 'at': 0.2, 'severity': 0.2}])   # 1.2 x the load
     _, v, _, _ = _series(sim, 2.0)

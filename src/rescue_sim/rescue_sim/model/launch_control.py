@@ -15,7 +15,8 @@
 """
 The launch controller: winch, release gear, propulsion, faults and phases, apart from the stepping.
 
-Phases: ``hanging`` (winch holding), ``lowering``, ``waterborne`` (the hydrostatic interlock
+Phases: ``hanging`` (winch holding), ``lowering``, ``slipping`` (the drum paying out while the
+winch holds: :func:`hanging_phase`), ``waterborne`` (the hydrostatic interlock
 reads waterborne), ``released``; the Simulation adds ``fault``. A recovery
 (``initial.mode: waterborne``) has ``waterborne_hooked``, ``lifting`` (hoisting while the
 interlock still reads waterborne), ``hoisting`` (clear of the water) and ``stowed``.
@@ -44,6 +45,22 @@ from .winch import (ARM_ON_LOAD, CommandError, HOIST, HOLD, LEVER, LOWER, RECOVE
 TAKEN_UP = 0.5
 #: Slowest hoisting speed of the recovery's approach to the stow [m/s] (at most the motor's top).
 STOW_CREEP = 0.02
+
+
+def hanging_phase(mode: int, speed: float) -> str:
+    """
+    Return the phase of a hooked boat clear of the water from the winch's command and drum.
+
+    ``lowering`` while the operator lowers (LOWER) or the trainee's lever lets the drum run;
+    ``slipping`` while the drum pays out against any other command (a brake slipping under a
+    shock or a fault while the winch holds: not a lowering, and not scored as one);
+    ``hanging`` while it holds. speed [m/s]: the drum's payout rate (+ paying out).
+    """
+    if mode == LOWER:
+        return 'lowering'
+    if speed > 1e-9:
+        return 'lowering' if mode == LEVER else 'slipping'
+    return 'hanging'
 
 
 class LaunchControl:
@@ -239,9 +256,7 @@ class LaunchControl:
             return 'hoisting' if lifting else 'waterborne_hooked'
         if self.gear.waterborne:
             return 'waterborne'
-        if self.winch.speed > 1e-9 or self.winch.mode == LOWER:
-            return 'lowering'
-        return 'hanging'
+        return hanging_phase(self.winch.mode, self.winch.speed)
 
     def drive(self, yaw: float, ship_yaw: float) -> None:
         """Run the propulsion autopilot once the boat is released (if configured)."""
@@ -353,4 +368,4 @@ class LaunchControl:
         return self.winch.mode == LEVER
 
 
-__all__ = ['LaunchControl']
+__all__ = ['LaunchControl', 'hanging_phase']
