@@ -20,6 +20,7 @@ import math
 import numpy as np
 
 from ._checks import ScenarioError
+from .boat import hydro_loads
 from .kane_assembly import LaunchSystem
 from .rotations import quat_from_euler, quat_to_matrix
 
@@ -100,9 +101,7 @@ def floating_height(sysm: LaunchSystem, x: float, y: float) -> float:
     The root of buoyancy = m g with the water loads' own law (boat.hydro_loads, the sea at
     t = 0): the box hull's design draft in calm water, shifted with the local surface.
     """
-    from scipy.optimize import brentq
-
-    from .boat import hydro_loads
+    from scipy.optimize import brentq    # (scipy.optimize: 0.1 s of a start that needs none)
     rot, zero = np.eye(3), np.zeros(3)
     weight = sysm.mass * sysm.g
 

@@ -40,6 +40,7 @@ from .kane_assembly import Evaluation, Inputs, LaunchSystem
 from .launch_control import LaunchControl
 from .output import NODES_AT, Output, OUTPUT_ROW, SCALARS
 from .output_kernel import pack_motion
+from .propulsion import HelmError
 from .release_gear import ReleaseGear
 from .rotations import quat_to_matrix, quat_yaw
 from .schemes import create_schemes, stable_step
@@ -428,7 +429,6 @@ class Simulation:
 
     def helm(self, throttle: float, steering: float) -> tuple[bool, str]:
         """Take a helm command: throttle in [-1, 1], steering [rad] (+ bow to port)."""
-        from .propulsion import HelmError
         try:
             self.control.engine.helm(throttle, steering)
         except HelmError as exc:
