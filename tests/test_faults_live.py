@@ -77,7 +77,9 @@ def test_faults_injected_refused_and_cleared_live_with_their_consequences(nodes,
     assert res.success and res.message == '1 fault(s) cleared'
     assert spin_until(probe, lambda: winch[-1].payout_speed == 0.0
                       and not winch[-1].active_faults, 20.0)
-    assert status[-1].phase in ('hanging', 'lowering') and status[-1].message == ''
+    # (the drum stops within an output or two: 'slipping' until then, the brake holding again)
+    assert spin_until(probe, lambda: status[-1].phase in ('hanging', 'lowering'), 10.0)
+    assert status[-1].message == ''
 
     # Bad equipment inputs are refused, named, logged for the instructor; stepping goes on.
     brake = probe.create_publisher(Float64, '/winch/brake', QOS['reliable'])

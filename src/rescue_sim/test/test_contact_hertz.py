@@ -114,3 +114,76 @@ def test_boat_swung_into_the_side_rebounds_with_e():
         out = seps[ev.contact_id]
         ratio = -out.normal_velocity / ev.impact_velocity
         assert ratio == pytest.approx(0.8, rel=0.02)
+
+
+def _fender_drop(speed, fender, restitution=0.8):
+    sc = isolated({'contact': {'enabled': True, 'points': [[0.0, 0.0, 0.0]], 'friction': 0.0,
+                               'restitution': restitution},
+                   'boat': {'fender': fender}, 'output_rate': 200.0})
+    sim = Simulation(sc)
+    y = sc.ship.beam / 2 + sc.contact.radius + 2e-3
+    sim.set_boat_state([0.0, y, 3.0], velocity=[0.0, -speed, 0.0], hooked=False)
+    sim.run(0.6)
+    return sc, sim, sim.take_events()
+
+
+def _series_peak(m, v, k_f, k):
+    """Peak force of a linear spring k_f in series with Hertz K: 1/2 m v^2 = W_f + W_h."""
+    from scipy.optimize import brentq
+
+    def work(f):
+        return f * f / (2 * k_f) + 0.4 * f ** (5 / 3) / k ** (2 / 3) - 0.5 * m * v * v
+    return brentq(work, 0.0, k * (2.0 * v) ** 1.5 + 1e9, xtol=1e-9, rtol=1e-14)
+
+
+@pytest.mark.parametrize('speed, eta', [(0.5, 0.0), (1.5, 0.3), (3.5, 0.6)])
+def test_a_linear_fender_in_series_with_hertz(speed, eta):
+    k_f = 2.0e6                                     # [N/m] a foam collar's order
+    sc, sim, events = _fender_drop(speed, {'stiffness': k_f, 'energy_loss': eta})
+    assert [e.phase for e in events] == [ct.COMPRESSION, ct.RESTITUTION, ct.SEPARATED]
+    first, peak, sep = events
+    m, k, e = sc.boat.mass, sim.system.k_hertz, 0.8
+    fm = _series_peak(m, speed, k_f, k)
+    assert sep.peak_force == pytest.approx(fm, rel=0.01)
+    assert sep.peak_force < 0.5 * k * ct.hertz_max_penetration(m, speed, sim.system.e_star,
+                                                               sc.contact.radius) ** 1.5
+    # The energy returned: (1 - eta) of the fender's loading work and e^2 of the Hertz part's.
+    w_f, w_h = fm * fm / (2 * k_f), 0.4 * fm ** (5 / 3) / k ** (2 / 3)
+    back = ((1 - eta) * w_f + e * e * w_h) / (w_f + w_h)
+    assert -sep.normal_velocity / first.impact_velocity == pytest.approx(back ** 0.5, rel=0.005)
+    assert sep.max_penetration == pytest.approx(fm / k_f + (fm / k) ** (2 / 3), rel=0.01)
+    assert sep.permanent_indentation == pytest.approx((fm / k) ** (2 / 3) * (1 - e * e),
+                                                      rel=0.01)
+    assert peak.fender_deflection == pytest.approx(fm / k_f, rel=0.01)    # at the peak
+    assert sep.fender_deflection == 0.0 and 0 < first.fender_deflection <= first.penetration
+
+
+def test_the_fender_law_splits_the_penetration_and_keeps_its_hysteresis():
+    k, e, eta = 7.34e10, 0.8, 0.4
+    table = {'table': [[0.0, 0.0], [0.02, 2.0e4], [0.05, 1.2e5]], 'energy_loss': eta}
+    from rescue_sim.model.scenario import scenario_from_dict
+    fender = ct.Fender.from_config(scenario_from_dict({'boat': {'fender': table}}).boat.fender)
+    dm = 0.045
+    d = np.linspace(0, dm, 4001)
+    load, d_f = ct.fender_normal_force(d, np.ones_like(d), np.zeros_like(d), k, e, fender)
+    # Same force in both parts: the fender's deflection by its table, the rest Hertz's.
+    assert np.allclose(np.interp(load, [0, 2e4, 1.2e5], [0, 0.02, 0.05]), d_f, atol=1e-12)
+    assert np.allclose(d_f + (load / k) ** (2 / 3), d, atol=1e-12)
+    unload, u_f = ct.fender_normal_force(d, -np.ones_like(d), np.full_like(d, dm), k, e, fender)
+    assert unload[-1] == pytest.approx(load[-1], rel=1e-9)          # continuous at the peak
+    fm = load[-1]
+    w_f = np.trapezoid(load, d_f)
+    w_h = np.trapezoid(load, (load / k) ** (2 / 3))
+    returned = np.trapezoid(unload, d)
+    assert returned == pytest.approx((1 - eta) * w_f + e * e * w_h, rel=2e-3)
+    assert unload[1] == 0.0 and u_f[1] == pytest.approx(     # the set left, unloaded
+        eta * np.interp(fm, [0, 2e4, 1.2e5], [0, 0.02, 0.05]))
+
+
+def test_without_a_fender_the_contact_is_the_papers():
+    sc = isolated({'contact': {'enabled': True}})
+    assert Simulation(sc).system.fender is None
+    k, e, dm = 7.34e10, 0.8, 2e-3
+    d = np.linspace(0, dm, 101)
+    assert np.array_equal(ct.normal_force(d, np.ones_like(d), np.zeros_like(d), k, e),
+                          k * d ** 1.5)

@@ -445,7 +445,8 @@ def contact_message(ev) -> dict:
             'impact_velocity': _finite(ev.impact_velocity), 'peak_force': _finite(ev.peak_force),
             'max_penetration': _finite(ev.max_penetration),
             'permanent_indentation': _finite(ev.permanent_indentation),
-            'point': _vec(ev.point), 'normal': _vec(ev.normal), 'boat_point': ev.boat_point}
+            'point': _vec(ev.point), 'normal': _vec(ev.normal), 'boat_point': ev.boat_point,
+            'fender_deflection': _finite(getattr(ev, 'fender_deflection', 0.0))}
 
 
 def instructor_event_message(ev) -> dict:

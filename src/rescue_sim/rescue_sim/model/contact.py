@@ -120,6 +120,107 @@ class ContactGeometry:
     normal: np.ndarray
     v_rel: np.ndarray
     arm_body: np.ndarray
+    fender: np.ndarray | None = None      # the fender's share of delta [m] (contact_forces)
+
+
+@dataclass(frozen=True)
+class Fender:
+    r"""
+    A compliant fender in series with the Hertz contact (``boat.fender``).
+
+    Loading: the deflection d_f(F) under a force F, linear (F / stiffness) or the table's
+    points joined by straight lines (the last segment's slope beyond them). In series with
+    Hertz the two carry the same force, so the penetration splits as
+
+    .. math:: \delta = d_f(F) + (F / K)^{2/3}
+
+    Unloading keeps the hysteresis a fraction eta (``energy_loss``) of the fender's loading
+    work: d_f = eta d_{f,m} + (1 - eta) d_f(F), which returns (1 - eta) of it for any curve,
+    beside the Hertz part's permanent indentation, which returns e^2 of its own. The fender's
+    set recovers once the contact separates (the memory is the contact's delta_max).
+    """
+
+    forces: np.ndarray                    # [N] the table's forces, rising from 0
+    deflections: np.ndarray               # [m] their deflections
+    energy_loss: float                    # eta [-]
+
+    @classmethod
+    def from_config(cls, cfg) -> 'Fender | None':
+        """Return the fender of a scenario's ``boat.fender`` block, or None (no fender)."""
+        if cfg.stiffness is not None:
+            pts = np.array([[0.0, 0.0], [1.0 / cfg.stiffness, 1.0]])
+        elif cfg.table is not None:
+            pts = np.array(cfg.table, dtype=float)
+        else:
+            return None
+        return cls(pts[:, 1].copy(), pts[:, 0].copy(), float(cfg.energy_loss))
+
+    def deflection(self, force: float) -> tuple[float, float]:
+        """Return the loading deflection [m] under ``force`` [N] and its slope [m/N]."""
+        f, d = self.forces, self.deflections
+        i = min(max(int(np.searchsorted(f, force, side='right')) - 1, 0), len(f) - 2)
+        slope = (d[i + 1] - d[i]) / (f[i + 1] - f[i])
+        return float(d[i] + slope * (force - f[i])), float(slope)
+
+
+def _series_root(delta: float, k: float, fender: Fender, lean: float, base: float,
+                 hertz: float, y_hi: float) -> float:
+    """
+    Return y = F^(1/3) in [0, y_hi] where base + lean d_f(y^3) + hertz y^2 = delta.
+
+    The left side rises with y (a series of rising laws): Newton's method, kept inside a
+    shrinking bracket. Loading: base 0, lean 1, hertz K^(-2/3); unloading (Fender doc):
+    base eta d_fm + d_hm (1 - e^2), lean 1 - eta, hertz d_hm e^2 / F_m^(2/3).
+    """
+    lo, hi, y = 0.0, y_hi, y_hi
+    for _ in range(60):
+        d_f, slope = fender.deflection(y ** 3)
+        g = base + lean * d_f + hertz * y * y - delta
+        if g > 0.0:
+            hi = y
+        else:
+            lo = y
+        dg = 3.0 * y * y * lean * slope + 2.0 * hertz * y
+        step = g / dg if dg > 0.0 else 0.0
+        nxt = y - step
+        if not lo < nxt < hi:
+            nxt = 0.5 * (lo + hi)
+        if abs(nxt - y) <= 1e-15 * y_hi:
+            return nxt
+        y = nxt
+    return y
+
+
+def fender_normal_force(delta: np.ndarray, rate: np.ndarray, delta_max: np.ndarray, k: float,
+                        e: float, fender: Fender) -> tuple[np.ndarray, np.ndarray]:
+    """
+    Return the normal force [N] and the fender's deflection [m] of each sphere (:class:`Fender`).
+
+    Arguments as :func:`normal_force`; loading and unloading are told apart the same way.
+    """
+    delta = np.asarray(delta, dtype=float)
+    f, d_f = np.zeros_like(delta), np.zeros_like(delta)
+    eta = fender.energy_loss
+    k23 = k ** (-2.0 / 3.0)
+    for i in np.flatnonzero(delta > 0):
+        d = float(delta[i])
+        dm = max(float(delta_max[i]), d)
+        y_m = _series_root(dm, k, fender, 1.0, 0.0, k23, k ** (1.0 / 3.0) * math.sqrt(dm))
+        fm = y_m ** 3
+        if rate[i] >= 0 or d >= dm:
+            f[i] = fm
+            d_f[i] = fender.deflection(fm)[0]
+            continue
+        dfm = fender.deflection(fm)[0]
+        dhm = (fm / k) ** (2.0 / 3.0)
+        base = eta * dfm + dhm * (1 - e ** 2)
+        if d <= base:
+            d_f[i] = eta * dfm
+            continue
+        y = _series_root(d, k, fender, 1.0 - eta, base, dhm * e ** 2 / fm ** (2.0 / 3.0), y_m)
+        f[i] = y ** 3
+        d_f[i] = eta * dfm + (1.0 - eta) * fender.deflection(f[i])[0]
+    return f, d_f
 
 
 @njit(cache=True)
@@ -216,9 +317,17 @@ def gap_horizon(gap, u, side_speed):
 
 
 def contact_forces(geo: ContactGeometry, delta_max: np.ndarray, k: float, e: float,
-                   mu: float) -> tuple[np.ndarray, np.ndarray]:
-    """World forces (P, 3) on the boat at the contact points, and normal forces (P,)."""
-    fn = normal_force(geo.delta, geo.rate, delta_max, k, e)
+                   mu: float, fender: Fender | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """
+    World forces (P, 3) on the boat at the contact points, and normal forces (P,).
+
+    With a ``fender`` the normal force is the series law's (:func:`fender_normal_force`), and
+    geo.fender receives the fender's deflection.
+    """
+    if fender is None:
+        fn = normal_force(geo.delta, geo.rate, delta_max, k, e)
+    else:
+        fn, geo.fender = fender_normal_force(geo.delta, geo.rate, delta_max, k, e, fender)
     vt = geo.v_rel - np.einsum('ij,ij->i', geo.v_rel, geo.normal)[:, None] * geo.normal
     speed_t = np.sqrt(np.einsum('ij,ij->i', vt, vt) + V_STICK ** 2)
     ft = -(mu * fn / speed_t)[:, None] * vt
@@ -242,6 +351,7 @@ class ContactEvent:
     point: np.ndarray
     normal: np.ndarray
     boat_point: str
+    fender_deflection: float = 0.0        # [m] the fender's share of the penetration
 
 
 @dataclass
@@ -251,6 +361,9 @@ class ContactTracker:
     n_points: int
     restitution: float
     names: list[str]
+    #: With a fender: the Hertz stiffness [N/m^1.5], so the permanent indentation is the
+    #: Hertz part's, (F_m / K)^(2/3) (1 - e^2), not the fender's deflection (None: no fender).
+    fender_k: float | None = None
     delta_max: np.ndarray = field(init=False)
     active: np.ndarray = field(init=False)
     ids: np.ndarray = field(init=False)
@@ -314,10 +427,13 @@ class ContactTracker:
                fn: np.ndarray) -> ContactEvent:
         d = max(float(geo.delta[i]), 0.0)
         dm = float(self.delta_max[i])
+        hertz_m = dm if self.fender_k is None else (float(self.peak[i]) / self.fender_k) ** (
+            2.0 / 3.0)
         return ContactEvent(t, int(self.ids[i]), phase, float(fn[i]), d, float(geo.rate[i]),
                             float(self.impact[i]), float(self.peak[i]), dm,
-                            dm * (1 - self.restitution ** 2), geo.point[i].copy(),
-                            geo.normal[i].copy(), self.names[i])
+                            hertz_m * (1 - self.restitution ** 2), geo.point[i].copy(),
+                            geo.normal[i].copy(), self.names[i],
+                            0.0 if geo.fender is None else float(geo.fender[i]))
 
 
 @njit(cache=True)
@@ -399,4 +515,5 @@ __all__ = ['any_near', 'gap_horizon',
            'hertz_contact_time',
            'contact_substep', 'normal_force', 'ShipSide', 'ContactGeometry', 'contact_forces',
            'section_distance', 'sphere_contacts',
-           'ContactTracker', 'ContactEvent', 'COMPRESSION', 'RESTITUTION', 'SEPARATED']
+           'ContactTracker', 'ContactEvent', 'COMPRESSION', 'RESTITUTION', 'SEPARATED',
+           'Fender', 'fender_normal_force']

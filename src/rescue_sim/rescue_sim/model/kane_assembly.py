@@ -43,7 +43,7 @@ import numpy as np
 from .boat import Hull, HydroLoads, kernel_inputs, loads_from_array, Water, WATER_TIME
 from .boom import Boom
 from .constants import G
-from .contact import (contact_forces, ContactGeometry, effective_modulus, hertz_stiffness,
+from .contact import (contact_forces, ContactGeometry, effective_modulus, Fender, hertz_stiffness,
                       ShipSide, sphere_contacts)
 from .forces import (END_DIRECTION, END_LENGTH, end_outputs, END_RATE, END_TENSION,
                      slow_loads)
@@ -200,6 +200,7 @@ class LaunchSystem:
         self.e_star = effective_modulus(c.youngs_modulus_boat, c.poisson_boat,
                                         c.youngs_modulus_ship, c.poisson_ship)
         self.k_hertz = hertz_stiffness(self.e_star, c.radius)
+        self.fender = Fender.from_config(scenario.boat.fender)   # None: the paper's contact
         self.nq = 7 + 3 * self.n_nodes
         self.nu = 6 + 3 * self.n_nodes
         self.damping = True      # structural and wire damping (tests switch it off)
@@ -312,7 +313,8 @@ class LaunchSystem:
                                      v_g, w_b, ship)
             if self.contact_enabled and np.any(geo.delta > 0):
                 fc, fn = contact_forces(geo, r.delta_max, self.k_hertz,
-                                        self.sc.contact.restitution, self.sc.contact.friction)
+                                        self.sc.contact.restitution, self.sc.contact.friction,
+                                        self.fender)
                 fr = generalized_active_forces(rot, fc, geo.arm_body @ rot, np.zeros(3),
                                                np.zeros((0, 3)))
                 udot[0:3] += m_t_inv @ fr[0:3]

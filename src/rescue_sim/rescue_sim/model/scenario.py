@@ -162,6 +162,20 @@ class PropulsionConfig:
 
 
 @dataclass
+class FenderConfig:
+    """A compliant fender (rubbing strake, foam or inflatable collar) in series with contact."""
+
+    stiffness: Optional[float] = _p(None, 'linear fender: force per deflection [N/m]; null = '
+                                    'none, or the table (softer than 1e5 would let a 2 t boat '
+                                    'at 3.5 m/s through half a metre)', lo=1.0e5, hi=1.0e12)
+    table: Optional[list[list[float]]] = _p(None, 'fender force-deflection points [[deflection '
+                                            '[m], force [N]], ...] from [0, 0], both rising; '
+                                            'null = none, or the stiffness')
+    energy_loss: float = _p(0.0, "fraction of the fender's loading work its hysteresis keeps "
+                            '[-] (the rest it returns)', lo=0.0, hi=0.95)
+
+
+@dataclass
 class BoatConfig:
     """The rescue boat (Table 1)."""
 
@@ -188,6 +202,7 @@ class BoatConfig:
     hull_columns: list[int] = _p([6, 4], 'Gauss columns along x and y for buoyancy and drag',
                                  lo=1, hi=64, length=2)
     propulsion: PropulsionConfig = field(default_factory=PropulsionConfig)
+    fender: FenderConfig = field(default_factory=FenderConfig)
 
 
 @dataclass
@@ -621,10 +636,30 @@ class Scenario:
         for i, pt in enumerate(self.contact.points):
             if len(pt) != 3:
                 raise ScenarioError(f'contact.points[{i}]', pt, 'needs 3 coordinates')
+        self._check_fender()
         if self.step is not None and self.step > 1.0 / self.output_rate:
             raise ScenarioError('step', self.step, 'must not exceed 1/output_rate')
         self._check_winch_speeds()
         self._check_boat_body()
+
+    def _check_fender(self) -> None:
+        """Check the fender: a stiffness or a table of rising points from [0, 0], not both."""
+        f = self.boat.fender
+        if f.stiffness is not None and f.table is not None:
+            raise ScenarioError('boat.fender.table', f.table, 'give the stiffness or the '
+                                'table, not both')
+        if f.table is None:
+            return
+        pts = f.table
+        if len(pts) < 2 or any(len(pt) != 2 for pt in pts):
+            raise ScenarioError('boat.fender.table', pts, 'needs two or more [deflection, '
+                                'force] points')
+        if pts[0] != [0.0, 0.0]:
+            raise ScenarioError('boat.fender.table[0]', pts[0], 'must be [0, 0]')
+        for i in range(1, len(pts)):
+            if not (pts[i][0] > pts[i - 1][0] and pts[i][1] > pts[i - 1][1]):
+                raise ScenarioError(f'boat.fender.table[{i}]', pts[i], 'deflection and force '
+                                    'must both rise from the point before')
 
     def _check_boat_body(self) -> None:
         """

@@ -122,8 +122,9 @@ class Simulation:
     def reset(self) -> None:
         """Put the launch back at its initial state (t = 0, boat hanging in equilibrium)."""
         sc = self.sc
-        self.tracker = ContactTracker(len(self.system.contact_points), sc.contact.restitution,
-                                      self._names)
+        self.tracker = ContactTracker(
+            len(self.system.contact_points), sc.contact.restitution, self._names,
+            None if self.system.fender is None else self.system.k_hertz)
         self.events: list[ContactEvent] = []
         self.accel_samples: list[AccelSample] = []
         self._last_in_carry = False
