@@ -57,6 +57,28 @@ def test_a_boat_hangs_where_the_listed_and_trimmed_davit_puts_it(list_, trim):
     assert out.boat_quaternion == pytest.approx([1.0, 0.0, 0.0, 0.0], abs=1e-6)
 
 
+def test_a_start_height_left_unset_follows_the_davit_under_a_list_toward_the_boat():
+    # LSA Code 6.1.1.1: 20 degrees of list either way. Toward the boat the davit head comes
+    # down to 2.6 m above the water: the default 5 m start cannot hang there. Left unset, the
+    # start follows the davit (a wire of START_WIRE below the loaded tip) and the launch runs;
+    # given explicitly, it is refused naming the key.
+    from rescue_sim.model.scenario import DEFAULT_START_HEIGHT, START_WIRE
+    listed = {'list': math.radians(20.0)}
+    with pytest.raises(ScenarioError, match=r'initial\.height_above_water.*loaded boom tip'):
+        Simulation(_scenario(ship=listed, initial={'height_above_water': 5.0}))
+    sim = Simulation(_scenario(ship=listed, winch={'mode': 'autopilot'}))
+    out = sim.output()
+    assert out.payout == pytest.approx(START_WIRE / (1 + sim.sc.boat.mass * 9.81
+                                                     / sim.system.sling.ea), rel=1e-9)
+    assert 0.5 < out.keel_clearance < DEFAULT_START_HEIGHT - 2.0
+    outs = sim.run(40.0)
+    assert outs[-1].phase == 'released' and all(np.isfinite(o.keel_clearance) for o in outs)
+    # A davit that reaches, and no list: unset is the default 5 m, as before.
+    level = Simulation(_scenario())
+    assert level.sc.start_height() == DEFAULT_START_HEIGHT
+    assert level.output().keel_clearance == pytest.approx(DEFAULT_START_HEIGHT, abs=1e-3)
+
+
 def test_check_refuses_a_list_or_trim_the_hull_cannot_represent():
     with pytest.raises(ScenarioError, match=r'ship\.list.*deck edge at the davit'):
         _scenario(ship={'list': 0.5, 'draft': 9.0}, initial={'height_above_water': 0.5})

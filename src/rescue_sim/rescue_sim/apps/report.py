@@ -91,7 +91,9 @@ def write_report(run: Run, out: str | Path) -> Path:
                    for k, v in [
                        ('bag', run.path), ('sea', describe_sea(run)),
                        ('initial distance [boat widths]', init.get('distance_boat_widths')),
-                       ('keel above water at start [m]', init.get('height_above_water')),
+                       ('keel above water at start [m]',
+                        f'{run.height_above_water[0]:.2f}' if len(run.height_above_water)
+                        else init.get('height_above_water')),
                        ('seed', sc.get('seed')), ('simulated [s]', f'{run.t[-1]:.2f}')])
     if run.sea is not None and len(run.sea.components):
         rows += (f'<tr><td>sea (as simulated)</td><td>{len(run.sea.components)} wave '

@@ -23,6 +23,7 @@ from ._checks import ScenarioError
 from .boat import hydro_loads
 from .kane_assembly import LaunchSystem
 from .rotations import quat_from_euler, quat_to_matrix
+from .scenario import START_WIRE
 
 
 def hanging_start(sc, sysm: LaunchSystem) -> tuple[np.ndarray, np.ndarray, float]:
@@ -55,13 +56,15 @@ def hanging_start(sc, sysm: LaunchSystem) -> tuple[np.ndarray, np.ndarray, float
         payout = sc.sling.length
         stretched = payout + sysm.sling.static_stretch(payout, weight)
     else:
-        # Unstretched length that puts the keel at initial.height_above_water.
-        hook_z = sc.initial.height_above_water + kg + sc.boat.hook_offset
+        # Unstretched length that puts the keel at initial.height_above_water (unset: 5 m,
+        # or as high as the loaded boom tip allows: Scenario.start_height).
+        hook_z = sc.start_height(tip[2] - START_WIRE * (math.cos(a) - 1.0)) + kg \
+            + sc.boat.hook_offset
         stretched = (tip[2] - hook_z) / math.cos(a)
         payout = stretched / (1 + weight / sysm.sling.ea)
         if payout < 0.05:
             raise ScenarioError(
-                'initial.height_above_water', sc.initial.height_above_water,
+                'initial.height_above_water', sc.start_height(tip[2]),
                 f'the loaded boom tip is {tip[2]:.2f} m above still water, so the hook '
                 f'cannot hang the keel that high (a wire of {payout:.2f} m); lower the '
                 'start or raise the davit')

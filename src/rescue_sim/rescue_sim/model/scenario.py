@@ -67,6 +67,12 @@ def _p(default: Any, doc: str, *, lo: float | None = None, hi: float | None = No
     return field(default=default, metadata=meta)
 
 
+#: The keel's start height [m] when ``initial.height_above_water`` is unset.
+DEFAULT_START_HEIGHT = 5.0
+#: The shortest wire [m] an unset start height leaves below the boom tip (the winch's own
+#: shortest hoist, winch.MIN_PAYOUT).
+START_WIRE = 0.3
+
 # ---------------------------------------------------------------------------------------
 # WMO sea-state code table: (Hs [m], most probable Tp [s]); Bales 1983 (North Atlantic).
 SEA_STATE_TABLE: dict[int, tuple[float, float]] = {
@@ -212,8 +218,10 @@ class InitialConfig:
     distance_boat_widths: Optional[float] = _p(2.0, 'gap between boat side and ship side at '
                                                'the start [boat widths]; null = from an '
                                                'explicit boom.length', lo=0.0, hi=20.0)
-    height_above_water: float = _p(5.0, 'keel above still water at the start [m]',
-                                   lo=0.0, hi=50.0)
+    height_above_water: Optional[float] = _p(
+        None, 'keel above still water at the start [m]; null = 5 m, or as high as the loaded '
+        'boom tip allows (a wire of START_WIRE, 0.3 m) where that is lower: a low davit, a '
+        'list toward the boat', lo=0.0, hi=50.0)
     swing_angle: float = _p(0.0, "initial sling angle in the ship's transverse plane [rad], "
                             '+ outboard', lo=-1.2, hi=1.2)
     mode: str = _p('hanging', 'hanging (a launch) | waterborne (a recovery: the boat afloat '
@@ -508,11 +516,25 @@ class Scenario:
         """Return the CG height above the keel [m] (see the module doc on cg_offset)."""
         return self.boat.height / 2 - self.boat.cg_offset
 
+    def start_height(self, tip_z: float | None = None) -> float:
+        """
+        Return the keel's height above still water at the start [m].
+
+        ``initial.height_above_water`` where given; unset, DEFAULT_START_HEIGHT, or the
+        height a wire of START_WIRE puts the keel at below the boom tip at ``tip_z`` [m]
+        (default: the undeflected davit head) where that is lower.
+        """
+        if self.initial.height_above_water is not None:
+            return self.initial.height_above_water
+        tip = self.davit_head_height() if tip_z is None else tip_z
+        highest = tip - START_WIRE - self.boat_kg() - self.boat.hook_offset
+        return max(0.0, min(DEFAULT_START_HEIGHT, highest))
+
     def sling_length(self) -> float:
         """Return the initial unstretched sling length [m] (static stretch not included)."""
         if self.sling.length is not None:
             return self.sling.length
-        hook_z = self.initial.height_above_water + self.boat_kg() + self.boat.hook_offset
+        hook_z = self.start_height() + self.boat_kg() + self.boat.hook_offset
         return self.davit_head_height() - hook_z
 
     def working_load(self) -> float:
@@ -625,7 +647,7 @@ class Scenario:
                                 self.initial.distance_boat_widths,
                                 'the boat would start inside the ship')
         if self.sling_length() <= 0.05:
-            raise ScenarioError('initial.height_above_water', self.initial.height_above_water,
+            raise ScenarioError('initial.height_above_water', self.start_height(),
                                 f'the boat would hang above the boom tip '
                                 f'({self.davit_head_height():.2f} m above water)')
         if self.boat_kg() <= 0 or self.boat_kg() >= self.boat.height:
