@@ -135,7 +135,7 @@ def _cpu_seconds(pid: int) -> float:
 
 
 def live_rate(rate: float, seconds: float, exe_name: str = 'physics',
-              extra: tuple = ()) -> dict:
+              extra: tuple = (), scenario: Path | None = None) -> dict:
     """
     Achieved publish rate, period jitter, simulated over wall time and CPU of a live node.
 
@@ -152,9 +152,10 @@ def live_rate(rate: float, seconds: float, exe_name: str = 'physics',
                ROS_DOMAIN_ID=str(150 + int(rate) % 50))
     os.environ.update(env)
     exe = os.path.join(get_package_prefix('rescue_sim'), 'lib', 'rescue_sim', exe_name)
+    params = ['-p', f'scenario:={scenario}'] if scenario is not None else []
     proc = subprocess.Popen([exe, *extra, '--ros-args', '-p', f'rate:={rate}', '-p',
-                             'winch_mode:=hold'], env=env, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL)
+                             'winch_mode:=hold', *params], env=env,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     ctx = rclpy.context.Context()
     rclpy.init(context=ctx)
     node = Node('bench_probe', context=ctx)
@@ -187,12 +188,57 @@ def live_rate(rate: float, seconds: float, exe_name: str = 'physics',
     jitter = np.abs(periods - 1.0 / rate) * 1e3
     span = stamps[-1] - stamps[0] if len(stamps) > 1 else float('nan')
     return {'node': ' '.join([exe_name, *extra]), 'rate_hz': rate,
+            'scenario': scenario.name if scenario is not None else 'default.yaml',
+            'sim_over_wall_least_5s': _least_window(stamps, sims, WINDOW),
             'achieved_hz': len(stamps) / seconds,
             'achieved_ratio': len(stamps) / seconds / rate,
             'sim_over_wall': (sims[-1] - sims[0]) / span if len(sims) > 1 else None,
             'cpu_percent': 100 * cpu,
             'jitter_p50_ms': float(np.percentile(jitter, 50)) if jitter.size else None,
             'jitter_p99_ms': float(np.percentile(jitter, 99)) if jitter.size else None}
+
+
+#: The window [s] of wall time over which a live run must keep real time (issue 39).
+WINDOW = 5.0
+#: The contact cases: (name, scenario, the real-time factor a recorded run must reach).
+CONTACT_CASES = (('touching the side', CONFIG / 'touching_side.yaml', 50.0),
+                 ('painter alongside at 5 knots', CONFIG / 'painter_alongside.yaml', 20.0))
+
+
+def _least_window(stamps: list, sims: list, window: float) -> float | None:
+    """Return the least simulated over wall time of the whole ``window``-second spans."""
+    if len(stamps) < 2 or stamps[-1] - stamps[0] < window:
+        return None
+    least, j = math.inf, 0
+    for i in range(len(stamps)):
+        while j < len(stamps) and stamps[j] - stamps[i] < window:
+            j += 1
+        if j == len(stamps):
+            break
+        least = min(least, (sims[j] - sims[i]) / (stamps[j] - stamps[i]))
+    return least
+
+
+def contact_processes() -> list:
+    """`rescue-sim run` with its bag of each contact case as a whole process (CONTACT_CASES)."""
+    import shutil
+    import tempfile
+    out = []
+    for name, scenario, target in CONTACT_CASES:
+        folder = Path(tempfile.mkdtemp(prefix='bench_contact_'))
+        t0 = time.perf_counter()
+        done = subprocess.run([sys.executable, '-m', 'rescue_sim.cli.main', 'run',
+                               str(scenario), '--bag', str(folder / 'bag')], check=True,
+                              capture_output=True, text=True)
+        wall = time.perf_counter() - t0
+        shutil.rmtree(folder, ignore_errors=True)
+        contacts = next((ln.split()[1] for ln in done.stdout.splitlines()
+                         if ln.startswith('contacts')), '?')
+        sim = float(next(ln.split()[1] for ln in done.stdout.splitlines()
+                         if ln.startswith('simulated')))
+        out.append({'case': name, 'scenario': scenario.name, 'sim_s': sim, 'wall_s': wall,
+                    'real_time_factor': sim / wall, 'contacts': contacts, 'target': target})
+    return out
 
 
 def headless_processes(duration: float, repeats: int) -> dict:
@@ -457,6 +503,12 @@ def main() -> int:
     hd = args.headless_duration
     results['headless'] = headless_processes(hd, args.headless_repeats)
     results['recorder'] = recorder_throughput(200.0, args.live_seconds)
+    # The strike against the side (issue 39): recorded runs of the contact cases, and the
+    # live bringup through repeated strikes.
+    results['contact'] = contact_processes()
+    touching = CONTACT_CASES[0][1]
+    results['contact_live'] = [live_rate(r, max(args.live_seconds, 2 * WINDOW + 2.0),
+                                         'bringup', (), touching) for r in (50.0, 200.0)]
     results['instructions'] = None if args.no_count else instruction_counts()
     print()
     print(f'speed-up of the multi-rate path over the numpy path: '
@@ -479,6 +531,15 @@ def main() -> int:
     print(f'headless `rescue-sim run` of {hb["sim_s"]:.0f} s as a process: RTF '
           f'{hb["real_time_factor"]:.1f} with its bag, {hn["real_time_factor"]:.1f} without '
           f'(recording costs {100 * (hb["wall_s"] / hn["wall_s"] - 1):.0f} % of the run)')
+    for c in results['contact']:
+        print(f'contact: {c["case"]} ({c["scenario"]}, {c["contacts"]} contacts), `rescue-sim '
+              f'run` of {c["sim_s"]:.0f} s with its bag as a process: RTF '
+              f'{c["real_time_factor"]:.1f} (target {c["target"]:.0f})')
+    for lv in results['contact_live']:
+        print(f'contact live {lv["node"]} at {lv["rate_hz"]:3.0f} Hz ({lv["scenario"]}): '
+              f'sim/wall {lv["sim_over_wall"] or 0:.3f}, least over {WINDOW:.0f} s '
+              f'{lv["sim_over_wall_least_5s"] or 0:.3f}, {100 * lv["achieved_ratio"]:5.1f} % '
+              f'of the poses, CPU {lv["cpu_percent"]:.0f} %')
     rc = results['recorder']
     print(f'recorder at {rc["rate_hz"]:.0f} Hz (reliable state QoS): {rc["recorded"]} poses '
           f'of {rc["expected_in_span"]} published in its span ({100 * rc["kept_ratio"]:.1f} %)')
@@ -515,6 +576,11 @@ def main() -> int:
                    for b in split),
                'bringup 200 Hz jitter p99 < 2 ms': (b200['jitter_p99_ms'] or 99) < 2.0,
                'recorder keeps every message at 200 Hz': rc['kept_ratio'] >= 1.0}
+    for c in results['contact']:
+        targets[f'contact, {c["case"]}: recorded run RTF >= {c["target"]:.0f}'] = \
+            c['real_time_factor'] >= c['target']
+    targets[f'contact live 50/200 Hz: sim/wall >= 0.95 in every {WINDOW:.0f} s'] = all(
+        (lv['sim_over_wall_least_5s'] or 0) >= 0.95 for lv in results['contact_live'])
     results['targets'] = targets
     print('targets: ' + ', '.join(f'{k}: {"met" if v else "NOT met"}' for k, v in targets.items()))
     (HERE / 'results.json').write_text(json.dumps(results, indent=2))
