@@ -165,6 +165,15 @@ def live_rate(rate: float, seconds: float, exe_name: str = 'physics',
         stamps.append(time.monotonic())
         sims.append(m.header.stamp.sec + 1e-9 * m.header.stamp.nanosec)
     node.create_subscription(PoseStamped, '/boat/pose', on_pose, qos_profile_sensor_data)
+    from diagnostic_msgs.msg import DiagnosticArray
+    diag: dict = {}                     # the physics node's last /diagnostics values
+
+    def on_diag(m):
+        for st in m.status:
+            if st.name == 'rescue_sim physics':
+                diag.update({kv.key: kv.value for kv in st.values}, level=int.from_bytes(
+                    st.level, 'little') if isinstance(st.level, bytes) else int(st.level))
+    node.create_subscription(DiagnosticArray, '/diagnostics', on_diag, 10)
     from rclpy.executors import SingleThreadedExecutor
     ex = SingleThreadedExecutor(context=ctx)
     ex.add_node(node)
@@ -190,6 +199,9 @@ def live_rate(rate: float, seconds: float, exe_name: str = 'physics',
     return {'node': ' '.join([exe_name, *extra]), 'rate_hz': rate,
             'scenario': scenario.name if scenario is not None else 'default.yaml',
             'sim_over_wall_least_5s': _least_window(stamps, sims, WINDOW),
+            'step_cost_p99_ms': float(diag['step_cost_p99_ms']) if 'step_cost_p99_ms' in diag
+            else None, 'overruns': int(float(diag.get('overruns', -1))),
+            'diagnostics_level': diag.get('level'),
             'achieved_hz': len(stamps) / seconds,
             'achieved_ratio': len(stamps) / seconds / rate,
             'sim_over_wall': (sims[-1] - sims[0]) / span if len(sims) > 1 else None,
@@ -539,7 +551,9 @@ def main() -> int:
         print(f'contact live {lv["node"]} at {lv["rate_hz"]:3.0f} Hz ({lv["scenario"]}): '
               f'sim/wall {lv["sim_over_wall"] or 0:.3f}, least over {WINDOW:.0f} s '
               f'{lv["sim_over_wall_least_5s"] or 0:.3f}, {100 * lv["achieved_ratio"]:5.1f} % '
-              f'of the poses, CPU {lv["cpu_percent"]:.0f} %')
+              f'of the poses, step cost p99 {lv["step_cost_p99_ms"] or 0:.2f} ms (period '
+              f'{1e3 / lv["rate_hz"]:.0f} ms), {lv["overruns"]} overruns, CPU '
+              f'{lv["cpu_percent"]:.0f} %')
     rc = results['recorder']
     print(f'recorder at {rc["rate_hz"]:.0f} Hz (reliable state QoS): {rc["recorded"]} poses '
           f'of {rc["expected_in_span"]} published in its span ({100 * rc["kept_ratio"]:.1f} %)')
@@ -581,6 +595,8 @@ def main() -> int:
             c['real_time_factor'] >= c['target']
     targets[f'contact live 50/200 Hz: sim/wall >= 0.95 in every {WINDOW:.0f} s'] = all(
         (lv['sim_over_wall_least_5s'] or 0) >= 0.95 for lv in results['contact_live'])
+    targets['contact live 50/200 Hz: step cost p99 below the period'] = all(
+        (lv['step_cost_p99_ms'] or 1e9) < 1e3 / lv['rate_hz'] for lv in results['contact_live'])
     results['targets'] = targets
     print('targets: ' + ', '.join(f'{k}: {"met" if v else "NOT met"}' for k, v in targets.items()))
     (HERE / 'results.json').write_text(json.dumps(results, indent=2))

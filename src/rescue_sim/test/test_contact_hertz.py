@@ -187,3 +187,23 @@ def test_without_a_fender_the_contact_is_the_papers():
     d = np.linspace(0, dm, 101)
     assert np.array_equal(ct.normal_force(d, np.ones_like(d), np.zeros_like(d), k, e),
                           k * d ** 1.5)
+
+
+def test_the_contact_step_begins_just_before_a_touch_and_not_long_before():
+    # The free scheme steps up to where a touch could begin within FINE_WITHIN (the gap, its
+    # closing rate and CLOSING_ACCEL say when); the contact sub-step from there. A swing into
+    # the side at 0.7 m/s: the first touch is caught within a sub-step (a 20 ms free step
+    # would have put the sphere 14 mm into the plating), and the fine samples begin at most
+    # a few FINE_WITHIN before it (they began 80 ms before it when any sphere within four
+    # outer steps of closing handed the stepping over).
+    from rescue_sim.model import simulation as sm
+    sc = isolated({'contact': {'enabled': True, 'friction': 0.0},
+                   'initial': {'distance_boat_widths': 0.2, 'swing_angle': 0.3},
+                   'output_rate': 200.0})
+    sim = Simulation(sc)
+    sim.run(2.5)
+    first = next(e for e in sim.take_events() if e.phase == ct.COMPRESSION)
+    assert first.impact_velocity > 0.5
+    assert first.penetration < first.impact_velocity * sim.dt_contact * 1.01
+    samples = [s.time for s in sim.take_accel_samples()]
+    assert first.time - samples[0] < 3 * sm.FINE_WITHIN

@@ -287,12 +287,24 @@ class ShipSide:
 
 
 @njit(cache=True)
-def any_near(gap, rate, horizon, margin):
-    """Return True when a gap is below its closing over ``horizon`` [s] plus ``margin`` [m]."""
+def time_to_touch(gap, rate, margin, accel):
+    """
+    Return the least time [s] in which any sphere's gap could close to ``margin`` [m].
+
+    Each gap closes at its rate (+ approaching) [m/s] plus at most ``accel`` [m/s^2]:
+    gap - margin = rate t + accel t^2 / 2, solved for t > 0 (0 where the gap is already
+    within the margin; +inf with no spheres).
+    """
+    least = np.inf
     for i in range(gap.shape[0]):
-        if gap[i] < max(rate[i], 0.0) * horizon + margin:
-            return True
-    return False
+        room = gap[i] - margin
+        if room <= 0.0:
+            return 0.0
+        r = rate[i]
+        t = 2.0 * room / (r + math.sqrt(r * r + 2.0 * accel * room))
+        if t < least:
+            least = t
+    return least
 
 
 @njit(cache=True)
@@ -510,7 +522,7 @@ def sphere_contacts(points_b, radius, r_g, rot, v_g, w_b, ship_rows, ship_rot, s
         rate[i] = closing
 
 
-__all__ = ['any_near', 'gap_horizon',
+__all__ = ['time_to_touch', 'gap_horizon',
            'effective_modulus', 'hertz_stiffness', 'hertz_max_penetration',
            'hertz_contact_time',
            'contact_substep', 'normal_force', 'ShipSide', 'ContactGeometry', 'contact_forces',

@@ -34,7 +34,7 @@ import numpy as np
 
 from ._checks import (check_finite_state, DIVERGED_DEPTH, DIVERGED_SPEED, ScenarioError,
                       SimulationFault, within_bounds)
-from .contact import any_near, contact_substep, ContactEvent, ContactTracker, gap_horizon
+from .contact import contact_substep, ContactEvent, ContactTracker, gap_horizon, time_to_touch
 from .initial_state import hanging_start, waterborne_start
 from .kane_assembly import Evaluation, Inputs, LaunchSystem
 from .launch_control import LaunchControl
@@ -54,9 +54,15 @@ LOG = logging.getLogger(__name__)
 SIDE_SPEED = 3.0
 #: Where an Output's row holds the steps taken.
 _STEPS = OUTPUT_ROW.at.steps
-#: A sphere this close to the side [m] (besides what it closes in four steps) hands the
-#: stepping to the contact scheme.
-NEAR_MARGIN = 2e-3
+#: A sphere this close to the side [m] is stepped by the contact scheme (a touch begins):
+#: rounding only, the closing bound (CLOSING_ACCEL) does the rest.
+NEAR_MARGIN = 1e-5
+#: What the closing of a gap may gain in speed [m/s^2] besides its rate now: the boat's and
+#: the side's accelerations together (a swing, the roll), generously (1 g).
+CLOSING_ACCEL = 9.81
+#: The contact scheme takes over where a touch could begin within this [s]; farther out the
+#: free scheme steps, no longer than half the time a touch needs (contact.time_to_touch).
+FINE_WITHIN = 1e-3
 
 
 @dataclass
@@ -225,15 +231,27 @@ class Simulation:
         return Inputs(w.wire_payout, w.speed + w.absorber_rate,
                       not self.control.gear.released, self.tracker.delta_max.copy(), t_ref=t)
 
-    def _near_contact(self, dt: float) -> bool:
+    def _free_reach(self) -> float:
+        """
+        Return how far [s] the free scheme may step now: 0 where the contact scheme must.
+
+        The contact scheme (the contact sub-step) steps while a sphere touches and where a
+        touch could begin within FINE_WITHIN; farther out the free scheme steps, at most half
+        the time the nearest touch needs (contact.time_to_touch), so it comes back to look
+        before it could begin. Without spheres or contact: +inf.
+        """
         if not self.system.contact_enabled or self._gap.size == 0:
-            return False
+            return math.inf
+        if self.tracker.any_active():
+            return 0.0
         key = self._near_key           # the gaps change only where they are recomputed
-        if key is not None and key[0] is self._gap and key[1] == dt:
-            return key[2] or self.tracker.any_active()
-        near = any_near(self._gap, self._rate, 4 * dt, NEAR_MARGIN)
-        self._near_key = (self._gap, dt, near)
-        return near or self.tracker.any_active()
+        if key is None or key[0] is not self._gap:
+            t = time_to_touch(self._gap, self._rate, NEAR_MARGIN, CLOSING_ACCEL)
+            key = self._near_key = (self._gap, -math.inf if t <= FINE_WITHIN
+                                    else self.s.t + 0.5 * t)
+        # (what is left of the reach the gaps gave when they were taken; spent, the contact
+        # scheme steps, whose every step takes the gaps anew)
+        return max(0.0, key[1] - self.s.t)
 
     def _contact_gaps(self, ev: Evaluation) -> tuple[np.ndarray, np.ndarray]:
         if ev.contact is None:
@@ -276,16 +294,19 @@ class Simulation:
             if self._target_sea is not None and s.t >= self._target_sea[1]:
                 self._install_sea(self._target_sea[0])
                 self._target_sea = None
-            fine = self._near_contact(self.free.step_size)
+            reach = self._free_reach()
+            fine = reach == 0.0
             scheme = self.contact_scheme if fine else self.free
             if scheme is not self._active:
                 scheme.reset()
                 self._active = scheme
-            base = self.dt_contact if fine else scheme.step_size
+            base = self.dt_contact if fine else min(scheme.step_size, reach)
             if w.drum_free:                       # the drum bounces against the boat
                 base = min(base, w.stable_step(self.system.sling.stiffness(w.wire_payout),
                                                self.system.mass))
-            remaining = t_end - s.t
+            # (a step ends where the crew's hook-on is due, or a fault starts or ends: steps
+            # the nearest touch cut short leave the output grid)
+            remaining = min(t_end, self._next_due(ctl)) - s.t
             n = max(1, math.ceil(remaining / base - 1e-9))
             dt = remaining / n
             if self._hook_on_due is not None and s.t >= self._hook_on_due - 1e-9:
@@ -315,8 +336,9 @@ class Simulation:
             self._wire = (ev.wire_length, ev.wire_rate)
             if not scheme.resolves_contact:
                 full = False
-                # (after the last step of the interval the gaps are refreshed below anyway)
-                if s.t >= self._gap_due and t_end - s.t > 1e-12:
+                # (after the last step of the interval the gaps are refreshed below anyway; a
+                # step the nearest touch cut short looks again at once)
+                if (s.t >= self._gap_due or reach < scheme.step_size) and t_end - s.t > 1e-12:
                     self._take_free_gaps(u)
             else:
                 full = True
@@ -337,6 +359,15 @@ class Simulation:
             if self._gap.size:
                 self._take_free_gaps(s.u)
         return self.output()
+
+    def _next_due(self, ctl: LaunchControl) -> float:
+        """Return the next time [s] something is due: the hook-on, a fault's start or end."""
+        t = self.s.t + 1e-9
+        due = math.inf
+        if self._hook_on_due is not None and self._hook_on_due > t:
+            due = self._hook_on_due
+        steady = ctl.faults.steady_until + 1e-9
+        return steady if t < steady < due else due
 
     def _free_clearance(self) -> tuple[np.ndarray, np.ndarray]:
         """Gaps and closing rates now: the free step's own (multi-rate), else the system's."""
