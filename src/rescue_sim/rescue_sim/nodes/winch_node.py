@@ -58,6 +58,7 @@ from .common import describe, LATEST, QOS, spin_until_shutdown
 from ..messages.resources import default_scenario_path
 from ..model import load_scenario, ScenarioError
 from ..model.inputs import winch_command_error
+from ..model.procedures import lowering_step, recovery_done
 from ..model.release_gear import arm_refusal, release_refusal
 
 POLL = 0.02          # [s] wall time between checks inside the action
@@ -302,15 +303,15 @@ class WinchNode(Node):
                                         phase=status.phase)
                 goal_handle.publish_feedback(fb)
                 result.duration = status.sim_time - t0
-                if status.phase == 'waterborne' and goal.release_when_waterborne \
-                        and not released_sent:
+                step = lowering_step(status.phase, goal.release_when_waterborne,
+                                     released_sent)
+                if step.release:
                     self.send(WinchCommand.RELEASE)
                     released_sent = True
-                if status.phase == 'released' or (
-                        status.phase == 'waterborne' and not goal.release_when_waterborne):
+                if step.done:
                     goal_handle.succeed()
                     result.success = True
-                    result.message = f'boat {status.phase}'
+                    result.message = step.message
                     break
             await self.sleep(POLL)
         result.contacts, result.max_contact_force = int(contacts), float(max_force)
@@ -356,7 +357,7 @@ class WinchNode(Node):
                     height_above_water=status.height_above_water,
                     tension=sling.tension if sling else 0.0, phase=status.phase))
                 result.duration = status.sim_time - t0
-                if status.phase == 'stowed':
+                if recovery_done(status.phase):
                     self.send(WinchCommand.HOLD)
                     goal_handle.succeed()
                     result.success = True
