@@ -36,14 +36,15 @@ def test_unloading_work_is_e_squared_of_loading():
     assert w_unload / w_load == pytest.approx(e ** 2, rel=1e-4)
 
 
-def _drop(speed, restitution=0.8):
+def _drop(speed, restitution=0.8, fender=None, duration=0.05):
+    """A free boat 2 mm off the side at ``speed`` toward it, one sphere, no friction."""
     sc = isolated({'contact': {'enabled': True, 'points': [[0.0, 0.0, 0.0]], 'friction': 0.0,
                                'restitution': restitution},
-                   'output_rate': 200.0})
+                   'boat': {'fender': fender or {}}, 'output_rate': 200.0})
     sim = Simulation(sc)
     y = sc.ship.beam / 2 + sc.contact.radius + 2e-3
     sim.set_boat_state([0.0, y, 3.0], velocity=[0.0, -speed, 0.0], hooked=False)
-    sim.run(0.05)
+    sim.run(duration)
     events = sim.take_events()
     return sc, sim, events
 
@@ -116,17 +117,6 @@ def test_boat_swung_into_the_side_rebounds_with_e():
         assert ratio == pytest.approx(0.8, rel=0.02)
 
 
-def _fender_drop(speed, fender, restitution=0.8):
-    sc = isolated({'contact': {'enabled': True, 'points': [[0.0, 0.0, 0.0]], 'friction': 0.0,
-                               'restitution': restitution},
-                   'boat': {'fender': fender}, 'output_rate': 200.0})
-    sim = Simulation(sc)
-    y = sc.ship.beam / 2 + sc.contact.radius + 2e-3
-    sim.set_boat_state([0.0, y, 3.0], velocity=[0.0, -speed, 0.0], hooked=False)
-    sim.run(0.6)
-    return sc, sim, sim.take_events()
-
-
 def _series_peak(m, v, k_f, k):
     """Peak force of a linear spring k_f in series with Hertz K: 1/2 m v^2 = W_f + W_h."""
     from scipy.optimize import brentq
@@ -139,7 +129,8 @@ def _series_peak(m, v, k_f, k):
 @pytest.mark.parametrize('speed, eta', [(0.5, 0.0), (1.5, 0.3), (3.5, 0.6)])
 def test_a_linear_fender_in_series_with_hertz(speed, eta):
     k_f = 2.0e6                                     # [N/m] a foam collar's order
-    sc, sim, events = _fender_drop(speed, {'stiffness': k_f, 'energy_loss': eta})
+    sc, sim, events = _drop(speed, fender={'stiffness': k_f, 'energy_loss': eta},
+                            duration=0.6)
     assert [e.phase for e in events] == [ct.COMPRESSION, ct.RESTITUTION, ct.SEPARATED]
     first, peak, sep = events
     m, k, e = sc.boat.mass, sim.system.k_hertz, 0.8
