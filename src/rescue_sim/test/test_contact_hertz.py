@@ -37,7 +37,7 @@ def test_unloading_work_is_e_squared_of_loading():
 
 
 def _drop(speed, restitution=0.8, fender=None, duration=0.05):
-    """A free boat 2 mm off the side at ``speed`` toward it, one sphere, no friction."""
+    """Send a free boat from 2 mm off the side at ``speed`` into it: one sphere, no friction."""
     sc = isolated({'contact': {'enabled': True, 'points': [[0.0, 0.0, 0.0]], 'friction': 0.0,
                                'restitution': restitution},
                    'boat': {'fender': fender or {}}, 'output_rate': 200.0})
