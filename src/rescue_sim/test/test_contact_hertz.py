@@ -167,6 +167,9 @@ def test_the_fender_law_splits_the_penetration_and_keeps_its_hysteresis():
     w_h = np.trapezoid(load, (load / k) ** (2 / 3))
     returned = np.trapezoid(unload, d)
     assert returned == pytest.approx((1 - eta) * w_f + e * e * w_h, rel=2e-3)
+    # Loading again below the contact's deepest point follows the loading law at delta.
+    reload, r_f = ct.fender_normal_force(d, np.ones_like(d), np.full_like(d, dm), k, e, fender)
+    assert np.array_equal(reload, load) and np.array_equal(r_f, d_f)
     assert unload[1] == 0.0 and u_f[1] == pytest.approx(     # the set left, unloaded
         eta * np.interp(fm, [0, 2e4, 1.2e5], [0, 0.02, 0.05]))
 

@@ -205,12 +205,13 @@ def fender_normal_force(delta: np.ndarray, rate: np.ndarray, delta_max: np.ndarr
     for i in np.flatnonzero(delta > 0):
         d = float(delta[i])
         dm = max(float(delta_max[i]), d)
+        if rate[i] >= 0 or d >= dm:       # loading: the series law at delta itself
+            y = _series_root(d, k, fender, 1.0, 0.0, k23, k ** (1.0 / 3.0) * math.sqrt(d))
+            f[i] = y ** 3
+            d_f[i] = fender.deflection(f[i])[0]
+            continue
         y_m = _series_root(dm, k, fender, 1.0, 0.0, k23, k ** (1.0 / 3.0) * math.sqrt(dm))
         fm = y_m ** 3
-        if rate[i] >= 0 or d >= dm:
-            f[i] = fm
-            d_f[i] = fender.deflection(fm)[0]
-            continue
         dfm = fender.deflection(fm)[0]
         dhm = (fm / k) ** (2.0 / 3.0)
         base = eta * dfm + dhm * (1 - e ** 2)
