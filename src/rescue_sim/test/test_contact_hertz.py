@@ -101,12 +101,17 @@ def test_grazing_contact_has_no_nan_and_does_not_stick():
     assert out[-1].boat_velocity[0] > 0.95
 
 
+def _swing_into_the_side(duration, output_rate):
+    """Run the boat hanging 0.2 boat widths off the side, swung 0.3 rad, into it."""
+    sim = Simulation(isolated({'contact': {'enabled': True, 'friction': 0.0},
+                               'initial': {'distance_boat_widths': 0.2, 'swing_angle': 0.3},
+                               'output_rate': output_rate}))
+    sim.run(duration)
+    return sim
+
+
 def test_boat_swung_into_the_side_rebounds_with_e():
-    sc = isolated({'contact': {'enabled': True, 'friction': 0.0},
-                   'initial': {'distance_boat_widths': 0.2, 'swing_angle': 0.3},
-                   'output_rate': 100.0})
-    sim = Simulation(sc)
-    sim.run(3.0)
+    sim = _swing_into_the_side(3.0, 100.0)
     events = sim.take_events()
     first = [e for e in events if e.phase == ct.COMPRESSION]
     seps = {e.contact_id: e for e in events if e.phase == ct.SEPARATED}
@@ -191,11 +196,7 @@ def test_the_contact_step_begins_just_before_a_touch_and_not_long_before():
     # a few FINE_WITHIN before it (they began 80 ms before it when any sphere within four
     # outer steps of closing handed the stepping over).
     from rescue_sim.model import simulation as sm
-    sc = isolated({'contact': {'enabled': True, 'friction': 0.0},
-                   'initial': {'distance_boat_widths': 0.2, 'swing_angle': 0.3},
-                   'output_rate': 200.0})
-    sim = Simulation(sc)
-    sim.run(2.5)
+    sim = _swing_into_the_side(2.5, 200.0)
     first = next(e for e in sim.take_events() if e.phase == ct.COMPRESSION)
     assert first.impact_velocity > 0.5
     assert first.penetration < first.impact_velocity * sim.dt_contact * 1.01

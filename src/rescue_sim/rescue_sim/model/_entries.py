@@ -30,7 +30,6 @@ import numpy as np
 #: The dtypes an entry's array arguments may have, by the manifest's name.
 DTYPES = {'float64': np.dtype(np.float64), 'int64': np.dtype(np.int64),
           'uint8': np.dtype(np.uint8)}
-_DTYPES = DTYPES
 
 
 def _array_flags(spec: list) -> int:
@@ -40,7 +39,7 @@ def _array_flags(spec: list) -> int:
 
 def _array_ok(value, spec: list) -> bool:
     if (type(value) is not np.ndarray or value.ndim != spec[2]
-            or value.dtype != _DTYPES[spec[1]]):
+            or value.dtype != DTYPES[spec[1]]):
         return False
     need = _array_flags(spec)
     return value.flags.num & need == need
@@ -132,7 +131,7 @@ def guarded_entry(kernel, module, entries: list):
         source, slots = _entry_source(len(specs), specs)
         scope = {'check': _check, 'specs': slots, 'held': [None] * len(slots),
                  'fallback': call, 'compiled': getattr(module, name), 'ndarray': np.ndarray,
-                 **_DTYPES}
+                 **DTYPES}
         exec(source, scope)                                 # noqa: S102 - our own source
         call = scope['entry']
     return call

@@ -55,7 +55,6 @@ AOT_MANIFEST = AOT_MODULE + '.json'
 #: This folder (where the build lies) and the package's (what a manifest's other files are under).
 MODEL_DIR = Path(__file__).resolve().parent
 PACKAGE_DIR = MODEL_DIR.parent
-_HERE = MODEL_DIR
 _digest: str | None = None
 
 
@@ -65,7 +64,7 @@ def source_digest() -> str:
     if _digest is None:
         digest = hashlib.sha1()
         for name in COMPILED_SOURCES + CONSTANT_SOURCES:
-            digest.update((_HERE / name).read_bytes())
+            digest.update((MODEL_DIR / name).read_bytes())
         _digest = digest.hexdigest()[:16]
     return _digest
 
@@ -87,7 +86,7 @@ def cache_dir() -> Path:
     hydro_kernel), so a stale cache would run old code. One folder per hash of all the
     compiled sources makes every change start from a clean cache.
     """
-    return _HERE / '__pycache__' / f'numba-{source_digest()}'
+    return MODEL_DIR / '__pycache__' / f'numba-{source_digest()}'
 
 
 _numba = None
@@ -107,7 +106,7 @@ def numba_module():
 _aot = None          # (module, manifest) of the build, or False: none for these sources
 
 
-def build_manifest(folder: Path = _HERE) -> dict | None:
+def build_manifest(folder: Path = MODEL_DIR) -> dict | None:
     """
     Return the manifest of the ahead-of-time build in ``folder`` if it is one to run.
 

@@ -19,8 +19,8 @@ Every path that takes an input (the physics, wave, winch and station nodes, the 
 calls the check of its kind here, so each refuses exactly what the others do, with the same
 words. A check returns '' when the input is good, else the reason, naming the field:
 
-- a winch command: :func:`winch_command_error` (mode one of winch.COMMAND_MODES, speed by
-  winch.speed_error);
+- a winch command: :func:`winch_command_error` (:func:`mode_error`: one of
+  winch.COMMAND_MODES; the speed by winch.speed_error);
 - the brake lever: winch.lever_error; the helm: propulsion.helm_error;
 - an instructor's fault: faults.fault_request_error (type of faults.FAULT_TYPES, severity in
   [0, 1], duration >= 0 s, 0 = until cleared);
@@ -54,12 +54,17 @@ def _is_number(value) -> bool:
     return not isinstance(value, bool) and isinstance(value, (int, float, np.integer))
 
 
-def winch_command_error(mode, speed, max_speed: float) -> str:
-    """Return '' for a known WinchCommand mode at a speed in [0, max_speed], else the reason."""
+def mode_error(mode) -> str:
+    """Return '' for a WinchCommand mode of winch.COMMAND_MODES, else the reason naming it."""
     if isinstance(mode, bool) or mode not in COMMAND_MODES:
         names = ', '.join(f'{name.upper()}={m}' for m, name in COMMAND_MODES.items())
         return f'mode: unknown mode {mode!r} ({names})'
-    return speed_error(speed, max_speed)
+    return ''
+
+
+def winch_command_error(mode, speed, max_speed: float) -> str:
+    """Return '' for a known WinchCommand mode at a speed in [0, max_speed], else the reason."""
+    return mode_error(mode) or speed_error(speed, max_speed)
 
 
 def sea_request(scenario, request: dict):
@@ -123,5 +128,5 @@ def sea_components_error(components: np.ndarray, ramp_time) -> str:
     return ''
 
 
-__all__ = ['winch_command_error', 'fault_request_error', 'sea_request', 'sea_components_error',
-           'helm_error', 'lever_error', 'speed_error', 'NO_SEA_STATE']
+__all__ = ['mode_error', 'winch_command_error', 'fault_request_error', 'sea_request',
+           'sea_components_error', 'helm_error', 'lever_error', 'speed_error', 'NO_SEA_STATE']

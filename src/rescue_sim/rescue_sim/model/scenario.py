@@ -55,6 +55,7 @@ import yaml
 from ._checks import ScenarioError
 from .constants import G, RHO_WATER
 from .waves import dispersion_k, dispersion_omega, SPECTRA
+from .winch import MIN_PAYOUT
 
 
 def _p(default: Any, doc: str, *, lo: float | None = None, hi: float | None = None,
@@ -69,9 +70,9 @@ def _p(default: Any, doc: str, *, lo: float | None = None, hi: float | None = No
 
 #: The keel's start height [m] when ``initial.height_above_water`` is unset.
 DEFAULT_START_HEIGHT = 5.0
-#: The shortest wire [m] an unset start height leaves below the boom tip (the winch's own
-#: shortest hoist, winch.MIN_PAYOUT).
-START_WIRE = 0.3
+#: The shortest wire [m] an unset start height leaves below the boom tip: the winch's own
+#: shortest hoist.
+START_WIRE = MIN_PAYOUT
 
 # ---------------------------------------------------------------------------------------
 # WMO sea-state code table: (Hs [m], most probable Tp [s]); Bales 1983 (North Atlantic).

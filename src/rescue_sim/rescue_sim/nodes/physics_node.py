@@ -58,7 +58,7 @@ from ..messages.topics import (accel_message, assessment_message, contact_messag
                                tf_static_message, TOPICS)
 from ..model import (load_scenario, ScenarioError, Sea, Simulation, SimulationFault,
                      WaveComponents, with_overrides)
-from ..model.inputs import sea_components_error, winch_command_error
+from ..model.inputs import mode_error, sea_components_error
 from ..model.winch import ARM_ON_LOAD, RECOVER, RELEASE, SPEED_MODES
 from ..record.run_record import RunRecord
 
@@ -288,9 +288,8 @@ class PhysicsNode(Node):
     # -- inputs ------------------------------------------------------------------------
     def on_winch_command(self, msg: WinchCommand) -> None:
         speed = float(msg.speed)
-        why = winch_command_error(int(msg.mode), speed if msg.mode in SPEED_MODES else 0.0,
-                                  self.scenario.winch.max_speed)
-        if why.startswith('mode:'):       # (a speed the simulation refuses, naming it, below)
+        why = mode_error(int(msg.mode))   # (the speed the simulation checks, naming it, below)
+        if why:
             self.get_logger().warning(f'winch command refused: {why}')
             return
         key = (int(msg.mode), speed, bool(msg.lift_on_crest))

@@ -22,8 +22,8 @@ assessment.Assessor, keeps the summary's extremes and tells its sink (none: a ru
 no messages) what to write, when: every output (with the scene markers at
 :data:`MARKER_RATE`), each contact, instructor event and fine acceleration sample, the
 running assessment at 1 Hz of simulated time and the final one. A sink turns these into
-messages: io.record_sink.BagSink into a bag's, the physics node's into published ones. Where
-a bag is written by a worker on a second core (io.bag_worker.BagProcess), the same RunRecord
+messages: messages.record_sink.BagSink into a bag's, the physics node's into published ones. Where
+a bag is written by a worker on a second core (messages.bag_worker.BagProcess), the same RunRecord
 runs in the worker, fed the same calls in the same order.
 
 Live, the record also puts out the running assessment as soon as a contact or an instructor

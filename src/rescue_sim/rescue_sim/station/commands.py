@@ -128,7 +128,7 @@ def parse(msg: dict, limits: Limits) -> tuple[str, dict]:
         return cmd, {'throttle': throttle, 'steering': steering}
     if cmd == 'inject_fault':
         kind = msg.get('type')
-        _check(fault_request_error(kind, 0.0, 0.0))
+        _check(fault_request_error(kind, 0.0, 0.0))   # (the type before its numbers' form)
         severity, duration = number(msg, 'severity', 1.0), number(msg, 'duration', 0.0)
         _check(fault_request_error(kind, severity, duration))
         return cmd, {'type': kind, 'severity': severity, 'duration': duration}

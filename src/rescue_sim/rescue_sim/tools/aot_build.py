@@ -45,7 +45,7 @@ from ..messages.record_sink import BagSink
 from ..messages.resources import default_scenario_path
 from ..messages.topics import sea_state_message, tf_static_message
 from ..model import _jit
-from ..model._entries import DTYPES as _DTYPES
+from ..model._entries import DTYPES
 from ..model.output import Output
 from ..model.scenario import load_scenario, with_overrides
 from ..model.simulation import Simulation
@@ -76,7 +76,7 @@ def arg_spec(ty) -> object:
     """Return a numba type as the manifest holds it, or None when the build does not take it."""
     from numba.core import types
     if isinstance(ty, types.Array):
-        if ty.layout == 'C' and ty.aligned and str(ty.dtype) in _DTYPES:
+        if ty.layout == 'C' and ty.aligned and str(ty.dtype) in DTYPES:
             return ['array', str(ty.dtype), ty.ndim] + ([] if ty.mutable else ['readonly'])
         return None
     if isinstance(ty, types.BaseTuple) and not isinstance(ty, types.BaseNamedTuple):
